@@ -1,0 +1,1 @@
+# bench: its targets are defined here.

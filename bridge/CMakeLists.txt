@@ -1,0 +1,1 @@
+# bridge: its targets are defined here.

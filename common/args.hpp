@@ -1,0 +1,38 @@
+// A tiny, strict argument parser shared by the tools and services:
+// "--flag value" / "--flag=value" / boolean "--flag"; unknown flags are errors.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mapunc {
+
+class ArgError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  /// `value_flags` take a value (may repeat); `bool_flags` do not.
+  Args(int argc, char** argv, const std::vector<std::string>& value_flags,
+       const std::vector<std::string>& bool_flags);
+
+  bool Help() const { return help_; }
+  bool Has(const std::string& flag) const;
+  std::string Get(const std::string& flag, const std::string& fallback = "") const;
+  std::string Required(const std::string& flag) const;
+  std::vector<std::string> All(const std::string& flag) const;
+  double Double(const std::string& flag, double fallback) const;
+  int Int(const std::string& flag, int fallback) const;
+  const std::vector<std::string>& Positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positional_;
+  bool help_ = false;
+};
+
+}  // namespace mapunc

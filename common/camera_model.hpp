@@ -1,0 +1,42 @@
+// Calibrated pinhole camera (nuScenes images are undistorted).
+// Camera frame: x right, y down, z forward (as in nuScenes calibrated_sensor).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "common/geometry.hpp"
+
+namespace mapunc {
+
+struct CameraCalibration {
+  std::string channel;  // e.g. "CAM_FRONT"
+  int width = 0;
+  int height = 0;
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+  Pose3 sensor_to_ego;  // camera pose in the ego frame
+
+  /// Projects a point in the ego frame to pixel coordinates; empty when the
+  /// point is behind the camera (depth <= min_depth_m).
+  std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& p_ego,
+                                         double min_depth_m = 0.1) const {
+    const Eigen::Vector3d p = sensor_to_ego.FromParent(p_ego);
+    if (p.z() <= min_depth_m) return std::nullopt;
+    return Eigen::Vector2d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy);
+  }
+  /// Unit ray direction (in the ego frame) through a pixel.
+  Eigen::Vector3d RayEgo(const Eigen::Vector2d& px) const {
+    const Eigen::Vector3d d((px.x() - cx) / fx, (px.y() - cy) / fy, 1.0);
+    return (sensor_to_ego.rotation * d).normalized();
+  }
+  bool InImage(const Eigen::Vector2d& px) const {
+    return px.x() >= 0 && px.y() >= 0 && px.x() < width && px.y() < height;
+  }
+};
+
+/// The six nuScenes camera channels, in the order the rig table lists them.
+inline const char* const kCameraChannels[6] = {
+    "CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",
+    "CAM_BACK",  "CAM_BACK_LEFT",   "CAM_BACK_RIGHT"};
+
+}  // namespace mapunc

@@ -1,0 +1,1 @@
+# deploy: its targets are defined here.

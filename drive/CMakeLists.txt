@@ -1,0 +1,13 @@
+# mapunc_drive: a core library (no DDS headers). Every .cpp here is part of it.
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SRCS)
+  add_library(mapunc_drive ${SRCS})
+else()
+  add_library(mapunc_drive INTERFACE)
+endif()
+if(SRCS)
+  target_include_directories(mapunc_drive PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(mapunc_drive PUBLIC mapunc_common ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+else()
+  target_link_libraries(mapunc_drive INTERFACE mapunc_common)
+endif()

@@ -1,0 +1,1 @@
+# mapper_service: its targets are defined here.

@@ -1,0 +1,13 @@
+# mapunc_mapping: a core library (no DDS headers). Every .cpp here is part of it.
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SRCS)
+  add_library(mapunc_mapping ${SRCS})
+else()
+  add_library(mapunc_mapping INTERFACE)
+endif()
+if(SRCS)
+  target_include_directories(mapunc_mapping PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(mapunc_mapping PUBLIC mapunc_common ${OpenCV_LIBS})
+else()
+  target_link_libraries(mapunc_mapping INTERFACE mapunc_common)
+endif()

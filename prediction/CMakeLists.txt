@@ -1,0 +1,13 @@
+# mapunc_prediction: a core library (no DDS headers). Every .cpp here is part of it.
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SRCS)
+  add_library(mapunc_prediction ${SRCS})
+else()
+  add_library(mapunc_prediction INTERFACE)
+endif()
+if(SRCS)
+  target_include_directories(mapunc_prediction PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(mapunc_prediction PUBLIC mapunc_common)
+else()
+  target_link_libraries(mapunc_prediction INTERFACE mapunc_common)
+endif()

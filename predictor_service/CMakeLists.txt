@@ -1,0 +1,1 @@
+# predictor_service: its targets are defined here.

@@ -1,0 +1,13 @@
+# mapunc_recording: a core library (no DDS headers). Every .cpp here is part of it.
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SRCS)
+  add_library(mapunc_recording ${SRCS})
+else()
+  add_library(mapunc_recording INTERFACE)
+endif()
+if(SRCS)
+  target_include_directories(mapunc_recording PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(mapunc_recording PUBLIC mapunc_common SQLite::SQLite3)
+else()
+  target_link_libraries(mapunc_recording INTERFACE mapunc_common)
+endif()

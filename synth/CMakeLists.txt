@@ -1,0 +1,13 @@
+# mapunc_synth: a core library (no DDS headers). Every .cpp here is part of it.
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SRCS)
+  add_library(mapunc_synth ${SRCS})
+else()
+  add_library(mapunc_synth INTERFACE)
+endif()
+if(SRCS)
+  target_include_directories(mapunc_synth PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(mapunc_synth PUBLIC mapunc_drive mapunc_common ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+else()
+  target_link_libraries(mapunc_synth INTERFACE mapunc_common)
+endif()

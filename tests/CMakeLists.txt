@@ -1,0 +1,18 @@
+# Tests mirror the source tree: tests/<module>/<file>_test.cpp.
+include(GoogleTest)
+
+# mapunc_add_test(NAME SOURCES... LIBS ...): one gtest binary, each TEST a ctest entry.
+function(mapunc_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MAPUNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MAPUNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(sub common dds drive synth mapping prediction metrics recording bridge mapper_service predictor_service tools deploy)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

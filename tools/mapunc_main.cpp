@@ -1,0 +1,43 @@
+// mapunc: the project's command-line tool. Each subcommand is a file
+// tools/cmd_<name>.cpp that registers itself with RegisterCommand.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "tools/command_registry.hpp"
+
+namespace mapunc::tools {
+std::map<std::string, CommandInfo>& Commands() {
+  static std::map<std::string, CommandInfo> commands;
+  return commands;
+}
+}  // namespace mapunc::tools
+
+namespace {
+void PrintUsage(FILE* out) {
+  std::fprintf(out, "usage: mapunc <command> [options]   (mapunc <command> --help for details)\n\ncommands:\n");
+  for (const auto& [name, info] : mapunc::tools::Commands())
+    std::fprintf(out, "  %-12s %s\n", name.c_str(), info.summary.c_str());
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    PrintUsage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  auto& commands = mapunc::tools::Commands();
+  auto it = commands.find(argv[1]);
+  if (it == commands.end()) {
+    std::fprintf(stderr, "mapunc: unknown command '%s'\n", argv[1]);
+    PrintUsage(stderr);
+    return 2;
+  }
+  try {
+    return it->second.run(argc - 1, argv + 1);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mapunc %s: error: %s\n", argv[1], e.what());
+    return 1;
+  }
+}

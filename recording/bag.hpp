@@ -37,11 +37,16 @@ class BagWriter {
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;
 
+  /// Registers a topic once (later calls with the same name are ignored).
   void AddTopic(const std::string& name, const std::string& type);
+  /// Same, with the writer QoS as rosbag2 YAML (`offered_qos_profiles`).
+  void AddTopic(const std::string& name, const std::string& type,
+                const std::string& offered_qos_profiles);
   /// Appends one message; committed in batches, and on Flush()/destruction, so
   /// an interrupted recording keeps what was flushed.
   [[nodiscard]] bool Write(const BagMessage& message);
   void Flush();
+  const std::string& path() const;
 
  private:
   struct Impl;
@@ -59,6 +64,10 @@ class BagReader {
   std::vector<BagTopic> Topics() const;
   /// Messages of `topic` (all topics when empty) in receive-time order.
   void ForEach(const std::string& topic, const std::function<void(const BagMessage&)>& fn) const;
+  /// Same, restricted to receive times in [begin_ns, end_ns) (replay of a window).
+  void ForEachInRange(const std::string& topic, int64_t begin_ns, int64_t end_ns,
+                      const std::function<void(const BagMessage&)>& fn) const;
+  /// Messages of `topic` (all when empty).
   int64_t Count(const std::string& topic) const;
 
  private:

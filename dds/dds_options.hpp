@@ -1,0 +1,51 @@
+// Where a process finds its DDS set-up: the domain id, the Fast DDS XML profiles
+// file and the participant profile in it. Parsed from the `dds:` section of a
+// service YAML, or defaulted for tools and tests, then overridable from the
+// command line (--domain-id) or the environment (MAPUNC_DOMAIN_ID).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/args.hpp"
+#include "common/config_reader.hpp"
+
+namespace mapunc::dds {
+
+struct DdsOptions {
+  int domain_id = 0;                                   // 0..232 (RTPS port mapping limit)
+  std::string profiles_file = "configs/dds/localhost.xml";
+  std::string participant_profile = "mapunc_localhost";
+};
+
+constexpr int kMaxDomainId = 232;
+constexpr const char* kDomainIdEnv = "MAPUNC_DOMAIN_ID";
+
+/// Reads the `dds:` section of a service YAML (pass the child reader):
+///   domain_id: 0..232, profiles_file: path, participant_profile: name.
+/// Throws ConfigError naming file and key path.
+DdsOptions ParseDdsOptions(ConfigReader cfg);
+
+/// A --domain-id value (>= 0) wins; with -1 the MAPUNC_DOMAIN_ID environment
+/// variable is used when set. Throws std::invalid_argument on a bad value.
+void ApplyDomainOverride(DdsOptions& options, int domain_id_or_minus1);
+
+/// Applies the flags every DDS tool accepts: --domain-id N, --dds-profiles FILE,
+/// --dds-participant-profile NAME (then MAPUNC_DOMAIN_ID when --domain-id is absent).
+/// The Args must have been built with these value flags (see kDdsValueFlags).
+void ApplyDdsArgs(DdsOptions& options, const Args& args);
+inline const char* const kDdsFlagsHelp =
+    "  --domain-id N                  DDS domain id (default 0, or $MAPUNC_DOMAIN_ID)\n"
+    "  --dds-profiles FILE            Fast DDS XML profiles (default configs/dds/localhost.xml)\n"
+    "  --dds-participant-profile NAME participant profile in that file (default mapunc_localhost)\n";
+/// Value flags ApplyDdsArgs reads; append them to a command's own flags.
+inline const std::vector<std::string> kDdsValueFlags = {"--domain-id", "--dds-profiles",
+                                                       "--dds-participant-profile"};
+
+/// Finds a profiles file: the path itself when it exists (absolute, or relative
+/// to the working directory), else relative to the repository root seen from
+/// the running executable (<exe dir>/../..), as build/bin/<exe> sits there.
+/// Returns the path unchanged when nothing matches (the caller reports it).
+std::string ResolveProfilesFile(const std::string& path);
+
+}  // namespace mapunc::dds

@@ -1,0 +1,368 @@
+// The one DDS wrapper: an RAII participant created from a named Fast DDS XML
+// profile, typed writers and readers whose QoS comes from the profiles of the
+// topic's role ("<role>_writer" / "<role>_reader", see dds/topic_registry.hpp).
+//
+// Readers take samples in Fast DDS's listener thread, push them into a small
+// bounded queue and notify an Inbox; the service's own thread waits on the
+// Inbox and calls Take(). No user work runs in Fast DDS threads. QoS events
+// (deadline missed, liveliness changed, sample lost/rejected, incompatible QoS)
+// are counted in EndpointStats, never thrown.
+//
+// Lifetime: writers and readers keep their participant's entities alive, so
+// they may be destroyed before or after the Participant object.
+#pragma once
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "common/time.hpp"
+#include "dds/dds_options.hpp"
+#include "dds/msg_types.hpp"
+#include "dds/topic_registry.hpp"
+
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+}
+
+namespace mapunc::dds {
+
+/// Set-up failures (bad profiles file, unknown profile, unregistered topic,
+/// type mismatch). Thrown only while creating entities, i.e. at startup.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Counters of one writer or reader. Fields that do not apply stay 0.
+struct EndpointStats {
+  uint64_t published = 0;           // writer: samples written
+  uint64_t write_failures = 0;      // writer: write() refused (e.g. too large)
+  uint64_t received = 0;            // reader: valid samples taken
+  uint64_t matched = 0;             // remote endpoints matched now
+  uint64_t deadline_misses = 0;     // reader: requested deadline; writer: offered deadline
+  uint64_t liveliness_changes = 0;  // reader: liveliness changed events; writer: liveliness lost
+  uint64_t alive_writers = 0;       // reader: matched writers currently alive
+  uint64_t samples_lost = 0;        // reader
+  uint64_t samples_rejected = 0;    // reader: refused for lack of resources
+  uint64_t incompatible_qos = 0;    // offered/requested incompatible QoS events
+  uint64_t dropped_queue_full = 0;  // reader: oldest queued sample dropped for a newer one
+};
+
+/// Readers notify; the service thread waits. Several readers may share one.
+class Inbox {
+ public:
+  void Notify() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ++pending_;
+    }
+    cv_.notify_all();
+  }
+  /// True if notified since the last call (clears the notification); false on timeout.
+  bool WaitFor(std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mu_);
+    const bool notified = cv_.wait_for(lock, timeout, [this] { return pending_ > 0; });
+    pending_ = 0;
+    return notified;
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  uint64_t pending_ = 0;
+};
+
+/// A sample with when it arrived (this process's monotonic clock) and when the
+/// writer wrote it (source timestamp, wall clock ns).
+template <class T>
+struct Received {
+  T sample;
+  int64_t receive_mono_ns = 0;
+  int64_t source_timestamp_ns = 0;
+};
+
+namespace detail {
+
+struct ParticipantCore;  // defined in participant.cpp
+
+struct Counters {
+  std::atomic<uint64_t> published{0}, write_failures{0}, received{0}, matched{0},
+      deadline_misses{0}, liveliness_changes{0}, alive_writers{0}, samples_lost{0},
+      samples_rejected{0}, incompatible_qos{0}, dropped_queue_full{0};
+  EndpointStats Snapshot() const;
+};
+
+/// Current match count with a way to wait for it.
+class MatchWaiter {
+ public:
+  void Set(size_t n);
+  size_t Get() const;
+  bool WaitFor(size_t n, std::chrono::milliseconds timeout);
+
+ private:
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  size_t matched_ = 0;
+};
+
+class WriterListener : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  WriterListener(Counters* c, MatchWaiter* m) : c_(c), m_(m) {}
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus&) override;
+  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
+                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus&) override;
+  void on_offered_incompatible_qos(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedIncompatibleQosStatus&) override;
+  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
+                          const eprosima::fastdds::dds::LivelinessLostStatus&) override;
+
+ private:
+  Counters* c_;
+  MatchWaiter* m_;
+};
+
+class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  ReaderListener(Counters* c, MatchWaiter* m,
+                 std::function<void(eprosima::fastdds::dds::DataReader*)> on_data)
+      : c_(c), m_(m), on_data_(std::move(on_data)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override { on_data_(reader); }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus&) override;
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus&) override;
+  void on_sample_rejected(eprosima::fastdds::dds::DataReader*,
+                          const eprosima::fastdds::dds::SampleRejectedStatus&) override;
+  void on_requested_incompatible_qos(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus&) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus&) override;
+
+ private:
+  Counters* c_;
+  MatchWaiter* m_;
+  std::function<void(eprosima::fastdds::dds::DataReader*)> on_data_;
+};
+
+// Entity creation and deletion (participant.cpp). Throw DdsError with context.
+eprosima::fastdds::dds::DataWriter* CreateDataWriter(ParticipantCore& core, const TopicInfo& topic,
+                                                     eprosima::fastdds::dds::TypeSupport type,
+                                                     WriterListener* listener);
+eprosima::fastdds::dds::DataReader* CreateDataReader(ParticipantCore& core, const TopicInfo& topic,
+                                                     eprosima::fastdds::dds::TypeSupport type,
+                                                     ReaderListener* listener);
+void DeleteDataWriter(ParticipantCore& core, eprosima::fastdds::dds::DataWriter* writer);
+void DeleteDataReader(ParticipantCore& core, eprosima::fastdds::dds::DataReader* reader);
+const std::string& ParticipantName(const ParticipantCore& core);
+
+}  // namespace detail
+
+template <class T>
+class Writer {
+ public:
+  ~Writer() { detail::DeleteDataWriter(*core_, writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  /// Publishes a sample. For types with a header, fills header.publish_time_ns
+  /// (wall clock), header.seq (1, 2, ... per writer) and, when empty,
+  /// header.producer (the participant's name). False if Fast DDS refused it.
+  bool Write(T& sample) {
+    if constexpr (HasHeader<T>::value) {
+      auto& h = sample.header();
+      h.publish_time_ns(WallNowNs());
+      h.seq(++seq_);
+      if (h.producer().size() == 0) h.producer(detail::ParticipantName(*core_));
+    }
+    if (writer_->write(&sample)) {
+      ++counters_.published;
+      return true;
+    }
+    ++counters_.write_failures;
+    return false;
+  }
+
+  EndpointStats Stats() const { return counters_.Snapshot(); }
+  size_t Matched() const { return match_.Get(); }
+  /// Waits until at least n readers are matched; false on timeout.
+  bool WaitForMatch(size_t n, std::chrono::milliseconds timeout) {
+    return match_.WaitFor(n, timeout);
+  }
+  const TopicInfo& topic() const { return topic_; }
+
+ private:
+  friend class Participant;
+  Writer(std::shared_ptr<detail::ParticipantCore> core, const TopicInfo& topic)
+      : core_(std::move(core)), topic_(topic), listener_(&counters_, &match_) {
+    writer_ = detail::CreateDataWriter(
+        *core_, topic_,
+        eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<T>::type()), &listener_);
+  }
+
+  std::shared_ptr<detail::ParticipantCore> core_;
+  TopicInfo topic_;
+  detail::Counters counters_;
+  detail::MatchWaiter match_;
+  detail::WriterListener listener_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::atomic<uint32_t> seq_{0};
+};
+
+template <class T>
+class Reader {
+ public:
+  ~Reader() { detail::DeleteDataReader(*core_, reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  /// The oldest queued sample, if any.
+  std::optional<T> Take() {
+    std::optional<Received<T>> r = TakeReceived();
+    if (!r) return std::nullopt;
+    return std::move(r->sample);
+  }
+  /// Like Take(), with arrival and source times.
+  std::optional<Received<T>> TakeReceived() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (queue_.empty()) return std::nullopt;
+    Received<T> r = std::move(queue_.front());
+    queue_.pop_front();
+    return r;
+  }
+  size_t Queued() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return queue_.size();
+  }
+
+  EndpointStats Stats() const { return counters_.Snapshot(); }
+  size_t Matched() const { return match_.Get(); }
+  /// Waits until at least n writers are matched; false on timeout.
+  bool WaitForMatch(size_t n, std::chrono::milliseconds timeout) {
+    return match_.WaitFor(n, timeout);
+  }
+  const TopicInfo& topic() const { return topic_; }
+  size_t queue_capacity() const { return capacity_; }
+
+ private:
+  friend class Participant;
+  Reader(std::shared_ptr<detail::ParticipantCore> core, const TopicInfo& topic, Inbox* inbox,
+         size_t capacity)
+      : core_(std::move(core)),
+        topic_(topic),
+        inbox_(inbox),
+        capacity_(capacity == 0 ? 1 : capacity),
+        listener_(&counters_, &match_,
+                  [this](eprosima::fastdds::dds::DataReader* r) { OnDataAvailable(r); }) {
+    reader_ = detail::CreateDataReader(
+        *core_, topic_,
+        eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<T>::type()), &listener_);
+  }
+
+  // Fast DDS listener thread: take everything, queue it, notify. Nothing else.
+  void OnDataAvailable(eprosima::fastdds::dds::DataReader* reader) {
+    bool any = false;
+    for (;;) {
+      Received<T> r;
+      eprosima::fastdds::dds::SampleInfo info;
+      if (reader->take_next_sample(&r.sample, &info) != ReturnCodeOk()) break;
+      if (!info.valid_data) continue;
+      r.receive_mono_ns = MonoNowNs();
+      r.source_timestamp_ns = info.source_timestamp.to_ns();
+      ++counters_.received;
+      std::lock_guard<std::mutex> lock(mu_);
+      if (queue_.size() >= capacity_) {
+        queue_.pop_front();  // the freshest data matters most at 10 Hz
+        ++counters_.dropped_queue_full;
+      }
+      queue_.push_back(std::move(r));
+      any = true;
+    }
+    if (any && inbox_ != nullptr) inbox_->Notify();
+  }
+  static eprosima::fastrtps::types::ReturnCode_t ReturnCodeOk() {
+    return eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
+  std::shared_ptr<detail::ParticipantCore> core_;
+  TopicInfo topic_;
+  Inbox* inbox_;
+  size_t capacity_;
+  detail::Counters counters_;
+  detail::MatchWaiter match_;
+  mutable std::mutex mu_;
+  std::deque<Received<T>> queue_;
+  detail::ReaderListener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+/// Queued samples per reader unless the caller says otherwise.
+constexpr size_t kDefaultReaderQueue = 8;
+
+class Participant {
+ public:
+  /// Loads opts.profiles_file (see ResolveProfilesFile) and creates the
+  /// participant from opts.participant_profile on opts.domain_id, named `name`.
+  /// Throws DdsError with the file, profile and domain in the message.
+  Participant(const DdsOptions& opts, const std::string& name);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// A writer on a registered topic; QoS from profile "<role>_writer".
+  /// Throws DdsError if the topic is unregistered, T is not its type, or the
+  /// profile is missing.
+  template <class T>
+  std::unique_ptr<Writer<T>> CreateWriter(const std::string& topic_name) {
+    return std::unique_ptr<Writer<T>>(new Writer<T>(core_, CheckedTopic<T>(topic_name)));
+  }
+  /// A reader on a registered topic; QoS from profile "<role>_reader". At most
+  /// queue_capacity samples wait for Take() (older ones are dropped and counted).
+  /// `inbox` (may be null) is notified whenever samples arrive.
+  template <class T>
+  std::unique_ptr<Reader<T>> CreateReader(const std::string& topic_name, Inbox* inbox,
+                                          size_t queue_capacity = kDefaultReaderQueue) {
+    return std::unique_ptr<Reader<T>>(
+        new Reader<T>(core_, CheckedTopic<T>(topic_name), inbox, queue_capacity));
+  }
+
+  const std::string& name() const;
+  int domain_id() const;
+  const std::string& profiles_file() const;  // as resolved
+  /// The Fast DDS participant, for the DDS layer's own tools (discovery).
+  eprosima::fastdds::dds::DomainParticipant* native() const;
+
+ private:
+  template <class T>
+  TopicInfo CheckedTopic(const std::string& topic_name) const {
+    typename PubSubTypeOf<T>::type type;
+    return CheckTopic(topic_name, type.getName());
+  }
+  TopicInfo CheckTopic(const std::string& topic_name, const std::string& type_name) const;
+
+  std::shared_ptr<detail::ParticipantCore> core_;
+};
+
+}  // namespace mapunc::dds

@@ -2,6 +2,7 @@ add_library(mapunc_common
   config_reader.cpp
   log.cpp
   args.cpp
+  sd_notify.cpp
 )
 target_include_directories(mapunc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)

@@ -2,17 +2,21 @@
 // VectorizedLocalMap convention (nuScenes map expansion -> ego-frame polylines):
 //   * divider:      road_divider + lane_divider lines, clipped to the range;
 //                   a line leaving and re-entering gives several elements.
-//   * ped_crossing: exterior of the union of crossing polygons, clipped to the
-//                   range enlarged by 0.2 m (so a crossing inside the range is a
-//                   closed polygon); clockwise.
+//   * ped_crossing: rings of the union of the crossing polygons clipped to the
+//                   range (MapTR intersects them with the range enlarged by
+//                   0.2 m, which keeps them whole): closed polygons, exteriors
+//                   clockwise, holes counter-clockwise.
 //   * boundary:     outline (exteriors clockwise, holes counter-clockwise) of
 //                   the union of road_segment and lane polygons clipped to the
 //                   range, then intersected with the range shrunk by 0.2 m —
 //                   which drops the artificial edges along the range border.
-//   * centerline:   lane and lane_connector centrelines (devkit discretisation
-//                   at centerline_resolution_m), clipped to the range and
-//                   chained through connectivity into root-to-leaf paths
-//                   (MapTRv2's union_centerline), optional.
+//   * centerline:   centrelines of the lanes and lane_connectors whose polygon
+//                   meets the range (devkit discretisation at
+//                   centerline_resolution_m), clipped to the range, chained
+//                   through connectivity into every root-to-leaf path and
+//                   simplified with a 0.2 m tolerance (MapTRv2's
+//                   union_centerline).
+// Invalid (self-intersecting) polygons are skipped, as MapTR does.
 // Each element is resampled to num_vertices points evenly spaced along its
 // length (open: both ends included; closed: V distinct points starting at
 // the first ring vertex, the last joining the first), in the ego frame (x
@@ -36,8 +40,9 @@ struct GtOptions {
   bool include_ped_crossing = true;
   bool include_boundary = true;
   bool include_centerline = true;
-  double centerline_resolution_m = 1.0;  // devkit discretisation step for centrelines
+  double centerline_resolution_m = 0.5;  // devkit discretisation step for centrelines
   double min_length_m = 0.0;             // drop open elements shorter than this
+  int max_centerline_paths = 512;        // bound on root-to-leaf paths (dense junctions)
 };
 
 /// The ground-truth elements within the range around `ego_global` (the ego

@@ -117,6 +117,7 @@ struct SceneInfo {
   std::vector<EgoPoseRecord> ego_poses;     // ascending timestamp
   std::array<CameraCalibration, 6> rig;     // first calibration of each channel (kCameraChannels order)
   std::array<bool, 6> has_camera{};         // channel present in this scene
+  std::array<std::vector<int>, 6> camera_frame_indices;  // per channel: indices into camera_frames
 
   /// First and last time of the scene: min/max over samples and camera frames.
   int64_t start_ns() const;
@@ -129,7 +130,9 @@ struct SceneInfo {
   /// For each camera the frame nearest to t_ns, if within max_offset_ns.
   CameraSet NearestCameraSet(int64_t t_ns, int64_t max_offset_ns = 50'000'000) const;
   /// Indices into camera_frames of one channel, ascending time.
-  std::vector<int> FramesOfCamera(int camera_index) const;
+  const std::vector<int>& FramesOfCamera(int camera_index) const {
+    return camera_frame_indices[camera_index];
+  }
 };
 
 class NuScenesDrive {

@@ -27,3 +27,5 @@ file(GLOB MAPUNC_DDS_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(mapunc_dds ${MAPUNC_DDS_SRCS})
 target_include_directories(mapunc_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_dds PUBLIC mapunc_msgs mapunc_common)
+# dds/bag_io.cpp records topics into recording/bag.hpp bags.
+target_link_libraries(mapunc_dds PUBLIC mapunc_recording)

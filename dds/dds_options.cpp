@@ -62,11 +62,11 @@ void ApplyDomainOverride(DdsOptions& options, int domain_id_or_minus1) {
 
 void ApplyDdsArgs(DdsOptions& options, const Args& args) {
   int flag = -1;
-  if (args.Has("--domain-id")) flag = ParseDomainId(args.Get("--domain-id"), "--domain-id");
+  if (args.Has("domain-id")) flag = ParseDomainId(args.Get("domain-id"), "--domain-id");
   ApplyDomainOverride(options, flag);
-  if (args.Has("--dds-profiles")) options.profiles_file = args.Get("--dds-profiles");
-  if (args.Has("--dds-participant-profile"))
-    options.participant_profile = args.Get("--dds-participant-profile");
+  if (args.Has("dds-profiles")) options.profiles_file = args.Get("dds-profiles");
+  if (args.Has("dds-participant-profile"))
+    options.participant_profile = args.Get("dds-participant-profile");
 }
 
 std::string ResolveProfilesFile(const std::string& path) {

@@ -39,8 +39,8 @@ inline const char* const kDdsFlagsHelp =
     "  --dds-profiles FILE            Fast DDS XML profiles (default configs/dds/localhost.xml)\n"
     "  --dds-participant-profile NAME participant profile in that file (default mapunc_localhost)\n";
 /// Value flags ApplyDdsArgs reads; append them to a command's own flags.
-inline const std::vector<std::string> kDdsValueFlags = {"--domain-id", "--dds-profiles",
-                                                       "--dds-participant-profile"};
+inline const std::vector<std::string> kDdsValueFlags = {"domain-id", "dds-profiles",
+                                                       "dds-participant-profile"};
 
 /// Finds a profiles file: the path itself when it exists (absolute, or relative
 /// to the working directory), else relative to the repository root seen from

@@ -3,11 +3,17 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <map>
 #include <set>
@@ -93,6 +99,47 @@ bool MatchWaiter::WaitFor(size_t n, std::chrono::milliseconds timeout) {
   return cv_.wait_for(lock, timeout, [&] { return matched_ >= n; });
 }
 
+namespace {
+
+class WriterListener : public fdds::DataWriterListener {
+ public:
+  WriterListener(Counters* c, MatchWaiter* m) : c_(c), m_(m) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
+  void on_offered_deadline_missed(fdds::DataWriter*,
+                                  const fdds::OfferedDeadlineMissedStatus&) override;
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus&) override;
+  void on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus&) override;
+
+ private:
+  Counters* c_;
+  MatchWaiter* m_;
+};
+
+class ReaderListener : public fdds::DataReaderListener {
+ public:
+  ReaderListener(Counters* c, MatchWaiter* m, std::function<void(fdds::DataReader*)> on_data)
+      : c_(c), m_(m), on_data_(std::move(on_data)) {}
+  void on_data_available(fdds::DataReader* reader) override { on_data_(reader); }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override;
+  void on_requested_deadline_missed(fdds::DataReader*,
+                                    const fdds::RequestedDeadlineMissedStatus&) override;
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus&) override;
+  void on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus&) override;
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus&) override;
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus&) override;
+
+ private:
+  Counters* c_;
+  MatchWaiter* m_;
+  std::function<void(fdds::DataReader*)> on_data_;
+};
+
+uint64_t Change(int32_t total_count_change) {
+  return static_cast<uint64_t>(total_count_change > 0 ? total_count_change : 1);
+}
+
 void WriterListener::on_publication_matched(fdds::DataWriter*,
                                             const fdds::PublicationMatchedStatus& s) {
   c_->matched = static_cast<uint64_t>(s.current_count);
@@ -100,15 +147,14 @@ void WriterListener::on_publication_matched(fdds::DataWriter*,
 }
 void WriterListener::on_offered_deadline_missed(fdds::DataWriter*,
                                                 const fdds::OfferedDeadlineMissedStatus& s) {
-  c_->deadline_misses += static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->deadline_misses += Change(s.total_count_change);
 }
 void WriterListener::on_offered_incompatible_qos(fdds::DataWriter*,
                                                  const fdds::OfferedIncompatibleQosStatus& s) {
-  c_->incompatible_qos += static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->incompatible_qos += Change(s.total_count_change);
 }
 void WriterListener::on_liveliness_lost(fdds::DataWriter*, const fdds::LivelinessLostStatus& s) {
-  c_->liveliness_changes +=
-      static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->liveliness_changes += Change(s.total_count_change);
 }
 
 void ReaderListener::on_subscription_matched(fdds::DataReader*,
@@ -118,7 +164,7 @@ void ReaderListener::on_subscription_matched(fdds::DataReader*,
 }
 void ReaderListener::on_requested_deadline_missed(fdds::DataReader*,
                                                   const fdds::RequestedDeadlineMissedStatus& s) {
-  c_->deadline_misses += static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->deadline_misses += Change(s.total_count_change);
 }
 void ReaderListener::on_liveliness_changed(fdds::DataReader*,
                                            const fdds::LivelinessChangedStatus& s) {
@@ -126,54 +172,82 @@ void ReaderListener::on_liveliness_changed(fdds::DataReader*,
   c_->alive_writers = static_cast<uint64_t>(s.alive_count);
 }
 void ReaderListener::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {
-  c_->samples_rejected +=
-      static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->samples_rejected += Change(s.total_count_change);
 }
 void ReaderListener::on_requested_incompatible_qos(
     fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
-  c_->incompatible_qos += static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->incompatible_qos += Change(s.total_count_change);
 }
 void ReaderListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
-  c_->samples_lost += static_cast<uint64_t>(s.total_count_change > 0 ? s.total_count_change : 1);
+  c_->samples_lost += Change(s.total_count_change);
 }
 
-fdds::DataWriter* CreateDataWriter(ParticipantCore& core, const TopicInfo& topic,
-                                   fdds::TypeSupport type, WriterListener* listener) {
-  fdds::Topic* t = core.TopicFor(topic, type);
+}  // namespace
+
+struct Endpoint {
+  std::shared_ptr<ParticipantCore> core;
+  fdds::DataWriter* writer = nullptr;
+  fdds::DataReader* reader = nullptr;
+  std::unique_ptr<fdds::DataWriterListener> writer_listener;
+  std::unique_ptr<fdds::DataReaderListener> reader_listener;
+};
+
+void EndpointDeleter::operator()(Endpoint* e) const {
+  // The entity goes first: after delete_* returns no listener call is running.
+  if (e->writer != nullptr) e->core->publisher->delete_datawriter(e->writer);
+  if (e->reader != nullptr) e->core->subscriber->delete_datareader(e->reader);
+  delete e;
+}
+
+EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
+                                 const TopicInfo& topic, fdds::TopicDataType* type,
+                                 Counters* counters, MatchWaiter* match) {
+  fdds::Topic* t = core->TopicFor(topic, fdds::TypeSupport(type));
   const std::string profile = topic.qos_profile + "_writer";
   fdds::DataWriterQos qos;
-  if (core.publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+  if (core->publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no data writer profile '" + profile + "' (topic '" + topic.name + "') in " +
-                   core.profiles_file);
-  fdds::DataWriter* w = core.publisher->create_datawriter(t, qos, listener, fdds::StatusMask::all());
-  if (w == nullptr)
+                   core->profiles_file);
+  EndpointPtr e(new Endpoint);
+  e->core = core;
+  e->writer_listener = std::make_unique<WriterListener>(counters, match);
+  e->writer = core->publisher->create_datawriter(t, qos, e->writer_listener.get(),
+                                                 fdds::StatusMask::all());
+  if (e->writer == nullptr)
     throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile +
-                   "' (inconsistent QoS?) in " + core.Where());
-  return w;
+                   "' (inconsistent QoS?) in " + core->Where());
+  return e;
 }
 
-fdds::DataReader* CreateDataReader(ParticipantCore& core, const TopicInfo& topic,
-                                   fdds::TypeSupport type, ReaderListener* listener) {
-  fdds::Topic* t = core.TopicFor(topic, type);
+EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
+                                 const TopicInfo& topic, fdds::TopicDataType* type,
+                                 Counters* counters, MatchWaiter* match,
+                                 std::function<void(NativeReader*)> on_data) {
+  fdds::Topic* t = core->TopicFor(topic, fdds::TypeSupport(type));
   const std::string profile = topic.qos_profile + "_reader";
   fdds::DataReaderQos qos;
-  if (core.subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+  if (core->subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no data reader profile '" + profile + "' (topic '" + topic.name + "') in " +
-                   core.profiles_file);
-  fdds::DataReader* r =
-      core.subscriber->create_datareader(t, qos, listener, fdds::StatusMask::all());
-  if (r == nullptr)
+                   core->profiles_file);
+  EndpointPtr e(new Endpoint);
+  e->core = core;
+  e->reader_listener = std::make_unique<ReaderListener>(counters, match, std::move(on_data));
+  e->reader = core->subscriber->create_datareader(t, qos, e->reader_listener.get(),
+                                                  fdds::StatusMask::all());
+  if (e->reader == nullptr)
     throw DdsError("cannot create a reader on '" + topic.name + "' with profile '" + profile +
-                   "' (inconsistent QoS?) in " + core.Where());
-  return r;
+                   "' (inconsistent QoS?) in " + core->Where());
+  return e;
 }
 
-void DeleteDataWriter(ParticipantCore& core, fdds::DataWriter* writer) {
-  if (writer != nullptr) core.publisher->delete_datawriter(writer);
-}
+bool WriteSample(Endpoint& writer, void* sample) { return writer.writer->write(sample); }
 
-void DeleteDataReader(ParticipantCore& core, fdds::DataReader* reader) {
-  if (reader != nullptr) core.subscriber->delete_datareader(reader);
+TakeResult TakeNextSample(NativeReader* reader, void* sample, int64_t* source_timestamp_ns) {
+  fdds::SampleInfo info;
+  if (reader->take_next_sample(sample, &info) != ReturnCode_t::RETCODE_OK) return TakeResult::kNone;
+  if (!info.valid_data) return TakeResult::kNoData;
+  *source_timestamp_ns = info.source_timestamp.to_ns();
+  return TakeResult::kValid;
 }
 
 const std::string& ParticipantName(const ParticipantCore& core) { return core.name; }

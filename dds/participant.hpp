@@ -12,14 +12,6 @@
 // they may be destroyed before or after the Participant object.
 #pragma once
 
-#include <fastdds/dds/core/status/StatusMask.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -37,9 +29,13 @@
 #include "dds/msg_types.hpp"
 #include "dds/topic_registry.hpp"
 
+// Fast DDS types are only forward-declared here: DataReader.hpp declares a
+// global ::dds namespace that would clash with mapunc::dds in user code.
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
-}
+class DataReader;
+class TopicDataType;
+}  // namespace eprosima::fastdds::dds
 
 namespace mapunc::dds {
 
@@ -122,60 +118,28 @@ class MatchWaiter {
   size_t matched_ = 0;
 };
 
-class WriterListener : public eprosima::fastdds::dds::DataWriterListener {
- public:
-  WriterListener(Counters* c, MatchWaiter* m) : c_(c), m_(m) {}
-  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
-                              const eprosima::fastdds::dds::PublicationMatchedStatus&) override;
-  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
-                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus&) override;
-  void on_offered_incompatible_qos(
-      eprosima::fastdds::dds::DataWriter*,
-      const eprosima::fastdds::dds::OfferedIncompatibleQosStatus&) override;
-  void on_liveliness_lost(eprosima::fastdds::dds::DataWriter*,
-                          const eprosima::fastdds::dds::LivelinessLostStatus&) override;
-
- private:
-  Counters* c_;
-  MatchWaiter* m_;
+// A created DataWriter or DataReader with its listener (participant.cpp).
+struct Endpoint;
+struct EndpointDeleter {
+  void operator()(Endpoint* e) const;
 };
+using EndpointPtr = std::unique_ptr<Endpoint, EndpointDeleter>;
+using NativeReader = eprosima::fastdds::dds::DataReader;
 
-class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  ReaderListener(Counters* c, MatchWaiter* m,
-                 std::function<void(eprosima::fastdds::dds::DataReader*)> on_data)
-      : c_(c), m_(m), on_data_(std::move(on_data)) {}
-  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override { on_data_(reader); }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus&) override;
-  void on_requested_deadline_missed(
-      eprosima::fastdds::dds::DataReader*,
-      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override;
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus&) override;
-  void on_sample_rejected(eprosima::fastdds::dds::DataReader*,
-                          const eprosima::fastdds::dds::SampleRejectedStatus&) override;
-  void on_requested_incompatible_qos(
-      eprosima::fastdds::dds::DataReader*,
-      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus&) override;
-  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
-                      const eprosima::fastdds::dds::SampleLostStatus&) override;
-
- private:
-  Counters* c_;
-  MatchWaiter* m_;
-  std::function<void(eprosima::fastdds::dds::DataReader*)> on_data_;
-};
-
-// Entity creation and deletion (participant.cpp). Throw DdsError with context.
-eprosima::fastdds::dds::DataWriter* CreateDataWriter(ParticipantCore& core, const TopicInfo& topic,
-                                                     eprosima::fastdds::dds::TypeSupport type,
-                                                     WriterListener* listener);
-eprosima::fastdds::dds::DataReader* CreateDataReader(ParticipantCore& core, const TopicInfo& topic,
-                                                     eprosima::fastdds::dds::TypeSupport type,
-                                                     ReaderListener* listener);
-void DeleteDataWriter(ParticipantCore& core, eprosima::fastdds::dds::DataWriter* writer);
-void DeleteDataReader(ParticipantCore& core, eprosima::fastdds::dds::DataReader* reader);
+// Create entities with the topic's role profile; throw DdsError with context.
+// `type` is a new TopicDataType, owned from then on.
+EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
+                                 const TopicInfo& topic,
+                                 eprosima::fastdds::dds::TopicDataType* type, Counters* counters,
+                                 MatchWaiter* match);
+EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
+                                 const TopicInfo& topic,
+                                 eprosima::fastdds::dds::TopicDataType* type, Counters* counters,
+                                 MatchWaiter* match, std::function<void(NativeReader*)> on_data);
+bool WriteSample(Endpoint& writer, void* sample);
+enum class TakeResult { kNone, kValid, kNoData };
+/// Takes the next sample into *sample (a T); kNoData for dispose/unregister notices.
+TakeResult TakeNextSample(NativeReader* reader, void* sample, int64_t* source_timestamp_ns);
 const std::string& ParticipantName(const ParticipantCore& core);
 
 }  // namespace detail
@@ -183,7 +147,7 @@ const std::string& ParticipantName(const ParticipantCore& core);
 template <class T>
 class Writer {
  public:
-  ~Writer() { detail::DeleteDataWriter(*core_, writer_); }
+  ~Writer() = default;
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -197,7 +161,7 @@ class Writer {
       h.seq(++seq_);
       if (h.producer().size() == 0) h.producer(detail::ParticipantName(*core_));
     }
-    if (writer_->write(&sample)) {
+    if (detail::WriteSample(*endpoint_, &sample)) {
       ++counters_.published;
       return true;
     }
@@ -216,25 +180,23 @@ class Writer {
  private:
   friend class Participant;
   Writer(std::shared_ptr<detail::ParticipantCore> core, const TopicInfo& topic)
-      : core_(std::move(core)), topic_(topic), listener_(&counters_, &match_) {
-    writer_ = detail::CreateDataWriter(
-        *core_, topic_,
-        eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<T>::type()), &listener_);
+      : core_(std::move(core)), topic_(topic) {
+    endpoint_ = detail::CreateWriterEndpoint(core_, topic_, new typename PubSubTypeOf<T>::type(),
+                                             &counters_, &match_);
   }
 
   std::shared_ptr<detail::ParticipantCore> core_;
   TopicInfo topic_;
   detail::Counters counters_;
   detail::MatchWaiter match_;
-  detail::WriterListener listener_;
-  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<uint32_t> seq_{0};
+  detail::EndpointPtr endpoint_;  // last: deleted first, before what its listener uses
 };
 
 template <class T>
 class Reader {
  public:
-  ~Reader() { detail::DeleteDataReader(*core_, reader_); }
+  ~Reader() = default;
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
@@ -273,24 +235,22 @@ class Reader {
       : core_(std::move(core)),
         topic_(topic),
         inbox_(inbox),
-        capacity_(capacity == 0 ? 1 : capacity),
-        listener_(&counters_, &match_,
-                  [this](eprosima::fastdds::dds::DataReader* r) { OnDataAvailable(r); }) {
-    reader_ = detail::CreateDataReader(
-        *core_, topic_,
-        eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<T>::type()), &listener_);
+        capacity_(capacity == 0 ? 1 : capacity) {
+    endpoint_ = detail::CreateReaderEndpoint(
+        core_, topic_, new typename PubSubTypeOf<T>::type(), &counters_, &match_,
+        [this](detail::NativeReader* r) { OnDataAvailable(r); });
   }
 
   // Fast DDS listener thread: take everything, queue it, notify. Nothing else.
-  void OnDataAvailable(eprosima::fastdds::dds::DataReader* reader) {
+  void OnDataAvailable(detail::NativeReader* reader) {
     bool any = false;
     for (;;) {
       Received<T> r;
-      eprosima::fastdds::dds::SampleInfo info;
-      if (reader->take_next_sample(&r.sample, &info) != ReturnCodeOk()) break;
-      if (!info.valid_data) continue;
+      const detail::TakeResult got =
+          detail::TakeNextSample(reader, &r.sample, &r.source_timestamp_ns);
+      if (got == detail::TakeResult::kNone) break;
+      if (got == detail::TakeResult::kNoData) continue;
       r.receive_mono_ns = MonoNowNs();
-      r.source_timestamp_ns = info.source_timestamp.to_ns();
       ++counters_.received;
       std::lock_guard<std::mutex> lock(mu_);
       if (queue_.size() >= capacity_) {
@@ -302,9 +262,6 @@ class Reader {
     }
     if (any && inbox_ != nullptr) inbox_->Notify();
   }
-  static eprosima::fastrtps::types::ReturnCode_t ReturnCodeOk() {
-    return eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
-  }
 
   std::shared_ptr<detail::ParticipantCore> core_;
   TopicInfo topic_;
@@ -314,8 +271,7 @@ class Reader {
   detail::MatchWaiter match_;
   mutable std::mutex mu_;
   std::deque<Received<T>> queue_;
-  detail::ReaderListener listener_;
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  detail::EndpointPtr endpoint_;  // last: deleted first, before what its listener uses
 };
 
 /// Queued samples per reader unless the caller says otherwise.

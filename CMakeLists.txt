@@ -39,6 +39,7 @@ add_subdirectory(mapping)
 add_subdirectory(prediction)
 add_subdirectory(metrics)
 add_subdirectory(recording)
+add_subdirectory(pipeline)
 # The one DDS layer (owns generated IDL code).
 add_subdirectory(dds)
 # Services and tools.

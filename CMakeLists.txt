@@ -38,6 +38,7 @@ add_subdirectory(synth)
 add_subdirectory(mapping)
 add_subdirectory(prediction)
 add_subdirectory(metrics)
+add_subdirectory(viz)
 add_subdirectory(recording)
 add_subdirectory(pipeline)
 # The one DDS layer (owns generated IDL code).

@@ -76,15 +76,6 @@ double ElementConfidence(const MapElement& element) {
   return element.score * element.class_probs[static_cast<int>(element.Label())];
 }
 
-std::string ConditionFromDescription(const std::string& description) {
-  std::string lower(description);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.find("night") != std::string::npos) return "night";
-  if (lower.find("rain") != std::string::npos) return "rain";
-  return "day";
-}
-
 double MeanStat::Mean() const { return count > 0 ? sum / static_cast<double>(count) : kNaN; }
 
 MapEvaluator::MapEvaluator(MapEvalOptions options) : options_(std::move(options)) {

@@ -30,10 +30,6 @@ constexpr std::array<MapClass, 3> kMapApClasses{MapClass::kDivider, MapClass::kP
 /// score times that class's probability.
 double ElementConfidence(const MapElement& element);
 
-/// Day / night / rain from a scene description (case-insensitive): "night" wins over "rain",
-/// anything else is "day".
-std::string ConditionFromDescription(const std::string& description);
-
 struct MeanStat {
   double sum = 0.0;
   int64_t count = 0;

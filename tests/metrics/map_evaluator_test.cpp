@@ -164,11 +164,5 @@ TEST(MapEvaluator, MeanScaleByDistanceBand) {
   EXPECT_TRUE(j["mAP"].is_null());  // no ground truth at all
 }
 
-TEST(ConditionFromDescription, NightWinsOverRainOtherwiseDay) {
-  EXPECT_EQ(ConditionFromDescription("Night, rain, parked cars"), "night");
-  EXPECT_EQ(ConditionFromDescription("Rain, intersection"), "rain");
-  EXPECT_EQ(ConditionFromDescription("Sunny afternoon, peds"), "day");
-}
-
 }  // namespace
 }  // namespace mapunc::metrics

@@ -1,0 +1,119 @@
+#include "viz/map_drawing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+namespace mapunc::viz {
+namespace {
+
+bool Near(const cv::Vec3b& px, const cv::Scalar& c, int tol = 40) {
+  return std::abs(px[0] - c[0]) <= tol && std::abs(px[1] - c[1]) <= tol &&
+         std::abs(px[2] - c[2]) <= tol;
+}
+
+MapElement Line(MapClass cls, std::vector<Eigen::Vector2d> pts, double b) {
+  MapElement e;
+  e.class_probs[static_cast<int>(cls)] = 1.0;
+  e.score = 1.0;
+  for (const auto& p : pts) e.vertices.push_back({p.x(), p.y(), b, b});
+  return e;
+}
+
+TEST(BevCanvas, ForwardIsUpAndLeftIsLeft) {
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  EXPECT_EQ(canvas.image().cols, 300);
+  EXPECT_EQ(canvas.image().rows, 600);
+  const cv::Point2d centre = canvas.ToPixel({0, 0});
+  EXPECT_DOUBLE_EQ(centre.x, 150);
+  EXPECT_DOUBLE_EQ(centre.y, 300);
+  EXPECT_LT(canvas.ToPixel({10, 0}).y, centre.y);  // ahead: up
+  EXPECT_LT(canvas.ToPixel({0, 5}).x, centre.x);   // left: left
+  EXPECT_DOUBLE_EQ(canvas.ToPixel({10, 5}).x, 100);
+  EXPECT_DOUBLE_EQ(canvas.ToPixel({10, 5}).y, 200);
+}
+
+TEST(DrawMap, ClassColoursLandWhereTheElementsAre) {
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  MapStyle style;
+  style.draw_ellipses = false;
+  style.fade_by_confidence = false;
+  DrawMap(canvas,
+          {Line(MapClass::kBoundary, {{-20, -5}, {20, -5}}, 0.1),
+           Line(MapClass::kDivider, {{-20, 2}, {20, 2}}, 0.1)},
+          style);
+  const cv::Mat& im = canvas.image();
+  // y = -5 is column 200, y = 2 is column 130; row 250 is x = 5.
+  EXPECT_TRUE(Near(im.at<cv::Vec3b>(250, 200), ClassColour(MapClass::kBoundary)));
+  EXPECT_TRUE(Near(im.at<cv::Vec3b>(250, 130), ClassColour(MapClass::kDivider)));
+  EXPECT_TRUE(Near(im.at<cv::Vec3b>(250, 165), cv::Scalar(255, 255, 255), 0));  // between
+}
+
+TEST(DrawMap, EllipseRadiusIsOneSigma) {
+  // b = 1 m -> sigma = 1.414 m = 14.1 px at 10 px/m: the ring crosses column 150 + 14.
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  MapStyle style;
+  style.draw_vertices = false;
+  style.fade_by_confidence = false;
+  MapElement e = Line(MapClass::kPedCrossing, {{0, 0}}, 1.0);
+  DrawMap(canvas, {e}, style);
+  const cv::Mat& im = canvas.image();
+  int first_dark = -1;
+  for (int u = 151; u < 180; ++u)
+    if (im.at<cv::Vec3b>(300, u) != cv::Vec3b(255, 255, 255)) {
+      first_dark = u;
+      break;
+    }
+  EXPECT_NEAR(first_dark, 150 + 14, 1);
+  // A quarter of b: the ring is four times closer (anti-aliasing blurs it by about a pixel).
+  BevCanvas wide(BevView{60.0, 30.0, 10.0});
+  DrawMap(wide, {Line(MapClass::kPedCrossing, {{0, 0}}, 0.25)}, style);
+  int first = -1;
+  for (int u = 151; u < 180; ++u)
+    if (wide.image().at<cv::Vec3b>(300, u) != cv::Vec3b(255, 255, 255)) {
+      first = u;
+      break;
+    }
+  EXPECT_NEAR(first, 150 + 3.5, 2);
+  EXPECT_LT(first, first_dark - 8);
+}
+
+int InkAcross(const cv::Mat& im, int row, int u0, int u1) {
+  int n = 0;
+  for (int u = u0; u < u1; ++u) n += im.at<cv::Vec3b>(row, u) != cv::Vec3b(255, 255, 255);
+  return n;
+}
+
+TEST(DrawPrediction, MoreProbableModesAreDrawnWider) {
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  AgentPrediction pred;
+  TrajectoryMode left, right;
+  left.probability = 0.9;
+  right.probability = 0.1;
+  for (int k = 1; k <= 30; ++k) {
+    left.steps.push_back({0.5 * k, 5.0, 0.1, 0.1});
+    right.steps.push_back({0.5 * k, -5.0, 0.1, 0.1});
+  }
+  pred.modes = {left, right};
+  // Ego at global (100, 50) heading +x: global (100 + x, 50 + y) is ego (x, y).
+  for (auto& m : pred.modes)
+    for (auto& s : m.steps) s.x += 100.0, s.y += 50.0;
+  DrawPrediction(canvas, pred, Pose2{100.0, 50.0, 0.0});
+  const cv::Mat& im = canvas.image();
+  const int row = 200;  // x = 10 m
+  EXPECT_GT(InkAcross(im, row, 90, 110), InkAcross(im, row, 190, 210));
+  EXPECT_GT(InkAcross(im, row, 190, 210), 0);
+}
+
+TEST(SideBySide, PadsToTheTallestAndKeepsOrder) {
+  cv::Mat a(10, 20, CV_8UC3, cv::Scalar(0, 0, 255)), b(30, 5, CV_8UC3, cv::Scalar(255, 0, 0));
+  const cv::Mat out = SideBySide({a, b}, 4);
+  EXPECT_EQ(out.rows, 30);
+  EXPECT_EQ(out.cols, 29);
+  EXPECT_EQ(out.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(out.at<cv::Vec3b>(25, 26), cv::Vec3b(255, 0, 0));
+  EXPECT_EQ(out.at<cv::Vec3b>(25, 5), cv::Vec3b(255, 255, 255));
+}
+
+}  // namespace
+}  // namespace mapunc::viz

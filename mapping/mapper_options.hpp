@@ -23,6 +23,7 @@ struct ExtractionOptions {
   double min_divider_length_m = 3.0;   // shorter line evidence is dropped
   double dash_join_gap_m = 12.0;       // dashes closer than this along a line join one divider
   double join_lateral_m = 0.5;         // max lateral offset of joined dash pieces
+  double extend_to_edge_m = 6.0;       // lines ending this close to the range edge are extended
   double crossing_stripe_min_m = 0.35; // stripe width range of a zebra crossing
   double crossing_stripe_max_m = 1.2;
   int crossing_min_stripes = 3;        // fewer stripes: not a crossing
@@ -37,6 +38,8 @@ struct UncertaintyOptions {
   double yaw_sigma_rad = 0.003;
   double height_sigma_m = 0.02;
   double gap_b_per_m = 0.25;           // b added per metre of distance to the nearest evidence
+  double end_b_m = 1.0;                // along-line b of an end where the evidence stops
+  double snr_reference = 8.0;          // evidence SNR at which pixel noise is pixel_noise_px
   double unobserved_b_m = 3.0;         // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;

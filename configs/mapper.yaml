@@ -1,0 +1,55 @@
+# mapunc-mapper: six cameras in, probabilistic vectorized map out (docs/mapper.md).
+# Every key is required; a missing, unknown or out-of-range key stops the service.
+mapper:
+  backend: geometric
+  range_x_m: 60.0          # longitudinal extent, centred on the ego
+  range_y_m: 30.0          # lateral extent
+  num_vertices: 20         # V, evenly spaced along each element
+  bev:
+    cell_size_m: 0.15      # BEV grid resolution (400 x 200 cells)
+    decode_reduction: 2    # JPEGs decoded at 1/2 scale (IMREAD_REDUCED_GRAYSCALE_2)
+    min_depth_m: 1.0
+    max_gsd_m: 0.6         # cells a camera sees coarser than this are not taken from it
+  extraction:
+    marking_contrast: 28.0
+    marking_max_width_m: 0.45
+    min_divider_length_m: 3.0
+    dash_join_gap_m: 12.0
+    join_lateral_m: 0.5
+    extend_to_edge_m: 6.0
+    crossing_stripe_min_m: 0.35
+    crossing_stripe_max_m: 1.2
+    crossing_min_stripes: 3
+    road_contrast: 25.0
+    min_boundary_length_m: 4.0
+    centerlines: false
+  uncertainty:
+    pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels
+    pitch_sigma_rad: 0.004
+    yaw_sigma_rad: 0.003
+    height_sigma_m: 0.02
+    gap_b_per_m: 0.25
+    end_b_m: 1.0
+    snr_reference: 8.0
+    unobserved_b_m: 3.0
+    min_b_m: 0.03
+    max_b_m: 10.0
+    calibration_factor: 1.0  # fitted on a drive other than the one scored (docs/mapper.md)
+  streaming:
+    enabled: true
+    match_distance_m: 1.5
+    process_noise_m: 0.05
+    correlation: 0.5
+    max_unseen_frames: 5
+
+service:
+  rate_hz: 10.0              # map publication rate
+  max_skew_ms: 60.0          # cameras of one set lie within this of the newest camera
+  max_input_age_ms: 300.0    # a camera frame older than this (vs the newest) is stale
+  ego_max_age_ms: 200.0      # ego state older than the set by more than this: DEGRADED
+  health_period_s: 1.0
+
+dds:
+  domain_id: 0
+  profiles_file: configs/dds/localhost.xml
+  participant_profile: mapunc_localhost

@@ -1,0 +1,32 @@
+// Decoding the camera images at the working scale and sampling them into the
+// BEV grid through a GroundLookup.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "mapping/ground_lookup.hpp"
+
+namespace mapunc::mapping {
+
+struct BevImage {
+  cv::Mat gray;      // CV_8UC1 rows x cols: blended ground brightness
+  cv::Mat observed;  // CV_8UC1: 255 where at least one used camera saw the cell
+  cv::Mat camera;    // CV_8SC1: index of the camera whose view dominates the cell, -1 none
+  double observed_fraction = 0.0;
+};
+
+/// Decodes (or converts) one camera image to gray at 1/reduction of the
+/// calibrated size (JPEG: decoded directly at the reduced scale). Returns an
+/// empty Mat and sets `error` when the image is corrupt or of the wrong size.
+cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& decoded,
+                             int calib_width, int calib_height, int reduction,
+                             std::string* error);
+
+/// Samples the working-scale gray images (index = rig camera; empty = camera
+/// not available) into the BEV. A cell's view whose camera is missing is
+/// replaced by its other view, if any.
+BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images);
+
+}  // namespace mapunc::mapping

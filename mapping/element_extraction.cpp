@@ -1,0 +1,539 @@
+#include "mapping/element_extraction.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+namespace mapunc::mapping {
+namespace {
+
+// A connected blob of marking evidence, described by its principal axes.
+struct Piece {
+  std::vector<Eigen::Vector2d> pts;  // cell centres, ego metres
+  std::vector<float> contrast;       // top-hat value per cell
+  Eigen::Vector2d centre{0, 0};
+  Eigen::Vector2d u{1, 0};           // major axis (x component >= 0)
+  Eigen::Vector2d v{0, 1};           // minor axis
+  double tmin = 0, tmax = 0;         // extent along u about centre
+  double length = 0, width = 0;
+  double mean_contrast = 0;
+  bool in_crossing = false;
+};
+
+struct UnionFind {
+  std::vector<int> p;
+  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  int Find(int a) { return p[a] == a ? a : p[a] = Find(p[a]); }
+  void Unite(int a, int b) { p[Find(a)] = Find(b); }
+};
+
+void Describe(Piece* pc, double cell) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : pc->pts) c += p;
+  c /= static_cast<double>(pc->pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : pc->pts) cov += (p - c) * (p - c).transpose();
+  cov /= static_cast<double>(pc->pts.size());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  Eigen::Vector2d u = es.eigenvectors().col(1);
+  if (u.x() < 0 || (std::abs(u.x()) < 1e-9 && u.y() < 0)) u = -u;
+  pc->centre = c;
+  pc->u = u;
+  pc->v = Eigen::Vector2d(-u.y(), u.x());
+  pc->tmin = 1e9, pc->tmax = -1e9;
+  for (const auto& p : pc->pts) {
+    const double t = (p - c).dot(u);
+    pc->tmin = std::min(pc->tmin, t);
+    pc->tmax = std::max(pc->tmax, t);
+  }
+  pc->length = pc->tmax - pc->tmin + cell;
+  pc->width = pc->pts.size() * cell * cell / pc->length;
+  double s = 0;
+  for (float k : pc->contrast) s += k;
+  pc->mean_contrast = s / std::max<size_t>(1, pc->contrast.size());
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + m, v.end());
+  return v[m];
+}
+
+double AngleBetweenAxes(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::acos(std::min(1.0, std::abs(a.dot(b))));
+}
+
+// Distance from p along direction d (unit) to the border of the range box.
+double DistanceToRangeEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g) {
+  double best = 1e9;
+  const double hx = g.range_x_m / 2.0, hy = g.range_y_m / 2.0;
+  if (d.x() > 1e-9) best = std::min(best, (hx - p.x()) / d.x());
+  if (d.x() < -1e-9) best = std::min(best, (-hx - p.x()) / d.x());
+  if (d.y() > 1e-9) best = std::min(best, (hy - p.y()) / d.y());
+  if (d.y() < -1e-9) best = std::min(best, (-hy - p.y()) / d.y());
+  return std::max(0.0, best);
+}
+
+// Fits an ordered polyline to the points of a chain of pieces: bins along the
+// chain's principal axis, the median lateral offset per bin, linear
+// interpolation over bins without evidence (recording the gap).
+RawElement FitLine(const std::vector<const Piece*>& chain, const BevGrid& grid,
+                   const ExtractionOptions& o) {
+  std::vector<Eigen::Vector2d> pts;
+  double csum = 0;
+  size_t cn = 0;
+  for (const Piece* p : chain) {
+    pts.insert(pts.end(), p->pts.begin(), p->pts.end());
+    for (float k : p->contrast) csum += k, ++cn;
+  }
+  Piece all;
+  all.pts = pts;
+  Describe(&all, grid.cell_m);
+  const double bin = 1.0;
+  const int nb = std::max(1, static_cast<int>(std::ceil((all.tmax - all.tmin) / bin)) + 1);
+  std::vector<std::vector<double>> off(nb), tt(nb);
+  for (const auto& p : pts) {
+    const double t = (p - all.centre).dot(all.u), s = (p - all.centre).dot(all.v);
+    const int b = std::clamp(static_cast<int>((t - all.tmin) / bin), 0, nb - 1);
+    off[b].push_back(s);
+    tt[b].push_back(t);
+  }
+  std::vector<double> bt, bs;  // supported bins: mean t, median offset
+  for (int b = 0; b < nb; ++b) {
+    if (off[b].empty()) continue;
+    bt.push_back(std::accumulate(tt[b].begin(), tt[b].end(), 0.0) / tt[b].size());
+    bs.push_back(Median(off[b]));
+  }
+  auto offset_at = [&](double t) {
+    if (t <= bt.front()) return bs.front();
+    if (t >= bt.back()) return bs.back();
+    const size_t k = std::upper_bound(bt.begin(), bt.end(), t) - bt.begin();
+    const double a = (t - bt[k - 1]) / std::max(1e-9, bt[k] - bt[k - 1]);
+    return bs[k - 1] + a * (bs[k] - bs[k - 1]);
+  };
+  auto gap_at = [&](double t) {
+    const size_t k = std::lower_bound(bt.begin(), bt.end(), t) - bt.begin();
+    double g = 1e9;
+    if (k < bt.size()) g = std::min(g, std::abs(bt[k] - t));
+    if (k > 0) g = std::min(g, std::abs(bt[k - 1] - t));
+    return std::max(0.0, g - bin);  // within a bin of evidence counts as supported
+  };
+  RawElement e;
+  e.cls = MapClass::kDivider;
+  const double step = 0.5;
+  for (double t = all.tmin; t <= all.tmax + 1e-9; t += step) {
+    e.line.push_back(all.centre + t * all.u + offset_at(t) * all.v);
+    e.gap_m.push_back(gap_at(t));
+  }
+  if (e.line.size() < 2) {
+    e.line.push_back(all.centre + all.tmax * all.u + offset_at(all.tmax) * all.v);
+    e.gap_m.push_back(0.0);
+  }
+  double dev = 0;
+  for (const auto& p : pts) {
+    const double t = (p - all.centre).dot(all.u), s = (p - all.centre).dot(all.v);
+    dev += std::abs(s - offset_at(t));
+  }
+  e.spread_m = dev / std::max<size_t>(1, pts.size());
+  e.contrast = cn ? csum / cn : 0.0;
+
+  // Ends: clipped by the range edge, or extrapolated to it when close, or
+  // where the evidence stops.
+  auto finish_end = [&](bool at_start) {
+    const Eigen::Vector2d p = at_start ? e.line.front() : e.line.back();
+    const Eigen::Vector2d d = at_start ? -all.u : all.u;
+    const double to_edge = DistanceToRangeEdge(p, d, grid);
+    if (to_edge <= 2.0 * grid.cell_m) return EndKind::kRangeEdge;
+    if (to_edge > o.extend_to_edge_m) return EndKind::kEvidence;
+    std::vector<Eigen::Vector2d> ext;
+    std::vector<double> gaps;
+    const double base = at_start ? e.gap_m.front() : e.gap_m.back();
+    for (double s = step; s < to_edge; s += step) ext.push_back(p + s * d), gaps.push_back(base + s);
+    ext.push_back(p + to_edge * d);
+    gaps.push_back(base + to_edge);
+    if (at_start) {
+      std::reverse(ext.begin(), ext.end());
+      std::reverse(gaps.begin(), gaps.end());
+      e.line.insert(e.line.begin(), ext.begin(), ext.end());
+      e.gap_m.insert(e.gap_m.begin(), gaps.begin(), gaps.end());
+    } else {
+      e.line.insert(e.line.end(), ext.begin(), ext.end());
+      e.gap_m.insert(e.gap_m.end(), gaps.begin(), gaps.end());
+    }
+    return EndKind::kExtended;
+  };
+  e.start = finish_end(true);
+  e.end = finish_end(false);
+  return e;
+}
+
+// Pieces of marking evidence: top-hat above threshold, connected.
+std::vector<Piece> FindPieces(const cv::Mat& tophat, const cv::Mat& observed, double threshold,
+                              const BevGrid& grid) {
+  cv::Mat mask = (tophat > threshold) & observed;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<Piece> pieces(std::max(0, n - 1));
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* lr = labels.ptr<int>(r);
+    const uint8_t* th = tophat.ptr<uint8_t>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      if (lr[c] <= 0) continue;
+      Piece& p = pieces[lr[c] - 1];
+      p.pts.push_back(grid.CellCentre(r, c));
+      p.contrast.push_back(th[c]);
+    }
+  }
+  std::vector<Piece> out;
+  for (auto& p : pieces) {
+    if (p.pts.size() < 3) continue;
+    Describe(&p, grid.cell_m);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Zebra crossings: three or more parallel stripes side by side.
+std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
+                                      const ExtractionOptions& o, double noise) {
+  const int n = static_cast<int>(pieces.size());
+  std::vector<int> cand;
+  for (int i = 0; i < n; ++i) {
+    const Piece& p = pieces[i];
+    if (p.width >= 0.5 * o.crossing_stripe_min_m && p.width <= 1.5 * o.crossing_stripe_max_m &&
+        p.length >= 1.0 && p.length <= 10.0)
+      cand.push_back(i);
+  }
+  UnionFind uf(n);
+  const double max_step = 2.0 * o.crossing_stripe_max_m + 0.6;
+  for (size_t a = 0; a < cand.size(); ++a) {
+    for (size_t b = a + 1; b < cand.size(); ++b) {
+      const Piece& pa = pieces[cand[a]];
+      const Piece& pb = pieces[cand[b]];
+      if (AngleBetweenAxes(pa.u, pb.u) > 15.0 * kPi / 180.0) continue;
+      const Eigen::Vector2d d = pb.centre - pa.centre;
+      const double lat = std::abs(d.dot(pa.v)), lon = std::abs(d.dot(pa.u));
+      if (lat < 0.2 || lat > max_step) continue;
+      if (lon > 0.5 * std::min(pa.length, pb.length)) continue;
+      uf.Unite(cand[a], cand[b]);
+    }
+  }
+  std::vector<std::vector<int>> groups(n);
+  for (int i : cand) groups[uf.Find(i)].push_back(i);
+  std::vector<RawElement> out;
+  for (const auto& g : groups) {
+    if (static_cast<int>(g.size()) < o.crossing_min_stripes) continue;
+    std::vector<cv::Point2f> pts;
+    double csum = 0;
+    size_t cn = 0;
+    std::vector<double> ends;
+    for (int i : g) {
+      pieces[i].in_crossing = true;
+      for (const auto& p : pieces[i].pts) pts.emplace_back(p.x(), p.y());
+      for (float k : pieces[i].contrast) csum += k, ++cn;
+    }
+    const cv::RotatedRect rect = cv::minAreaRect(pts);
+    cv::Point2f corners[4];
+    rect.points(corners);
+    RawElement e;
+    e.cls = MapClass::kPedCrossing;
+    e.closed = true;
+    // Grow by half a cell: cell centres lie half a cell inside the paint.
+    const Eigen::Vector2d c(rect.center.x, rect.center.y);
+    for (const auto& k : corners) {
+      Eigen::Vector2d p(k.x, k.y);
+      const Eigen::Vector2d d = p - c;
+      p += 0.5 * grid.cell_m * Eigen::Vector2d(d.x() > 0 ? 1 : -1, d.y() > 0 ? 1 : -1);
+      e.line.push_back(p);
+      e.gap_m.push_back(0.0);
+    }
+    // Spread: how unevenly the stripe ends line up with the polygon's edges.
+    const Piece& first = pieces[g.front()];
+    std::vector<double> lo, hi;
+    for (int i : g) {
+      const Piece& p = pieces[i];
+      lo.push_back((p.centre - c).dot(first.u) + p.tmin);
+      hi.push_back((p.centre - c).dot(first.u) + p.tmax);
+    }
+    const double mlo = Median(lo), mhi = Median(hi);
+    double dev = 0;
+    for (size_t k = 0; k < lo.size(); ++k) dev += std::abs(lo[k] - mlo) + std::abs(hi[k] - mhi);
+    e.spread_m = dev / (2.0 * lo.size());
+    e.contrast = cn ? csum / cn : 0.0;
+    e.snr = e.contrast / std::max(1.0, noise);
+    e.quality = std::min(1.0, g.size() / 6.0) * std::min(1.0, e.snr / 8.0);
+    e.start = e.end = EndKind::kEvidence;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// Lane dividers: thin pieces joined along their direction (dashes).
+std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const BevGrid& grid,
+                                     const ExtractionOptions& o, double noise) {
+  std::vector<int> cand;
+  for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
+    const Piece& p = pieces[i];
+    if (p.in_crossing) continue;
+    if (p.width > o.marking_max_width_m || p.length < 0.6) continue;
+    if (p.length < 3.0 * p.width) continue;  // blobs are not line pieces
+    cand.push_back(i);
+  }
+  std::sort(cand.begin(), cand.end(),
+            [&](int a, int b) { return pieces[a].length > pieces[b].length; });
+  UnionFind uf(static_cast<int>(pieces.size()));
+  for (size_t a = 0; a < cand.size(); ++a) {
+    for (size_t b = a + 1; b < cand.size(); ++b) {
+      const Piece& pa = pieces[cand[a]];
+      const Piece& pb = pieces[cand[b]];
+      if (AngleBetweenAxes(pa.u, pb.u) > 12.0 * kPi / 180.0) continue;
+      // Nearest ends, in a's frame.
+      const Eigen::Vector2d a0 = pa.centre + pa.tmin * pa.u, a1 = pa.centre + pa.tmax * pa.u;
+      const Eigen::Vector2d b0 = pb.centre + pb.tmin * pb.u, b1 = pb.centre + pb.tmax * pb.u;
+      double best = 1e9;
+      Eigen::Vector2d ea = a0, eb = b0;
+      for (const auto& x : {a0, a1})
+        for (const auto& y : {b0, b1})
+          if ((x - y).norm() < best) best = (x - y).norm(), ea = x, eb = y;
+      const double lat = std::abs((pb.centre - pa.centre).dot(pa.v));
+      const double lat_end = std::abs((eb - ea).dot(pa.v));
+      const double along = std::abs((eb - ea).dot(pa.u));
+      if (lat > o.join_lateral_m + 0.05 * along && lat_end > o.join_lateral_m) continue;
+      if (along > o.dash_join_gap_m) continue;
+      // Overlapping side by side (a double line) is not a continuation.
+      const double tb = (pb.centre - pa.centre).dot(pa.u);
+      if (std::abs(tb) < 0.5 * (pa.length + pb.length) - 0.5 && lat > 0.2) continue;
+      uf.Unite(cand[a], cand[b]);
+    }
+  }
+  std::vector<std::vector<const Piece*>> chains(pieces.size());
+  for (int i : cand) chains[uf.Find(i)].push_back(&pieces[i]);
+  std::vector<RawElement> out;
+  for (const auto& ch : chains) {
+    if (ch.empty()) continue;
+    double evidence = 0;
+    for (const Piece* p : ch) evidence += p->length;
+    RawElement e = FitLine(ch, grid, o);
+    const double len = PolylineLength(e.line, false);
+    if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
+    e.snr = e.contrast / std::max(1.0, noise);
+    e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// Road boundaries: the outline of the asphalt region around the ego.
+std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat& observed,
+                                       double asphalt, double threshold, const BevGrid& grid,
+                                       const ExtractionOptions& o) {
+  std::vector<RawElement> out;
+  cv::Mat diff;
+  cv::absdiff(background, cv::Scalar(asphalt), diff);
+  cv::Mat road = diff <= threshold;
+  const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
+  cv::morphologyEx(road, road, cv::MORPH_CLOSE, k5);
+  cv::morphologyEx(road, road, cv::MORPH_OPEN, k5);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(road, labels, stats, centroids, 8, CV_32S);
+  if (n <= 1) return out;
+  // The road component: the largest one reaching the ego's surroundings.
+  const Eigen::Vector2d lo = grid.ToGrid({8.0, 3.0}), hi = grid.ToGrid({-8.0, -3.0});
+  std::vector<int> count(n, 0);
+  for (int r = std::max(0, static_cast<int>(lo.x())); r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
+    for (int c = std::max(0, static_cast<int>(lo.y())); c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
+      ++count[labels.at<int>(r, c)];
+  int best = -1;
+  for (int i = 1; i < n; ++i)
+    if (count[i] > 0 && (best < 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)))
+      best = i;
+  if (best < 0) return out;
+  cv::Mat comp = labels == best;
+  // Cells near unobserved ground or the grid border carry no boundary evidence.
+  cv::Mat unseen = observed == 0;
+  cv::dilate(unseen, unseen, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(comp, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  const double min_hole_cells = 12.0 / (grid.cell_m * grid.cell_m);
+  for (size_t ci = 0; ci < contours.size(); ++ci) {
+    const auto& ct = contours[ci];
+    const bool hole = hierarchy[ci][3] >= 0;
+    if (hole && std::abs(cv::contourArea(ct)) < min_hole_cells) continue;
+    const int m = static_cast<int>(ct.size());
+    if (m < 8) continue;
+    std::vector<char> valid(m);
+    std::vector<char> at_border(m);
+    for (int i = 0; i < m; ++i) {
+      const cv::Point& p = ct[i];
+      at_border[i] = p.x <= 1 || p.y <= 1 || p.x >= grid.cols - 2 || p.y >= grid.rows - 2;
+      valid[i] = !at_border[i] && !unseen.at<uint8_t>(p.y, p.x);
+    }
+    int start = 0;
+    while (start < m && valid[start]) ++start;
+    const bool all_valid = start == m;
+    if (all_valid) start = 0;
+    // Walk once around the ring from an invalid point, cutting runs of valid ones.
+    std::vector<std::vector<int>> runs;
+    std::vector<int> cur;
+    for (int k = 0; k <= m; ++k) {
+      const int i = (start + k) % m;
+      if (k < m && valid[i]) {
+        cur.push_back(i);
+      } else if (!cur.empty()) {
+        runs.push_back(cur);
+        cur.clear();
+      }
+    }
+    for (const auto& run : runs) {
+      const int len = static_cast<int>(run.size());
+      if (len * grid.cell_m < o.min_boundary_length_m) continue;
+      std::vector<Eigen::Vector2d> raw(len);
+      for (int k = 0; k < len; ++k) {
+        const cv::Point& p = ct[run[k]];
+        raw[k] = grid.FromGrid(p.y + 0.5, p.x + 0.5);
+      }
+      // Moving average over ~1 m smooths the cell staircase.
+      const int h = std::max(1, static_cast<int>(std::lround(0.5 / grid.cell_m)));
+      std::vector<Eigen::Vector2d> smooth(len);
+      for (int k = 0; k < len; ++k) {
+        Eigen::Vector2d s = Eigen::Vector2d::Zero();
+        int cnt = 0;
+        for (int j = std::max(0, k - h); j <= std::min(len - 1, k + h); ++j) s += raw[j], ++cnt;
+        smooth[k] = s / cnt;
+      }
+      RawElement e;
+      e.cls = MapClass::kBoundary;
+      double dev = 0;
+      for (int k = 0; k < len; ++k) dev += (raw[k] - smooth[k]).norm();
+      e.spread_m = dev / len;
+      const int step = std::max(1, h);
+      for (int k = 0; k < len; k += step) e.line.push_back(smooth[k]), e.gap_m.push_back(0.0);
+      if ((e.line.back() - smooth.back()).norm() > 1e-9)
+        e.line.push_back(smooth.back()), e.gap_m.push_back(0.0);
+      const int before = (run.front() - 1 + m) % m, after = (run.back() + 1) % m;
+      e.start = at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
+      e.end = at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
+      // Boundary contrast: the background step across the edge.
+      e.contrast = threshold;
+      e.quality = std::min(1.0, len * grid.cell_m / 15.0);
+      out.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+// Centerlines: midway between neighbouring roughly parallel lines 2.5-5 m apart.
+std::vector<RawElement> FindCenterlines(const std::vector<RawElement>& lines) {
+  std::vector<RawElement> out;
+  for (size_t a = 0; a < lines.size(); ++a) {
+    for (size_t b = a + 1; b < lines.size(); ++b) {
+      const auto& la = lines[a].line;
+      const auto& lb = lines[b].line;
+      if (la.size() < 2 || lb.size() < 2) continue;
+      std::vector<Eigen::Vector2d> mid;
+      std::vector<double> gaps;
+      for (size_t i = 0; i < la.size(); ++i) {
+        double best = 1e9;
+        size_t bj = 0;
+        for (size_t j = 0; j < lb.size(); ++j) {
+          const double d = (la[i] - lb[j]).norm();
+          if (d < best) best = d, bj = j;
+        }
+        if (best < 2.5 || best > 5.0 || bj == 0 || bj + 1 == lb.size()) continue;
+        mid.push_back(0.5 * (la[i] + lb[bj]));
+        gaps.push_back(std::max(lines[a].gap_m[i], lines[b].gap_m[bj]));
+      }
+      if (mid.size() < 8) continue;
+      RawElement e;
+      e.cls = MapClass::kCenterline;
+      e.line = mid;
+      e.gap_m = gaps;
+      e.spread_m = 0.5 * (lines[a].spread_m + lines[b].spread_m);
+      e.contrast = std::min(lines[a].contrast, lines[b].contrast);
+      e.snr = std::min(lines[a].snr, lines[b].snr);
+      e.quality = 0.8 * std::min(lines[a].quality, lines[b].quality);
+      out.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
+                                        const ExtractionOptions& o, ExtractionDebug* debug) {
+  std::vector<RawElement> out;
+  if (bev.gray.empty() || cv::countNonZero(bev.observed) == 0) return out;
+  // Unobserved cells take the median observed brightness so morphology sees no edge there.
+  std::vector<uint8_t> seen_values;
+  seen_values.reserve(bev.gray.total());
+  for (size_t i = 0; i < bev.gray.total(); i += 7)
+    if (bev.observed.data[i]) seen_values.push_back(bev.gray.data[i]);
+  if (seen_values.empty()) return out;
+  std::nth_element(seen_values.begin(), seen_values.begin() + seen_values.size() / 2,
+                   seen_values.end());
+  const uint8_t fill = seen_values[seen_values.size() / 2];
+  cv::Mat gray = bev.gray.clone();
+  gray.setTo(cv::Scalar(fill), bev.observed == 0);
+
+  // Top-hat: brightness above the local background, with the background
+  // being the opening by a square wider than any stripe (removes markings).
+  const int k = static_cast<int>(std::ceil(o.crossing_stripe_max_m / grid.cell_m)) | 1;
+  cv::Mat background, tophat;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k + 2, k + 2));
+  cv::morphologyEx(gray, background, cv::MORPH_OPEN, kernel);
+  cv::subtract(gray, background, tophat);
+
+  // Noise level of the top-hat (robust: median absolute value over seen cells).
+  std::vector<double> th;
+  th.reserve(bev.gray.total() / 5);
+  for (size_t i = 0; i < tophat.total(); i += 5)
+    if (bev.observed.data[i]) th.push_back(tophat.data[i]);
+  const double noise = std::max(1.0, 1.4826 * Median(th));
+  std::vector<double> sorted = th;
+  std::sort(sorted.begin(), sorted.end());
+  const double p995 = sorted.empty() ? 0.0 : sorted[static_cast<size_t>(0.995 * (sorted.size() - 1))];
+  const double threshold =
+      std::max(4.0 * noise + 2.0, std::min(o.marking_contrast, 0.4 * p995));
+
+  std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
+  std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
+  std::vector<RawElement> dividers = FindDividers(pieces, grid, o, noise);
+
+  // Asphalt brightness: the background around the ego (its own lane).
+  std::vector<double> near;
+  const Eigen::Vector2d lo = grid.ToGrid({10.0, 1.5}), hi = grid.ToGrid({-10.0, -1.5});
+  for (int r = std::max(0, static_cast<int>(lo.x())); r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
+    for (int c = std::max(0, static_cast<int>(lo.y())); c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
+      if (bev.observed.at<uint8_t>(r, c)) near.push_back(background.at<uint8_t>(r, c));
+  const double asphalt = near.empty() ? fill : Median(near);
+  // Darker scenes (night) have proportionally smaller steps at the kerb.
+  const double road_threshold =
+      std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
+  std::vector<RawElement> boundaries =
+      FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
+  for (auto& b : boundaries) b.snr = road_threshold / std::max(1.0, noise);
+
+  if (debug) {
+    debug->marking_threshold = threshold;
+    debug->noise_level = noise;
+    debug->asphalt_level = asphalt;
+    debug->pieces = static_cast<int>(pieces.size());
+  }
+  out.insert(out.end(), dividers.begin(), dividers.end());
+  out.insert(out.end(), crossings.begin(), crossings.end());
+  out.insert(out.end(), boundaries.begin(), boundaries.end());
+  if (o.centerlines) {
+    std::vector<RawElement> lines = dividers;
+    lines.insert(lines.end(), boundaries.begin(), boundaries.end());
+    std::vector<RawElement> centre = FindCenterlines(lines);
+    out.insert(out.end(), centre.begin(), centre.end());
+  }
+  return out;
+}
+
+}  // namespace mapunc::mapping

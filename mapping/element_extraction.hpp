@@ -1,0 +1,62 @@
+// Element extraction on the BEV image: painted lane dividers (thin bright
+// lines on dark asphalt, dashes joined along their direction), zebra
+// crossings (clusters of parallel stripes -> closed polygons), road
+// boundaries (the edge of the asphalt region around the ego against brighter
+// or textured kerb/sidewalk/grass), and optional centerlines between
+// neighbouring dividers/boundaries.
+//
+// The result is a dense ordered polyline per element with, per point, how far
+// it is from supporting evidence, plus the spread of the evidence around the
+// fitted line; vectorization and the b model turn these into V vertices.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "common/map_types.hpp"
+#include "mapping/bev_grid.hpp"
+#include "mapping/bev_image.hpp"
+#include "mapping/mapper_options.hpp"
+
+namespace mapunc::mapping {
+
+/// How an end of an open element was determined.
+enum class EndKind {
+  kEvidence,  // the evidence ends here inside the range (position along the line uncertain)
+  kRangeEdge, // clipped at the range edge (as the ground truth is)
+  kExtended,  // extrapolated without evidence to the range edge
+};
+
+struct RawElement {
+  MapClass cls = MapClass::kDivider;
+  bool closed = false;
+  std::vector<Eigen::Vector2d> line;  // ordered points in the ego frame (closed: not repeated)
+  std::vector<double> gap_m;          // per point: distance to the nearest supporting evidence
+  double spread_m = 0.0;              // mean absolute deviation of evidence about the line
+  double contrast = 0.0;              // mean evidence contrast (0-255)
+  double snr = 0.0;                   // contrast over the BEV noise level
+  double quality = 0.0;               // [0, 1], drives the score and class confidence
+  EndKind start = EndKind::kEvidence;
+  EndKind end = EndKind::kEvidence;
+};
+
+struct ExtractionDebug {
+  double marking_threshold = 0.0;
+  double noise_level = 0.0;
+  double asphalt_level = 0.0;
+  int pieces = 0;
+};
+
+/// Extracts the elements of one BEV image.
+std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
+                                        const ExtractionOptions& options,
+                                        ExtractionDebug* debug = nullptr);
+
+/// Polyline helpers (shared with vectorization and tests).
+double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed);
+/// `n` points evenly spaced along the polyline by arc length; for a closed
+/// ring the last point equals the first (as MapTR samples polygons).
+std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,
+                                            int n, std::vector<double>* arc_of_point = nullptr);
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,143 @@
+#include "mapping/geometric_mapper.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace mapunc::mapping {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool SameCalibration(const CameraCalibration& a, const CameraCalibration& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+         a.cx == b.cx && a.cy == b.cy &&
+         (a.sensor_to_ego.translation - b.sensor_to_ego.translation).norm() < 1e-9 &&
+         a.sensor_to_ego.rotation.angularDistance(b.sensor_to_ego.rotation) < 1e-9;
+}
+
+}  // namespace
+
+GeometricMapper::GeometricMapper(const MapperOptions& options)
+    : opt_(options),
+      grid_(BevGrid::Make(options.range_x_m, options.range_y_m, options.bev.cell_size_m)),
+      memory_(options.streaming, options.uncertainty, options.range_x_m, options.range_y_m) {}
+
+void GeometricMapper::Reset() { memory_.Reset(); }
+
+int GeometricMapper::RigIndex(const CameraCalibration& calib) {
+  for (size_t i = 0; i < rig_.size(); ++i) {
+    if (rig_[i].channel != calib.channel) continue;
+    if (!SameCalibration(rig_[i], calib)) {
+      rig_[i] = calib;  // recalibrated: every lookup is stale
+      lookups_.clear();
+      last_lookup_ = nullptr;
+    }
+    return static_cast<int>(i);
+  }
+  if (rig_.size() >= 32) return -1;
+  rig_.push_back(calib);
+  lookups_.clear();
+  last_lookup_ = nullptr;
+  return static_cast<int>(rig_.size()) - 1;
+}
+
+const GroundLookup& GeometricMapper::LookupFor(uint32_t mask) {
+  auto it = lookups_.find(mask);
+  if (it != lookups_.end()) return *it->second;
+  if (lookups_.size() >= 8) lookups_.clear();  // bounded: rigs rarely lose many cameras
+  std::vector<CameraCalibration> rig = rig_;
+  for (size_t i = 0; i < rig.size(); ++i)
+    if (!(mask & (1u << i))) rig[i].width = rig[i].height = 0;  // sees nothing
+  auto lookup = std::make_unique<GroundLookup>(rig, grid_, opt_.bev, opt_.uncertainty);
+  const GroundLookup& ref = *lookup;
+  lookups_[mask] = std::move(lookup);
+  return ref;
+}
+
+bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* report) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  MapReport local;
+  MapReport& rep = report ? *report : local;
+  rep = MapReport{};
+  rep.cameras_given = static_cast<int>(set.cameras.size());
+  *map = VectorMap{};
+  map->stamp_ns = set.stamp_ns;
+  map->ego_pose = set.ego_pose;
+  map->range_x_m = opt_.range_x_m;
+  map->range_y_m = opt_.range_y_m;
+  map->producer = Name();
+
+  // Decode each camera at the working scale.
+  auto t0 = Clock::now();
+  std::vector<cv::Mat> images;
+  uint32_t mask = 0;
+  for (const CameraFrame& f : set.cameras) {
+    if (f.calibration.width <= 0 || f.calibration.height <= 0 || f.calibration.fx <= 0 ||
+        f.calibration.fy <= 0) {
+      ++rep.cameras_rejected;
+      rep.rejected_reasons.push_back(f.calibration.channel + ": invalid calibration");
+      continue;
+    }
+    const int idx = RigIndex(f.calibration);
+    if (idx < 0) {
+      ++rep.cameras_rejected;
+      rep.rejected_reasons.push_back(f.calibration.channel + ": too many cameras");
+      continue;
+    }
+    std::string error;
+    cv::Mat gray = DecodeToWorkingScale(f.jpeg, f.image, f.calibration.width,
+                                        f.calibration.height, opt_.bev.decode_reduction, &error);
+    if (gray.empty()) {
+      ++rep.cameras_rejected;
+      rep.rejected_reasons.push_back(f.calibration.channel + ": " + error);
+      continue;
+    }
+    if (static_cast<int>(images.size()) <= idx) images.resize(idx + 1);
+    images[idx] = gray;
+    mask |= 1u << idx;
+    map->input_stamps_ns.push_back(f.stamp_ns);
+    ++rep.cameras_used;
+  }
+  rep.decode_ms = MsSince(t0);
+  if (rep.cameras_used == 0) {
+    rep.total_ms = MsSince(t_start);
+    return false;
+  }
+  images.resize(rig_.size());
+
+  t0 = Clock::now();
+  const GroundLookup& lookup = LookupFor(mask);
+  last_lookup_ = &lookup;
+  last_bev_ = SampleBev(lookup, images);
+  rep.observed_fraction = last_bev_.observed_fraction;
+  rep.bev_ms = MsSince(t0);
+
+  t0 = Clock::now();
+  const std::vector<RawElement> raw = ExtractElements(last_bev_, grid_, opt_.extraction);
+  rep.extract_ms = MsSince(t0);
+
+  t0 = Clock::now();
+  std::vector<VectorElement> elements;
+  elements.reserve(raw.size());
+  for (const RawElement& r : raw)
+    elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
+  rep.vectorize_ms = MsSince(t0);
+
+  t0 = Clock::now();
+  std::vector<VectorElement> fused = memory_.Fuse(std::move(elements), set.ego_pose);
+  map->elements.reserve(fused.size());
+  for (auto& e : fused) map->elements.push_back(std::move(e.element));
+  rep.fuse_ms = MsSince(t0);
+  rep.total_ms = MsSince(t_start);
+  return true;
+}
+
+std::unique_ptr<MapperInterface> CreateMapper(const MapperOptions& options) {
+  if (options.backend == "geometric") return std::make_unique<GeometricMapper>(options);
+  throw std::invalid_argument("unknown mapper backend '" + options.backend + "'");
+}
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,44 @@
+// The geometric backend: BEV by ground-plane projection of the calibrated
+// cameras, classical element extraction, vectorization with the documented b
+// model, streaming memory. No learned weights.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapping/bev_image.hpp"
+#include "mapping/ground_lookup.hpp"
+#include "mapping/mapper_interface.hpp"
+#include "mapping/streaming_memory.hpp"
+
+namespace mapunc::mapping {
+
+class GeometricMapper : public MapperInterface {
+ public:
+  explicit GeometricMapper(const MapperOptions& options);
+
+  [[nodiscard]] bool Map(const CameraSet& set, VectorMap* map, MapReport* report) override;
+  void Reset() override;
+  std::string Name() const override { return "geometric"; }
+
+  /// The BEV of the last Map() call (for figures and tests).
+  const BevImage& last_bev() const { return last_bev_; }
+  /// The lookup used by the last Map() call (nullptr before the first).
+  const GroundLookup* last_lookup() const { return last_lookup_; }
+
+ private:
+  int RigIndex(const CameraCalibration& calib);
+  const GroundLookup& LookupFor(uint32_t available_mask);
+
+  MapperOptions opt_;
+  BevGrid grid_;
+  std::vector<CameraCalibration> rig_;          // by rig index
+  std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used
+  StreamingMemory memory_;
+  BevImage last_bev_;
+  const GroundLookup* last_lookup_ = nullptr;
+};
+
+}  // namespace mapunc::mapping

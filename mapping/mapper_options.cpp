@@ -1,0 +1,79 @@
+#include "mapping/mapper_options.hpp"
+
+namespace mapunc::mapping {
+namespace {
+
+BevOptions ParseBev(ConfigReader c) {
+  BevOptions o;
+  o.cell_size_m = c.Double("cell_size_m", 0.05, 1.0);
+  o.decode_reduction = c.Int("decode_reduction", 1, 8);
+  if (o.decode_reduction != 1 && o.decode_reduction != 2 && o.decode_reduction != 4 &&
+      o.decode_reduction != 8)
+    throw c.Error("decode_reduction", "must be 1, 2, 4 or 8");
+  o.min_depth_m = c.Double("min_depth_m", 0.1, 20.0);
+  o.max_gsd_m = c.Double("max_gsd_m", 0.01, 10.0);
+  return o;
+}
+
+ExtractionOptions ParseExtraction(ConfigReader c) {
+  ExtractionOptions o;
+  o.marking_contrast = c.Double("marking_contrast", 1.0, 255.0);
+  o.marking_max_width_m = c.Double("marking_max_width_m", 0.05, 2.0);
+  o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
+  o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
+  o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);
+  o.extend_to_edge_m = c.Double("extend_to_edge_m", 0.0, 60.0);
+  o.crossing_stripe_min_m = c.Double("crossing_stripe_min_m", 0.05, 5.0);
+  o.crossing_stripe_max_m = c.Double("crossing_stripe_max_m", 0.05, 5.0);
+  if (o.crossing_stripe_max_m < o.crossing_stripe_min_m)
+    throw c.Error("crossing_stripe_max_m", "must not be below crossing_stripe_min_m");
+  o.crossing_min_stripes = c.Int("crossing_min_stripes", 1, 100);
+  o.road_contrast = c.Double("road_contrast", 1.0, 255.0);
+  o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);
+  o.centerlines = c.Bool("centerlines");
+  return o;
+}
+
+UncertaintyOptions ParseUncertainty(ConfigReader c) {
+  UncertaintyOptions o;
+  o.pixel_noise_px = c.Double("pixel_noise_px", 0.0, 50.0);
+  o.pitch_sigma_rad = c.Double("pitch_sigma_rad", 0.0, 0.5);
+  o.yaw_sigma_rad = c.Double("yaw_sigma_rad", 0.0, 0.5);
+  o.height_sigma_m = c.Double("height_sigma_m", 0.0, 1.0);
+  o.gap_b_per_m = c.Double("gap_b_per_m", 0.0, 10.0);
+  o.end_b_m = c.Double("end_b_m", 0.0, 50.0);
+  o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
+  o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);
+  o.min_b_m = c.Double("min_b_m", 1e-4, 10.0);
+  o.max_b_m = c.Double("max_b_m", 0.01, 100.0);
+  if (o.max_b_m < o.min_b_m) throw c.Error("max_b_m", "must not be below min_b_m");
+  o.calibration_factor = c.Double("calibration_factor", 0.01, 100.0);
+  return o;
+}
+
+StreamingOptions ParseStreaming(ConfigReader c) {
+  StreamingOptions o;
+  o.enabled = c.Bool("enabled");
+  o.match_distance_m = c.Double("match_distance_m", 0.0, 20.0);
+  o.process_noise_m = c.Double("process_noise_m", 0.0, 10.0);
+  o.correlation = c.Double("correlation", 0.0, 1.0);
+  o.max_unseen_frames = c.Int("max_unseen_frames", 0, 1000);
+  return o;
+}
+
+}  // namespace
+
+MapperOptions ParseMapperOptions(ConfigReader cfg) {
+  MapperOptions o;
+  o.backend = cfg.Enum("backend", {"geometric"});
+  o.range_x_m = cfg.Double("range_x_m", 1.0, 400.0);
+  o.range_y_m = cfg.Double("range_y_m", 1.0, 400.0);
+  o.num_vertices = cfg.Int("num_vertices", 2, 100);
+  o.bev = ParseBev(cfg.Child("bev"));
+  o.extraction = ParseExtraction(cfg.Child("extraction"));
+  o.uncertainty = ParseUncertainty(cfg.Child("uncertainty"));
+  o.streaming = ParseStreaming(cfg.Child("streaming"));
+  return o;
+}
+
+}  // namespace mapunc::mapping

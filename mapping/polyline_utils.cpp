@@ -1,0 +1,42 @@
+// Polyline helpers used by extraction and vectorization.
+#include <algorithm>
+#include <cmath>
+
+#include "mapping/element_extraction.hpp"
+
+namespace mapunc::mapping {
+
+double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed) {
+  double len = 0.0;
+  for (size_t i = 1; i < line.size(); ++i) len += (line[i] - line[i - 1]).norm();
+  if (closed && line.size() > 1) len += (line.front() - line.back()).norm();
+  return len;
+}
+
+std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,
+                                            int n, std::vector<double>* arc_of_point) {
+  std::vector<Eigen::Vector2d> pts = line;
+  if (closed && !pts.empty()) pts.push_back(pts.front());
+  std::vector<double> cum(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + (pts[i] - pts[i - 1]).norm();
+  if (arc_of_point) *arc_of_point = cum;
+  std::vector<Eigen::Vector2d> out;
+  if (pts.empty() || n <= 0) return out;
+  const double total = cum.back();
+  if (total <= 0.0) return std::vector<Eigen::Vector2d>(n, pts.front());
+  out.reserve(n);
+  // Open: both ends included (step total / (n - 1)); closed: n distinct points
+  // (step perimeter / n), as the ground truth is sampled.
+  const double step = closed ? total / n : total / std::max(1, n - 1);
+  size_t seg = 1;
+  for (int k = 0; k < n; ++k) {
+    const double s = std::min(total, k * step);
+    while (seg + 1 < pts.size() && cum[seg] < s) ++seg;
+    const double l = cum[seg] - cum[seg - 1];
+    const double t = l > 0 ? (s - cum[seg - 1]) / l : 0.0;
+    out.push_back(pts[seg - 1] + t * (pts[seg] - pts[seg - 1]));
+  }
+  return out;
+}
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,69 @@
+#include "mapping/uncertainty_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::mapping {
+namespace {
+
+Eigen::Matrix2d Cov(const float c[3]) {
+  Eigen::Matrix2d m;
+  m << c[0], c[1], c[1], c[2];
+  return m;
+}
+
+double EndScale(EndKind kind, const UncertaintyOptions& o) {
+  return kind == EndKind::kEvidence ? o.end_b_m : 0.0;
+}
+
+}  // namespace
+
+Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
+                                 const RawElement& element, const VertexContext& v,
+                                 const UncertaintyOptions& o) {
+  const BevGrid& grid = lookup.grid();
+  const Eigen::Vector2d g = grid.ToGrid(v.position);
+  const int r = std::clamp(static_cast<int>(g.x()), 0, grid.rows - 1);
+  const int c = std::clamp(static_cast<int>(g.y()), 0, grid.cols - 1);
+  const CellGeometry& cell = lookup.Cell(r, c);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  const Eigen::Vector2d n(-v.tangent.y(), v.tangent.x());
+
+  const bool seen = bev.observed.at<uint8_t>(r, c) != 0;
+  if (seen && cell.best.camera >= 0) {
+    // 1. Geometry of the seeing camera.
+    const double snr = element.snr > 0 ? element.snr : o.snr_reference;
+    const double s_px = o.pixel_noise_px * lookup.reduction() *
+                        std::clamp(o.snr_reference / snr, 1.0, 6.0);
+    Eigen::Matrix2d geo = s_px * s_px * Cov(cell.pix_cov) + Cov(cell.pose_cov);
+    // Seen only through the second view (best camera missing): coarser.
+    if (bev.camera.at<int8_t>(r, c) != cell.best.camera) geo *= 2.0;
+    cov += geo;
+  } else {
+    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * Eigen::Matrix2d::Identity();
+  }
+  // 2. Evidence spread about the line, and quantisation.
+  const double q = grid.cell_m * grid.cell_m / 12.0;
+  cov += q * Eigen::Matrix2d::Identity();
+  if (element.closed) {
+    cov += 2.0 * element.spread_m * element.spread_m * Eigen::Matrix2d::Identity();
+  } else {
+    cov += 2.0 * element.spread_m * element.spread_m * n * n.transpose();
+    // 3. Along the line, from the ends.
+    const double b_al = (1.0 - v.t) * EndScale(element.start, o) + v.t * EndScale(element.end, o);
+    cov += 2.0 * b_al * b_al * v.tangent * v.tangent.transpose();
+  }
+  // 4. Missing evidence.
+  const double b_gap = o.gap_b_per_m * v.gap_m;
+  cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
+  return cov;
+}
+
+Eigen::Vector2d ScaleFromCovariance(const Eigen::Matrix2d& cov, const UncertaintyOptions& o) {
+  const double k = o.calibration_factor;
+  const double bx = k * std::sqrt(std::max(0.0, cov(0, 0)) / 2.0);
+  const double by = k * std::sqrt(std::max(0.0, cov(1, 1)) / 2.0);
+  return {std::clamp(bx, o.min_b_m, o.max_b_m), std::clamp(by, o.min_b_m, o.max_b_m)};
+}
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,49 @@
+// The Laplace scale model: b per vertex and axis from where the evidence came
+// from and how good it was. Everything is summed as covariance (sigma^2 =
+// 2 b^2 for a Laplace), then b_j = kappa * sqrt(Sigma_jj / 2):
+//
+//  1. Geometry of the camera that saw the vertex's cell (GroundLookup):
+//     pixel noise s_px^2 (J^T J)^-1, with s_px = pixel_noise_px * decode
+//     reduction * max(1, snr_reference / snr) (an edge/ridge is localised to a
+//     fraction of a pixel that grows as contrast over noise falls: night,
+//     rain), plus camera pose uncertainty (tilt, yaw, height) propagated
+//     through the ground intersection. Grows ~ d^2 along the viewing ray.
+//  2. Evidence spread: the mean absolute deviation m of the evidence about the
+//     fitted line is the Laplace ML scale; it acts along the line's normal
+//     (2 m^2 n n^T), plus the cell quantisation cell^2 / 12.
+//  3. Position along the line: an end fixed by the range edge is exact, an end
+//     where the evidence stops is uncertain by end_b_m; vertex k at fraction t
+//     inherits (1 - t) b_start + t b_end along the tangent (the ground truth
+//     is resampled evenly between its own ends).
+//  4. Missing evidence: b grows by gap_b_per_m per metre of distance to the
+//     nearest evidence (interpolated or extrapolated stretches), and a vertex
+//     in ground no camera saw gets at least unobserved_b_m.
+//  kappa = calibration_factor is one global factor fitted on a different
+//  drive than the one scored (docs/mapper.md).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "mapping/bev_image.hpp"
+#include "mapping/element_extraction.hpp"
+#include "mapping/ground_lookup.hpp"
+#include "mapping/mapper_options.hpp"
+
+namespace mapunc::mapping {
+
+struct VertexContext {
+  Eigen::Vector2d position{0, 0};  // ego frame
+  Eigen::Vector2d tangent{1, 0};   // unit
+  double t = 0.0;                  // fraction along the element (0 start, 1 end)
+  double gap_m = 0.0;              // distance to the nearest evidence
+};
+
+/// Covariance (m^2, ego axes, before kappa) of one vertex.
+Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
+                                 const RawElement& element, const VertexContext& vertex,
+                                 const UncertaintyOptions& options);
+
+/// b per axis from a covariance, scaled by kappa and clamped.
+Eigen::Vector2d ScaleFromCovariance(const Eigen::Matrix2d& cov, const UncertaintyOptions& options);
+
+}  // namespace mapunc::mapping

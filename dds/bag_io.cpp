@@ -21,6 +21,12 @@ struct BagRecorder::Channel {
   std::string topic;
   uint64_t written = 0;
   uint64_t write_failures = 0;
+  int64_t first_receive_ns = 0;
+  int64_t last_receive_ns = 0;
+  void Stored(int64_t t) {
+    if (written++ == 0) first_receive_ns = t;
+    last_receive_ns = t;
+  }
 };
 
 namespace {
@@ -32,8 +38,9 @@ struct TypedChannel : BagRecorder::Channel {
   size_t Drain(BagWriter& bag, int64_t mono_to_wall_ns) override {
     size_t n = 0;
     while (auto r = reader->TakeReceived()) {
-      if (WriteSample(bag, topic, r->sample, r->receive_mono_ns + mono_to_wall_ns)) {
-        ++written;
+      const int64_t t = r->receive_mono_ns + mono_to_wall_ns;
+      if (WriteSample(bag, topic, r->sample, t)) {
+        Stored(t);
         ++n;
       } else {
         ++write_failures;
@@ -110,6 +117,8 @@ std::vector<RecordedTopicStats> BagRecorder::Stats() const {
     r.samples_lost = s.samples_lost;
     r.deadline_misses = s.deadline_misses;
     r.matched = s.matched;
+    r.first_receive_ns = c->first_receive_ns;
+    r.last_receive_ns = c->last_receive_ns;
     out.push_back(std::move(r));
   }
   return out;

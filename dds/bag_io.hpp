@@ -114,6 +114,14 @@ struct RecordedTopicStats {
   uint64_t samples_lost = 0;        // reader: lost in transport (reliable topics: 0 expected)
   uint64_t deadline_misses = 0;
   uint64_t matched = 0;             // writers matched now
+  int64_t first_receive_ns = 0;     // wall clock of the first and last stored sample
+  int64_t last_receive_ns = 0;
+  /// (n - 1) / (last - first), 0 with fewer than two samples.
+  double RateHz() const {
+    return written >= 2 && last_receive_ns > first_receive_ns
+               ? (written - 1) * 1e9 / static_cast<double>(last_receive_ns - first_receive_ns)
+               : 0.0;
+  }
 };
 
 /// Subscribes to registered topics and stores every sample into a bag with

@@ -1,0 +1,124 @@
+// `mapunc record` as a separate process, against writers in this process:
+// every sample arrives in the bag byte-identical, with its header stamp, and
+// SIGINT stops the recorder cleanly with the file flushed.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <thread>
+
+#include "dds/bag_io.hpp"
+#include "dds/participant.hpp"
+#include "dds/topic_registry.hpp"
+#include "pipeline/child_process.hpp"
+
+namespace mapunc::dds {
+namespace {
+
+constexpr int kDomain = 52;
+
+DdsOptions TestDds() {
+  DdsOptions o;
+  o.domain_id = kDomain;
+  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
+  o.participant_profile = "mapunc_localhost";
+  return o;
+}
+
+TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
+  const std::string bag_path =
+      ::testing::TempDir() + "/record_cmd_" + std::to_string(::getpid()) + ".db3";
+  const std::string log = bag_path + ".log";
+  pipeline::ChildProcess recorder(
+      "record",
+      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/tracks,mapunc/ego_state",
+       "--out", bag_path, "--domain-id", std::to_string(kDomain), "--dds-profiles",
+       TestDds().profiles_file},
+      log);
+
+  Participant participant(TestDds(), "record_test");
+  auto tracks_writer = participant.CreateWriter<msg::TrackedObjects>(kTracksTopic);
+  auto ego_writer = participant.CreateWriter<msg::EgoState>(kEgoStateTopic);
+  ASSERT_TRUE(tracks_writer->WaitForMatch(1, std::chrono::seconds(30)));
+  ASSERT_TRUE(ego_writer->WaitForMatch(1, std::chrono::seconds(30)));
+
+  std::vector<msg::TrackedObjects> sent_tracks;
+  std::vector<msg::EgoState> sent_ego;
+  for (int i = 0; i < 30; ++i) {
+    msg::TrackedObjects t;
+    t.header().stamp_ns(5'000'000'000LL + i * 100'000'000LL);
+    t.header().frame_id("global");
+    for (int k = 0; k < i % 5; ++k) {
+      msg::TrackedObject o;
+      o.track_id(static_cast<uint32_t>(k));
+      o.position_m().x(i + 0.5 * k);
+      o.yaw_rad(0.1 * k);
+      t.objects().push_back(o);
+    }
+    ASSERT_TRUE(tracks_writer->Write(t));  // fills publish time and seq, as a service would
+    sent_tracks.push_back(t);
+    msg::EgoState e;
+    e.header().stamp_ns(t.header().stamp_ns());
+    e.pose_global().position_m().x(2.0 * i);
+    ASSERT_TRUE(ego_writer->Write(e));
+    sent_ego.push_back(e);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // Reliable topics: wait (generously) until the recorder has stored them all.
+  for (int tries = 0; tries < 100; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      BagReader peek(bag_path);
+      if (peek.Count("") >= 60) break;
+    } catch (const std::exception&) {
+    }
+  }
+  recorder.Signal(SIGINT);
+  const auto status = recorder.WaitFor(std::chrono::seconds(30));
+  ASSERT_TRUE(status.has_value()) << "recorder did not stop on SIGINT";
+  EXPECT_TRUE(status->Success()) << status->Describe();
+
+  BagReader bag(bag_path);
+  EXPECT_EQ(bag.Count(kTracksTopic), 30);
+  EXPECT_EQ(bag.Count(kEgoStateTopic), 30);
+  size_t i = 0;
+  int64_t previous_receive = 0;
+  bag.ForEach(kTracksTopic, [&](const BagMessage& m) {
+    ASSERT_LT(i, sent_tracks.size());
+    EXPECT_EQ(m.data, SerializeSample(sent_tracks[i])) << "tracks " << i;
+    EXPECT_EQ(m.source_stamp_ns, sent_tracks[i].header().stamp_ns());
+    EXPECT_GE(m.receive_time_ns, previous_receive);
+    // Received after it was published (same machine, same wall clock).
+    EXPECT_GE(m.receive_time_ns, sent_tracks[i].header().publish_time_ns());
+    previous_receive = m.receive_time_ns;
+    ++i;
+  });
+  EXPECT_EQ(i, sent_tracks.size());
+  const auto ego = ReadSamples<msg::EgoState>(bag, kEgoStateTopic);
+  ASSERT_EQ(ego.size(), sent_ego.size());
+  for (size_t k = 0; k < ego.size(); ++k) EXPECT_TRUE(ego[k] == sent_ego[k]) << "ego " << k;
+  for (const char* suffix : {"", "-wal", "-shm", ".log"}) std::remove((bag_path + suffix).c_str());
+}
+
+TEST(RecordCommandTest, UnknownTopicStopsWithItsName) {
+  const std::string log = ::testing::TempDir() + "/record_bad_" + std::to_string(::getpid()) + ".log";
+  pipeline::ChildProcess recorder(
+      "record",
+      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/nope", "--out",
+       ::testing::TempDir() + "/never.db3", "--domain-id", std::to_string(kDomain)},
+      log);
+  const auto status = recorder.WaitFor(std::chrono::seconds(30));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_FALSE(status->Success());
+  FILE* f = std::fopen(log.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char buf[512] = {0};
+  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, f);
+  std::fclose(f);
+  EXPECT_NE(std::string(buf, n).find("mapunc/nope"), std::string::npos) << buf;
+  std::remove(log.c_str());
+}
+
+}  // namespace
+}  // namespace mapunc::dds

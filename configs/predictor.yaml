@@ -1,0 +1,50 @@
+# mapunc-predictor: goal-based multimodal trajectory prediction on the
+# probabilistic vector map. Every key is required (no silent defaults).
+dds:
+  domain_id: 0
+  profiles_file: configs/dds/localhost.xml
+  participant_profile: mapunc_localhost
+
+service:
+  rate_hz: 10.0              # informative: one output per tracks message
+  max_tracks_age_s: 0.5      # tracks older than this are not predicted
+  ego_track_id: 4294967295   # reserved track id of the ego vehicle (0xFFFFFFFF)
+  predict_ego: true
+  health_period_s: 1.0
+
+predictor:
+  history_steps: 20          # 2 s at 10 Hz
+  future_steps: 30           # 3 s at 10 Hz
+  step_s: 0.1
+  num_modes: 6
+  use_map_uncertainty: true  # false: b treated as zero, everything else identical
+  max_map_age_s: 1.0         # older map: kinematic fallback, health DEGRADED
+  goals:
+    spacing_m: 1.0
+    lane_search_radius_m: 4.0
+    lane_max_heading_diff_rad: 0.9
+    lane_connect_distance_m: 2.5
+    map_radius_m: 80.0
+  kinematics:
+    max_accel_mps2: 3.0
+    max_decel_mps2: 6.0
+    max_lateral_accel_mps2: 4.0
+    max_speed_mps: 25.0
+    pedestrian_max_speed_mps: 3.0
+  scoring:
+    accel_scale_mps2: 1.0
+    yaw_rate_scale_rps: 0.15
+    heading_scale_rad: 0.3
+    driver_lateral_b_m: 0.3
+    kinematic_prior: 0.3
+    road_weight: 1.0
+    boundary_floor_b_m: 0.15
+    road_probability_floor: 0.001
+    kinematic_sigma0_m: 0.1
+    kinematic_sigma_growth: 0.35
+  modes:
+    nms_radius_m: 2.0
+    probability_temperature: 1.0
+  output_scale:
+    b0_m: 0.1
+    growth_mps: 0.3

@@ -1,0 +1,163 @@
+#include "prediction/map_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::prediction {
+namespace {
+
+constexpr double kRasterReachM = 3.0;  // a cell lists the segments within this distance
+constexpr int kMaxRasterCells = 400 * 400;
+
+bool FiniteVertex(const MapVertex& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.b_x) && std::isfinite(v.b_y) &&
+         v.b_x >= 0.0 && v.b_y >= 0.0;
+}
+
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double l2 = d.squaredNorm();
+  const double w = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + w * d - p).norm();
+}
+
+}  // namespace
+
+Lane MakeLane(std::vector<UncertainPoint> pts, uint32_t id, double confidence, bool derived) {
+  Lane l;
+  l.element_id = id;
+  l.confidence = confidence;
+  l.derived = derived;
+  // Drop repeated points so every segment has a direction.
+  for (auto& p : pts)
+    if (l.pts.empty() || (p.p - l.pts.back().p).norm() > 1e-3) l.pts.push_back(p);
+  l.s.resize(l.pts.size());
+  l.lo = l.hi = l.pts.empty() ? Eigen::Vector2d::Zero() : l.pts[0].p;
+  for (size_t k = 0; k < l.pts.size(); ++k) {
+    l.s[k] = k == 0 ? 0.0 : l.s[k - 1] + (l.pts[k].p - l.pts[k - 1].p).norm();
+    l.lo = l.lo.cwiseMin(l.pts[k].p);
+    l.hi = l.hi.cwiseMax(l.pts[k].p);
+  }
+  return l;
+}
+
+MapContext MapContext::Build(const VectorMap& map, const PredictorOptions& options) {
+  MapContext ctx;
+  ctx.stamp_ns_ = map.stamp_ns;
+  ctx.has_map_ = true;
+  const Pose2& ego = map.ego_pose;
+  // Mapper (ego) frame -> global frame is a rotation by the map's ego yaw.
+  const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
+  std::vector<Lane> centerlines, markings;
+  for (const MapElement& e : map.elements) {
+    ++ctx.counters_.elements;
+    if (!std::all_of(e.vertices.begin(), e.vertices.end(), FiniteVertex) ||
+        !std::isfinite(e.score)) {
+      ++ctx.counters_.rejected_non_finite;
+      continue;
+    }
+    std::vector<UncertainPoint> pts;
+    pts.reserve(e.vertices.size() + 1);
+    for (const MapVertex& v : e.vertices) {
+      UncertainPoint u;
+      u.p = {ego.x + c * v.x - s * v.y, ego.y + s * v.x + c * v.y};
+      if (options.use_map_uncertainty)
+        u.cov = Cov2::FromLaplaceScales(v.b_x, v.b_y).Rotated(ego.yaw);
+      pts.push_back(u);
+    }
+    if (e.closed && !pts.empty()) pts.push_back(pts.front());
+    const MapClass label = e.Label();
+    const double conf = std::clamp(e.score, 0.0, 1.0) * e.class_probs[static_cast<int>(label)];
+    Lane line = MakeLane(std::move(pts), e.id, conf, false);
+    if (line.pts.size() < 2) {
+      ++ctx.counters_.degenerate;
+      continue;
+    }
+    switch (label) {
+      case MapClass::kCenterline:
+        centerlines.push_back(std::move(line));
+        break;
+      case MapClass::kBoundary:
+        for (size_t k = 0; k + 1 < line.pts.size(); ++k)
+          ctx.segments_.push_back(
+              {line.pts[k].p, line.pts[k + 1].p, line.pts[k].cov, line.pts[k + 1].cov, conf});
+        markings.push_back(std::move(line));
+        break;
+      case MapClass::kDivider:
+        markings.push_back(std::move(line));
+        break;
+      case MapClass::kPedCrossing:
+        break;  // crossings neither guide nor block vehicles
+    }
+  }
+  if (centerlines.empty() && !markings.empty()) {
+    centerlines = DeriveCenterlines(markings, 2.4, 5.0);
+    ctx.counters_.derived_centerlines = static_cast<int>(centerlines.size());
+  }
+  ctx.lanes_ = std::move(centerlines);
+  ctx.LinkLanes(options.lane_connect_distance_m);
+  ctx.BuildRaster();
+  return ctx;
+}
+
+void MapContext::LinkLanes(double connect_distance_m) {
+  for (size_t i = 0; i < lanes_.size(); ++i) {
+    Lane& a = lanes_[i];
+    const size_t n = a.pts.size();
+    const Eigen::Vector2d end = a.pts[n - 1].p;
+    const Eigen::Vector2d dir_a = (a.pts[n - 1].p - a.pts[n - 2].p).normalized();
+    for (size_t j = 0; j < lanes_.size(); ++j) {
+      if (j == i) continue;
+      const Lane& b = lanes_[j];
+      if ((b.pts[0].p - end).norm() > connect_distance_m) continue;
+      const Eigen::Vector2d dir_b = (b.pts[1].p - b.pts[0].p).normalized();
+      if (dir_a.dot(dir_b) < 0.3) continue;  // not a continuation (> ~72 degrees)
+      if (b.derived && a.derived && b.element_id == a.element_id) continue;
+      a.successors.push_back(static_cast<int>(j));
+    }
+  }
+}
+
+void MapContext::BuildRaster() {
+  if (segments_.empty()) return;
+  Eigen::Vector2d lo = segments_[0].a, hi = segments_[0].a;
+  for (const auto& sg : segments_) {
+    lo = lo.cwiseMin(sg.a).cwiseMin(sg.b);
+    hi = hi.cwiseMax(sg.a).cwiseMax(sg.b);
+  }
+  lo.array() -= kRasterReachM + 1.0;
+  hi.array() += kRasterReachM + 1.0;
+  cell_m_ = 1.0;
+  while (((hi.x() - lo.x()) / cell_m_) * ((hi.y() - lo.y()) / cell_m_) > kMaxRasterCells)
+    cell_m_ *= 2.0;
+  origin_ = lo;
+  nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m_));
+  ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m_));
+  cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+  const double reach = kRasterReachM + cell_m_ * 0.7072;  // cell half-diagonal
+  for (size_t i = 0; i < segments_.size(); ++i) {
+    const auto& sg = segments_[i];
+    const Eigen::Vector2d slo = sg.a.cwiseMin(sg.b).array() - reach;
+    const Eigen::Vector2d shi = sg.a.cwiseMax(sg.b).array() + reach;
+    const int x0 = std::max(0, int((slo.x() - origin_.x()) / cell_m_));
+    const int x1 = std::min(nx_ - 1, int((shi.x() - origin_.x()) / cell_m_));
+    const int y0 = std::max(0, int((slo.y() - origin_.y()) / cell_m_));
+    const int y1 = std::min(ny_ - 1, int((shi.y() - origin_.y()) / cell_m_));
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix) {
+        const Eigen::Vector2d centre = origin_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
+        if (PointSegmentDistance(centre, sg.a, sg.b) <= reach)
+          cells_[size_t(iy) * nx_ + ix].push_back(static_cast<int>(i));
+      }
+  }
+}
+
+const std::vector<int>& MapContext::SegmentsNear(const Eigen::Vector2d& p) const {
+  if (cells_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return empty_;
+  const double fx = (p.x() - origin_.x()) / cell_m_, fy = (p.y() - origin_.y()) / cell_m_;
+  if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return empty_;
+  return cells_[size_t(int(fy)) * nx_ + int(fx)];
+}
+
+}  // namespace mapunc::prediction

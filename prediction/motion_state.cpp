@@ -1,0 +1,41 @@
+#include "prediction/motion_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::prediction {
+namespace {
+double SpeedAlong(const HistoryStep& h) {
+  return std::max(0.0, h.vx * std::cos(h.yaw) + h.vy * std::sin(h.yaw));
+}
+}  // namespace
+
+MotionState EstimateMotion(const AgentTrack& track, const PredictorOptions& o) {
+  MotionState m;
+  if (track.history.empty()) return m;
+  const HistoryStep& cur = track.history.back();
+  m.pose = {cur.x, cur.y, WrapAngle(cur.yaw)};
+  const int n = static_cast<int>(track.history.size());
+  const double dt = o.step_s;
+  m.speed_mps = SpeedAlong(cur);
+  if (m.speed_mps == 0.0 && std::hypot(cur.vx, cur.vy) == 0.0 && n >= 2) {
+    // No velocity in the track: difference the last two positions.
+    const HistoryStep& prev = track.history[n - 2];
+    const double dx = cur.x - prev.x, dy = cur.y - prev.y;
+    m.speed_mps = std::max(0.0, (dx * std::cos(cur.yaw) + dy * std::sin(cur.yaw)) / dt);
+  }
+  const bool pedestrian = track.cls == AgentClass::kPedestrian;
+  const double vmax = pedestrian ? o.pedestrian_max_speed_mps * 2.0 : o.max_speed_mps * 1.5;
+  m.speed_mps = std::min(m.speed_mps, vmax);
+  const int k = std::min(10, n - 1);  // look back up to 1 s
+  if (k >= 3) {
+    const HistoryStep& old = track.history[n - 1 - k];
+    if (m.speed_mps > 1.0)
+      m.yaw_rate_rps = std::clamp(WrapAngle(cur.yaw - old.yaw) / (k * dt), -0.8, 0.8);
+    m.accel_mps2 = std::clamp((m.speed_mps - std::min(SpeedAlong(old), vmax)) / (k * dt),
+                              -o.max_decel_mps2, o.max_accel_mps2);
+  }
+  return m;
+}
+
+}  // namespace mapunc::prediction

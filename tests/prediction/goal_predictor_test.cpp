@@ -1,0 +1,275 @@
+// Goals and modes on hand-built maps, and robustness on any input.
+#include "prediction/goal_predictor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "prediction/map_context.hpp"
+#include "tests/prediction/test_maps.hpp"
+
+namespace mapunc::prediction {
+namespace {
+
+using testing::Line;
+using testing::MakeMap;
+using testing::StraightTrack;
+using V = Eigen::Vector2d;
+
+std::vector<V> Arc(V centre, double r, double a0, double a1, int n = 12) {
+  std::vector<V> pts;
+  for (int i = 0; i <= n; ++i) {
+    const double a = a0 + (a1 - a0) * i / n;
+    pts.push_back(centre + r * V(std::cos(a), std::sin(a)));
+  }
+  return pts;
+}
+
+void ExpectWellFormed(const AgentPrediction& p, const PredictorOptions& o) {
+  ASSERT_FALSE(p.modes.empty());
+  double sum = 0.0;
+  for (const auto& m : p.modes) {
+    EXPECT_TRUE(std::isfinite(m.probability));
+    EXPECT_GE(m.probability, 0.0);
+    sum += m.probability;
+    ASSERT_EQ(static_cast<int>(m.steps.size()), o.future_steps);
+    for (const auto& s : m.steps) {
+      ASSERT_TRUE(std::isfinite(s.x) && std::isfinite(s.y));
+      ASSERT_TRUE(std::isfinite(s.b_x) && std::isfinite(s.b_y));
+      EXPECT_GT(s.b_x, 0.0);
+      EXPECT_GT(s.b_y, 0.0);
+    }
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+}
+
+VectorMap StraightRoad(double boundary_b) {
+  return MakeMap({
+      Line(1, MapClass::kBoundary, {{-30, 1.75}, {60, 1.75}}, 0.05, boundary_b),
+      Line(2, MapClass::kBoundary, {{-30, -5.25}, {60, -5.25}}, 0.05, boundary_b),
+      Line(3, MapClass::kCenterline, {{-30, 0}, {60, 0}}, 0.05, 0.1),
+      Line(4, MapClass::kCenterline, {{-30, -3.5}, {60, -3.5}}, 0.05, 0.1),
+      Line(5, MapClass::kDivider, {{-30, -1.75}, {60, -1.75}}, 0.05, 0.1),
+  });
+}
+
+TEST(GoalPredictor, StraightRoadGivesForwardModes) {
+  PredictorOptions o;
+  const MapContext ctx = MapContext::Build(StraightRoad(0.1), o);
+  const GoalPredictor pred(o);
+  const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10), ctx);
+  ExpectWellFormed(p, o);
+  ASSERT_EQ(static_cast<int>(p.modes.size()), o.num_modes);
+  for (const auto& m : p.modes) {
+    double prev_x = 0.0;
+    for (const auto& s : m.steps) {
+      EXPECT_GE(s.x, prev_x - 1e-9);  // never backwards
+      prev_x = s.x;
+      EXPECT_GT(s.y, -5.25);  // stays on the road
+      EXPECT_LT(s.y, 1.75);
+    }
+    EXPECT_GT(m.steps.back().x, 10.0);
+  }
+}
+
+TEST(GoalPredictor, TJunctionGivesBothTurns) {
+  // A stem road along +x meets a cross road along y; the far kerb blocks going straight.
+  std::vector<V> left = Arc({0, 10}, 10, -kPi / 2, 0);
+  left.push_back({10, 40});
+  std::vector<V> right = Arc({0, -10}, 10, kPi / 2, 0);
+  right.push_back({10, -40});
+  VectorMap map = MakeMap({
+      Line(1, MapClass::kBoundary, {{-40, 3.5}, {3, 3.5}, {3, 40}}, 0.05, 0.05),
+      Line(2, MapClass::kBoundary, {{-40, -3.5}, {3, -3.5}, {3, -40}}, 0.05, 0.05),
+      Line(3, MapClass::kBoundary, {{17, -40}, {17, 40}}, 0.05, 0.05),
+      Line(4, MapClass::kCenterline, {{-40, 0}, {0, 0}}, 0.05, 0.05),
+      Line(5, MapClass::kCenterline, left, 0.05, 0.05, 30),
+      Line(6, MapClass::kCenterline, right, 0.05, 0.05, 30),
+  });
+  PredictorOptions o;
+  const MapContext ctx = MapContext::Build(map, o);
+  ASSERT_EQ(ctx.lanes().size(), 3u);
+  EXPECT_EQ(ctx.lanes()[0].successors.size(), 2u);
+  const GoalPredictor pred(o);
+  const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, -10, 0, 0, 6), ctx);
+  ExpectWellFormed(p, o);
+  bool turned_left = false, turned_right = false;
+  for (const auto& m : p.modes) {
+    const auto& e = m.steps.back();
+    if (e.y > 3.0) turned_left = true;
+    if (e.y < -3.0) turned_right = true;
+    EXPECT_LT(e.x, 17.0);  // nobody drives through the far kerb
+  }
+  EXPECT_TRUE(turned_left);
+  EXPECT_TRUE(turned_right);
+}
+
+// A wall across the road 15 m ahead of an agent doing 10 m/s.
+int ModesPastWall(double wall_b, bool use_uncertainty) {
+  PredictorOptions o;
+  o.use_map_uncertainty = use_uncertainty;
+  VectorMap map = MakeMap({Line(1, MapClass::kBoundary, {{15, -30}, {15, 30}}, wall_b, 0.05)});
+  const MapContext ctx = MapContext::Build(map, o);
+  const GoalPredictor pred(o);
+  const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10), ctx);
+  int past = 0;
+  for (const auto& m : p.modes) past += m.steps.back().x > 15.0;
+  return past;
+}
+
+TEST(GoalPredictor, UncertainBoundaryIsCrossedByModesCertainOneIsNot) {
+  EXPECT_EQ(ModesPastWall(0.02, true), 0);
+  EXPECT_GT(ModesPastWall(5.0, true), 0);
+  EXPECT_LT(ModesPastWall(5.0, true), 6);  // the wall still holds some modes back
+  // Without uncertainty the same unsure wall blocks like a certain one.
+  EXPECT_EQ(ModesPastWall(5.0, false), 0);
+}
+
+TEST(GoalPredictor, AblationIsTheSamePredictorWithZeroScales) {
+  VectorMap unsure = StraightRoad(1.5);
+  VectorMap zeroed = unsure;
+  for (auto& e : zeroed.elements)
+    for (auto& v : e.vertices) v.b_x = v.b_y = 0.0;
+  PredictorOptions with, without;
+  without.use_map_uncertainty = false;
+  const auto track = StraightTrack(1, AgentClass::kVehicle, 0, -1.0, 0.1, 8);
+  const AgentPrediction a =
+      GoalPredictor(without).Predict(track, MapContext::Build(unsure, without));
+  const AgentPrediction b = GoalPredictor(with).Predict(track, MapContext::Build(zeroed, with));
+  ASSERT_EQ(a.modes.size(), b.modes.size());
+  for (size_t i = 0; i < a.modes.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.modes[i].probability, b.modes[i].probability);
+    for (size_t k = 0; k < a.modes[i].steps.size(); ++k) {
+      EXPECT_DOUBLE_EQ(a.modes[i].steps[k].x, b.modes[i].steps[k].x);
+      EXPECT_DOUBLE_EQ(a.modes[i].steps[k].y, b.modes[i].steps[k].y);
+    }
+  }
+  // ...and the uncertainty does change the answer when it is used.
+  const AgentPrediction c = GoalPredictor(with).Predict(track, MapContext::Build(unsure, with));
+  double diff = 0.0;
+  for (size_t i = 0; i < a.modes.size(); ++i)
+    diff += std::abs(a.modes[i].steps.back().y - c.modes[i].steps.back().y) +
+            std::abs(a.modes[i].steps.back().x - c.modes[i].steps.back().x);
+  EXPECT_GT(diff, 0.1);
+}
+
+TEST(GoalPredictor, UncertainLanePullsLess) {
+  // The agent drives 1.2 m left of a mapped centerline, parallel to it. Map-free
+  // goals are made unlikely so the lane's own modes are compared.
+  auto lateral_end = [](double lane_b) {
+    PredictorOptions o;
+    o.kinematic_prior = 1e-4;
+    VectorMap map = MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, lane_b, lane_b)});
+    const auto track = StraightTrack(1, AgentClass::kVehicle, 0, 1.2, 0, 10);
+    const AgentPrediction p = GoalPredictor(o).Predict(track, MapContext::Build(map, o));
+    size_t best = 0;
+    for (size_t i = 1; i < p.modes.size(); ++i)
+      if (p.modes[i].probability > p.modes[best].probability) best = i;
+    return p.modes[best].steps.back().y;
+  };
+  const double sure = lateral_end(0.02), unsure = lateral_end(2.0);
+  EXPECT_LT(sure, 0.2);    // pulled onto the lane
+  EXPECT_GT(unsure, 0.4);  // keeps much of its own line
+}
+
+TEST(GoalPredictor, OutputScaleGrowsWithTimeAndMapUncertainty) {
+  auto end_b = [](double lane_b, int step) {
+    PredictorOptions o;
+    VectorMap map = MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, lane_b, lane_b)});
+    const auto p = GoalPredictor(o).Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10),
+                                            MapContext::Build(map, o));
+    return p.modes[0].steps[step].b_y;
+  };
+  EXPECT_LT(end_b(0.1, 0), end_b(0.1, 29));
+  EXPECT_LT(end_b(0.1, 29), end_b(1.0, 29));
+}
+
+TEST(GoalPredictor, PedestrianModesStayAtWalkingSpeed) {
+  PredictorOptions o;
+  const auto p = GoalPredictor(o).Predict(StraightTrack(3, AgentClass::kPedestrian, 5, 5, 1.0, 1.4),
+                                          MapContext::Build(StraightRoad(0.1), o));
+  ExpectWellFormed(p, o);
+  for (const auto& m : p.modes) {
+    const double d = std::hypot(m.steps.back().x - 5, m.steps.back().y - 5);
+    EXPECT_LE(d, o.pedestrian_max_speed_mps * 3.0 + 1e-6);
+  }
+}
+
+TEST(GoalPredictor, NoMapFallsBackToKinematics) {
+  PredictorOptions o;
+  const GoalPredictor pred(o);
+  const auto set =
+      pred.PredictAll({StraightTrack(1, AgentClass::kVehicle, 0, 0, 0.5, 10)}, nullptr, 7);
+  ASSERT_EQ(set.agents.size(), 1u);
+  EXPECT_EQ(set.map_stamp_ns, 0);
+  ExpectWellFormed(set.agents[0], o);
+  // The most probable mode goes straight on at about the current speed.
+  const auto& m = set.agents[0].modes[0];
+  EXPECT_NEAR(std::atan2(m.steps.back().y, m.steps.back().x), 0.5, 0.1);
+}
+
+TEST(GoalPredictor, NeverNaNOnAnyInput) {
+  PredictorOptions o;
+  const GoalPredictor pred(o);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-40, 40), b(0, 3), yaw(-kPi, kPi), sp(0, 20);
+  // A random 100-element map with degenerate and NaN elements among them.
+  std::vector<MapElement> els;
+  for (int i = 0; i < 100; ++i) {
+    const V a(u(rng), u(rng)), c(u(rng), u(rng));
+    els.push_back(Line(i, static_cast<MapClass>(i % 4), {a, (a + c) / 2, c}, b(rng), b(rng)));
+  }
+  els.push_back(Line(200, MapClass::kBoundary, {{3, 3}, {3, 3}}, 0, 0));    // zero length
+  els.push_back(Line(201, MapClass::kCenterline, {{5, 5}, {5, 5}}, 0, 0));  // zero length
+  MapElement nan_el = Line(202, MapClass::kBoundary, {{0, 0}, {9, 0}}, 1, 1);
+  nan_el.vertices[4].y = std::numeric_limits<double>::quiet_NaN();
+  els.push_back(nan_el);
+  MapElement empty_el;
+  empty_el.class_probs = {0, 0, 1, 0};
+  els.push_back(empty_el);
+  const VectorMap map = MakeMap(els, {3, -2, 0.7});
+  const MapContext ctx = MapContext::Build(map, o);
+  EXPECT_EQ(ctx.counters().rejected_non_finite, 1);
+  EXPECT_GE(ctx.counters().degenerate, 3);
+  std::vector<AgentTrack> tracks;
+  for (int i = 0; i < 500; ++i)
+    tracks.push_back(StraightTrack(i, static_cast<AgentClass>(i % 4), u(rng), u(rng), yaw(rng),
+                                   i % 7 == 0 ? 0.0 : sp(rng), 1 + i % 20));
+  const MapContext empty = MapContext::Build(MakeMap({}), o);
+  for (const MapContext* c : {&ctx, &empty}) {
+    const PredictionSet set = pred.PredictAll(tracks, c, 1);
+    ASSERT_EQ(set.agents.size(), tracks.size());
+    for (const auto& a : set.agents) ExpectWellFormed(a, o);
+  }
+  // One agent, one history step.
+  const auto one =
+      pred.PredictAll({StraightTrack(9, AgentClass::kCyclist, 0, 0, 0, 4, 1)}, &ctx, 1);
+  ASSERT_EQ(one.agents.size(), 1u);
+  ExpectWellFormed(one.agents[0], o);
+  // An agent with no history yields no modes rather than garbage.
+  AgentTrack none;
+  EXPECT_TRUE(pred.Predict(none, ctx).modes.empty());
+}
+
+TEST(CenterlineDerivation, MidwayBetweenDividersWithCarriedUncertainty) {
+  PredictorOptions o;
+  VectorMap map = MakeMap({
+      Line(1, MapClass::kDivider, {{0, 0}, {30, 0}}, 0.2, 0.4),
+      Line(2, MapClass::kBoundary, {{0, 3.5}, {30, 3.5}}, 0.2, 1.0),
+  });
+  const MapContext ctx = MapContext::Build(map, o);
+  ASSERT_EQ(ctx.lanes().size(), 2u);  // one centerline, both directions
+  EXPECT_EQ(ctx.counters().derived_centerlines, 2);
+  for (const Lane& l : ctx.lanes()) {
+    EXPECT_TRUE(l.derived);
+    for (const auto& p : l.pts) {
+      EXPECT_NEAR(p.p.y(), 1.75, 1e-6);
+      EXPECT_NEAR(p.cov.yy, (2 * 0.4 * 0.4 + 2 * 1.0 * 1.0) / 4, 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mapunc::prediction

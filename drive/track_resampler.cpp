@@ -48,11 +48,22 @@ TrackResampler::TrackResampler(const SceneInfo& scene, const ResampleOptions& op
                      [](const Key& a, const Key& b) { return a.t_ns < b.t_ns; });
     const size_t n = tr.keys.size();
     tr.tangents.assign(n, Eigen::Vector3d::Zero());
-    for (size_t i = 0; i < n && n >= 2; ++i) {
-      const size_t a = i == 0 ? 0 : i - 1;
-      const size_t b = i + 1 == n ? n - 1 : i + 1;
-      const double dt = 1e-9 * static_cast<double>(tr.keys[b].t_ns - tr.keys[a].t_ns);
-      if (dt > 0) tr.tangents[i] = (tr.keys[b].p - tr.keys[a].p) / dt;
+    if (n == 2) {
+      const double dt = 1e-9 * static_cast<double>(tr.keys[1].t_ns - tr.keys[0].t_ns);
+      if (dt > 0) tr.tangents[0] = tr.tangents[1] = (tr.keys[1].p - tr.keys[0].p) / dt;
+    }
+    // Three keys: the derivative of the quadratic through them (central
+    // difference for even spacing; second-order one-sided at the ends).
+    for (size_t i = 0; i < n && n >= 3; ++i) {
+      const size_t a = i == 0 ? 0 : (i + 1 == n ? n - 3 : i - 1);
+      const Key &k0 = tr.keys[a], &k1 = tr.keys[a + 1], &k2 = tr.keys[a + 2];
+      const double t = 1e-9 * static_cast<double>(tr.keys[i].t_ns);
+      const double t0 = 1e-9 * static_cast<double>(k0.t_ns), t1 = 1e-9 * static_cast<double>(k1.t_ns),
+                   t2 = 1e-9 * static_cast<double>(k2.t_ns);
+      if (t1 <= t0 || t2 <= t1) continue;
+      tr.tangents[i] = k0.p * ((2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2))) +
+                       k1.p * ((2 * t - t0 - t2) / ((t1 - t0) * (t1 - t2))) +
+                       k2.p * ((2 * t - t0 - t1) / ((t2 - t0) * (t2 - t1)));
     }
     tracks_.push_back(std::move(tr));
   }

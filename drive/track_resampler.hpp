@@ -7,9 +7,11 @@
 // exactly on the ticks within that span — it appears and disappears where its
 // instance does):
 //   * kCubicHermite (default): position is a cubic Hermite spline through the
-//     keyframe positions with Catmull-Rom tangents (central differences of the
-//     keyframes; one-sided at the ends). Velocity is the spline's derivative, so
-//     position and velocity are consistent by construction.
+//     keyframe positions; the tangent at each key is the derivative of the
+//     quadratic through it and its neighbours (a central difference for even
+//     spacing, second-order one-sided at the ends; a straight line for a
+//     two-key track). Velocity is the spline's derivative, so position and
+//     velocity are consistent by construction.
 //   * kLinear (trajdata's choice): linear interpolation of position; velocity by
 //     central differences of the 10 Hz interpolated positions (np.gradient).
 //   Yaw in both: linear interpolation by the shortest arc between keyframes.

@@ -62,19 +62,18 @@ std::unique_ptr<BagRecorder::Channel> MakeChannel(Participant& p, const std::str
 
 std::unique_ptr<BagRecorder::Channel> ChannelFor(Participant& p, const TopicInfo& info,
                                                  Inbox* inbox, size_t capacity) {
-  using namespace ::mapunc::msg;
   const std::string& t = info.type_name;
-  if (t == "mapunc::msg::CameraImage") return MakeChannel<CameraImage>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::CameraRig") return MakeChannel<CameraRig>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::EgoState") return MakeChannel<EgoState>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::CameraImage") return MakeChannel<msg::CameraImage>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::CameraRig") return MakeChannel<msg::CameraRig>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::EgoState") return MakeChannel<msg::EgoState>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::TrackedObjects")
-    return MakeChannel<TrackedObjects>(p, info.name, inbox, capacity);
+    return MakeChannel<msg::TrackedObjects>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::ProbVectorMap")
-    return MakeChannel<ProbVectorMap>(p, info.name, inbox, capacity);
+    return MakeChannel<msg::ProbVectorMap>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::PredictedTrajectories")
-    return MakeChannel<PredictedTrajectories>(p, info.name, inbox, capacity);
+    return MakeChannel<msg::PredictedTrajectories>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::ServiceHealth")
-    return MakeChannel<ServiceHealth>(p, info.name, inbox, capacity);
+    return MakeChannel<msg::ServiceHealth>(p, info.name, inbox, capacity);
   throw DdsError("recorder: topic '" + info.name + "' has type '" + t +
                  "' that the recorder does not know");
 }

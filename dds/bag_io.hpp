@@ -5,47 +5,37 @@
 // The bag itself (recording/bag.hpp) knows bytes only.
 #pragma once
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/agent_types.hpp"
+#include "common/map_types.hpp"
+#include "dds/adapters.hpp"
+#include "dds/cdr_codec.hpp"
 #include "dds/msg_types.hpp"
 #include "dds/participant.hpp"
+#include "dds/topic_registry.hpp"
 #include "recording/bag.hpp"
 
 namespace mapunc::dds {
 
 // ---------------------------------------------------------------- CDR bytes
 
-/// The serialized sample as a DataWriter would send it (encapsulation header
-/// + plain CDR). Empty if serialization failed (e.g. a bound exceeded).
+/// The serialized sample as a DataWriter sends it (dds/cdr_codec.hpp). Empty
+/// if serialization failed (e.g. a bound exceeded).
 template <class T>
 std::vector<uint8_t> SerializeSample(const T& sample) {
-  typename PubSubTypeOf<T>::type type;
-  auto* data = const_cast<T*>(&sample);  // the TopicDataType API is not const-correct
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
-  if (!type.serialize(data, &payload)) return {};
-  return std::vector<uint8_t>(payload.data, payload.data + payload.length);
+  return SerializeCdr(sample);
 }
 
-/// Parses bytes written by SerializeSample or recorded from the wire. False
-/// (and `out` unspecified) on malformed or truncated input.
+/// Parses recorded bytes. False (and `out` unspecified) on malformed or
+/// truncated input.
 template <class T>
 [[nodiscard]] bool DeserializeSample(const std::vector<uint8_t>& bytes, T* out) {
-  if (bytes.size() < 4) return false;
-  typename PubSubTypeOf<T>::type type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(bytes.size()));
-  std::copy(bytes.begin(), bytes.end(), payload.data);
-  payload.length = static_cast<uint32_t>(bytes.size());
-  try {
-    return type.deserialize(&payload, out);
-  } catch (const std::exception&) {  // Fast CDR throws NotEnoughMemoryException
-    return false;
-  }
+  return DeserializeCdr(bytes, *out);
 }
 
 /// header.stamp_ns of a sample with a header, else 0.
@@ -101,6 +91,78 @@ std::vector<T> ReadSamples(const BagReader& bag, const std::string& topic, int64
       ForEachSample<T>(bag, topic, [&](const T& s, const BagMessage&) { out.push_back(s); });
   if (bad) *bad = n;
   return out;
+}
+
+// ---------------------------------------------------------------- core types
+
+/// What reading converted samples met: decoded, not decodable as CDR, or
+/// rejected by the adapter (dds/adapters.hpp) with the first reason.
+struct ReadCounts {
+  int64_t converted = 0;
+  int64_t undecodable = 0;
+  int64_t rejected = 0;
+  std::string first_error;
+};
+
+/// Every sample of `topic` decoded as Msg and converted with FromMsg into
+/// Core, in receive-time order; bad ones are counted and skipped.
+template <class Msg, class Core>
+std::vector<Core> ReadConverted(const BagReader& bag, const std::string& topic,
+                                ReadCounts* counts = nullptr) {
+  ReadCounts local;
+  ReadCounts& c = counts ? *counts : local;
+  std::vector<Core> out;
+  c.undecodable += ForEachSample<Msg>(bag, topic, [&](const Msg& m, const BagMessage&) {
+    Core core;
+    const Status st = FromMsg(m, &core);
+    if (st.ok()) {
+      out.push_back(std::move(core));
+      ++c.converted;
+    } else {
+      if (c.rejected++ == 0) c.first_error = st.error();
+    }
+  });
+  return out;
+}
+
+/// Maps, predictions, tracks and ego states of a recording, as core types.
+inline std::vector<VectorMap> ReadMaps(const BagReader& bag, const std::string& topic = kMapTopic,
+                                       ReadCounts* counts = nullptr) {
+  return ReadConverted<msg::ProbVectorMap, VectorMap>(bag, topic, counts);
+}
+inline std::vector<PredictionSet> ReadPredictions(const BagReader& bag,
+                                                  const std::string& topic = kPredictionsTopic,
+                                                  ReadCounts* counts = nullptr) {
+  return ReadConverted<msg::PredictedTrajectories, PredictionSet>(bag, topic, counts);
+}
+inline std::vector<TrackedObjects> ReadTracks(const BagReader& bag,
+                                              const std::string& topic = kTracksTopic,
+                                              ReadCounts* counts = nullptr) {
+  return ReadConverted<msg::TrackedObjects, TrackedObjects>(bag, topic, counts);
+}
+inline std::vector<EgoState> ReadEgoStates(const BagReader& bag,
+                                           const std::string& topic = kEgoStateTopic,
+                                           ReadCounts* counts = nullptr) {
+  return ReadConverted<msg::EgoState, EgoState>(bag, topic, counts);
+}
+
+/// Appends a core map / prediction set (converted with ToMsg) as received at
+/// `receive_time_ns`; the bag must have the topic (AddRegisteredTopic). The
+/// Status names what could not be converted or stored.
+inline Status WriteMap(BagWriter& bag, const VectorMap& map, int64_t receive_time_ns,
+                       const std::string& topic = kMapTopic) {
+  msg::ProbVectorMap m;
+  if (Status st = ToMsg(map, true, &m); !st.ok()) return st;
+  if (!WriteSample(bag, topic, m, receive_time_ns)) return Status::Error(topic, "not stored");
+  return Status::Ok();
+}
+inline Status WritePredictions(BagWriter& bag, const PredictionSet& set, bool map_uncertainty_used,
+                               int64_t receive_time_ns,
+                               const std::string& topic = kPredictionsTopic) {
+  msg::PredictedTrajectories m;
+  if (Status st = ToMsg(set, map_uncertainty_used, &m); !st.ok()) return st;
+  if (!WriteSample(bag, topic, m, receive_time_ns)) return Status::Error(topic, "not stored");
+  return Status::Ok();
 }
 
 // ---------------------------------------------------------------- live recording

@@ -1,1 +1,13 @@
 # bench: its targets are defined here.
+
+# Predictor: one prediction cycle for 16/64/256 agents (bench_predictor --json OUT).
+if(TARGET mapunc_prediction)
+  add_executable(bench_predictor bench_predictor.cpp)
+  target_link_libraries(bench_predictor PRIVATE mapunc_prediction nlohmann_json::nlohmann_json)
+endif()
+
+# Mapper: one six-camera 1600x900 JPEG set, decode vs full mapper (bench_mapper --json OUT).
+if(TARGET mapunc_mapping)
+  add_executable(bench_mapper bench_mapper.cpp)
+  target_link_libraries(bench_mapper PRIVATE mapunc_mapping nlohmann_json::nlohmann_json)
+endif()

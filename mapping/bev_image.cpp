@@ -3,6 +3,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+
 namespace mapunc::mapping {
 
 cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& decoded,
@@ -71,40 +73,63 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
   return gray;
 }
 
-BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images) {
+BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
+                   const std::vector<std::optional<Pose2>>& motion) {
   const BevGrid& grid = lookup.grid();
   BevImage bev;
   bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
   bev.observed = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
   bev.camera = cv::Mat(grid.rows, grid.cols, CV_8SC1, cv::Scalar(-1));
   const int n = static_cast<int>(images.size());
-  auto available = [&](const CellView& v) {
-    return v.camera >= 0 && v.camera < n && !images[v.camera].empty();
-  };
+  // Per camera: does it need compensation (moved by more than a tenth of a cell)?
+  std::vector<char> moved(n, 0);
+  std::vector<Pose2> inv(n);
+  for (int i = 0; i < n && i < static_cast<int>(motion.size()); ++i) {
+    if (!motion[i]) continue;
+    const Pose2& m = *motion[i];
+    const double reach = std::hypot(grid.range_x_m, grid.range_y_m) / 2.0;
+    if (std::hypot(m.x, m.y) + std::abs(m.yaw) * reach > 0.1 * grid.cell_m) {
+      moved[i] = 1;
+      inv[i] = m.Inverse();
+    }
+  }
   const auto& cells = lookup.cells();
+  // Pixel of camera `cam` for cell `idx` at (r, c); -1 when not seen.
+  auto pixel = [&](const CellView& v, int idx, int r, int c) -> int32_t {
+    if (v.camera < 0 || v.camera >= n || images[v.camera].empty()) return -1;
+    if (!moved[v.camera]) return v.pixel;
+    const Eigen::Vector2d g = inv[v.camera].ToParent(grid.CellCentre(r, c));
+    const Eigen::Vector2d rc = grid.ToGrid(g);
+    const int rr = static_cast<int>(std::floor(rc.x())), cc = static_cast<int>(std::floor(rc.y()));
+    if (rr < 0 || cc < 0 || rr >= grid.rows || cc >= grid.cols) return -1;
+    return lookup.PixelOf(v.camera, rr * grid.cols + cc);
+  };
   uint8_t* g = bev.gray.ptr<uint8_t>();
   uint8_t* o = bev.observed.ptr<uint8_t>();
   int8_t* cam = bev.camera.ptr<int8_t>();
   int seen = 0;
-  for (int i = 0; i < grid.size(); ++i) {
-    const CellGeometry& c = cells[i];
-    const bool a = available(c.best), b = available(c.second) && c.second.weight > 0.0f;
-    if (a && b) {
-      const float v = c.best.weight * images[c.best.camera].data[c.best.pixel] +
-                      c.second.weight * images[c.second.camera].data[c.second.pixel];
-      g[i] = static_cast<uint8_t>(v + 0.5f);
-      cam[i] = c.best.camera;
-    } else if (a) {
-      g[i] = images[c.best.camera].data[c.best.pixel];
-      cam[i] = c.best.camera;
-    } else if (b) {
-      g[i] = images[c.second.camera].data[c.second.pixel];
-      cam[i] = c.second.camera;
-    } else {
-      continue;
+  for (int r = 0, i = 0; r < grid.rows; ++r) {
+    for (int c = 0; c < grid.cols; ++c, ++i) {
+      const CellGeometry& cell = cells[i];
+      const int32_t pa = pixel(cell.best, i, r, c);
+      const int32_t pb = cell.second.weight > 0.0f ? pixel(cell.second, i, r, c) : -1;
+      if (pa >= 0 && pb >= 0) {
+        const float v = cell.best.weight * images[cell.best.camera].data[pa] +
+                        cell.second.weight * images[cell.second.camera].data[pb];
+        g[i] = static_cast<uint8_t>(v + 0.5f);
+        cam[i] = cell.best.camera;
+      } else if (pa >= 0) {
+        g[i] = images[cell.best.camera].data[pa];
+        cam[i] = cell.best.camera;
+      } else if (pb >= 0) {
+        g[i] = images[cell.second.camera].data[pb];
+        cam[i] = cell.second.camera;
+      } else {
+        continue;
+      }
+      o[i] = 255;
+      ++seen;
     }
-    o[i] = 255;
-    ++seen;
   }
   bev.observed_fraction = grid.size() > 0 ? static_cast<double>(seen) / grid.size() : 0.0;
   return bev;

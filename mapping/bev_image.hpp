@@ -3,6 +3,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,11 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 
 /// Samples the working-scale gray images (index = rig camera; empty = camera
 /// not available) into the BEV. A cell's view whose camera is missing is
-/// replaced by its other view, if any.
-BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images);
+/// replaced by its other view, if any. `motion[i]`, when given, is the ego
+/// pose at camera i's exposure expressed in the ego frame of the map's stamp:
+/// the cell is then looked up where it was at that exposure (ego-motion
+/// compensation for cameras exposed at different times).
+BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
+                   const std::vector<std::optional<Pose2>>& motion = {});
 
 }  // namespace mapunc::mapping

@@ -1,6 +1,7 @@
 #include "mapping/geometric_mapper.hpp"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 namespace mapunc::mapping {
@@ -73,7 +74,9 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   // Decode each camera at the working scale.
   auto t0 = Clock::now();
   std::vector<cv::Mat> images;
+  std::vector<std::optional<Pose2>> motion;
   uint32_t mask = 0;
+  const Pose2 map_inv = set.ego_pose.Inverse();
   for (const CameraFrame& f : set.cameras) {
     if (f.calibration.width <= 0 || f.calibration.height <= 0 || f.calibration.fx <= 0 ||
         f.calibration.fy <= 0) {
@@ -97,6 +100,9 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     }
     if (static_cast<int>(images.size()) <= idx) images.resize(idx + 1);
     images[idx] = gray;
+    if (static_cast<int>(motion.size()) <= idx) motion.resize(idx + 1);
+    motion[idx] = std::nullopt;
+    if (f.has_ego_pose) motion[idx] = map_inv.Compose(f.ego_pose);
     mask |= 1u << idx;
     map->input_stamps_ns.push_back(f.stamp_ns);
     ++rep.cameras_used;
@@ -107,11 +113,12 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     return false;
   }
   images.resize(rig_.size());
+  motion.resize(rig_.size());
 
   t0 = Clock::now();
   const GroundLookup& lookup = LookupFor(mask);
   last_lookup_ = &lookup;
-  last_bev_ = SampleBev(lookup, images);
+  last_bev_ = SampleBev(lookup, images, motion);
   rep.observed_fraction = last_bev_.observed_fraction;
   rep.bev_ms = MsSince(t0);
 

@@ -46,6 +46,7 @@ GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevG
                            const BevOptions& bev, const UncertaintyOptions& unc)
     : rig_(rig), grid_(grid), reduction_(bev.decode_reduction) {
   cells_.assign(grid_.size(), CellGeometry{});
+  camera_pixels_.assign(rig_.size(), std::vector<int32_t>(grid_.size(), -1));
   struct Candidate {
     int cam;
     double gsd;
@@ -70,6 +71,12 @@ GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevG
                                          .eigenvalues()
                                          .maxCoeff());
         if (gsd > bev.max_gsd_m) continue;
+        {
+          const int wr = Width(i), hr = Height(i);
+          const int u = std::clamp(static_cast<int>(px->x() / reduction_), 0, wr - 1);
+          const int vv = std::clamp(static_cast<int>(px->y() / reduction_), 0, hr - 1);
+          camera_pixels_[i][r * grid_.cols + c] = vv * wr + u;
+        }
         Candidate cand{i, gsd, *px, cov};
         if (gsd < best.gsd) {
           second = best;

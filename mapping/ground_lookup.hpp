@@ -56,6 +56,9 @@ class GroundLookup {
   int Height(int i) const { return (rig_[i].height + reduction_ - 1) / reduction_; }
   const CellGeometry& Cell(int r, int c) const { return cells_[r * grid_.cols + c]; }
   const std::vector<CellGeometry>& cells() const { return cells_; }
+  /// Working-scale pixel index of cell `cell` in camera `cam`, -1 when that
+  /// camera does not see it (used for ego-motion compensation).
+  int32_t PixelOf(int cam, int cell) const { return camera_pixels_[cam][cell]; }
   /// True when the rig (channels, intrinsics, extrinsics) equals this lookup's.
   bool SameRig(const std::vector<CameraCalibration>& rig) const;
 
@@ -71,6 +74,7 @@ class GroundLookup {
   BevGrid grid_;
   int reduction_ = 1;
   std::vector<CellGeometry> cells_;
+  std::vector<std::vector<int32_t>> camera_pixels_;  // per camera, per cell
 };
 
 }  // namespace mapunc::mapping

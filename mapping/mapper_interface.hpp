@@ -43,6 +43,11 @@ struct CameraFrame {
                                   // integer reduction of it (1/2, 1/4, 1/8)
   std::vector<uint8_t> jpeg;      // encoded JPEG, used when `image` is empty
   int64_t stamp_ns = 0;           // exposure time
+  // Ego pose (global) at this camera's exposure. When set, the mapper
+  // compensates the ego motion between the exposure and CameraSet::stamp_ns
+  // (the six cameras of a set are exposed up to ~45 ms apart).
+  bool has_ego_pose = false;
+  Pose2 ego_pose;
 };
 
 /// A time-synchronised camera set. Any subset of the rig is allowed; cameras

@@ -1,0 +1,170 @@
+// `mapunc map`: the mapper core run straight on a recorded drive (no DDS), at
+// 10 Hz ticks per scene, writing the maps as a recording of mapunc/map (the
+// same CDR bytes the service publishes), for fast offline evaluation.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "common/args.hpp"
+#include "common/config_reader.hpp"
+#include "dds/bag_io.hpp"
+#include "dds/topic_registry.hpp"
+#include "drive/nuscenes_drive.hpp"
+#include "mapping/mapper_interface.hpp"
+#include "mapping/mapper_options.hpp"
+#include "recording/bag.hpp"
+#include "tools/command_registry.hpp"
+#include "mapper_service/map_message.hpp"
+
+namespace mapunc::tools {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: mapunc map --drive DIR [--version V] --out FILE [--config FILE] [--scene NAME]\n"
+    "                  [--rate-hz R] [--no-streaming]\n"
+    "\n"
+    "Runs the mapper on every scene of a drive in the nuScenes layout, without DDS, at\n"
+    "R Hz ticks (default 10): each tick takes the nearest frame of each camera (within\n"
+    "50 ms), maps it and stores the map as topic mapunc/map in FILE (a ROS 2 bag-layout\n"
+    "SQLite recording, the service's CDR bytes). Streaming memory is reset per scene.\n"
+    "\n"
+    "options:\n"
+    "  --drive DIR      dataroot of the drive\n"
+    "  --version V      table version directory (default: the single v1.0-* under DIR)\n"
+    "  --out FILE       recording to write (overwritten)\n"
+    "  --config FILE    mapper configuration (default configs/mapper.yaml, section mapper:)\n"
+    "  --scene NAME     only this scene (repeatable)\n"
+    "  --rate-hz R      tick rate (default 10)\n"
+    "  --no-streaming   turn the streaming memory off\n";
+
+std::string DetectVersion(const std::string& root) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(root, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_directory() && name.rfind("v1.0", 0) == 0 &&
+        std::filesystem::exists(e.path() / "scene.json"))
+      found.push_back(name);
+  }
+  if (found.size() != 1)
+    throw ArgError("--drive " + root + ": found " + std::to_string(found.size()) +
+                   " v1.0-* table directories; pass --version");
+  return found.front();
+}
+
+bool ReadFile(const std::string& path, std::vector<uint8_t>* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  f.seekg(0, std::ios::end);
+  const std::streamoff n = f.tellg();
+  if (n <= 0) return false;
+  out->resize(static_cast<size_t>(n));
+  f.seekg(0);
+  f.read(reinterpret_cast<char*>(out->data()), n);
+  return static_cast<bool>(f);
+}
+
+int RunMap(int argc, char** argv) {
+  Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz"},
+            {"no-streaming"});
+  if (args.Help()) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  const std::string root = args.Required("drive");
+  const std::string out_path = args.Required("out");
+  const std::string version = args.Has("version") ? args.Get("version") : DetectVersion(root);
+  const double rate_hz = args.Double("rate-hz", 10.0);
+  if (!(rate_hz > 0.0 && rate_hz <= 100.0)) throw ArgError("--rate-hz must be in (0, 100]");
+  const std::vector<std::string> only = args.All("scene");
+
+  ConfigReader cfg = ConfigReader::FromFile(args.Get("config", "configs/mapper.yaml"));
+  ConfigReader section = cfg.Child("mapper");
+  mapping::MapperOptions options = mapping::ParseMapperOptions(section);
+  section.Finish();
+  if (args.Has("no-streaming")) options.streaming.enabled = false;
+  auto mapper = mapping::CreateMapper(options);
+
+  const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
+  BagWriter bag(out_path);
+  dds::AddRegisteredTopic(bag, dds::kMapTopic);
+
+  const int64_t step_ns = static_cast<int64_t>(1e9 / rate_hz);
+  int64_t maps = 0, empty_ticks = 0, unreadable = 0, rejected = 0, elements = 0, write_fail = 0;
+  double map_ms = 0;
+  uint32_t seq = 0;
+  const auto t_all = std::chrono::steady_clock::now();
+  size_t scene_no = 0;
+  for (const drive::SceneInfo& scene : drv.scenes()) {
+    ++scene_no;
+    if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
+    mapper->Reset();
+    int64_t scene_maps = 0;
+    const auto t_scene = std::chrono::steady_clock::now();
+    for (int64_t t = scene.start_ns(); t <= scene.end_ns(); t += step_ns) {
+      const drive::CameraSet near = scene.NearestCameraSet(t);
+      mapping::CameraSet set;
+      set.stamp_ns = t;
+      set.ego_pose = scene.EgoPoseAt(t).Planar();
+      for (int c = 0; c < 6; ++c) {
+        if (near.frame_index[c] < 0) continue;
+        const drive::CameraFrame& f = scene.camera_frames[near.frame_index[c]];
+        mapping::CameraFrame cf;
+        cf.calibration = f.calibration;
+        cf.stamp_ns = f.stamp_ns();
+        cf.has_ego_pose = true;
+        cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
+        if (!ReadFile(f.image_path, &cf.jpeg)) {
+          ++unreadable;
+          std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
+                       f.image_path.c_str());
+          continue;
+        }
+        set.cameras.push_back(std::move(cf));
+      }
+      if (set.cameras.empty()) {
+        ++empty_ticks;
+        continue;
+      }
+      VectorMap map;
+      mapping::MapReport report;
+      const bool ok = mapper->Map(set, &map, &report);
+      rejected += report.cameras_rejected;
+      for (const auto& r : report.rejected_reasons)
+        std::fprintf(stderr, "warning: %s t=%lld: %s\n", scene.name.c_str(),
+                     static_cast<long long>(t), r.c_str());
+      map_ms += report.total_ms;
+      msg::ProbVectorMap m = mapper_service::MapToMessage(map, ok, "mapunc-map");
+      m.header().seq(seq++);
+      if (!dds::WriteSample(bag, dds::kMapTopic, m, t)) ++write_fail;
+      ++maps;
+      ++scene_maps;
+      elements += static_cast<int64_t>(map.elements.size());
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
+    std::printf("scene %zu/%zu %s (%s): %lld maps in %.1f s\n", scene_no, drv.scenes().size(),
+                scene.name.c_str(), scene.condition.c_str(), static_cast<long long>(scene_maps), s);
+    std::fflush(stdout);
+  }
+  bag.Flush();
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  std::printf(
+      "wrote %lld maps (%.1f elements/map, %.1f ms/map) to %s in %.1f s; ticks without "
+      "cameras %lld, unreadable images %lld, rejected images %lld, write failures %lld\n",
+      static_cast<long long>(maps), maps ? static_cast<double>(elements) / maps : 0.0,
+      maps ? map_ms / maps : 0.0, out_path.c_str(), total_s, static_cast<long long>(empty_ticks),
+      static_cast<long long>(unreadable), static_cast<long long>(rejected),
+      static_cast<long long>(write_fail));
+  return write_fail == 0 && maps > 0 ? 0 : 1;
+}
+
+RegisterCommand reg("map", "run the mapper offline on a drive, write maps as a recording",
+                    RunMap);
+
+}  // namespace
+}  // namespace mapunc::tools

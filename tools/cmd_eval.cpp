@@ -56,33 +56,38 @@ int EvalMap(const Args& args) {
   BagReader bag(maps_path);
   eval_inputs::ExpansionCache expansions(drive);
 
+  dds::ReadCounts counts;
+  const std::vector<eval_inputs::RecordedMap> recorded =
+      eval_inputs::ReadRecordedMaps(bag, &counts);
   metrics::MapEvaluator evaluator;
   int64_t frames = 0, outside = 0, invalid_flag = 0;
   std::map<std::string, int64_t> frames_by_condition;
-  const int64_t undecodable = dds::ForEachSample<msg::ProbVectorMap>(
-      bag, dds::kMapTopic, [&](const msg::ProbVectorMap& m, const BagMessage&) {
-        const VectorMap map = eval_inputs::ToVectorMap(m);
-        const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, map.stamp_ns);
-        if (!scene) {
-          ++outside;
-          return;
-        }
-        if (!m.valid()) ++invalid_flag;  // still scored: it is what consumers received
-        drive::GtOptions gt_options;
-        gt_options.range_x_m = map.range_x_m;
-        gt_options.range_y_m = map.range_y_m;
-        // Dense ground truth so resampling for AP and vertex correspondence follow the true
-        // geometry rather than a 20-vertex approximation of it.
-        gt_options.num_vertices = 100;
-        const auto gt =
-            drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
-        evaluator.AddFrame(map, gt, scene->condition);
-        ++frames;
-        ++frames_by_condition[scene->condition];
-      });
+  for (const auto& [map, valid] : recorded) {
+    const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, map.stamp_ns);
+    if (!scene) {
+      ++outside;
+      continue;
+    }
+    if (!valid) ++invalid_flag;  // still scored: it is what consumers received
+    drive::GtOptions gt_options;
+    gt_options.range_x_m = map.range_x_m;
+    gt_options.range_y_m = map.range_y_m;
+    // Dense ground truth so resampling for AP and vertex correspondence follow the true
+    // geometry rather than a 20-vertex approximation of it.
+    gt_options.num_vertices = 100;
+    const auto gt =
+        drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
+    evaluator.AddFrame(map, gt, scene->condition);
+    ++frames;
+    ++frames_by_condition[scene->condition];
+  }
+  const int64_t undecodable = counts.undecodable;
   if (undecodable > 0)
     LOG_WARN("eval",
              undecodable << " map messages in " << maps_path << " did not decode (skipped)");
+  if (counts.rejected > 0)
+    LOG_WARN("eval", counts.rejected << " map messages in " << maps_path
+                                     << " were rejected (skipped), first: " << counts.first_error);
   if (outside > 0)
     LOG_WARN("eval", outside << " maps fall outside every scene of the drive (skipped)");
   if (frames == 0) throw std::runtime_error("no map of " + maps_path + " could be scored");
@@ -90,14 +95,17 @@ int EvalMap(const Args& args) {
   const metrics::MapEvalReport report = evaluator.Report();
   std::printf("%s", metrics::FormatTable(report).c_str());
   std::printf(
-      "\n%lld maps scored (%lld flagged invalid), %lld undecodable, %lld outside the drive\n",
+      "\n%lld maps scored (%lld flagged invalid), %lld undecodable, %lld rejected, %lld outside "
+      "the drive\n",
       static_cast<long long>(frames), static_cast<long long>(invalid_flag),
-      static_cast<long long>(undecodable), static_cast<long long>(outside));
+      static_cast<long long>(undecodable), static_cast<long long>(counts.rejected),
+      static_cast<long long>(outside));
   if (args.Has("json")) {
     nlohmann::json j = metrics::ToJson(report);
     j["maps_scored"] = frames;
     j["maps_flagged_invalid"] = invalid_flag;
     j["maps_undecodable"] = undecodable;
+    j["maps_rejected"] = counts.rejected;
     j["maps_outside_drive"] = outside;
     j["frames_by_condition"] = frames_by_condition;
     j["drive"] = dataroot;
@@ -173,37 +181,43 @@ int EvalPrediction(const Args& args) {
   std::map<const drive::SceneInfo*, std::unique_ptr<SceneTruth>> truths;
   metrics::PredictionScorer scorer;
   int64_t messages = 0, outside = 0, not_eligible = 0, bad_step = 0;
-  const int64_t undecodable = dds::ForEachSample<msg::PredictedTrajectories>(
-      bag, dds::kPredictionsTopic, [&](const msg::PredictedTrajectories& m, const BagMessage&) {
-        const PredictionSet set = eval_inputs::ToPredictionSet(m);
-        ++messages;
-        const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, set.stamp_ns);
-        if (!scene) {
-          ++outside;
-          return;
-        }
-        if (m.step_ns() <= 0) {
-          ++bad_step;
-          return;
-        }
-        auto& truth = truths[scene];
-        if (!truth) truth = std::make_unique<SceneTruth>(*scene);
-        for (AgentPrediction agent : set.agents) {
-          const bool is_ego = agent.agent_id == prediction::kEgoTrackId;
-          AgentClass cls = agent.cls;
-          const auto future = truth->Future(agent.agent_id, is_ego, set.stamp_ns, m.step_ns(),
-                                            kHistorySteps, kFutureSteps, &cls);
-          if (!future) {
-            ++not_eligible;
-            continue;
-          }
-          agent.cls = cls;                           // score by the true class
-          (void)scorer.Add(agent, *future, is_ego);  // unscorable ones are counted by the scorer
-        }
-      });
+  dds::ReadCounts counts;
+  const std::vector<PredictionSet> sets =
+      dds::ReadPredictions(bag, dds::kPredictionsTopic, &counts);
+  for (const PredictionSet& set : sets) {
+    ++messages;
+    const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, set.stamp_ns);
+    if (!scene) {
+      ++outside;
+      continue;
+    }
+    const int64_t step_ns = static_cast<int64_t>(std::llround(set.step_s * 1e9));
+    if (step_ns <= 0) {
+      ++bad_step;
+      continue;
+    }
+    auto& truth = truths[scene];
+    if (!truth) truth = std::make_unique<SceneTruth>(*scene);
+    for (AgentPrediction agent : set.agents) {
+      const bool is_ego = agent.agent_id == prediction::kEgoTrackId;
+      AgentClass cls = agent.cls;
+      const auto future = truth->Future(agent.agent_id, is_ego, set.stamp_ns, step_ns,
+                                        kHistorySteps, kFutureSteps, &cls);
+      if (!future) {
+        ++not_eligible;
+        continue;
+      }
+      agent.cls = cls;                           // score by the true class
+      (void)scorer.Add(agent, *future, is_ego);  // unscorable ones are counted by the scorer
+    }
+  }
+  const int64_t undecodable = counts.undecodable;
   if (undecodable > 0)
     LOG_WARN("eval",
              undecodable << " prediction messages in " << path << " did not decode (skipped)");
+  if (counts.rejected > 0)
+    LOG_WARN("eval", counts.rejected << " prediction messages in " << path
+                                     << " were rejected (skipped), first: " << counts.first_error);
   if (messages == 0) throw std::runtime_error("no prediction message in " + path);
 
   const metrics::PredictionReport report = scorer.Report();
@@ -217,6 +231,7 @@ int EvalPrediction(const Args& args) {
     nlohmann::json j = metrics::ToJson(report);
     j["messages"] = messages;
     j["messages_undecodable"] = undecodable;
+    j["messages_rejected"] = counts.rejected;
     j["messages_outside_drive"] = outside;
     j["messages_bad_step"] = bad_step;
     j["agents_not_eligible"] = not_eligible;

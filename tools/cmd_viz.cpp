@@ -75,12 +75,12 @@ int VizMap(const Args& args) {
   if (args.Has("frames") && args.Has("stamp"))
     throw ArgError("--frames and --stamp exclude each other");
   BagReader bag(maps_path);
+  dds::ReadCounts counts;
   std::vector<VectorMap> maps;
-  const int64_t bad = dds::ForEachSample<msg::ProbVectorMap>(
-      bag, dds::kMapTopic, [&](const msg::ProbVectorMap& m, const BagMessage&) {
-        maps.push_back(eval_inputs::ToVectorMap(m));
-      });
-  if (bad > 0) LOG_WARN("viz", bad << " map messages did not decode (skipped)");
+  for (auto& r : eval_inputs::ReadRecordedMaps(bag, &counts)) maps.push_back(std::move(r.map));
+  if (counts.undecodable + counts.rejected > 0)
+    LOG_WARN("viz", counts.undecodable + counts.rejected << " map messages skipped "
+                                                         << counts.first_error);
   if (maps.empty())
     throw std::runtime_error("no map on " + std::string(dds::kMapTopic) + " in " + maps_path);
 

@@ -12,6 +12,7 @@
 
 #include "common/agent_types.hpp"
 #include "common/map_types.hpp"
+#include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
 #include "drive/map_expansion.hpp"
@@ -57,67 +58,25 @@ inline std::string ResolveVersion(const std::string& dataroot, const std::string
   return found[0];
 }
 
-inline Pose3 ToPose3(const msg::Pose& p) {
-  Pose3 out;
-  out.translation = {p.position_m().x(), p.position_m().y(), p.position_m().z()};
-  out.rotation = Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(),
-                                    p.orientation().z())
-                     .normalized();
-  return out;
-}
-
-/// A recorded map in core form. Class probabilities are placed by class name, so a producer
-/// listing its classes in another order is still read right; unknown names are dropped.
-inline VectorMap ToVectorMap(const msg::ProbVectorMap& m) {
-  VectorMap out;
-  out.stamp_ns = m.header().stamp_ns();
-  out.input_stamps_ns = m.header().input_stamps_ns();
-  out.ego_pose = ToPose3(m.ego_pose()).Planar();
-  out.range_x_m = m.range_x_m();
-  out.range_y_m = m.range_y_m();
-  out.producer = m.header().producer().to_string();
-  std::vector<int> slot;
-  for (size_t i = 0; i < m.class_names().size(); ++i) {
-    int s = i < kNumMapClasses ? static_cast<int>(i) : -1;  // no names: contract order
-    for (int c = 0; c < kNumMapClasses; ++c)
-      if (m.class_names()[i].to_string() == kMapClassNames[c]) s = c;
-    slot.push_back(s);
-  }
-  for (const auto& e : m.elements()) {
-    MapElement el;
-    el.id = e.element_id();
-    for (size_t i = 0; i < e.class_probabilities().size(); ++i) {
-      const int s = i < slot.size() ? slot[i] : (i < kNumMapClasses ? static_cast<int>(i) : -1);
-      if (s >= 0) el.class_probs[s] = e.class_probabilities()[i];
-    }
-    el.score = e.score();
-    el.closed = e.closed();
-    for (const auto& v : e.vertices())
-      el.vertices.push_back({v.x_m(), v.y_m(), v.b_x_m(), v.b_y_m()});
-    out.elements.push_back(std::move(el));
-  }
-  return out;
-}
-
-inline PredictionSet ToPredictionSet(const msg::PredictedTrajectories& p) {
-  PredictionSet out;
-  out.stamp_ns = p.header().stamp_ns();
-  const auto& inputs = p.header().input_stamps_ns();
-  if (inputs.size() >= 2) out.map_stamp_ns = inputs[0], out.tracks_stamp_ns = inputs[1];
-  out.step_s = 1e-9 * static_cast<double>(p.step_ns());
-  for (const auto& a : p.agents()) {
-    AgentPrediction ap;
-    ap.agent_id = a.track_id();
-    ap.cls = static_cast<AgentClass>(static_cast<int>(a.object_class()));
-    for (const auto& m : a.modes()) {
-      TrajectoryMode mode;
-      mode.probability = m.probability();
-      for (const auto& s : m.points())
-        mode.steps.push_back({s.x_m(), s.y_m(), s.b_x_m(), s.b_y_m()});
-      ap.modes.push_back(std::move(mode));
-    }
-    out.agents.push_back(std::move(ap));
-  }
+/// Every map of the recording that decodes and passes the adapter's checks, with its validity
+/// flag; undecodable and rejected messages are counted in *counts.
+struct RecordedMap {
+  VectorMap map;
+  bool valid = true;
+};
+inline std::vector<RecordedMap> ReadRecordedMaps(const BagReader& bag, dds::ReadCounts* counts) {
+  std::vector<RecordedMap> out;
+  counts->undecodable += dds::ForEachSample<msg::ProbVectorMap>(
+      bag, dds::kMapTopic, [&](const msg::ProbVectorMap& m, const BagMessage&) {
+        RecordedMap r;
+        const dds::Status st = dds::FromMsg(m, &r.map, &r.valid);
+        if (!st.ok()) {
+          if (counts->rejected++ == 0) counts->first_error = st.error();
+          return;
+        }
+        ++counts->converted;
+        out.push_back(std::move(r));
+      });
   return out;
 }
 

@@ -1,0 +1,143 @@
+// `mapunc eval map`, `mapunc eval prediction` and `mapunc viz map` end to end: the hand-made
+// fixture drive of tests/drive, maps made from its own ground truth written as a recording,
+// the command run as a user would, its JSON read back.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dds/bag_io.hpp"
+#include "drive/ground_truth_map.hpp"
+#include "drive/map_expansion.hpp"
+#include "drive/nuscenes_drive.hpp"
+#include "drive/track_resampler.hpp"
+#include "recording/bag.hpp"
+#include "tests/drive/nuscenes_fixture.hpp"
+
+namespace mapunc {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EvalCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mapunc-eval-cmd-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    root_ = (dir_ / "drive").string();
+    testing::WriteNuScenesFixture(root_);
+  }
+  void TearDown() override {
+    if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir_);
+  }
+
+  // One map per 10 Hz tick of the scene: the ground truth itself, with scale b, every vertex
+  // of `shift_class` moved sideways by `shift_m`.
+  std::string WriteMaps(const std::string& name, double b, int shift_class, double shift_m) {
+    const auto drive = drive::NuScenesDrive::Load(root_, "v1.0-fixture");
+    const auto& scene = drive.scenes().at(0);
+    const auto expansion = drive::MapExpansion::Load(drive.MapExpansionPath(scene.location));
+    const std::string path = (dir_ / name).string();
+    BagWriter bag(path);
+    dds::AddRegisteredTopic(bag, dds::kMapTopic);
+    drive::TrackResampler resampler(scene);
+    for (int64_t t : resampler.TickStamps()) {
+      VectorMap map = drive::ExtractGroundTruthMap(expansion, scene.EgoPoseAt(t).Planar(), t);
+      for (auto& e : map.elements) {
+        e.score = 0.9;
+        for (auto& v : e.vertices) {
+          v.b_x = v.b_y = b;
+          if (static_cast<int>(e.Label()) == shift_class) v.y += shift_m;
+        }
+      }
+      map.producer = "test";
+      const dds::Status st = dds::WriteMap(bag, map, t);
+      EXPECT_TRUE(st.ok()) << st.error();
+      ++maps_written_;
+    }
+    bag.Flush();
+    return path;
+  }
+
+  nlohmann::json Run(const std::string& args, int* rc = nullptr) {
+    const std::string json = (dir_ / "out.json").string();
+    fs::remove(json);
+    const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc " + args + " --json " + json +
+                            " > " + (dir_ / "log.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (rc) *rc = status;
+    EXPECT_EQ(status, 0) << cmd;
+    std::ifstream in(json);
+    if (!in) return {};
+    return nlohmann::json::parse(in);
+  }
+
+  fs::path dir_;
+  std::string root_;
+  int maps_written_ = 0;
+};
+
+TEST_F(EvalCommand, GroundTruthAsPredictionScoresMapOneAndReportsEveryContractKey) {
+  const std::string maps = WriteMaps("gt.db3", 0.2, -1, 0.0);
+  const nlohmann::json j = Run("eval map --drive " + root_ + " --maps " + maps);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_EQ(j["maps_scored"].get<int>(), maps_written_);
+  EXPECT_DOUBLE_EQ(j["mAP"].get<double>(), 1.0);
+  for (const char* c : {"divider", "ped_crossing", "boundary"})
+    EXPECT_DOUBLE_EQ(j["AP"][c].get<double>(), 1.0) << c;
+  // The fixture's scene description says "Night".
+  EXPECT_DOUBLE_EQ(j["by_condition"]["night"]["mAP"].get<double>(), 1.0);
+  EXPECT_NEAR(j["b_by_condition"]["night"].get<double>(), 0.2, 1e-6);
+  // Means exactly on the truth: every coordinate inside both intervals.
+  EXPECT_NEAR(j["calibration"]["coverage_50"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["calibration"]["coverage_90"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(j["calibration"]["nll"].is_number());
+  for (const char* band : {"0-10", "10-20", "20-30"})
+    EXPECT_TRUE(j["b_by_distance"].contains(band));
+  EXPECT_TRUE(j["b_by_class"].contains("boundary"));
+}
+
+TEST_F(EvalCommand, DividersShiftedBySevenTenthsFailOnlyTheTightestThreshold) {
+  const std::string maps = WriteMaps("shifted.db3", 0.2, static_cast<int>(MapClass::kDivider), 0.7);
+  const nlohmann::json j = Run("eval map --drive " + root_ + " --maps " + maps);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_DOUBLE_EQ(j["AP_by_threshold"]["divider"]["0.5"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["AP_by_threshold"]["divider"]["1.0"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["AP_by_threshold"]["divider"]["1.5"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["AP"]["boundary"].get<double>(), 1.0);
+  // The shifted dividers' y errors are 0.7 m against b = 0.2: outside ln 10 * 0.2 = 0.46 m.
+  EXPECT_LT(j["calibration_by_class"]["divider"]["y"]["coverage_90"].get<double>(), 0.1);
+  EXPECT_NEAR(j["calibration_by_class"]["divider"]["x"]["coverage_90"].get<double>(), 1.0, 1e-9);
+}
+
+TEST_F(EvalCommand, MissingRecordingFailsWithItsName) {
+  int rc = 0;
+  const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc eval map --drive " + root_ +
+                          " --maps " + (dir_ / "nope.db3").string() + " > " +
+                          (dir_ / "log.txt").string() + " 2>&1";
+  rc = std::system(cmd.c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream log(dir_ / "log.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("nope.db3"), std::string::npos) << text;
+}
+
+TEST_F(EvalCommand, VizWritesOneFigurePerRequestedFrame) {
+  const std::string maps = WriteMaps("gt.db3", 0.3, -1, 0.0);
+  const std::string out = (dir_ / "fig").string();
+  const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc viz map --drive " + root_ +
+                          " --maps " + maps + " --out " + out + " --frames 2 --cameras > " +
+                          (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 2);
+}
+
+}  // namespace
+}  // namespace mapunc

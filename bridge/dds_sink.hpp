@@ -1,0 +1,56 @@
+// The replay's DDS side: one participant ("mapunc-bridge"), a writer per
+// camera and for the rig, ego state, tracks and (ground-truth) map, the
+// lockstep reader, and the health reporter. Each camera's outgoing message is
+// kept and reused, so an image file is read straight into its payload buffer.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "bridge/bridge_options.hpp"
+#include "bridge/replay_sink.hpp"
+#include "dds/health_reporter.hpp"
+#include "dds/participant.hpp"
+
+namespace mapunc::bridge {
+
+class DdsSink : public ReplaySink {
+ public:
+  /// Throws DdsError at set-up (profiles file, domain, ...).
+  explicit DdsSink(const BridgeOptions& options);
+  ~DdsSink() override;
+
+  /// Waits up to `seconds` for at least one matched reader on every camera
+  /// topic (0: no wait). Returns whether they matched.
+  bool WaitForSubscribers(double seconds);
+
+  bool PublishRig(const std::vector<CameraCalibration>& rig, int64_t stamp_ns) override;
+  ImageResult PublishImage(const drive::CameraFrame& frame, int64_t stamp_ns) override;
+  bool PublishEgo(const EgoState& ego) override;
+  bool PublishTracks(const TrackedObjects& tracks) override;
+  bool PublishMap(const VectorMap& map) override;
+  bool WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
+                     std::chrono::nanoseconds timeout) override;
+  void Poll(const ReplaySummary& summary) override;
+
+ private:
+  bool Answers(const msg::MessageHeader& h, int64_t tick_ns, int64_t last_image_ns) const;
+
+  const BridgeOptions& options_;
+  dds::Participant participant_;
+  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, 6> image_writers_;
+  std::array<std::unique_ptr<msg::CameraImage>, 6> image_msgs_;
+  std::vector<uint8_t> encoded_;  // bgr8 mode: the file before decoding
+  std::unique_ptr<dds::Writer<msg::CameraRig>> rig_writer_;
+  std::unique_ptr<dds::Writer<msg::EgoState>> ego_writer_;
+  std::unique_ptr<dds::Writer<msg::TrackedObjects>> tracks_writer_;
+  std::unique_ptr<dds::Writer<msg::ProbVectorMap>> map_writer_;
+  dds::Inbox inbox_;
+  std::unique_ptr<dds::Reader<msg::PredictedTrajectories>> prediction_reader_;
+  std::unique_ptr<dds::Reader<msg::ProbVectorMap>> map_reader_;
+  std::unique_ptr<dds::HealthReporter> health_;
+  int64_t last_health_error_count_ = 0;
+};
+
+}  // namespace mapunc::bridge

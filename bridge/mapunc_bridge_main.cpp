@@ -1,0 +1,50 @@
+// mapunc-bridge: replays a recorded drive (nuScenes v1.0 layout) onto DDS.
+// Data flow: tables -> replay plan (images + 10 Hz ticks) -> pacing -> DDS.
+#include <cstdio>
+
+#include "bridge/bridge_options.hpp"
+#include "bridge/dds_sink.hpp"
+#include "bridge/replay_runner.hpp"
+#include "common/log.hpp"
+#include "dds/shutdown.hpp"
+#include "drive/nuscenes_drive.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mapunc;
+  try {
+    const Args args(argc, argv, bridge::BridgeValueFlags(), bridge::BridgeBoolFlags());
+    if (args.Help()) {
+      std::printf("%s", bridge::BridgeUsage().c_str());
+      return 0;
+    }
+    ConfigReader config = ConfigReader::FromFile(args.Required("config"));
+    bridge::BridgeOptions options = bridge::ParseBridgeOptions(config);
+    bridge::ApplyBridgeArgs(options, args);
+    options.version = bridge::ResolveVersion(options.dataroot, options.version);
+    dds::InstallShutdownHandlers();
+
+    LOG_INFO("bridge", "loading " << options.dataroot << "/" << options.version);
+    const drive::NuScenesDrive drive = drive::NuScenesDrive::Load(options.dataroot, options.version);
+    bridge::DdsSink sink(options);
+    bridge::ReplayRunner runner(options, drive, sink, dds::SleepUnlessShutdown,
+                                [] { return dds::ShutdownRequested(); });
+    if (!sink.WaitForSubscribers(options.wait_for_subscribers_s))
+      LOG_WARN("bridge", "not every camera topic has a subscriber after "
+                             << options.wait_for_subscribers_s << " s; replaying anyway");
+
+    const bridge::ReplaySummary summary = runner.Run();
+    std::printf("%s", summary.ToText().c_str());
+    std::fflush(stdout);
+    if (!options.summary_json.empty()) {
+      std::string error;
+      if (!summary.WriteJson(options.summary_json, &error)) {
+        LOG_ERROR("bridge", error);
+        return 1;
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    LOG_ERROR("bridge", e.what());
+    return 2;
+  }
+}

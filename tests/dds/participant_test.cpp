@@ -1,0 +1,177 @@
+// The participant wrapper in one process: profile loading errors, registry
+// checks, header filling, inbox hand-over, queue bound, domain overrides.
+#include "dds/participant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <thread>
+
+#include "dds/dds_options.hpp"
+
+namespace mapunc::dds {
+namespace {
+
+DdsOptions Domain(int id) {
+  DdsOptions o;
+  o.domain_id = id;
+  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
+  return o;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParticipantTest, SetupErrorsNameWhatIsWrong) {
+  DdsOptions missing = Domain(10);
+  missing.profiles_file = "/nonexistent/profiles.xml";
+  std::string e = ErrorOf([&] { Participant p(missing, "t"); });
+  EXPECT_NE(e.find("/nonexistent/profiles.xml"), std::string::npos) << e;
+
+  DdsOptions unknown = Domain(10);
+  unknown.participant_profile = "no_such_profile";
+  e = ErrorOf([&] { Participant p(unknown, "t"); });
+  EXPECT_NE(e.find("no_such_profile"), std::string::npos) << e;
+
+  Participant p(Domain(10), "setup_errors");
+  e = ErrorOf([&] { p.CreateWriter<msg::ProbVectorMap>("mapunc/unregistered"); });
+  EXPECT_NE(e.find("mapunc/unregistered"), std::string::npos) << e;
+  e = ErrorOf([&] { p.CreateReader<msg::EgoState>(kMapTopic, nullptr); });
+  EXPECT_NE(e.find("mapunc::msg::ProbVectorMap"), std::string::npos) << e;
+  EXPECT_NE(e.find("mapunc::msg::EgoState"), std::string::npos) << e;
+}
+
+TEST(ParticipantTest, WriterFillsHeaderAndReaderHandsSamplesToTheInbox) {
+  Participant p(Domain(10), "in_process");
+  Inbox inbox;
+  auto reader = p.CreateReader<msg::EgoState>(kEgoStateTopic, &inbox);
+  auto writer = p.CreateWriter<msg::EgoState>(kEgoStateTopic);
+  ASSERT_TRUE(writer->WaitForMatch(1, std::chrono::seconds(30)));
+  ASSERT_TRUE(reader->WaitForMatch(1, std::chrono::seconds(30)));
+  EXPECT_EQ(writer->Matched(), 1u);
+
+  std::vector<msg::EgoState> got;
+  for (int i = 0; i < 3; ++i) {
+    msg::EgoState e;
+    e.header().stamp_ns(100 + i);
+    e.header().frame_id("global");
+    e.yaw_rate_rps(0.5 * i);
+    ASSERT_TRUE(writer->Write(e));
+    EXPECT_EQ(e.header().seq(), static_cast<uint32_t>(i + 1)) << "Write fills seq in place";
+    // Wait for each before writing the next: the ego_state reader keeps depth 1.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    size_t before = got.size();
+    while (got.size() == before && std::chrono::steady_clock::now() < end) {
+      inbox.WaitFor(std::chrono::milliseconds(100));
+      while (auto r = reader->TakeReceived()) {
+        EXPECT_GT(r->receive_mono_ns, 0);
+        EXPECT_GT(r->source_timestamp_ns, 0);
+        got.push_back(std::move(r->sample));
+      }
+    }
+  }
+  ASSERT_EQ(got.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(got[i].header().stamp_ns(), 100 + i);
+    EXPECT_EQ(got[i].header().seq(), static_cast<uint32_t>(i + 1));
+    EXPECT_GT(got[i].header().publish_time_ns(), 0);
+    EXPECT_EQ(std::string(got[i].header().producer().c_str()), "in_process");
+    EXPECT_DOUBLE_EQ(got[i].yaw_rate_rps(), 0.5 * i);
+  }
+  EXPECT_EQ(writer->Stats().published, 3u);
+  EXPECT_EQ(reader->Stats().received, 3u);
+  EXPECT_FALSE(reader->Take().has_value());
+}
+
+TEST(ParticipantTest, FullQueueDropsTheOldestAndCountsIt) {
+  Participant p(Domain(14), "queue_bound");
+  // Health readers keep 10 in DDS; our queue holds 2, and nobody takes.
+  auto reader = p.CreateReader<msg::ServiceHealth>(kHealthTopic, nullptr, 2);
+  auto writer = p.CreateWriter<msg::ServiceHealth>(kHealthTopic);
+  ASSERT_TRUE(reader->WaitForMatch(1, std::chrono::seconds(30)));
+  for (int i = 0; i < 5; ++i) {
+    msg::ServiceHealth h;
+    h.service("svc" + std::to_string(i));
+    ASSERT_TRUE(writer->Write(h));
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (reader->Stats().received < 5 && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(reader->Stats().received, 5u);
+  EXPECT_EQ(reader->Queued(), 2u);
+  EXPECT_EQ(reader->Stats().dropped_queue_full, 3u);
+  EXPECT_EQ(std::string(reader->Take()->service().c_str()), "svc3") << "newest two are kept";
+  EXPECT_EQ(std::string(reader->Take()->service().c_str()), "svc4");
+}
+
+TEST(ParticipantTest, EndpointsMayOutliveTheParticipantObject) {
+  std::unique_ptr<Writer<msg::TrackedObjects>> writer;
+  {
+    Participant p(Domain(14), "outlive");
+    writer = p.CreateWriter<msg::TrackedObjects>(kTracksTopic);
+  }
+  msg::TrackedObjects t;
+  t.header().frame_id("global");
+  EXPECT_TRUE(writer->Write(t));
+  writer.reset();
+}
+
+TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {
+  DdsOptions o;
+  o.domain_id = 3;
+  ::unsetenv(kDomainIdEnv);
+  ApplyDomainOverride(o, -1);
+  EXPECT_EQ(o.domain_id, 3);
+  ::setenv(kDomainIdEnv, "42", 1);
+  ApplyDomainOverride(o, -1);
+  EXPECT_EQ(o.domain_id, 42);
+  ApplyDomainOverride(o, 7);
+  EXPECT_EQ(o.domain_id, 7) << "the flag wins over the environment";
+  ::setenv(kDomainIdEnv, "400", 1);
+  EXPECT_THROW(ApplyDomainOverride(o, -1), std::invalid_argument);
+  ::setenv(kDomainIdEnv, "12abc", 1);
+  EXPECT_THROW(ApplyDomainOverride(o, -1), std::invalid_argument);
+  ::unsetenv(kDomainIdEnv);
+}
+
+TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
+  auto cfg = ConfigReader::FromString(
+      "dds:\n  domain_id: 5\n  profiles_file: configs/dds/localhost.xml\n"
+      "  participant_profile: mapunc_localhost\n",
+      "svc.yaml");
+  const DdsOptions o = ParseDdsOptions(cfg.Child("dds"));
+  cfg.Finish();
+  EXPECT_EQ(o.domain_id, 5);
+  EXPECT_EQ(o.profiles_file, "configs/dds/localhost.xml");
+  EXPECT_EQ(o.participant_profile, "mapunc_localhost");
+
+  auto bad = ConfigReader::FromString(
+      "dds:\n  domain_id: 300\n  profiles_file: x.xml\n  participant_profile: p\n", "svc.yaml");
+  std::string e = ErrorOf([&] { ParseDdsOptions(bad.Child("dds")); });
+  EXPECT_NE(e.find("svc.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("dds.domain_id"), std::string::npos) << e;
+
+  auto missing = ConfigReader::FromString("dds:\n  domain_id: 1\n  profiles_file: x.xml\n",
+                                          "svc.yaml");
+  e = ErrorOf([&] { ParseDdsOptions(missing.Child("dds")); });
+  EXPECT_NE(e.find("dds.participant_profile"), std::string::npos) << e;
+}
+
+TEST(DdsOptionsTest, RelativeProfilesFileIsFoundFromTheExecutable) {
+  // Tests run in build/tests/...; build/bin/../../configs is the source tree.
+  const std::string resolved = ResolveProfilesFile("configs/dds/localhost.xml");
+  EXPECT_NE(resolved.find("configs/dds/localhost.xml"), std::string::npos);
+  EXPECT_EQ(::access(resolved.c_str(), R_OK), 0) << resolved;
+  EXPECT_EQ(ResolveProfilesFile("/abs/missing.xml"), "/abs/missing.xml");
+}
+
+}  // namespace
+}  // namespace mapunc::dds

@@ -44,7 +44,10 @@ cv::Mat Panel(const std::vector<MapElement>& elements, const viz::BevView& view,
               const std::string& title, bool ellipses) {
   viz::BevCanvas canvas(view);
   viz::MapStyle style;
+  // The ground truth has b = 0 and 100 vertices: plain lines; the prediction shows its vertices,
+  // their 1-sigma ellipses and its confidence.
   style.draw_ellipses = ellipses;
+  style.draw_vertices = ellipses;
   style.fade_by_confidence = ellipses;
   viz::DrawMap(canvas, elements, style);
   viz::DrawEgo(canvas);

@@ -71,6 +71,7 @@ Pose2 ArclinePoseAtLength(const ArclinePath& path, double pos) {
 
 std::vector<Pose2> DiscretizeArclinePath(const ArclinePath& path, double resolution_m) {
   const double length = path.Length();
+  if (!(resolution_m > 0) || !std::isfinite(length) || length / resolution_m > 1e7) return {};
   const int n = static_cast<int>(std::max(std::ceil(length / resolution_m) + 1.5, 2.0));
   const double res = length / (n - 1);
   const double cumulative[3] = {path.segment_length[0],
@@ -130,6 +131,9 @@ const Json& Layer(const Json& root, const std::string& file, const std::string& 
   if (!it->is_array()) throw DriveError(file + ": layer '" + name + "' is not a list");
   return *it;
 }
+
+constexpr double kMaxArclineLength_m = 1e5;
+constexpr double kMaxCoordinate_m = 1e7;
 
 Pose2 PoseOf(const Where& w, const std::string& field) {
   const std::vector<double> v = NumberList(w, field);
@@ -256,6 +260,7 @@ MapExpansion MapExpansion::Load(const std::string& path) {
       throw DriveError(path + ": connectivity is not an object");
     connectivity = &root["connectivity"];
   }
+  int bad_paths = 0;
   for (const char* layer : {"lane", "lane_connector"}) {
     const bool connector = std::string(layer) == "lane_connector";
     for (const Json& r : Layer(root, path, layer, !connector)) {
@@ -284,7 +289,20 @@ MapExpansion MapExpansion::Load(const std::string& path) {
           a.radius = Number(wp, "radius");
           const std::vector<double> seg = NumberList(wp, "segment_length");
           if (seg.size() != 3) Fail(wp, "segment_length", "must have 3 lengths");
-          for (int i = 0; i < 3; ++i) a.segment_length[i] = seg[i];
+          for (int i = 0; i < 3; ++i) {
+            if (seg[i] < 0) Fail(wp, "segment_length", "has a negative length");
+            a.segment_length[i] = seg[i];
+          }
+          // Real maps have lanes of metres to a few hundred metres; a path longer
+          // than the largest map is corrupt and would discretise into billions of poses.
+          if (a.Length() > kMaxArclineLength_m ||
+              std::abs(a.start_pose.x) > kMaxCoordinate_m || std::abs(a.start_pose.y) > kMaxCoordinate_m) {
+            if (++bad_paths <= 3)
+              LOG_WARN("drive", path << ": arcline_path_3." << lane.token
+                                     << " has an implausible path (length " << a.Length()
+                                     << " m, radius " << a.radius << "); skipped");
+            continue;
+          }
           lane.arcline.push_back(std::move(a));
         }
       }
@@ -307,6 +325,8 @@ MapExpansion MapExpansion::Load(const std::string& path) {
       m.lanes_.push_back(std::move(lane));
     }
   }
+  if (bad_paths > 3)
+    LOG_WARN("drive", path << ": " << bad_paths << " implausible arcline paths skipped in all");
   return m;
 }
 

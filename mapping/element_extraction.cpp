@@ -80,8 +80,8 @@ double DistanceToRangeEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, c
 // Fits an ordered polyline to the points of a chain of pieces: bins along the
 // chain's principal axis, the median lateral offset per bin, linear
 // interpolation over bins without evidence (recording the gap).
-RawElement FitLine(const std::vector<const Piece*>& chain, const BevGrid& grid,
-                   const ExtractionOptions& o) {
+RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observed,
+                   const BevGrid& grid, const ExtractionOptions& o) {
   std::vector<Eigen::Vector2d> pts;
   double csum = 0;
   size_t cn = 0;
@@ -142,18 +142,36 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const BevGrid& grid,
 
   // Ends: clipped by the range edge, or extrapolated to it when close, or
   // where the evidence stops.
+  auto unseen = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    const int r = static_cast<int>(g.x()), c = static_cast<int>(g.y());
+    if (r < 0 || c < 0 || r >= grid.rows || c >= grid.cols) return false;
+    return observed.at<uint8_t>(r, c) == 0;
+  };
   auto finish_end = [&](bool at_start) {
     const Eigen::Vector2d p = at_start ? e.line.front() : e.line.back();
     const Eigen::Vector2d d = at_start ? -all.u : all.u;
     const double to_edge = DistanceToRangeEdge(p, d, grid);
     if (to_edge <= 2.0 * grid.cell_m) return EndKind::kRangeEdge;
-    if (to_edge > o.extend_to_edge_m) return EndKind::kEvidence;
+    // Continue straight through ground no camera saw (no evidence either
+    // way), and over the last few metres to the range edge; stop where seen
+    // ground shows no line.
     std::vector<Eigen::Vector2d> ext;
     std::vector<double> gaps;
     const double base = at_start ? e.gap_m.front() : e.gap_m.back();
-    for (double s = step; s < to_edge; s += step) ext.push_back(p + s * d), gaps.push_back(base + s);
-    ext.push_back(p + to_edge * d);
-    gaps.push_back(base + to_edge);
+    bool reached = false;
+    for (double s = step;; s += step) {
+      if (s >= to_edge) {
+        ext.push_back(p + to_edge * d);
+        gaps.push_back(base + to_edge);
+        reached = true;
+        break;
+      }
+      const Eigen::Vector2d q = p + s * d;
+      if (!unseen(q) && to_edge > o.extend_to_edge_m) break;
+      ext.push_back(q);
+      gaps.push_back(base + s);
+    }
     if (at_start) {
       std::reverse(ext.begin(), ext.end());
       std::reverse(gaps.begin(), gaps.end());
@@ -163,7 +181,7 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const BevGrid& grid,
       e.line.insert(e.line.end(), ext.begin(), ext.end());
       e.gap_m.insert(e.gap_m.end(), gaps.begin(), gaps.end());
     }
-    return EndKind::kExtended;
+    return reached ? EndKind::kExtended : EndKind::kEvidence;
   };
   e.start = finish_end(true);
   e.end = finish_end(false);
@@ -272,8 +290,9 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
 }
 
 // Lane dividers: thin pieces joined along their direction (dashes).
-std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const BevGrid& grid,
-                                     const ExtractionOptions& o, double noise) {
+std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
+                                     const BevGrid& grid, const ExtractionOptions& o,
+                                     double noise) {
   std::vector<int> cand;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
     const Piece& p = pieces[i];
@@ -316,7 +335,7 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const Bev
     if (ch.empty()) continue;
     double evidence = 0;
     for (const Piece* p : ch) evidence += p->length;
-    RawElement e = FitLine(ch, grid, o);
+    RawElement e = FitLine(ch, observed, grid, o);
     const double len = PolylineLength(e.line, false);
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
@@ -502,7 +521,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
-  std::vector<RawElement> dividers = FindDividers(pieces, grid, o, noise);
+  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
 
   // Asphalt brightness: the background around the ego (its own lane).
   std::vector<double> near;

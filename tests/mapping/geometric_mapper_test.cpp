@@ -53,13 +53,6 @@ TEST(GeometricMapper, FindsDividersBoundariesAndCrossingOfARenderedRoad) {
   ASSERT_TRUE(mapper->Map(RenderSet(scene, {0, 0, 0}, true), &map, &rep));
   EXPECT_EQ(rep.cameras_used, 6);
   EXPECT_EQ(map.input_stamps_ns.size(), 6u);
-  for (const auto& e : map.elements) {
-    std::printf("cls %d score %.2f closed %d n %zu: (%.1f,%.1f b %.2f %.2f) .. (%.1f,%.1f b %.2f %.2f)\n",
-                static_cast<int>(e.Label()), e.score, e.closed, e.vertices.size(),
-                e.vertices.front().x, e.vertices.front().y, e.vertices.front().b_x,
-                e.vertices.front().b_y, e.vertices.back().x, e.vertices.back().y,
-                e.vertices.back().b_x, e.vertices.back().b_y);
-  }
   for (double y : {-3.5, 0.0, 3.5}) {
     double d;
     ASSERT_NE(Nearest(map, MapClass::kDivider, y, &d), nullptr) << y;
@@ -91,6 +84,87 @@ TEST(GeometricMapper, FindsDividersBoundariesAndCrossingOfARenderedRoad) {
       EXPECT_LE(std::abs(v.x), 30.0 + 1e-6);
       EXPECT_LE(std::abs(v.y), 15.0 + 1e-6);
     }
+  }
+}
+
+double MeanBehindB(const VectorMap& map) {
+  double s = 0;
+  int n = 0;
+  for (const auto& e : map.elements)
+    for (const auto& v : e.vertices)
+      if (v.x < -12.0) s += v.b_x + v.b_y, ++n;
+  return n ? s / n : 0.0;
+}
+
+TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, false, 0.0);
+  CameraSet all = RenderSet(scene, {0, 0, 0}, true);
+  CameraSet five = all;
+  five.cameras.erase(five.cameras.begin() + 3);  // CAM_BACK
+  auto mapper = CreateMapper(MapperOptions{});
+  VectorMap m_all, m_five;
+  MapReport r_all, r_five;
+  ASSERT_TRUE(mapper->Map(all, &m_all, &r_all));
+  mapper->Reset();
+  ASSERT_TRUE(mapper->Map(five, &m_five, &r_five));
+  EXPECT_EQ(r_five.cameras_used, 5);
+  EXPECT_EQ(m_five.input_stamps_ns.size(), 5u);
+  EXPECT_LT(r_five.observed_fraction, r_all.observed_fraction - 0.05);
+  // Still a map: the forward dividers are there.
+  int forward = 0;
+  for (const auto& e : m_five.elements)
+    if (e.Label() == MapClass::kDivider && e.vertices.back().x > 20.0) ++forward;
+  EXPECT_GE(forward, 2);
+  EXPECT_GT(MeanBehindB(m_five), 1.5 * MeanBehindB(m_all));
+}
+
+TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
+  CameraSet set = RenderSet(scene, {0, 0, 0}, true);
+  set.cameras[1].jpeg.resize(set.cameras[1].jpeg.size() / 2);      // truncated
+  set.cameras[2].jpeg.assign(5000, 0x42);                          // not a JPEG
+  auto mapper = CreateMapper(MapperOptions{});
+  VectorMap map;
+  MapReport rep;
+  ASSERT_TRUE(mapper->Map(set, &map, &rep));
+  EXPECT_EQ(rep.cameras_rejected, 2);
+  EXPECT_EQ(rep.cameras_used, 4);
+  ASSERT_EQ(rep.rejected_reasons.size(), 2u);
+  EXPECT_NE(rep.rejected_reasons[0].find("CAM_FRONT_RIGHT"), std::string::npos);
+  // Nothing usable at all: no map, no crash.
+  CameraSet bad = set;
+  for (auto& c : bad.cameras) c.jpeg.assign(10, 0);
+  EXPECT_FALSE(mapper->Map(bad, &map, &rep));
+  EXPECT_TRUE(map.elements.empty());
+  EXPECT_EQ(rep.cameras_rejected, 6);
+}
+
+TEST(GeometricMapper, StaticSceneSeenOverSeveralFramesLowersB) {
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
+  const CameraSet set = RenderSet(scene, {0, 0, 0}, false);
+  auto mean_divider_b = [](const VectorMap& m) {
+    double s = 0;
+    int n = 0;
+    for (const auto& e : m.elements)
+      if (e.Label() == MapClass::kDivider)
+        for (const auto& v : e.vertices) s += v.b_y, ++n;
+    return n ? s / n : 0.0;
+  };
+  for (bool streaming : {true, false}) {
+    MapperOptions o;
+    o.streaming.enabled = streaming;
+    auto mapper = CreateMapper(o);
+    VectorMap map;
+    MapReport rep;
+    ASSERT_TRUE(mapper->Map(set, &map, &rep));
+    const double first = mean_divider_b(map);
+    ASSERT_GT(first, 0);
+    for (int k = 0; k < 4; ++k) ASSERT_TRUE(mapper->Map(set, &map, &rep));
+    const double later = mean_divider_b(map);
+    if (streaming)
+      EXPECT_LT(later, 0.85 * first);
+    else
+      EXPECT_NEAR(later, first, 1e-9);
   }
 }
 

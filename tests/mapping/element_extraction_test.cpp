@@ -1,0 +1,156 @@
+#include "mapping/element_extraction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace mapunc::mapping {
+namespace {
+
+// A BEV patch drawn directly in grid cells: asphalt 60, sidewalks 150 beyond
+// |y| = 7 m, and whatever the test paints.
+struct Patch {
+  BevGrid grid = BevGrid::Make(60.0, 30.0, 0.15);
+  BevImage bev;
+  Patch() {
+    bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(60));
+    bev.observed = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(255));
+    bev.camera = cv::Mat(grid.rows, grid.cols, CV_8SC1, cv::Scalar(0));
+    bev.observed_fraction = 1.0;
+    FillRect({30.0, 15.0}, {-30.0, 7.0}, 150);
+    FillRect({30.0, -7.0}, {-30.0, -15.0}, 150);
+  }
+  cv::Point2f Px(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    return {static_cast<float>(g.y()), static_cast<float>(g.x())};  // (col, row)
+  }
+  void FillRect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int gray) {
+    cv::rectangle(bev.gray, Px(a), Px(b), cv::Scalar(gray), cv::FILLED);
+  }
+  // A painted line of width ~w between two ground points.
+  void Line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w, int gray) {
+    const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+    std::vector<cv::Point> poly;
+    const std::vector<Eigen::Vector2d> corners = {a + n * w / 2, b + n * w / 2, b - n * w / 2,
+                                                  a - n * w / 2};
+    for (const Eigen::Vector2d& p : corners) {
+      const cv::Point2f q = Px(p);
+      poly.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    }
+    cv::fillPoly(bev.gray, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(gray));
+  }
+};
+
+double MeanAbsY(const RawElement& e, double y) {
+  double s = 0;
+  for (const auto& p : e.line) s += std::abs(p.y() - y);
+  return s / e.line.size();
+}
+
+TEST(ElementExtraction, SolidAndDashedDividersBecomeOneLineEach) {
+  Patch p;
+  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);             // solid
+  for (double x = -30; x < 30; x += 6) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);  // dashed
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  int dividers = 0;
+  for (const auto& e : els) {
+    if (e.cls != MapClass::kDivider) continue;
+    ++dividers;
+    const double y = e.line.front().y() > 0 ? 1.75 : -1.75;
+    EXPECT_LT(MeanAbsY(e, y), 0.08);
+    EXPECT_GT(PolylineLength(e.line, false), 55.0);  // dashes joined over the whole range
+    EXPECT_LT(e.spread_m, 0.1);
+  }
+  EXPECT_EQ(dividers, 2);
+}
+
+TEST(ElementExtraction, BoundariesFollowTheKerbs) {
+  Patch p;
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  int left = 0, right = 0;
+  for (const auto& e : els) {
+    if (e.cls != MapClass::kBoundary) continue;
+    if (MeanAbsY(e, 7.0) < 0.25) ++left;
+    if (MeanAbsY(e, -7.0) < 0.25) ++right;
+    // The range edge ends them (as the ground truth is clipped).
+    EXPECT_EQ(e.start, EndKind::kRangeEdge);
+    EXPECT_EQ(e.end, EndKind::kRangeEdge);
+  }
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
+}
+
+TEST(ElementExtraction, ZebraStripesBecomeOneClosedPolygon) {
+  Patch p;
+  for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  int crossings = 0;
+  for (const auto& e : els) {
+    if (e.cls == MapClass::kDivider) ADD_FAILURE() << "stripe taken for a divider";
+    if (e.cls != MapClass::kPedCrossing) continue;
+    ++crossings;
+    EXPECT_TRUE(e.closed);
+    ASSERT_EQ(e.line.size(), 4u);
+    double minx = 1e9, maxx = -1e9, miny = 1e9, maxy = -1e9;
+    for (const auto& q : e.line) {
+      minx = std::min(minx, q.x()), maxx = std::max(maxx, q.x());
+      miny = std::min(miny, q.y()), maxy = std::max(maxy, q.y());
+    }
+    EXPECT_NEAR(minx, 9.0, 0.2);
+    EXPECT_NEAR(maxx, 12.0, 0.2);
+    EXPECT_NEAR(miny, -6.75, 0.2);
+    EXPECT_NEAR(maxy, 6.75, 0.2);
+  }
+  EXPECT_EQ(crossings, 1);
+}
+
+TEST(ElementExtraction, NothingOnPlainAsphalt) {
+  Patch p;
+  p.FillRect({30, 15}, {-30, -15}, 60);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  for (const auto& e : els) EXPECT_NE(e.cls, MapClass::kDivider);
+  for (const auto& e : els) EXPECT_NE(e.cls, MapClass::kPedCrossing);
+}
+
+TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
+  Patch p;
+  p.Line({-20, 1.75}, {26, 1.75}, 0.15, 220);  // stops 4 m before the front edge
+  ExtractionOptions o;
+  o.extend_to_edge_m = 6.0;
+  const auto els = ExtractElements(p.bev, p.grid, o);
+  const RawElement* div = nullptr;
+  for (const auto& e : els)
+    if (e.cls == MapClass::kDivider) div = &e;
+  ASSERT_NE(div, nullptr);
+  // Ordered from back to front (principal axis points forward).
+  EXPECT_LT(div->line.front().x(), div->line.back().x());
+  EXPECT_EQ(div->end, EndKind::kExtended);
+  EXPECT_NEAR(div->line.back().x(), 30.0, 1e-6);
+  EXPECT_GT(div->gap_m.back(), 3.0);
+  EXPECT_EQ(div->start, EndKind::kEvidence);  // 10 m from the back edge: not extended
+  EXPECT_NEAR(div->line.front().x(), -20.0, 0.3);
+}
+
+TEST(Resample, EvenlySpacedOrderedVertices) {
+  const std::vector<Eigen::Vector2d> l = {{0, 0}, {10, 0}, {10, 9}};
+  const auto v = ResampleEvenly(l, false, 20);
+  ASSERT_EQ(v.size(), 20u);
+  EXPECT_NEAR((v.front() - l.front()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((v.back() - l.back()).norm(), 0.0, 1e-12);
+  for (size_t i = 1; i < v.size(); ++i) {
+    // Spacing 1 m along the path (chords shorter only at the corner).
+    const double d = (v[i] - v[i - 1]).norm();
+    EXPECT_LE(d, 1.0 + 1e-9);
+    EXPECT_GT(d, 0.7);
+  }
+  const std::vector<Eigen::Vector2d> sq = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const auto c = ResampleEvenly(sq, true, 16);
+  ASSERT_EQ(c.size(), 16u);  // distinct points, perimeter / 16 apart
+  EXPECT_NEAR((c[1] - c[0]).norm(), 1.0, 1e-9);
+  EXPECT_NEAR((c[15] - c[0]).norm(), 1.0, 1e-9);
+  EXPECT_NEAR(PolylineLength(sq, true), 16.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -1,0 +1,139 @@
+#include "mapping/uncertainty_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "mapping/ground_renderer.hpp"
+#include "mapping/vectorization.hpp"
+
+namespace mapunc::mapping {
+namespace {
+
+struct Fixture {
+  MapperOptions opt;
+  BevGrid grid = BevGrid::Make(60.0, 30.0, 0.15);
+  GroundLookup lookup{NuScenesRig(), grid, opt.bev, opt.uncertainty};
+  BevImage bev;
+  Fixture() {
+    bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(60));
+    bev.observed = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
+    bev.camera = cv::Mat(grid.rows, grid.cols, CV_8SC1, cv::Scalar(-1));
+    for (int r = 0; r < grid.rows; ++r)
+      for (int c = 0; c < grid.cols; ++c) {
+        const auto& cell = lookup.Cell(r, c);
+        if (cell.best.camera < 0) continue;
+        bev.observed.at<uint8_t>(r, c) = 255;
+        bev.camera.at<int8_t>(r, c) = cell.best.camera;
+      }
+  }
+  void Paint(double x0, double x1, double y, int gray) {
+    const Eigen::Vector2d a = grid.ToGrid({x0, y + 0.075}), b = grid.ToGrid({x1, y - 0.075});
+    cv::rectangle(bev.gray, cv::Point(static_cast<int>(a.y()), static_cast<int>(a.x())),
+                  cv::Point(static_cast<int>(b.y()), static_cast<int>(b.x())), cv::Scalar(gray),
+                  cv::FILLED);
+  }
+  const RawElement* Divider(const std::vector<RawElement>& els) {
+    for (const auto& e : els)
+      if (e.cls == MapClass::kDivider && std::abs(e.line.front().y() - 1.75) < 0.3) return &e;
+    return nullptr;
+  }
+};
+
+double MeanB(const VectorElement& e, double x0, double x1) {
+  double s = 0;
+  int n = 0;
+  for (const auto& v : e.element.vertices)
+    if (v.x >= x0 && v.x <= x1) s += v.b_x + v.b_y, ++n;
+  return n ? s / n : -1.0;
+}
+
+TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
+  Fixture full, cut;
+  full.Paint(-28, 28, 1.75, 220);
+  cut.Paint(-28, 10, 1.75, 220);
+  cut.Paint(20, 28, 1.75, 220);  // 10 m without paint, still joined as one line
+  const auto ef = ExtractElements(full.bev, full.grid, full.opt.extraction);
+  const auto ec = ExtractElements(cut.bev, cut.grid, cut.opt.extraction);
+  const RawElement* rf = full.Divider(ef);
+  const RawElement* rc = cut.Divider(ec);
+  ASSERT_NE(rf, nullptr);
+  ASSERT_NE(rc, nullptr);
+  const VectorElement vf = Vectorize(*rf, 20, full.lookup, full.bev, full.opt.uncertainty);
+  const VectorElement vc = Vectorize(*rc, 20, cut.lookup, cut.bev, cut.opt.uncertainty);
+  const double in_gap_full = MeanB(vf, 12.0, 18.0), in_gap_cut = MeanB(vc, 12.0, 18.0);
+  ASSERT_GT(in_gap_full, 0);
+  ASSERT_GT(in_gap_cut, 0);
+  EXPECT_GT(in_gap_cut, 2.0 * in_gap_full);
+  // Away from the gap the evidence is the same, and so is b (within 30 %).
+  const double away_full = MeanB(vf, -20.0, -5.0), away_cut = MeanB(vc, -20.0, -5.0);
+  EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);
+}
+
+TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {
+  Fixture f;
+  f.Paint(-28, 28, 1.75, 220);
+  const auto els = ExtractElements(f.bev, f.grid, f.opt.extraction);
+  const RawElement* r = f.Divider(els);
+  ASSERT_NE(r, nullptr);
+  RawElement line = *r;
+  line.start = line.end = EndKind::kRangeEdge;  // isolate the geometric part
+  VertexContext near, far;
+  near.position = {9.0, 1.75};  // nearer than ~6.5 m ahead the front camera sees no ground
+  far.position = {24.0, 1.75};
+  const Eigen::Matrix2d cn = VertexCovariance(f.lookup, f.bev, line, near, f.opt.uncertainty);
+  const Eigen::Matrix2d cf = VertexCovariance(f.lookup, f.bev, line, far, f.opt.uncertainty);
+  // Along the viewing ray (x here) the ground error grows ~ d^2.
+  EXPECT_GT(cf(0, 0), 4.0 * cn(0, 0));
+  EXPECT_GT(cf(1, 1), cn(1, 1));
+}
+
+TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kPedCrossing;
+  e.closed = true;
+  e.spread_m = 0.05;
+  VertexContext v;
+  v.position = {12.0, 0.0};
+  e.snr = 16.0;
+  const Eigen::Matrix2d bright = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
+  e.snr = 2.0;  // a dark (night) image: contrast over noise is low
+  const Eigen::Matrix2d dark = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
+  EXPECT_GT(dark(0, 0), 1.5 * bright(0, 0));
+  f.bev.observed.setTo(0);
+  const Eigen::Matrix2d unseen = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
+  const Eigen::Vector2d b = ScaleFromCovariance(unseen, f.opt.uncertainty);
+  EXPECT_GE(b.x(), f.opt.uncertainty.unobserved_b_m);
+  EXPECT_GE(b.y(), f.opt.uncertainty.unobserved_b_m);
+}
+
+TEST(UncertaintyModel, CalibrationFactorScalesBAndClampsApply) {
+  UncertaintyOptions o;
+  Eigen::Matrix2d cov;
+  cov << 2 * 0.04, 0, 0, 2 * 0.25;  // b = 0.2, 0.5
+  Eigen::Vector2d b = ScaleFromCovariance(cov, o);
+  EXPECT_NEAR(b.x(), 0.2, 1e-12);
+  EXPECT_NEAR(b.y(), 0.5, 1e-12);
+  o.calibration_factor = 2.0;
+  b = ScaleFromCovariance(cov, o);
+  EXPECT_NEAR(b.x(), 0.4, 1e-12);
+  o.max_b_m = 0.6;
+  EXPECT_NEAR(ScaleFromCovariance(cov, o).y(), 0.6, 1e-12);
+}
+
+TEST(ClassProbabilities, SumToOneAndFavourTheDetectedClass) {
+  for (int c = 0; c < kNumMapClasses; ++c) {
+    for (double q : {0.0, 0.5, 1.0}) {
+      const auto p = ClassProbabilities(static_cast<MapClass>(c), q);
+      double s = 0;
+      for (double x : p) s += x;
+      EXPECT_NEAR(s, 1.0, 1e-12);
+      for (int k = 0; k < kNumMapClasses; ++k)
+        if (k != c) EXPECT_GT(p[c], p[k]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

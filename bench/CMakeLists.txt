@@ -11,3 +11,9 @@ if(TARGET mapunc_mapping)
   add_executable(bench_mapper bench_mapper.cpp)
   target_link_libraries(bench_mapper PRIVATE mapunc_mapping nlohmann_json::nlohmann_json)
 endif()
+
+# Drive generator: stage timings and generation time per keyframe (bench_synth --help).
+if(TARGET mapunc_synth)
+  add_executable(bench_synth bench_synth.cpp)
+  target_link_libraries(bench_synth PRIVATE mapunc_synth mapunc_common)
+endif()

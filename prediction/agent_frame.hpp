@@ -47,8 +47,10 @@ class AgentFrame {
     return {pose_.x + c_ * a.x() - s_ * a.y(), pose_.y + s_ * a.x() + c_ * a.y()};
   }
   /// A global-frame covariance expressed in the agent frame.
-  Cov2 CovToAgent(const Cov2& global) const { return global.Rotated(-pose_.yaw); }
-  Cov2 CovToGlobal(const Cov2& agent) const { return agent.Rotated(pose_.yaw); }
+  Cov2 CovToAgent(const Cov2& global) const { return global.RotatedCS(c_, -s_); }
+  Cov2 CovToGlobal(const Cov2& agent) const { return agent.RotatedCS(c_, s_); }
+  double cos_yaw() const { return c_; }
+  double sin_yaw() const { return s_; }
   const Pose2& pose() const { return pose_; }
 
  private:

@@ -8,12 +8,13 @@ namespace {
 
 constexpr int kMaxLanePaths = 10;
 constexpr int kMaxLaneDepth = 5;
-constexpr int kMaxStations = 200;
+constexpr int kMaxStations = 40;  // per path: the goal spacing grows with the reach beyond this
 
 double HorizonS(const PredictorOptions& o) { return o.future_steps * o.step_s; }
 
 double Spacing(const Reach& r, const PredictorOptions& o) {
-  return std::max(o.goal_spacing_m, r.s_hi / kMaxStations);
+  // At most 2 m, so a boundary crossed by a step is always found near one of its ends.
+  return std::min(std::max(o.goal_spacing_m, r.s_hi / kMaxStations), 2.0);
 }
 
 struct LaneStart {
@@ -162,6 +163,7 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
     }
     for (Node& leaf : leaves) {
       CandidatePath path;
+      path.st.reserve(static_cast<size_t>(reach.s_hi / spacing) + 2);
       path.kind = PathKind::kLane;
       const double var0 = frame.CovToAgent(leaf.pts[0].cov)
                               .Along(-std::sin(ls.heading_diff), std::cos(ls.heading_diff));
@@ -235,9 +237,13 @@ void AddKinematicPaths(const MotionState& m, const Reach& reach, const Predictor
   const double v = std::max(m.speed_mps, 1.0);
   for (double dw : {-0.2, -0.1, 0.0, 0.1, 0.2}) {
     CandidatePath path;
+    path.st.reserve(static_cast<size_t>(reach.s_hi / spacing) + 2);
     path.kind = PathKind::kKinematic;
     path.base_score = std::log(o.kinematic_prior) - std::abs(dw) / o.yaw_rate_scale_rps;
     const double kappa = (m.yaw_rate_rps + dw) / v;
+    // Walk the arc by rotating the heading a fixed angle per station.
+    const double cd = std::cos(kappa * spacing), sd = std::sin(kappa * spacing);
+    double hc = 1.0, hs = 0.0;  // cos, sin of the heading at station j
     for (int j = 0;; ++j) {
       const double s = j * spacing;
       if (s > reach.s_hi + 1e-9) break;
@@ -245,10 +251,12 @@ void AddKinematicPaths(const MotionState& m, const Reach& reach, const Predictor
       st.s = s;
       st.heading = kappa * s;
       st.p = std::abs(kappa) < 1e-6 ? Eigen::Vector2d(s, 0.0)
-                                    : Eigen::Vector2d(std::sin(kappa * s) / kappa,
-                                                      (1.0 - std::cos(kappa * s)) / kappa);
+                                    : Eigen::Vector2d(hs / kappa, (1.0 - hc) / kappa);
       st.kappa_max = std::abs(kappa);
       path.st.push_back(st);
+      const double nc = hc * cd - hs * sd;
+      hs = hs * cd + hc * sd;
+      hc = nc;
     }
     out->push_back(std::move(path));
   }
@@ -259,6 +267,7 @@ void AddWalkPaths(const MotionState& m, const Reach& reach, const PredictorOptio
   const double spacing = std::max(0.25, reach.s_hi / kMaxStations);
   for (double dh : {0.0, -0.3, 0.3, -0.7, 0.7, -1.4, 1.4, kPi}) {
     CandidatePath path;
+    path.st.reserve(static_cast<size_t>(reach.s_hi / spacing) + 2);
     path.kind = PathKind::kWalk;
     path.base_score = std::log(o.kinematic_prior) - std::abs(dh) / 0.5;
     for (int j = 0;; ++j) {
@@ -279,47 +288,72 @@ void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOp
   if (map.segments().empty() || path->st.empty()) return;
   const auto& segs = map.segments();
   bool inside = true;  // the agent starts on the road
+  double p_min = 1.0;
   double log_min = 0.0;
-  const double log_floor = std::log(o.road_probability_floor);
+  const double p_floor = o.road_probability_floor;
   Eigen::Vector2d prev = frame.ToGlobal(path->st[0].p);
+  const MapContext::Cell* prev_cell = map.CellAt(prev);
   path->st[0].log_road = 0.0;
+  auto distance2 = [&](int i, const Eigen::Vector2d& g, double* w) {
+    const BoundarySegment& sg = segs[i];
+    const Eigen::Vector2d ag = g - sg.a;
+    const double along = std::clamp(ag.dot(sg.unit), 0.0, sg.length);
+    *w = sg.length > 0.0 ? along / sg.length : 0.0;
+    return (ag - along * sg.unit).squaredNorm();
+  };
   for (size_t k = 1; k < path->st.size(); ++k) {
     const Eigen::Vector2d g = frame.ToGlobal(path->st[k].p);
-    const std::vector<int>& near = map.SegmentsNear(g);
-    double best = 1e18;
-    int best_i = -1;
-    double best_w = 0.0;
-    for (int i : near) {
+    const MapContext::Cell* cell = map.CellAt(g);
+    // Crossings: a segment crossed by this step passes within half a step of
+    // one of its ends, so it is in the close list of one of the two cells.
+    auto test_crossing = [&](int i) {
       const BoundarySegment& sg = segs[i];
-      if (SegmentsCross(prev, g, sg.a, sg.b)) inside = !inside;
-      const Eigen::Vector2d d = sg.b - sg.a;
-      const double l2 = d.squaredNorm();
-      const double w = l2 > 0.0 ? std::clamp((g - sg.a).dot(d) / l2, 0.0, 1.0) : 0.0;
-      const double dist = (sg.a + w * d - g).norm();
-      if (dist < best) {
-        best = dist;
-        best_i = i;
-        best_w = w;
+      const Eigen::Vector2d ag = g - sg.a, ap = prev - sg.a;
+      const double side_g = sg.unit.x() * ag.y() - sg.unit.y() * ag.x();
+      const double side_p = sg.unit.x() * ap.y() - sg.unit.y() * ap.x();
+      if ((side_g > 0.0) != (side_p > 0.0) && SegmentsCross(prev, g, sg.a, sg.b)) inside = !inside;
+    };
+    if (cell)
+      for (int i : cell->close) test_crossing(i);
+    if (prev_cell && prev_cell != cell)
+      for (int i : prev_cell->close)
+        if (!cell || std::find(cell->close.begin(), cell->close.end(), i) == cell->close.end())
+          test_crossing(i);
+    // The nearest boundary: exact among the close ones, else the cell's nearest.
+    double best2 = 1e18, best_w = 0.0, w = 0.0;
+    int best_i = -1;
+    if (cell) {
+      for (int i : cell->close) {
+        const double d2 = distance2(i, g, &w);
+        if (d2 < best2) best2 = d2, best_w = w, best_i = i;
+      }
+      if (best_i < 0 && cell->nearest >= 0) {
+        best2 = distance2(cell->nearest, g, &best_w);
+        best_i = cell->nearest;
       }
     }
+    double p_in = 1.0;
     if (best_i >= 0) {
       // P(the true boundary lies beyond this point), integrating its Laplace
       // spread along the boundary normal.
       const BoundarySegment& sg = segs[best_i];
-      Eigen::Vector2d n = sg.b - sg.a;
-      n = n.squaredNorm() > 0.0 ? Eigen::Vector2d(-n.y(), n.x()).normalized()
-                                : Eigen::Vector2d(1.0, 0.0);
-      const double var =
-          sg.ca.Scaled(1.0 - best_w).Along(n.x(), n.y()) + sg.cb.Scaled(best_w).Along(n.x(), n.y());
+      const double var = (1.0 - best_w) * sg.var_n_a + best_w * sg.var_n_b;
       const double b = LaplaceScaleOfSigma(std::sqrt(std::max(0.0, var))) + o.boundary_floor_b_m;
-      const double f = LaplaceCdf(inside ? best : -best, b);
-      const double p_in = 1.0 - sg.confidence * (1.0 - f);
-      log_min = std::min(log_min, std::max(log_floor, std::log(std::max(p_in, 1e-300))));
+      const double dist = std::sqrt(best2);
+      if (!inside || dist < 30.0 * b) {
+        const double f = LaplaceCdf(inside ? dist : -dist, b);
+        p_in = 1.0 - sg.confidence * (1.0 - f);
+      }
     } else if (!inside) {
-      log_min = log_floor;  // crossed and left every boundary behind: off the road
+      p_in = 0.0;  // crossed and left every boundary behind: off the road
+    }
+    if (p_in < p_min) {
+      p_min = std::max(p_in, p_floor);
+      log_min = std::log(p_min);
     }
     path->st[k].log_road = log_min;
     prev = g;
+    prev_cell = cell;
   }
 }
 

@@ -100,6 +100,7 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
   const double log_feasible =
       std::log(std::max(kFeasibleRoadProbability, o.road_probability_floor));
   std::vector<Goal> goals;
+  goals.reserve(paths.size() * 64);
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     const CandidatePath& p = paths[pi];
     for (size_t k = 0; k < p.st.size(); ++k) {
@@ -132,27 +133,21 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
   // never crossed just to make a mode look diverse).
   const double r2 = std::pow(pedestrian ? 0.5 * o.nms_radius_m : o.nms_radius_m, 2);
   std::vector<int> chosen;
-  std::vector<char> used(goals.size(), 0);
+  std::vector<char> used(goals.size(), 0), suppressed(goals.size(), 0);
+  for (size_t i = 0; i < goals.size(); ++i) suppressed[i] = goals[i].off_road;
   for (int pass = 0; pass < 2 && static_cast<int>(chosen.size()) < o.num_modes; ++pass) {
     while (static_cast<int>(chosen.size()) < o.num_modes) {
       int best = -1;
       for (size_t i = 0; i < goals.size(); ++i) {
-        if (used[i]) continue;
-        if (pass == 0) {
-          if (goals[i].off_road) continue;
-          bool far = true;
-          for (int c : chosen)
-            if ((goals[i].end - goals[c].end).squaredNorm() < r2) {
-              far = false;
-              break;
-            }
-          if (!far) continue;
-        }
+        if (used[i] || (pass == 0 && suppressed[i])) continue;
         if (best < 0 || goals[i].score > goals[best].score) best = static_cast<int>(i);
       }
       if (best < 0) break;
       used[best] = 1;
       chosen.push_back(best);
+      if (pass == 0)
+        for (size_t i = 0; i < goals.size(); ++i)
+          if ((goals[i].end - goals[best].end).squaredNorm() < r2) suppressed[i] = 1;
     }
   }
   while (static_cast<int>(chosen.size()) < o.num_modes) chosen.push_back(chosen.back());
@@ -177,15 +172,22 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
     TrajectoryMode mode;
     mode.probability = w[i] / sum;
     mode.steps.reserve(o.future_steps);
+    Eigen::Vector2d last = frame.ToGlobal(Eigen::Vector2d::Zero());
+    double dir_c = frame.cos_yaw(), dir_s = frame.sin_yaw();
     for (int k = 1; k <= o.future_steps; ++k) {
       const double t = k * o.step_s;
       const Station st = SampleAt(p, std::clamp(prof.At(t), 0.0, s_goal));
       const Eigen::Vector2d pg = frame.ToGlobal(st.p);
+      // The direction of motion (kept while standing still) orients the scale.
+      const Eigen::Vector2d d = pg - last;
+      const double dn = d.norm();
+      if (dn > 1e-3) dir_c = d.x() / dn, dir_s = d.y() / dn;
+      last = pg;
       // Per-step scale in the path's own axes, then into the global axes.
       const double b_long = o.output_b0_m + o.output_b_growth_mps * t;
       const double b_lat = o.output_b0_m + 0.5 * o.output_b_growth_mps * t +
                            LaplaceScaleOfSigma(std::sqrt(std::max(0.0, st.map_var_lat)));
-      const Cov2 cg = Cov2::FromLaplaceScales(b_long, b_lat).Rotated(m.pose.yaw + st.heading);
+      const Cov2 cg = Cov2::FromLaplaceScales(b_long, b_lat).RotatedCS(dir_c, dir_s);
       TrajectoryStep step;
       step.x = pg.x();
       step.y = pg.y();

@@ -6,7 +6,6 @@
 namespace mapunc::prediction {
 namespace {
 
-constexpr double kRasterReachM = 3.0;  // a cell lists the segments within this distance
 constexpr int kMaxRasterCells = 400 * 400;
 
 bool FiniteVertex(const MapVertex& v) {
@@ -23,6 +22,15 @@ double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 }
 
 }  // namespace
+
+void PrepareSegment(BoundarySegment* s) {
+  const Eigen::Vector2d d = s->b - s->a;
+  s->length = d.norm();
+  s->unit = s->length > 0.0 ? Eigen::Vector2d(d / s->length) : Eigen::Vector2d(1.0, 0.0);
+  const double nx = -s->unit.y(), ny = s->unit.x();
+  s->var_n_a = s->ca.Along(nx, ny);
+  s->var_n_b = s->cb.Along(nx, ny);
+}
 
 Lane MakeLane(std::vector<UncertainPoint> pts, uint32_t id, double confidence, bool derived) {
   Lane l;
@@ -79,9 +87,16 @@ MapContext MapContext::Build(const VectorMap& map, const PredictorOptions& optio
         centerlines.push_back(std::move(line));
         break;
       case MapClass::kBoundary:
-        for (size_t k = 0; k + 1 < line.pts.size(); ++k)
-          ctx.segments_.push_back(
-              {line.pts[k].p, line.pts[k + 1].p, line.pts[k].cov, line.pts[k + 1].cov, conf});
+        for (size_t k = 0; k + 1 < line.pts.size(); ++k) {
+          BoundarySegment sg;
+          sg.a = line.pts[k].p;
+          sg.b = line.pts[k + 1].p;
+          sg.ca = line.pts[k].cov;
+          sg.cb = line.pts[k + 1].cov;
+          sg.confidence = conf;
+          PrepareSegment(&sg);
+          ctx.segments_.push_back(sg);
+        }
         markings.push_back(std::move(line));
         break;
       case MapClass::kDivider:
@@ -126,20 +141,22 @@ void MapContext::BuildRaster() {
     lo = lo.cwiseMin(sg.a).cwiseMin(sg.b);
     hi = hi.cwiseMax(sg.a).cwiseMax(sg.b);
   }
-  lo.array() -= kRasterReachM + 1.0;
-  hi.array() += kRasterReachM + 1.0;
+  lo.array() -= kNearReachM + 1.0;
+  hi.array() += kNearReachM + 1.0;
   cell_m_ = 1.0;
   while (((hi.x() - lo.x()) / cell_m_) * ((hi.y() - lo.y()) / cell_m_) > kMaxRasterCells)
     cell_m_ *= 2.0;
   origin_ = lo;
   nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m_));
   ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m_));
-  cells_.assign(static_cast<size_t>(nx_) * ny_, {});
-  const double reach = kRasterReachM + cell_m_ * 0.7072;  // cell half-diagonal
+  cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
+  std::vector<double> nearest_d(cells_.size(), 1e18);
+  const double half_diag = cell_m_ * 0.7072;
+  const double near_reach = kNearReachM + half_diag, close_reach = kCloseReachM + half_diag;
   for (size_t i = 0; i < segments_.size(); ++i) {
     const auto& sg = segments_[i];
-    const Eigen::Vector2d slo = sg.a.cwiseMin(sg.b).array() - reach;
-    const Eigen::Vector2d shi = sg.a.cwiseMax(sg.b).array() + reach;
+    const Eigen::Vector2d slo = sg.a.cwiseMin(sg.b).array() - near_reach;
+    const Eigen::Vector2d shi = sg.a.cwiseMax(sg.b).array() + near_reach;
     const int x0 = std::max(0, int((slo.x() - origin_.x()) / cell_m_));
     const int x1 = std::min(nx_ - 1, int((shi.x() - origin_.x()) / cell_m_));
     const int y0 = std::max(0, int((slo.y() - origin_.y()) / cell_m_));
@@ -147,17 +164,22 @@ void MapContext::BuildRaster() {
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix) {
         const Eigen::Vector2d centre = origin_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
-        if (PointSegmentDistance(centre, sg.a, sg.b) <= reach)
-          cells_[size_t(iy) * nx_ + ix].push_back(static_cast<int>(i));
+        const double d = PointSegmentDistance(centre, sg.a, sg.b);
+        const size_t c = size_t(iy) * nx_ + ix;
+        if (d <= close_reach) cells_[c].close.push_back(static_cast<int>(i));
+        if (d <= near_reach && d < nearest_d[c]) {
+          nearest_d[c] = d;
+          cells_[c].nearest = static_cast<int>(i);
+        }
       }
   }
 }
 
-const std::vector<int>& MapContext::SegmentsNear(const Eigen::Vector2d& p) const {
-  if (cells_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return empty_;
+const MapContext::Cell* MapContext::CellAt(const Eigen::Vector2d& p) const {
+  if (cells_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return nullptr;
   const double fx = (p.x() - origin_.x()) / cell_m_, fy = (p.y() - origin_.y()) / cell_m_;
-  if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return empty_;
-  return cells_[size_t(int(fy)) * nx_ + int(fx)];
+  if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return nullptr;
+  return &cells_[size_t(int(fy)) * nx_ + int(fx)];
 }
 
 }  // namespace mapunc::prediction

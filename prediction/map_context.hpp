@@ -3,7 +3,8 @@
 // covariance rotated by the map's ego yaw; lanes (centerlines, derived from
 // neighbouring dividers/boundaries when the map has none) linked into a graph;
 // road boundaries indexed on a raster so a point finds the few boundary
-// segments near it in O(1).
+// segments near it in O(1): per cell the nearest segment and the few that pass
+// close (for crossing tests).
 //
 // With use_map_uncertainty = false every covariance is zero from here on and
 // nothing else changes (the paper's "without uncertainty" ablation).
@@ -40,7 +41,14 @@ struct BoundarySegment {
   Eigen::Vector2d a, b;
   Cov2 ca, cb;
   double confidence = 1.0;  // probability that this really is a road boundary
+  // Precomputed once per map for the per-station queries.
+  Eigen::Vector2d unit = Eigen::Vector2d(1.0, 0.0);  // (b - a) / |b - a|
+  double length = 0.0;
+  double var_n_a = 0.0, var_n_b = 0.0;  // variance along the normal at a and b (m^2)
 };
+
+/// Fills the precomputed fields of a segment from a, b, ca, cb.
+void PrepareSegment(BoundarySegment* s);
 
 struct MapContextCounters {
   int elements = 0;
@@ -60,8 +68,14 @@ class MapContext {
   const std::vector<Lane>& lanes() const { return lanes_; }
   const std::vector<BoundarySegment>& segments() const { return segments_; }
   const MapContextCounters& counters() const { return counters_; }
-  /// Boundary segments within the raster's reach (>= 3 m) of global point p.
-  const std::vector<int>& SegmentsNear(const Eigen::Vector2d& p) const;
+  /// The raster cell holding global point p (null outside the raster).
+  struct Cell {
+    int nearest = -1;        // the segment nearest to the cell centre, if within kNearReachM
+    std::vector<int> close;  // every segment within kCloseReachM of the cell
+  };
+  static constexpr double kNearReachM = 3.5;
+  static constexpr double kCloseReachM = 1.0;
+  const Cell* CellAt(const Eigen::Vector2d& p) const;
 
  private:
   void BuildRaster();
@@ -76,8 +90,7 @@ class MapContext {
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   double cell_m_ = 1.0;
   int nx_ = 0, ny_ = 0;
-  std::vector<std::vector<int>> cells_;
-  std::vector<int> empty_;
+  std::vector<Cell> cells_;
 };
 
 /// Builds the lane polyline (arc length, bounding box) from points.

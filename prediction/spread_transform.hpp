@@ -26,8 +26,9 @@ struct Cov2 {
     return {2.0 * b_x * b_x, 0.0, 2.0 * b_y * b_y};
   }
   /// R Sigma R^T for the rotation by angle `theta` (counter-clockwise).
-  Cov2 Rotated(double theta) const {
-    const double c = std::cos(theta), s = std::sin(theta);
+  Cov2 Rotated(double theta) const { return RotatedCS(std::cos(theta), std::sin(theta)); }
+  /// The same with the rotation given by c = cos(theta), s = sin(theta).
+  Cov2 RotatedCS(double c, double s) const {
     // R = [c -s; s c]
     const double a = c * xx - s * xy, b = c * xy - s * yy;  // first row of R Sigma
     const double d = s * xx + c * xy, e = s * xy + c * yy;  // second row of R Sigma

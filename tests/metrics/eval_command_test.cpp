@@ -139,5 +139,42 @@ TEST_F(EvalCommand, VizWritesOneFigurePerRequestedFrame) {
   EXPECT_EQ(pngs, 2);
 }
 
+TEST_F(EvalCommand, PredictionsNeedFullHistoryAndFuture) {
+  // The fixture scene lasts 2 s: no window of 2 s history + 3 s future fits, so every
+  // prediction is counted as not eligible and nothing is scored.
+  const auto drive = drive::NuScenesDrive::Load(root_, "v1.0-fixture");
+  const auto& scene = drive.scenes().at(0);
+  const std::string path = (dir_ / "pred.db3").string();
+  {
+    BagWriter bag(path);
+    dds::AddRegisteredTopic(bag, dds::kPredictionsTopic);
+    drive::TrackResampler resampler(scene);
+    const int64_t t0 = resampler.TickStamps().at(10);
+    PredictionSet set;
+    set.stamp_ns = t0;
+    set.tracks_stamp_ns = t0;
+    for (uint32_t id : {1u, 0xFFFFFFFFu}) {
+      AgentPrediction a;
+      a.agent_id = id;
+      a.cls = AgentClass::kVehicle;
+      TrajectoryMode m;
+      m.probability = 1.0;
+      for (int k = 1; k <= 30; ++k) m.steps.push_back({1.0 * k, 0.0, 0.1, 0.1});
+      a.modes.push_back(m);
+      set.agents.push_back(a);
+    }
+    const dds::Status st = dds::WritePredictions(bag, set, true, t0);
+    ASSERT_TRUE(st.ok()) << st.error();
+  }
+  const nlohmann::json j = Run("eval prediction --drive " + root_ + " --predictions " + path);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_EQ(j["messages"].get<int>(), 1);
+  EXPECT_EQ(j["agents_not_eligible"].get<int>(), 2);
+  EXPECT_EQ(j["count"].get<int>(), 0);
+  EXPECT_EQ(j["ego"]["count"].get<int>(), 0);
+  EXPECT_TRUE(j["minADE"].is_null());
+  EXPECT_TRUE(j.contains("by_class"));
+}
+
 }  // namespace
 }  // namespace mapunc

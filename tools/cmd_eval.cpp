@@ -60,7 +60,7 @@ int EvalMap(const Args& args) {
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
   metrics::MapEvaluator evaluator;
-  int64_t frames = 0, outside = 0, invalid_flag = 0;
+  int64_t frames = 0, outside = 0, invalid_flag = 0, gt_failed = 0;
   std::map<std::string, int64_t> frames_by_condition;
   for (const auto& [map, valid] : recorded) {
     const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, map.stamp_ns);
@@ -75,8 +75,18 @@ int EvalMap(const Args& args) {
     // Dense ground truth so resampling for AP and vertex correspondence follow the true
     // geometry rather than a 20-vertex approximation of it.
     gt_options.num_vertices = 100;
-    const auto gt =
-        drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
+    std::vector<MapElement> gt;
+    try {
+      gt = drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
+    } catch (const std::exception& e) {
+      // A ground truth that cannot be built is the drive's fault, not the map's: report it,
+      // count it and leave the frame out rather than score the map against nothing.
+      if (gt_failed++ == 0)
+        LOG_WARN("eval", "ground truth at map " << map.stamp_ns << " (ego " << map.ego_pose.x
+                                                << ", " << map.ego_pose.y
+                                                << ") failed: " << e.what());
+      continue;
+    }
     evaluator.AddFrame(map, gt, scene->condition);
     ++frames;
     ++frames_by_condition[scene->condition];
@@ -90,16 +100,18 @@ int EvalMap(const Args& args) {
                                      << " were rejected (skipped), first: " << counts.first_error);
   if (outside > 0)
     LOG_WARN("eval", outside << " maps fall outside every scene of the drive (skipped)");
+  if (gt_failed > 0)
+    LOG_WARN("eval", gt_failed << " maps skipped: their ground truth could not be extracted");
   if (frames == 0) throw std::runtime_error("no map of " + maps_path + " could be scored");
 
   const metrics::MapEvalReport report = evaluator.Report();
   std::printf("%s", metrics::FormatTable(report).c_str());
   std::printf(
       "\n%lld maps scored (%lld flagged invalid), %lld undecodable, %lld rejected, %lld outside "
-      "the drive\n",
+      "the drive, %lld without ground truth\n",
       static_cast<long long>(frames), static_cast<long long>(invalid_flag),
       static_cast<long long>(undecodable), static_cast<long long>(counts.rejected),
-      static_cast<long long>(outside));
+      static_cast<long long>(outside), static_cast<long long>(gt_failed));
   if (args.Has("json")) {
     nlohmann::json j = metrics::ToJson(report);
     j["maps_scored"] = frames;
@@ -107,6 +119,7 @@ int EvalMap(const Args& args) {
     j["maps_undecodable"] = undecodable;
     j["maps_rejected"] = counts.rejected;
     j["maps_outside_drive"] = outside;
+    j["maps_ground_truth_failed"] = gt_failed;
     j["frames_by_condition"] = frames_by_condition;
     j["drive"] = dataroot;
     j["maps_file"] = maps_path;

@@ -1,6 +1,7 @@
 #include "bridge/dds_sink.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include "bridge/replay_summary.hpp"
 #include "common/log.hpp"
@@ -51,12 +52,17 @@ DdsSink::~DdsSink() = default;
 bool DdsSink::WaitForSubscribers(double seconds) {
   if (seconds <= 0) return true;
   const int64_t deadline = MonoNowNs() + static_cast<int64_t>(seconds * 1e9);
-  for (auto& w : image_writers_) {
-    for (;;) {
-      if (w->Matched() > 0) break;
-      const int64_t left = deadline - MonoNowNs();
-      if (left <= 0 || dds::ShutdownRequested()) return false;
-      (void)w->WaitForMatch(1, std::chrono::milliseconds(std::min<int64_t>(left / 1000000 + 1, 100)));
+  // Every camera, ego state and tracks have a reader; in lockstep the answer has a writer.
+  std::vector<std::function<size_t()>> matched;
+  for (auto& w : image_writers_) matched.push_back([&w] { return w->Matched(); });
+  matched.push_back([this] { return ego_writer_->Matched(); });
+  matched.push_back([this] { return tracks_writer_->Matched(); });
+  if (prediction_reader_) matched.push_back([this] { return prediction_reader_->Matched(); });
+  if (map_reader_) matched.push_back([this] { return map_reader_->Matched(); });
+  for (const auto& m : matched) {
+    while (m() == 0) {
+      if (MonoNowNs() >= deadline || dds::ShutdownRequested()) return false;
+      (void)dds::SleepUnlessShutdown(std::chrono::milliseconds(10));
     }
   }
   return true;

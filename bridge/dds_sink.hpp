@@ -21,8 +21,9 @@ class DdsSink : public ReplaySink {
   explicit DdsSink(const BridgeOptions& options);
   ~DdsSink() override;
 
-  /// Waits up to `seconds` for at least one matched reader on every camera
-  /// topic (0: no wait). Returns whether they matched.
+  /// Waits up to `seconds` (0: no wait) until every camera topic, ego state
+  /// and tracks have a matched reader (and, in lockstep, the answer topic a
+  /// writer). Returns whether they all matched.
   bool WaitForSubscribers(double seconds);
 
   bool PublishRig(const std::vector<CameraCalibration>& rig, int64_t stamp_ns) override;

@@ -1,0 +1,180 @@
+// mapunc-bridge as a process, replaying the fixture drive at --rate 0 to a
+// subscriber process over DDS (loopback, configs/dds/localhost.xml):
+//   * in lockstep with the subscriber answering every tracks message, every
+//     message arrives and matches the tables;
+//   * a broken image is reported, counted in --summary-json and skipped.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "drive/nuscenes_drive.hpp"
+#include "drive/track_resampler.hpp"
+#include "tests/dds/subprocess.hpp"
+#include "tests/drive/nuscenes_fixture.hpp"
+
+namespace mapunc::bridge {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using mapunc::dds::testing::Subprocess;
+
+std::string FreshDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("mapunc-bridge-loop-" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+// The repo's bridge config with some keys changed.
+std::string WriteConfig(const std::string& dir, const std::map<std::string, std::string>& changes) {
+  std::ifstream in(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  for (const auto& [from, to] : changes) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const std::string path = dir + "/bridge.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return Json::parse(in);
+}
+
+const std::string kBin = MAPUNC_BIN_DIR;
+
+TEST(BridgeLoopback, LockstepReplayDeliversEveryMessageAsTabled) {
+  const std::string dir = FreshDir("lockstep");
+  const std::string root = dir + "/drive";
+  testing::WriteNuScenesFixture(root);
+  const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
+                                            {"timeout_s: 2.0", "timeout_s: 10.0"},
+                                            {"map_source: none ", "map_source: ground_truth "},
+                                            {"progress: auto ", "progress: log "}});
+  const std::string got = dir + "/received.json", summary = dir + "/summary.json";
+  Subprocess sub(kBin + "/bridge_loopback_subscriber",
+                 {"--domain-id", "23", "--out", got, "--idle-s", "3", "--max-s", "120"});
+  ASSERT_TRUE(sub.started());
+  ASSERT_TRUE(sub.WaitForLine("ready", std::chrono::seconds(20)));
+  Subprocess bridge(kBin + "/mapunc-bridge",
+                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate", "0",
+                     "--lockstep", "--summary-json", summary, "--domain-id", "23"});
+  ASSERT_TRUE(bridge.started());
+  ASSERT_EQ(bridge.Wait(std::chrono::seconds(120)), 0);
+  ASSERT_EQ(sub.Wait(std::chrono::seconds(60)), 0);
+
+  const auto drive = drive::NuScenesDrive::Load(root, "v1.0-fixture");
+  const drive::SceneInfo& s = drive.scenes()[0];
+  const drive::TrackResampler r(s);
+  const Json sum = ReadJson(summary);
+  const Json rx = ReadJson(got);
+  EXPECT_EQ(sum["skipped"].get<int>(), 0);
+  EXPECT_EQ(sum["lockstep"]["timeouts"].get<int>(), 0);
+  EXPECT_EQ(sum["lockstep"]["answers"].get<size_t>(), r.TickStamps().size());
+
+  // Images: every frame of every camera, with the recorded stamp, bytes and size.
+  for (int c = 0; c < 6; ++c) {
+    const std::string ch = kCameraChannels[c];
+    std::map<int64_t, const drive::CameraFrame*> want;
+    for (int i : s.FramesOfCamera(c)) want[s.camera_frames[i].stamp_ns()] = &s.camera_frames[i];
+    ASSERT_TRUE(rx["images"].contains(ch)) << ch;
+    const Json& list = rx["images"][ch];
+    EXPECT_EQ(list.size(), want.size()) << ch;
+    EXPECT_EQ(sum["messages"]["mapunc/camera/" + ch + "/image"].get<size_t>(), want.size());
+    std::set<int64_t> seen;
+    for (const Json& m : list) {
+      const int64_t t = m["stamp_ns"].get<int64_t>();
+      ASSERT_TRUE(want.count(t)) << ch << " unexpected stamp " << t;
+      seen.insert(t);
+      const drive::CameraFrame& f = *want[t];
+      EXPECT_EQ(m["bytes"].get<size_t>(), fs::file_size(f.image_path));
+      EXPECT_EQ(m["head"].get<int>(), 0xFFD8);
+      EXPECT_EQ(m["tail"].get<int>(), 0xFFD9);
+      EXPECT_EQ(m["encoding"].get<std::string>(), "jpeg");
+      EXPECT_EQ(m["width"].get<int>(), f.width);
+      EXPECT_EQ(m["height"].get<int>(), f.height);
+      EXPECT_EQ(m["frame_id"].get<std::string>(), "camera:" + ch);
+    }
+    EXPECT_EQ(seen.size(), want.size());
+  }
+  // Rig: six cameras with the tables' intrinsics.
+  ASSERT_EQ(rx["rig"].size(), 6u);
+  for (const Json& c : rx["rig"]) {
+    int idx = -1;
+    for (int i = 0; i < 6; ++i)
+      if (c["channel"] == kCameraChannels[i]) idx = i;
+    ASSERT_GE(idx, 0);
+    EXPECT_NEAR(c["fx"].get<double>(), s.rig[idx].fx, 1e-9);
+  }
+  // Ego state and tracks: one per tick, as the resampler gives them from the tables.
+  ASSERT_EQ(rx["ego"].size(), r.TickStamps().size());
+  for (size_t i = 0; i < rx["ego"].size(); ++i) {
+    const Json& e = rx["ego"][i];
+    EXPECT_EQ(e["stamp_ns"].get<int64_t>(), r.TickStamps()[i]);
+    const EgoState want = r.EgoAt(r.TickStamps()[i]);
+    EXPECT_NEAR(e["x"].get<double>(), want.pose.translation.x(), 1e-9);
+    EXPECT_NEAR(e["vy"].get<double>(), want.vy_mps, 1e-9);
+  }
+  ASSERT_EQ(rx["tracks"].size(), r.TickStamps().size());
+  for (size_t i = 0; i < rx["tracks"].size(); ++i) {
+    const Json& t = rx["tracks"][i];
+    const TrackedObjects want = r.TracksAt(r.TickStamps()[i]);
+    ASSERT_EQ(t["agents"].size(), want.agents.size());
+    for (size_t k = 0; k < want.agents.size(); ++k) {
+      EXPECT_EQ(t["agents"][k][0].get<uint32_t>(), want.agents[k].id);
+      EXPECT_NEAR(t["agents"][k][1].get<double>(), want.agents[k].x_m, 1e-9);
+    }
+  }
+  ASSERT_EQ(rx["maps"].size(), r.TickStamps().size());
+  for (const Json& m : rx["maps"]) EXPECT_GT(m["elements"].get<int>(), 0);
+}
+
+TEST(BridgeLoopback, BrokenImageIsReportedCountedAndSkipped) {
+  const std::string dir = FreshDir("broken");
+  const std::string root = dir + "/drive";
+  testing::WriteNuScenesFixture(root);
+  const auto drive = drive::NuScenesDrive::Load(root, "v1.0-fixture");
+  const drive::SceneInfo& s = drive.scenes()[0];
+  const std::string cut = s.camera_frames[s.FramesOfCamera(4)[7]].image_path;
+  fs::resize_file(cut, fs::file_size(cut) - 10);  // truncated: the end marker is gone
+  const std::string cfg = WriteConfig(dir, {{"progress: auto ", "progress: log "}});
+  const std::string summary = dir + "/summary.json";
+  Subprocess bridge(kBin + "/mapunc-bridge",
+                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate", "0",
+                     "--summary-json", summary, "--domain-id", "24"});
+  ASSERT_TRUE(bridge.started());
+  ASSERT_EQ(bridge.Wait(std::chrono::seconds(60)), 0);
+  const Json sum = ReadJson(summary);
+  EXPECT_EQ(sum["skipped"].get<int>(), 1);
+  EXPECT_EQ(sum["skipped_by_reason"]["image_corrupt"].get<int>(), 1);
+  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_LEFT/image"].get<size_t>(), s.FramesOfCamera(4).size() - 1);
+  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_RIGHT/image"].get<size_t>(), s.FramesOfCamera(5).size());
+  EXPECT_GT(sum["realtime_factor"].get<double>(), 0.0);
+}
+
+TEST(BridgeLoopback, MissingTableStopsWithTheFileNamed) {
+  const std::string dir = FreshDir("missing");
+  const std::string root = dir + "/drive";
+  testing::WriteNuScenesFixture(root);
+  fs::remove(root + "/v1.0-fixture/ego_pose.json");
+  Subprocess bridge(kBin + "/mapunc-bridge",
+                    {"--config", std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml", "--dataroot",
+                     root, "--version", "v1.0-fixture", "--rate", "0", "--domain-id", "25"});
+  ASSERT_TRUE(bridge.started());
+  EXPECT_EQ(bridge.Wait(std::chrono::seconds(60)), 2);
+}
+
+}  // namespace
+}  // namespace mapunc::bridge

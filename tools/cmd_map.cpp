@@ -11,6 +11,7 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
 #include "drive/nuscenes_drive.hpp"
@@ -18,7 +19,6 @@
 #include "mapping/mapper_options.hpp"
 #include "recording/bag.hpp"
 #include "tools/command_registry.hpp"
-#include "mapper_service/map_message.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -138,8 +138,16 @@ int RunMap(int argc, char** argv) {
         std::fprintf(stderr, "warning: %s t=%lld: %s\n", scene.name.c_str(),
                      static_cast<long long>(t), r.c_str());
       map_ms += report.total_ms;
-      msg::ProbVectorMap m = mapper_service::MapToMessage(map, ok, "mapunc-map");
-      m.header().seq(seq++);
+      map.producer = "mapunc-map";
+      msg::ProbVectorMap m;
+      const dds::Status st = dds::ToMsg(map, ok, &m);
+      m.header().seq(++seq);
+      if (!st.ok()) {
+        std::fprintf(stderr, "warning: %s t=%lld: map not written: %s\n", scene.name.c_str(),
+                     static_cast<long long>(t), st.error().c_str());
+        ++write_fail;
+        continue;
+      }
       if (!dds::WriteSample(bag, dds::kMapTopic, m, t)) ++write_fail;
       ++maps;
       ++scene_maps;

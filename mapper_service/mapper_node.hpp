@@ -1,0 +1,59 @@
+// mapunc-mapper's DDS side: readers for the six camera image topics, the
+// camera rig and the ego state; a writer for mapunc/map; health at 1 Hz.
+// The loop runs on the caller's thread: it drains what the readers queued
+// (never waiting for a particular input), and at each tick of the configured
+// rate assembles a synchronised set, maps it and publishes the map with the
+// stamps of every camera used. A missing or late camera is left out (health
+// DEGRADED, its ground unobserved and so high b); a corrupt image is counted
+// on its topic and skipped.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "dds/health_reporter.hpp"
+#include "dds/participant.hpp"
+#include "mapper_service/camera_set_assembler.hpp"
+#include "mapper_service/service_options.hpp"
+#include "mapping/mapper_interface.hpp"
+
+namespace mapunc::mapper_service {
+
+struct NodeCounters {
+  uint64_t maps_published = 0;
+  uint64_t images_rejected = 0;   // malformed messages or undecodable images
+  uint64_t sets_degraded = 0;     // published with fewer cameras or without ego pose
+};
+
+class MapperNode {
+ public:
+  /// Creates the participant, readers, writer and health reporter (throws at startup).
+  explicit MapperNode(const MapperServiceConfig& config);
+  ~MapperNode();
+
+  /// Runs until Stop() or the process is asked to shut down.
+  void Run();
+  void Stop() { stop_ = true; }
+  NodeCounters counters() const;
+
+ private:
+  void Drain();
+  void Tick();
+
+  MapperServiceConfig config_;
+  std::unique_ptr<dds::Participant> participant_;
+  dds::Inbox inbox_;
+  std::array<std::unique_ptr<dds::Reader<msg::CameraImage>>, 6> images_;
+  std::unique_ptr<dds::Reader<msg::CameraRig>> rig_;
+  std::unique_ptr<dds::Reader<msg::EgoState>> ego_;
+  std::unique_ptr<dds::Writer<msg::ProbVectorMap>> map_writer_;
+  std::unique_ptr<dds::HealthReporter> health_;
+  std::unique_ptr<mapping::MapperInterface> mapper_;
+  CameraSetAssembler assembler_;
+  std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> published_{0}, rejected_{0}, degraded_{0};
+};
+
+}  // namespace mapunc::mapper_service

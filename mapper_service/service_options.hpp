@@ -1,0 +1,30 @@
+// Configuration of mapunc-mapper (configs/mapper.yaml): the `service:`
+// section (rates, synchronisation), the `mapper:` section (the core's
+// options) and the `dds:` section. Every key is required.
+#pragma once
+
+#include <string>
+
+#include "dds/dds_options.hpp"
+#include "mapping/mapper_options.hpp"
+
+namespace mapunc::mapper_service {
+
+struct ServiceOptions {
+  double rate_hz = 10.0;           // map publication rate
+  double max_skew_ms = 60.0;       // cameras of a set lie within this of the newest camera
+  double max_input_age_ms = 300.0; // no camera newer than this since the last set: no map
+  double ego_max_age_ms = 200.0;   // ego state farther than this from the set: DEGRADED
+  double health_period_s = 1.0;
+};
+
+struct MapperServiceConfig {
+  ServiceOptions service;
+  mapping::MapperOptions mapper;
+  dds::DdsOptions dds;
+};
+
+/// Reads and checks the whole file; throws ConfigError naming file and key.
+MapperServiceConfig LoadMapperServiceConfig(const std::string& path);
+
+}  // namespace mapunc::mapper_service

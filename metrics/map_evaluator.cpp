@@ -164,6 +164,13 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
         report_.calibration_by_class[c].AddVertex(truth[k], p.vertices[k]);
         cond_calibration.AddVertex(truth[k], p.vertices[k]);
       }
+      const Points2 gt_points = MeansOf(*gts[m.matched_gt[i]]);
+      for (const auto& v : p.vertices) {
+        const Eigen::Vector2d mu(v.x, v.y);
+        const Eigen::Vector2d nearest =
+            PointAtArcLength(gt_points, p.closed, ArcLengthOfNearest(gt_points, p.closed, mu));
+        report_.calibration_nearest.AddVertex(nearest, v);
+      }
     }
   }
 }
@@ -204,6 +211,7 @@ nlohmann::json ToJson(const MapEvalReport& r) {
   j["thresholds_m"] = r.thresholds_m;
   j["calibration"] = CalibrationJson(r.calibration);
   j["calibration"]["matched_elements"] = r.matched_elements;
+  j["calibration_nearest"] = CalibrationJson(r.calibration_nearest);
   nlohmann::json cal_class = nlohmann::json::object();
   for (int c = 0; c < kNumMapClasses; ++c)
     if (r.calibration_by_class[c].Overall().count > 0)
@@ -288,7 +296,9 @@ std::string FormatTable(const MapEvalReport& r) {
   cal_row("x", r.calibration.Axis(0));
   cal_row("y", r.calibration.Axis(1));
   cal_row("overall", r.calibration.Overall());
-  os << "  (calibrated: cov50 0.500, cov90 0.900, mean_z 1.000)\n";
+  cal_row("nearest", r.calibration_nearest.Overall());
+  os << "  (calibrated: cov50 0.500, cov90 0.900, mean_z 1.000; 'nearest' is a diagnostic: each\n"
+        "   vertex against the nearest point of its ground truth, without along-line error)\n";
 
   os << "\nMean b (m) by distance band:";
   for (const auto& band : r.distance_bands) {

@@ -55,6 +55,9 @@ struct MapEvalReport {
   LaplaceCalibration calibration;
   std::array<LaplaceCalibration, kNumMapClasses> calibration_by_class;
   std::map<std::string, LaplaceCalibration> calibration_by_condition;
+  // Diagnostic only: each predicted vertex against the nearest point of the matched ground
+  // truth (no along-line error), to tell position errors from extent/spacing errors.
+  LaplaceCalibration calibration_nearest;
   int64_t matched_elements = 0;
   int64_t skipped_elements = 0;  // predictions without vertices or with non-finite values
   std::map<std::string, MeanStat> b_by_distance;

@@ -146,6 +146,22 @@ TEST(MapEvaluator, ShiftedElementsLowerApAtTightThresholdsOnlyAndPerCondition) {
   EXPECT_DOUBLE_EQ(night.ap_by_threshold[div][2], 1.0);
 }
 
+TEST(MapEvaluator, ShortPredictionHasAlongLineErrorsThatTheNearestDiagnosticLeavesOut) {
+  // A divider predicted on the true line but only over 17 of its 20 m: still a TP at 1.0 m
+  // (Chamfer ~0.12 m); vertex k sits 3k/19 m short of its counterpart along x.
+  MapEvaluator eval;
+  VectorMap pred;
+  pred.elements = {
+      Element(MapClass::kDivider, ResampleEvenly({{0, 2}, {17, 2}}, 20, false), false, 0.9, 0.1)};
+  eval.AddFrame(pred, {Element(MapClass::kDivider, {{0, 2}, {20, 2}}, false)}, "day");
+  const MapEvalReport r = eval.Report();
+  ASSERT_EQ(r.matched_elements, 1);
+  // x: |error| = 3k/19 <= 0.1 ln 10 = 0.23 only for k <= 1.
+  EXPECT_NEAR(r.calibration.Axis(0).coverage_90, 2.0 / 20.0, 1e-12);
+  EXPECT_NEAR(r.calibration.Axis(1).coverage_90, 1.0, 1e-12);
+  EXPECT_NEAR(r.calibration_nearest.Overall().coverage_50, 1.0, 1e-12);
+}
+
 TEST(MapEvaluator, MeanScaleByDistanceBand) {
   MapEvaluator eval;
   VectorMap pred;

@@ -1,0 +1,329 @@
+// `mapunc experiment uncertainty`: does the map's uncertainty help prediction?
+// Runs the mapper core and the predictor core offline (no DDS) on a drive and
+// scores four rows on the same agents at the same times:
+//   gt_map           the ground-truth map (b = 0)
+//   online_no_unc    the online maps with b treated as zero (use_map_uncertainty: false)
+//   online_unc       the same online maps with their b
+//   constant_velocity
+// The drive is mapped once; both online rows read the very same maps, and the
+// predictor differs only in the ablation switch.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/args.hpp"
+#include "common/config_reader.hpp"
+#include "common/log.hpp"
+#include "drive/ground_truth_map.hpp"
+#include "drive/map_expansion.hpp"
+#include "drive/nuscenes_drive.hpp"
+#include "drive/track_resampler.hpp"
+#include "mapping/mapper_interface.hpp"
+#include "mapping/mapper_options.hpp"
+#include "metrics/prediction_metrics.hpp"
+#include "prediction/agent_history.hpp"
+#include "prediction/goal_predictor.hpp"
+#include "prediction/map_context.hpp"
+#include "prediction/predictor_options.hpp"
+#include "tools/command_registry.hpp"
+
+namespace mapunc::tools {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: mapunc experiment uncertainty --drive DIR [--version V] [--json OUT]\n"
+    "                                     [--config FILE] [--mapper-config FILE] [--scene NAME]\n"
+    "\n"
+    "Maps every 10 Hz tick of the drive with the mapper core, then predicts (no DDS) the ego\n"
+    "and every agent with a full 2 s history and 3 s future, four ways: on the ground-truth\n"
+    "map (b = 0), on the online map without uncertainty (b treated as zero, nothing else\n"
+    "changed), on the same online map with uncertainty, and by constant velocity. Prints\n"
+    "minADE / minFDE / MR (best mode by final displacement, miss > 2 m) with the change\n"
+    "against the row without uncertainty, for the ego (the headline, as in the paper) and\n"
+    "for the tracked agents.\n"
+    "\n"
+    "  --drive DIR          dataroot (nuScenes layout)\n"
+    "  --version V          table directory (default: the single v1.0-* under DIR)\n"
+    "  --json OUT           rows.<row>.{minADE,minFDE,MR,count} (ego, the headline),\n"
+    "                       agents.<row>.* (tracked agents), plus counts\n"
+    "  --config FILE        predictor configuration (default configs/predictor.yaml)\n"
+    "  --mapper-config FILE mapper configuration (default configs/mapper.yaml)\n"
+    "  --scene NAME         only this scene (repeatable)\n";
+
+const char* const kRows[] = {"gt_map", "online_no_unc", "online_unc", "constant_velocity"};
+constexpr int kNumRows = 4;
+
+std::string DetectVersion(const std::string& root) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(root, ec))
+    if (e.is_directory() && std::filesystem::exists(e.path() / "scene.json"))
+      found.push_back(e.path().filename().string());
+  if (found.size() != 1)
+    throw ArgError("--drive " + root + ": found " + std::to_string(found.size()) +
+                   " table directories; pass --version");
+  return found.front();
+}
+
+bool ReadFile(const std::string& path, std::vector<uint8_t>* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  f.seekg(0, std::ios::end);
+  const std::streamoff n = f.tellg();
+  if (n <= 0) return false;
+  out->resize(static_cast<size_t>(n));
+  f.seekg(0);
+  f.read(reinterpret_cast<char*>(out->data()), n);
+  return static_cast<bool>(f);
+}
+
+// The online map at one tick, or none when no camera could be used.
+bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface* mapper,
+             VectorMap* map, int64_t* unreadable) {
+  const drive::CameraSet near = scene.NearestCameraSet(t);
+  mapping::CameraSet set;
+  set.stamp_ns = t;
+  set.ego_pose = scene.EgoPoseAt(t).Planar();
+  for (int c = 0; c < 6; ++c) {
+    if (near.frame_index[c] < 0) continue;
+    const drive::CameraFrame& f = scene.camera_frames[near.frame_index[c]];
+    mapping::CameraFrame cf;
+    cf.calibration = f.calibration;
+    cf.stamp_ns = f.stamp_ns();
+    cf.has_ego_pose = true;
+    cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
+    if (!ReadFile(f.image_path, &cf.jpeg)) {
+      ++*unreadable;
+      continue;
+    }
+    set.cameras.push_back(std::move(cf));
+  }
+  if (set.cameras.empty()) return false;
+  mapping::MapReport report;
+  return mapper->Map(set, map, &report);
+}
+
+AgentState EgoAsAgent(const EgoState& e) {
+  AgentState a;
+  a.id = prediction::kEgoTrackId;
+  a.cls = AgentClass::kVehicle;
+  a.x_m = e.pose.translation.x();
+  a.y_m = e.pose.translation.y();
+  a.z_m = e.pose.translation.z();
+  a.yaw_rad = YawOf(e.pose.rotation);
+  a.vx_mps = e.vx_mps;
+  a.vy_mps = e.vy_mps;
+  a.length_m = 4.5;
+  a.width_m = 1.9;
+  return a;
+}
+
+double Change(double v, double ref) { return ref > 0.0 ? 100.0 * (v - ref) / ref : 0.0; }
+
+void PrintTable(const char* title, const metrics::DisplacementSummary (&rows)[kNumRows]) {
+  const auto& ref = rows[1];
+  std::printf("\n%s (count %lld)\n", title, static_cast<long long>(rows[0].count));
+  std::printf("  %-20s %9s %8s %9s %8s %7s %8s\n", "row", "minADE", "(%)", "minFDE", "(%)", "MR",
+              "(%)");
+  for (int r = 0; r < kNumRows; ++r) {
+    const auto& s = rows[r];
+    std::printf("  %-20s %9.4f %+7.1f%% %9.4f %+7.1f%% %7.4f %+7.1f%%\n", kRows[r], s.min_ade,
+                Change(s.min_ade, ref.min_ade), s.min_fde, Change(s.min_fde, ref.min_fde),
+                s.miss_rate, Change(s.miss_rate, ref.miss_rate));
+  }
+}
+
+nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
+  nlohmann::json j;
+  for (int r = 0; r < kNumRows; ++r) {
+    j[kRows[r]]["minADE"] = rows[r].min_ade;
+    j[kRows[r]]["minFDE"] = rows[r].min_fde;
+    j[kRows[r]]["MR"] = rows[r].miss_rate;
+    j[kRows[r]]["count"] = rows[r].count;
+  }
+  return j;
+}
+
+int RunUncertainty(int argc, char** argv) {
+  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene"}, {});
+  if (args.Help()) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  const std::string root = args.Required("drive");
+  const std::string version = args.Has("version") ? args.Get("version") : DetectVersion(root);
+  const std::vector<std::string> only = args.All("scene");
+
+  ConfigReader pcfg = ConfigReader::FromFile(args.Get("config", "configs/predictor.yaml"));
+  ConfigReader psec = pcfg.Child("predictor");
+  prediction::PredictorOptions with = prediction::ParsePredictorOptions(psec);
+  psec.Finish();
+  with.use_map_uncertainty = true;
+  prediction::PredictorOptions without = with;
+  without.use_map_uncertainty = false;  // the only difference between the two online rows
+
+  ConfigReader mcfg = ConfigReader::FromFile(args.Get("mapper-config", "configs/mapper.yaml"));
+  ConfigReader msec = mcfg.Child("mapper");
+  const mapping::MapperOptions mopts = mapping::ParseMapperOptions(msec);
+  msec.Finish();
+  auto mapper = mapping::CreateMapper(mopts);
+
+  const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
+  std::map<std::string, std::unique_ptr<drive::MapExpansion>> expansions;
+  const prediction::GoalPredictor pred_with(with), pred_without(without);
+
+  metrics::PredictionScorer ego_scorers[kNumRows], agent_scorers[kNumRows];
+  int64_t ticks_total = 0, maps_made = 0, maps_missing = 0, unreadable = 0, gt_failed = 0;
+  const auto t_all = std::chrono::steady_clock::now();
+  double map_s = 0.0, predict_s = 0.0;
+  const int H = with.history_steps, F = with.future_steps;
+  const int64_t step_ns = static_cast<int64_t>(std::llround(with.step_s * 1e9));
+
+  for (const drive::SceneInfo& scene : drv.scenes()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
+    auto& exp = expansions[scene.location];
+    if (!exp) exp = std::make_unique<drive::MapExpansion>(
+                  drive::MapExpansion::Load(drv.MapExpansionPath(scene.location)));
+    const drive::TrackResampler rs(scene);
+    const std::vector<int64_t>& ticks = rs.TickStamps();
+    const int n = static_cast<int>(ticks.size());
+    // Map every tick once (streaming memory runs in order); both online rows reuse these maps.
+    mapper->Reset();
+    std::vector<VectorMap> online(n);
+    std::vector<char> online_ok(n, 0);
+    std::vector<TrackedObjects> tracks(n);
+    std::vector<EgoState> ego(n);
+    const auto t_map = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+      online_ok[i] ? ++maps_made : ++maps_missing;
+      tracks[i] = rs.TracksAt(ticks[i]);
+      ego[i] = rs.EgoAt(ticks[i]);
+    }
+    map_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_map).count();
+
+    const auto t_pred = std::chrono::steady_clock::now();
+    prediction::AgentHistoryBuffer history(H, with.step_s);
+    // Per tick: which ids exist, for the full-history / full-future test.
+    std::vector<std::unordered_map<uint32_t, Eigen::Vector2d>> where(n);
+    for (int i = 0; i < n; ++i) {
+      for (const auto& a : tracks[i].agents) where[i][a.id] = {a.x_m, a.y_m};
+      where[i][prediction::kEgoTrackId] = {ego[i].pose.translation.x(),
+                                           ego[i].pose.translation.y()};
+    }
+    for (int i = 0; i < n; ++i) {
+      TrackedObjects in = tracks[i];
+      in.stamp_ns = ticks[i];
+      in.agents.push_back(EgoAsAgent(ego[i]));
+      history.Update(in);
+      ++ticks_total;
+      if (i < H - 1 || i + F >= n) continue;
+      // The ground-truth map around the ego now, and the two views of the online map.
+      VectorMap gt;
+      try {
+        gt = drive::ExtractGroundTruthMap(*exp, ego[i].pose.Planar(), ticks[i]);
+      } catch (const std::exception& e) {
+        ++gt_failed;
+        continue;
+      }
+      const prediction::MapContext ctx_gt = prediction::MapContext::Build(gt, with);
+      prediction::MapContext ctx_with, ctx_without;
+      if (online_ok[i]) {
+        ctx_with = prediction::MapContext::Build(online[i], with);
+        ctx_without = prediction::MapContext::Build(online[i], without);
+      }
+      for (const auto& [id, pos] : where[i]) {
+        (void)pos;
+        // Eligible: present at every history tick and every future tick.
+        bool full = true;
+        for (int k = 1; k < H && full; ++k) full = where[i - k].count(id) > 0;
+        std::vector<Eigen::Vector2d> truth;
+        for (int k = 1; k <= F && full; ++k) {
+          auto it = where[i + k].find(id);
+          if (it == where[i + k].end()) full = false;
+          else truth.push_back(it->second);
+        }
+        if (!full) continue;
+        prediction::AgentTrack track;
+        if (!history.TrackAt(id, ticks[i], &track) || static_cast<int>(track.history.size()) < H)
+          continue;
+        const bool is_ego = id == prediction::kEgoTrackId;
+        const AgentPrediction p[kNumRows] = {
+            pred_with.Predict(track, ctx_gt), pred_without.Predict(track, ctx_without),
+            pred_with.Predict(track, ctx_with), prediction::PredictConstantVelocity(track, with)};
+        for (int r = 0; r < kNumRows; ++r)
+          (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(p[r], truth, is_ego);
+      }
+    }
+    predict_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_pred).count();
+    std::printf("scene %s (%s): %d ticks mapped\n", scene.name.c_str(), scene.condition.c_str(), n);
+    std::fflush(stdout);
+  }
+  (void)step_ns;
+
+  metrics::DisplacementSummary ego_rows[kNumRows], agent_rows[kNumRows];
+  for (int r = 0; r < kNumRows; ++r) {
+    ego_rows[r] = ego_scorers[r].Report().ego;
+    agent_rows[r] = agent_scorers[r].Report().overall;
+  }
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  std::printf("\nmap uncertainty in trajectory prediction (%% change against online_no_unc)\n");
+  PrintTable("ego vehicle (headline, as in the paper)", ego_rows);
+  PrintTable("tracked agents with full 2 s history and 3 s future", agent_rows);
+  std::printf(
+      "\n%lld ticks, %lld online maps (%lld ticks without a map), %lld unreadable images, "
+      "%lld ground-truth extractions failed; mapping %.1f s, prediction %.1f s, total %.1f s\n",
+      static_cast<long long>(ticks_total), static_cast<long long>(maps_made),
+      static_cast<long long>(maps_missing), static_cast<long long>(unreadable),
+      static_cast<long long>(gt_failed), map_s, predict_s, total_s);
+
+  if (args.Has("json")) {
+    nlohmann::json j;
+    j["headline"] = "ego";
+    j["rows"] = RowsJson(ego_rows);
+    j["agents"] = RowsJson(agent_rows);
+    j["counts"] = {{"ticks", ticks_total},
+                   {"online_maps", maps_made},
+                   {"ticks_without_map", maps_missing},
+                   {"ego_samples", ego_rows[0].count},
+                   {"agent_samples", agent_rows[0].count},
+                   {"unreadable_images", unreadable}};
+    j["drive"] = root;
+    std::ofstream f(args.Get("json"));
+    f << j.dump(2) << "\n";
+    if (!f) {
+      std::fprintf(stderr, "cannot write %s\n", args.Get("json").c_str());
+      return 1;
+    }
+  }
+  return ego_rows[0].count > 0 ? 0 : 1;
+}
+
+int RunExperiment(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::printf("usage: mapunc experiment uncertainty --drive DIR [...]  (see --help of it)\n\n%s",
+                kHelp);
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string what = argv[1];
+  if (what == "uncertainty") return RunUncertainty(argc - 1, argv + 1);
+  std::fprintf(stderr, "mapunc experiment: unknown experiment '%s' (uncertainty)\n", what.c_str());
+  return 1;
+}
+
+RegisterCommand reg("experiment", "offline experiments: does the map uncertainty help prediction",
+                    RunExperiment);
+
+}  // namespace
+}  // namespace mapunc::tools

@@ -83,15 +83,23 @@ LatencyResult EndToEndLatency(const LatencyInputs& in) {
       continue;
     }
     int64_t oldest_publish = std::numeric_limits<int64_t>::max();
+    int64_t newest_publish = std::numeric_limits<int64_t>::min();
     for (int64_t cam_stamp : m->second) {
       auto c = in.camera_publish_ns.find(cam_stamp);
-      if (c != in.camera_publish_ns.end()) oldest_publish = std::min(oldest_publish, c->second);
+      if (c == in.camera_publish_ns.end()) continue;
+      oldest_publish = std::min(oldest_publish, c->second);
+      newest_publish = std::max(newest_publish, c->second);
     }
     if (oldest_publish == std::numeric_limits<int64_t>::max()) {
       ++out.untraced;
       continue;
     }
     out.end_to_end_ms.push_back((p.receive_ns - oldest_publish) / 1e6);
+    out.camera_spread_ms.push_back((newest_publish - oldest_publish) / 1e6);
+    if (auto mp = in.map_publish_ns.find(p.map_stamp_ns); mp != in.map_publish_ns.end()) {
+      out.camera_to_map_ms.push_back((mp->second - oldest_publish) / 1e6);
+      out.map_to_prediction_ms.push_back((p.receive_ns - mp->second) / 1e6);
+    }
   }
   return out;
 }

@@ -49,6 +49,8 @@ struct LatencyInputs {
   std::unordered_map<int64_t, int64_t> camera_publish_ns;
   /// Map stamp -> the camera image stamps it was made from.
   std::unordered_map<int64_t, std::vector<int64_t>> map_inputs;
+  /// Map stamp -> when the mapper published it (optional: splits the latency).
+  std::unordered_map<int64_t, int64_t> map_publish_ns;
   struct Prediction {
     int64_t receive_ns = 0;    // when the prediction arrived at the recorder
     int64_t map_stamp_ns = 0;  // the map it used (0: none)
@@ -58,6 +60,11 @@ struct LatencyInputs {
 
 struct LatencyResult {
   std::vector<double> end_to_end_ms;  // one per prediction that traces back to a camera image
+  // The same split at the map's publish time (when known): oldest camera
+  // image -> map published, and map published -> prediction received.
+  std::vector<double> camera_to_map_ms, map_to_prediction_ms;
+  // Spread of the camera images one map used: newest - oldest publish time.
+  std::vector<double> camera_spread_ms;
   int64_t without_map = 0;            // predictions made without a map (kinematic fallback)
   int64_t untraced = 0;               // map or camera publish time not found
 };

@@ -459,6 +459,8 @@ Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraReco
                                       [&](const msg::ProbVectorMap& m, const BagMessage&) {
                                         r.latency.map_inputs[m.header().stamp_ns()] =
                                             m.header().input_stamps_ns();
+                                        r.latency.map_publish_ns[m.header().stamp_ns()] =
+                                            m.header().publish_time_ns();
                                       });
   CollectArrivals<msg::PredictedTrajectories>(
       bag, dds::kPredictionsTopic, &r, [&](const msg::PredictedTrajectories& p, const BagMessage& m) {
@@ -473,7 +475,7 @@ Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraReco
   CollectArrivals<msg::ServiceHealth>(
       bag, dds::kHealthTopic, &r, [&](const msg::ServiceHealth& h, const BagMessage&) {
         const std::string svc = h.service().to_string();
-        if (h.outputs_published() > 0 && std::isfinite(h.latency_p50_ms())) {
+        if (std::isfinite(h.latency_p50_ms()) && h.latency_p50_ms() > 0.0f) {
           r.health_p50[svc].push_back(h.latency_p50_ms());
           r.health_p99[svc].push_back(h.latency_p99_ms());
         }
@@ -719,6 +721,15 @@ int RunRun(int argc, char** argv) {
   s["latency_ms"]["end_to_end"] = DistributionJson(pipeline::Summarize(e2e.end_to_end_ms));
   s["latency_ms"]["end_to_end"]["predictions_without_map"] = e2e.without_map;
   s["latency_ms"]["end_to_end"]["untraced"] = e2e.untraced;
+  // Where the time goes: images -> map published (camera spread, set assembly,
+  // mapping), map published -> prediction received (waiting for the next
+  // tracks, predicting, delivery).
+  s["latency_ms"]["end_to_end"]["camera_to_map"] =
+      DistributionJson(pipeline::Summarize(e2e.camera_to_map_ms));
+  s["latency_ms"]["end_to_end"]["map_to_prediction"] =
+      DistributionJson(pipeline::Summarize(e2e.map_to_prediction_ms));
+  s["latency_ms"]["end_to_end"]["camera_spread"] =
+      DistributionJson(pipeline::Summarize(e2e.camera_spread_ms));
   // Processing time per cycle, from the services' health (each message
   // reports its window's p50/p99): the median of the p50s and the 99th
   // percentile of the p99s.

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -17,6 +18,7 @@
 
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace mapunc::dds {
 
@@ -35,6 +37,7 @@ struct ParticipantCore {
   int domain_id = 0;
   std::mutex mu;
   std::map<std::string, fdds::Topic*> topics;
+  std::unique_ptr<fdds::DomainParticipantListener> listener;
 
   ~ParticipantCore() {
     if (participant == nullptr) return;
@@ -256,6 +259,42 @@ const std::string& ParticipantName(const ParticipantCore& core) { return core.na
 
 namespace {
 
+template <class T>
+std::string Text(const T& v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// Forwards discovery to a DiscoveryObserver. Installed with StatusMask::none():
+// discovery callbacks do not depend on the mask, data statuses must stay with
+// the readers' own listeners.
+class DiscoveryForwarder : public fdds::DomainParticipantListener {
+ public:
+  explicit DiscoveryForwarder(DiscoveryObserver* o) : o_(o) {}
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const bool alive = info.status == S::DISCOVERED_PARTICIPANT ||
+                       info.status == S::CHANGED_QOS_PARTICIPANT;
+    o_->OnParticipant(Text(info.info.m_guid.guidPrefix), info.info.m_participantName.to_string(),
+                      alive);
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    DiscoveredWriter w;
+    w.topic = info.info.topicName().to_string();
+    w.type_name = info.info.typeName().to_string();
+    w.guid = Text(info.info.guid());
+    w.participant_guid = Text(info.info.guid().guidPrefix);
+    o_->OnWriter(w, info.status != S::REMOVED_WRITER);
+  }
+
+ private:
+  DiscoveryObserver* o_;
+};
+
 // Loading a file twice makes Fast DDS warn about duplicate profiles; load once.
 void LoadProfilesOnce(const std::string& file) {
   static std::mutex mu;
@@ -272,6 +311,10 @@ void LoadProfilesOnce(const std::string& file) {
 }  // namespace
 
 Participant::Participant(const DdsOptions& opts, const std::string& name)
+    : Participant(opts, name, nullptr) {}
+
+Participant::Participant(const DdsOptions& opts, const std::string& name,
+                         DiscoveryObserver* observer)
     : core_(std::make_shared<detail::ParticipantCore>()) {
   core_->name = name;
   core_->profiles_file = ResolveProfilesFile(opts.profiles_file);
@@ -291,8 +334,9 @@ Participant::Participant(const DdsOptions& opts, const std::string& name)
   qos.name(name);
   // StatusMask::none(): a participant listener with data statuses would take
   // samples before the readers' own listeners.
-  core_->participant =
-      factory->create_participant(opts.domain_id, qos, nullptr, fdds::StatusMask::none());
+  if (observer != nullptr) core_->listener = std::make_unique<DiscoveryForwarder>(observer);
+  core_->participant = factory->create_participant(opts.domain_id, qos, core_->listener.get(),
+                                                   fdds::StatusMask::none());
   if (core_->participant == nullptr) throw DdsError("cannot create " + core_->Where());
   core_->publisher = core_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   core_->subscriber = core_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -274,6 +274,23 @@ class Reader {
   detail::EndpointPtr endpoint_;  // last: deleted first, before what its listener uses
 };
 
+/// A writer seen through discovery (any participant of the domain, this one included).
+struct DiscoveredWriter {
+  std::string topic;
+  std::string type_name;
+  std::string guid;              // the writer's GUID, as text
+  std::string participant_guid;  // GUID prefix of its participant, as text
+};
+
+/// Discovery callbacks, called from Fast DDS threads (implementations lock).
+class DiscoveryObserver {
+ public:
+  virtual ~DiscoveryObserver() = default;
+  virtual void OnParticipant(const std::string& participant_guid, const std::string& name,
+                             bool alive) {}
+  virtual void OnWriter(const DiscoveredWriter& writer, bool alive) {}
+};
+
 /// Queued samples per reader unless the caller says otherwise.
 constexpr size_t kDefaultReaderQueue = 8;
 
@@ -283,6 +300,9 @@ class Participant {
   /// participant from opts.participant_profile on opts.domain_id, named `name`.
   /// Throws DdsError with the file, profile and domain in the message.
   Participant(const DdsOptions& opts, const std::string& name);
+  /// Same, reporting discovered participants and writers to `observer`
+  /// (which must outlive the participant's entities).
+  Participant(const DdsOptions& opts, const std::string& name, DiscoveryObserver* observer);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

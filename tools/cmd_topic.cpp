@@ -1,0 +1,283 @@
+// `mapunc topic list|hz|echo|pub-test`: look at the live DDS graph, like
+// `ros2 topic`, for the topics of the registry (dds/topic_registry.cpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/args.hpp"
+#include "common/time.hpp"
+#include "dds/dds_options.hpp"
+#include "dds/participant.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/topic_directory.hpp"
+#include "dds/topic_probe.hpp"
+#include "dds/topic_registry.hpp"
+#include "tools/command_registry.hpp"
+
+namespace mapunc::tools {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::nanoseconds;
+
+const char* const kUsage =
+    "usage: mapunc topic <list|hz|echo|pub-test> [TOPIC] [options]\n"
+    "\n"
+    "  list                 registered topics and the participants publishing them now\n"
+    "      --wait-s S         discovery time before printing (default 2)\n"
+    "  hz TOPIC             measured receive rate, printed every second\n"
+    "      --window-s S       sliding window the rate is measured over (default 10)\n"
+    "      --duration-s S     stop after S seconds and print the final figure (default: run)\n"
+    "  echo TOPIC           samples as readable text (byte payloads summarised)\n"
+    "      --count N          stop after N samples (default: run)\n"
+    "      --timeout-s S      fail if no sample arrives within S seconds (default: wait)\n"
+    "  pub-test TOPIC       publish synthetic samples of the topic's type\n"
+    "      --rate HZ          publishing rate (required)\n"
+    "      --count N          stop after N samples (default: run)\n"
+    "      --duration-s S     stop after S seconds (default: run)\n"
+    "\n"
+    "common options:\n";
+
+std::vector<std::string> ValueFlags() {
+  std::vector<std::string> f = {"wait-s", "window-s", "duration-s", "count", "timeout-s", "rate"};
+  f.insert(f.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
+  return f;
+}
+
+dds::DdsOptions Options(const Args& args) {
+  dds::DdsOptions o;  // configs/dds/localhost.xml, found from the cwd or the executable
+  dds::ApplyDdsArgs(o, args);
+  return o;
+}
+
+std::string TopicArg(const Args& args) {
+  if (args.Positional().size() < 2) throw ArgError("missing TOPIC (see `mapunc topic list`)");
+  return args.Positional()[1];
+}
+
+// Converts a monotonic receive time to wall-clock ns (source timestamps are wall clock).
+int64_t MonoToWall(int64_t mono_ns) { return mono_ns + (WallNowNs() - MonoNowNs()); }
+
+// --- list ----------------------------------------------------------------------
+
+int RunList(const Args& args) {
+  dds::TopicDirectory directory;
+  dds::Participant participant(Options(args), "mapunc_topic_list", &directory);
+  dds::SleepUnlessShutdown(nanoseconds(static_cast<int64_t>(args.Double("wait-s", 2.0) * 1e9)));
+
+  std::map<std::string, dds::TopicDirectory::Topic> live;
+  for (auto& t : directory.Topics()) live[t.name] = t;
+  std::printf("%-36s %-36s %7s  %-13s %s\n", "TOPIC", "TYPE", "RATE_HZ", "QOS_ROLE",
+              "PUBLISHERS");
+  for (const auto& t : dds::AllTopics()) {
+    std::string pubs;
+    auto it = live.find(t.name);
+    if (it != live.end()) {
+      std::map<std::string, int> by_name;
+      for (const auto& p : it->second.publishers)
+        ++by_name[p.participant_name.empty() ? "?" : p.participant_name];
+      for (const auto& [name, n] : by_name)
+        pubs += (pubs.empty() ? "" : ", ") + name + (n > 1 ? " x" + std::to_string(n) : "");
+      if (it->second.type_name != t.type_name) pubs += "  (TYPE MISMATCH: " + it->second.type_name + ")";
+      live.erase(it);
+    }
+    char rate[16];
+    if (t.nominal_rate_hz > 0)
+      std::snprintf(rate, sizeof(rate), "%.0f", t.nominal_rate_hz);
+    else
+      std::snprintf(rate, sizeof(rate), "event");
+    std::printf("%-36s %-36s %7s  %-13s %s\n", t.name.c_str(), t.type_name.c_str(), rate,
+                t.qos_profile.c_str(), pubs.empty() ? "-" : pubs.c_str());
+  }
+  if (!live.empty()) {
+    std::printf("\nnot in the registry:\n");
+    for (const auto& [name, t] : live)
+      std::printf("  %-34s %-36s %zu writer(s)\n", name.c_str(), t.type_name.c_str(),
+                  t.publishers.size());
+  }
+  return 0;
+}
+
+// --- hz --------------------------------------------------------------------------
+
+struct RateFigures {
+  size_t samples = 0;
+  double rate_hz = 0.0, min_s = 0.0, max_s = 0.0, std_s = 0.0;
+};
+
+RateFigures Rate(const std::deque<int64_t>& t_ns) {
+  RateFigures f;
+  f.samples = t_ns.size();
+  if (t_ns.size() < 2) return f;
+  const double span_s = static_cast<double>(t_ns.back() - t_ns.front()) * 1e-9;
+  f.rate_hz = span_s > 0 ? static_cast<double>(t_ns.size() - 1) / span_s : 0.0;
+  double sum = 0, sum2 = 0;
+  f.min_s = 1e300;
+  for (size_t i = 1; i < t_ns.size(); ++i) {
+    const double d = static_cast<double>(t_ns[i] - t_ns[i - 1]) * 1e-9;
+    f.min_s = std::min(f.min_s, d);
+    f.max_s = std::max(f.max_s, d);
+    sum += d;
+    sum2 += d * d;
+  }
+  const double n = static_cast<double>(t_ns.size() - 1);
+  const double mean = sum / n;
+  f.std_s = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  return f;
+}
+
+int RunHz(const Args& args) {
+  const std::string topic = TopicArg(args);
+  const double window_s = args.Double("window-s", 10.0);
+  const double duration_s = args.Double("duration-s", 0.0);
+  if (window_s <= 0) throw ArgError("--window-s must be positive");
+  dds::Participant participant(Options(args), "mapunc_topic_hz");
+  dds::Inbox inbox;
+  auto probe = dds::TopicProbe::Create(participant, topic, &inbox, false);
+
+  std::deque<int64_t> times;    // receive times in the window (monotonic ns)
+  std::deque<double> latency_ms;
+  size_t total = 0;
+  const int64_t start = MonoNowNs();
+  int64_t next_print = start + 1'000'000'000;
+  auto print = [&](const char* prefix) {
+    const RateFigures f = Rate(times);
+    if (f.samples < 2) {
+      std::printf("%sno rate yet (%zu sample(s))\n", prefix, f.samples);
+    } else {
+      std::vector<double> l(latency_ms.begin(), latency_ms.end());
+      std::sort(l.begin(), l.end());
+      std::printf(
+          "%saverage rate: %.3f Hz\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu"
+          "  latency p50: %.3f ms\n",
+          prefix, f.rate_hz, f.min_s, f.max_s, f.std_s, f.samples, l[l.size() / 2]);
+    }
+    std::fflush(stdout);
+  };
+  dds::InstallShutdownHandlers();
+  while (!dds::ShutdownRequested()) {
+    inbox.WaitFor(milliseconds(50));
+    while (auto s = probe->Take()) {
+      times.push_back(s->receive_mono_ns);
+      latency_ms.push_back(
+          static_cast<double>(MonoToWall(s->receive_mono_ns) - s->source_timestamp_ns) * 1e-6);
+      ++total;
+    }
+    const int64_t now = MonoNowNs();
+    while (!times.empty() && now - times.front() > static_cast<int64_t>(window_s * 1e9)) {
+      times.pop_front();
+      latency_ms.pop_front();
+    }
+    if (duration_s > 0 && now - start >= static_cast<int64_t>(duration_s * 1e9)) break;
+    if (now >= next_print) {
+      print("");
+      next_print += 1'000'000'000;
+    }
+  }
+  const dds::EndpointStats st = probe->Stats();
+  print("final: ");
+  std::printf("%s: %zu samples in %.1f s, lost %llu, deadline misses %llu\n", topic.c_str(),
+              total, static_cast<double>(MonoNowNs() - start) * 1e-9,
+              static_cast<unsigned long long>(st.samples_lost + st.dropped_queue_full),
+              static_cast<unsigned long long>(st.deadline_misses));
+  return total >= 2 ? 0 : 1;
+}
+
+// --- echo ---------------------------------------------------------------------------
+
+int RunEcho(const Args& args) {
+  const std::string topic = TopicArg(args);
+  const int count = args.Int("count", 0);
+  const double timeout_s = args.Double("timeout-s", 0.0);
+  dds::Participant participant(Options(args), "mapunc_topic_echo");
+  dds::Inbox inbox;
+  auto probe = dds::TopicProbe::Create(participant, topic, &inbox, true);
+  dds::InstallShutdownHandlers();
+  const int64_t start = MonoNowNs();
+  int shown = 0;
+  while (!dds::ShutdownRequested() && (count <= 0 || shown < count)) {
+    inbox.WaitFor(milliseconds(100));
+    while (auto s = probe->Take()) {
+      const double latency_ms =
+          static_cast<double>(MonoToWall(s->receive_mono_ns) - s->source_timestamp_ns) * 1e-6;
+      std::printf("# %s seq %u from %s, %zu bytes CDR, %.3f ms after writing\n%s---\n",
+                  topic.c_str(), s->seq, s->producer.c_str(), s->cdr_bytes, latency_ms,
+                  s->text.c_str());
+      std::fflush(stdout);
+      if (count > 0 && ++shown >= count) break;
+      if (count <= 0) ++shown;
+    }
+    if (shown == 0 && timeout_s > 0 && MonoNowNs() - start > static_cast<int64_t>(timeout_s * 1e9)) {
+      std::fprintf(stderr, "mapunc topic echo: nothing on %s within %.1f s (%zu writer(s) matched)\n",
+                   topic.c_str(), timeout_s, probe->Matched());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+// --- pub-test --------------------------------------------------------------------------
+
+int RunPubTest(const Args& args) {
+  const std::string topic = TopicArg(args);
+  const double rate = std::stod(args.Required("rate"));
+  if (!(rate > 0 && rate <= 1000)) throw ArgError("--rate must be in (0, 1000]");
+  const int count = args.Int("count", 0);
+  const double duration_s = args.Double("duration-s", 0.0);
+  dds::Participant participant(Options(args), "mapunc_topic_pub_test");
+  auto pub = dds::SyntheticPublisher::Create(participant, topic);
+  dds::InstallShutdownHandlers();
+
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<clock::duration>(
+      std::chrono::duration<double>(1.0 / rate));
+  const auto start = clock::now();
+  auto next = start;
+  auto next_report = start + std::chrono::seconds(1);
+  uint32_t i = 0;
+  size_t failures = 0;
+  while (!dds::ShutdownRequested()) {
+    if (count > 0 && i >= static_cast<uint32_t>(count)) break;
+    if (duration_s > 0 && clock::now() - start >= std::chrono::duration<double>(duration_s)) break;
+    if (!pub->Publish(i)) ++failures;
+    ++i;
+    // A fixed schedule (not sleep(period) after the work) keeps the mean rate exact.
+    next += period;
+    const auto now = clock::now();
+    if (next > now) dds::SleepUnlessShutdown(next - now);
+    if (clock::now() >= next_report) {
+      std::printf("%s: published %u, matched %zu\n", topic.c_str(), i, pub->Matched());
+      std::fflush(stdout);
+      next_report += std::chrono::seconds(1);
+    }
+  }
+  std::printf("%s: published %u (%zu refused)\n", topic.c_str(), i, failures);
+  return failures == 0 ? 0 : 1;
+}
+
+int Run(int argc, char** argv) {
+  Args args(argc, argv, ValueFlags(), {});
+  if (args.Help() || args.Positional().empty()) {
+    std::fputs(kUsage, args.Help() ? stdout : stderr);
+    std::fputs(dds::kDdsFlagsHelp, args.Help() ? stdout : stderr);
+    return args.Help() ? 0 : 2;
+  }
+  const std::string sub = args.Positional()[0];
+  if (sub == "list") return RunList(args);
+  if (sub == "hz") return RunHz(args);
+  if (sub == "echo") return RunEcho(args);
+  if (sub == "pub-test") return RunPubTest(args);
+  throw ArgError("unknown topic command '" + sub + "' (list, hz, echo, pub-test)");
+}
+
+RegisterCommand reg("topic", "list topics and publishers, measure rates, echo, publish test data",
+                    Run);
+
+}  // namespace
+}  // namespace mapunc::tools

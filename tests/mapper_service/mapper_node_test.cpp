@@ -1,0 +1,194 @@
+// Loopback test of mapunc-mapper's node: camera frames, rig and ego state in
+// over DDS (localhost profile), maps and health out.
+#include "mapper_service/mapper_node.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "dds/adapters.hpp"
+#include "dds/topic_registry.hpp"
+#include "mapping/ground_renderer.hpp"
+
+namespace mapunc::mapper_service {
+namespace {
+
+using namespace std::chrono_literals;
+
+MapperServiceConfig Config(int domain) {
+  MapperServiceConfig c =
+      LoadMapperServiceConfig(std::string(MAPUNC_SOURCE_DIR) + "/configs/mapper.yaml");
+  c.dds.domain_id = domain;
+  c.dds.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
+  return c;
+}
+
+struct Jpegs {
+  std::vector<std::vector<uint8_t>> data;
+  Jpegs() {
+    const auto scene = mapping::StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
+    for (const auto& cal : mapping::NuScenesRig()) {
+      std::vector<uint8_t> buf;
+      cv::imencode(".jpg", mapping::RenderCamera(cal, scene, {0, 0, 0}, 3.0), buf,
+                   {cv::IMWRITE_JPEG_QUALITY, 85});
+      data.push_back(buf);
+    }
+  }
+};
+const Jpegs& Images() {
+  static const Jpegs j;
+  return j;
+}
+
+// The outside world: a bridge-like publisher and a consumer of maps and health.
+struct World {
+  dds::Participant p;
+  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, 6> cams;
+  std::unique_ptr<dds::Writer<msg::CameraRig>> rig;
+  std::unique_ptr<dds::Writer<msg::EgoState>> ego;
+  dds::Inbox inbox;
+  std::unique_ptr<dds::Reader<msg::ProbVectorMap>> maps;
+  std::unique_ptr<dds::Reader<msg::ServiceHealth>> health;
+  explicit World(const dds::DdsOptions& o) : p(o, "test-world") {
+    for (int c = 0; c < 6; ++c)
+      cams[c] = p.CreateWriter<msg::CameraImage>(dds::CameraImageTopic(kCameraChannels[c]));
+    rig = p.CreateWriter<msg::CameraRig>(dds::kCameraRigTopic);
+    ego = p.CreateWriter<msg::EgoState>(dds::kEgoStateTopic);
+    maps = p.CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox, 64);
+    health = p.CreateReader<msg::ServiceHealth>(dds::kHealthTopic, &inbox, 64);
+    msg::CameraRig r;
+    EXPECT_TRUE(dds::ToMsg(mapping::NuScenesRig(), 1, &r).ok());
+    EXPECT_TRUE(rig->Write(r));
+  }
+  // One tick at t: ego state then the cameras (each `corrupt` one gets garbage).
+  std::vector<int64_t> Publish(int64_t t, const std::vector<int>& cameras, int corrupt = -1) {
+    EgoState e;
+    e.stamp_ns = t;
+    msg::EgoState em;
+    EXPECT_TRUE(dds::ToMsg(e, &em).ok());
+    ego->Write(em);
+    std::vector<int64_t> stamps;
+    for (int c : cameras) {
+      msg::CameraImage m;
+      m.header().stamp_ns(t + 5'000'000LL * c);
+      m.header().frame_id(std::string("camera:") + kCameraChannels[c]);
+      m.camera_id(kCameraChannels[c]);
+      m.encoding("jpeg");
+      m.width_px(1600);
+      m.height_px(900);
+      if (c == corrupt)
+        m.data(std::vector<uint8_t>(20000, 0x5A));
+      else
+        m.data(Images().data[c]);
+      cams[c]->Write(m);
+      if (c != corrupt) stamps.push_back(t + 5'000'000LL * c);
+    }
+    return stamps;
+  }
+};
+
+struct RunningNode {
+  MapperNode node;
+  std::thread thread;
+  explicit RunningNode(const MapperServiceConfig& c) : node(c), thread([this] { node.Run(); }) {}
+  ~RunningNode() {
+    node.Stop();
+    thread.join();
+  }
+};
+
+// Publishes ticks at 10 Hz for `seconds`, collecting maps and health.
+void Drive(World& w, const std::vector<int>& cams, int corrupt, double seconds,
+           std::vector<msg::ProbVectorMap>* maps, std::vector<msg::ServiceHealth>* health,
+           std::vector<std::vector<int64_t>>* sent) {
+  int64_t t = 1'700'000'000'000'000'000LL;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    sent->push_back(w.Publish(t, cams, corrupt));
+    t += 100'000'000LL;
+    const auto tick_end = std::chrono::steady_clock::now() + 100ms;
+    while (std::chrono::steady_clock::now() < tick_end) {
+      w.inbox.WaitFor(10ms);
+      while (auto m = w.maps->Take()) maps->push_back(*m);
+      while (auto h = w.health->Take())
+        if (std::string(h->service().c_str()) == "mapunc-mapper") health->push_back(*h);
+    }
+  }
+}
+
+TEST(MapperNode, CameraFramesInWellFormedMapOut) {
+  const MapperServiceConfig c = Config(30);
+  World w(c.dds);
+  RunningNode run(c);
+  ASSERT_TRUE(w.cams[0]->WaitForMatch(1, 5s));
+  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+  std::vector<msg::ProbVectorMap> maps;
+  std::vector<msg::ServiceHealth> health;
+  std::vector<std::vector<int64_t>> sent;
+  Drive(w, {0, 1, 2, 3, 4, 5}, -1, 2.5, &maps, &health, &sent);
+  ASSERT_GE(maps.size(), 5u);
+  const msg::ProbVectorMap& m = maps.back();
+  EXPECT_TRUE(m.valid());
+  EXPECT_EQ(std::string(m.header().frame_id().c_str()), "ego");
+  ASSERT_EQ(m.header().input_stamps_ns().size(), 6u);
+  // The stamps are those of one published tick.
+  bool found = false;
+  for (const auto& s : sent) found |= s == m.header().input_stamps_ns();
+  EXPECT_TRUE(found);
+  EXPECT_EQ(m.class_names().size(), 4u);
+  VectorMap core;
+  ASSERT_TRUE(dds::FromMsg(m, &core).ok());
+  int dividers = 0;
+  for (const auto& e : core.elements) {
+    EXPECT_EQ(e.vertices.size(), 20u);
+    if (e.Label() == MapClass::kDivider) ++dividers;
+  }
+  EXPECT_GE(dividers, 2);
+  ASSERT_FALSE(health.empty());
+  EXPECT_EQ(health.back().state(), msg::HEALTH_OK) << health.back().last_error().c_str();
+}
+
+TEST(MapperNode, MissingCameraGivesDegradedAndAMapFromTheRest) {
+  const MapperServiceConfig c = Config(31);
+  World w(c.dds);
+  RunningNode run(c);
+  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+  std::vector<msg::ProbVectorMap> maps;
+  std::vector<msg::ServiceHealth> health;
+  std::vector<std::vector<int64_t>> sent;
+  Drive(w, {0, 1, 2, 4, 5}, -1, 2.5, &maps, &health, &sent);  // no CAM_BACK
+  ASSERT_GE(maps.size(), 5u);
+  EXPECT_TRUE(maps.back().valid());
+  EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  EXPECT_GT(maps.back().elements().size(), 0u);
+  ASSERT_FALSE(health.empty());
+  EXPECT_EQ(health.back().state(), msg::HEALTH_DEGRADED);
+  EXPECT_NE(std::string(health.back().last_error().c_str()).find("CAM_BACK"), std::string::npos)
+      << health.back().last_error().c_str();
+}
+
+TEST(MapperNode, CorruptJpegIsCountedAndSkipped) {
+  const MapperServiceConfig c = Config(32);
+  World w(c.dds);
+  RunningNode run(c);
+  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+  std::vector<msg::ProbVectorMap> maps;
+  std::vector<msg::ServiceHealth> health;
+  std::vector<std::vector<int64_t>> sent;
+  Drive(w, {0, 1, 2, 3, 4, 5}, 2, 2.5, &maps, &health, &sent);
+  ASSERT_GE(maps.size(), 5u);
+  EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  EXPECT_GT(run.node.counters().images_rejected, 3u);
+  ASSERT_FALSE(health.empty());
+  uint64_t rejected = 0;
+  for (const auto& in : health.back().inputs())
+    if (std::string(in.topic().c_str()) == dds::CameraImageTopic("CAM_FRONT_LEFT"))
+      rejected = in.rejected();
+  EXPECT_GT(rejected, 0u);
+  EXPECT_EQ(health.back().state(), msg::HEALTH_DEGRADED);
+}
+
+}  // namespace
+}  // namespace mapunc::mapper_service

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -174,6 +175,87 @@ TEST_F(EvalCommand, PredictionsNeedFullHistoryAndFuture) {
   EXPECT_EQ(j["ego"]["count"].get<int>(), 0);
   EXPECT_TRUE(j["minADE"].is_null());
   EXPECT_TRUE(j.contains("by_class"));
+}
+
+// On a longer drive (MAPUNC_EVAL_DRIVE=<dataroot>, e.g. a generated one; skipped without):
+// predictions that are the truth itself score 0 for every eligible agent and the ego, and a
+// constant-velocity guess scores worse.
+TEST(EvalCommandOnDrive, TruthScoresZeroAndConstantVelocityDoesNot) {
+  const char* root = std::getenv("MAPUNC_EVAL_DRIVE");
+  if (!root) GTEST_SKIP() << "set MAPUNC_EVAL_DRIVE to a dataroot";
+  const fs::path dir =
+      fs::temp_directory_path() / ("mapunc-eval-drive-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string version;
+  for (const auto& e : fs::directory_iterator(root))
+    if (fs::exists(e.path() / "scene.json")) version = e.path().filename().string();
+  const auto drive = drive::NuScenesDrive::Load(root, version);
+  const int64_t step = 100'000'000;
+  auto write = [&](const std::string& name, bool perfect) -> std::string {
+    const std::string path = (dir / name).string();
+    BagWriter bag(path);
+    dds::AddRegisteredTopic(bag, dds::kPredictionsTopic);
+    for (const auto& scene : drive.scenes()) {
+      drive::TrackResampler r(scene);
+      for (int64_t t0 : r.TickStamps()) {
+        PredictionSet set;
+        set.stamp_ns = set.tracks_stamp_ns = t0;
+        auto add = [&](uint32_t id, AgentClass cls, const std::function<Eigen::Vector2d(int)>& at,
+                       Eigen::Vector2d p0, Eigen::Vector2d v0) {
+          AgentPrediction a{id, cls, {}};
+          TrajectoryMode m;
+          m.probability = 1.0;
+          for (int k = 1; k <= 30; ++k) {
+            const Eigen::Vector2d p = perfect ? at(k) : Eigen::Vector2d(p0 + v0 * 0.1 * k);
+            m.steps.push_back({p.x(), p.y(), 0.1, 0.1});
+          }
+          a.modes.push_back(m);
+          set.agents.push_back(a);
+        };
+        const EgoState ego = r.EgoAt(t0);
+        add(0xFFFFFFFFu, AgentClass::kVehicle,
+            [&](int k) {
+              return Eigen::Vector2d(r.EgoAt(t0 + k * step).pose.translation.head<2>());
+            },
+            ego.pose.translation.head<2>(), {ego.vx_mps, ego.vy_mps});
+        for (const auto& a : r.TracksAt(t0).agents) {
+          add(a.id, a.cls,
+              [&](int k) {
+                for (const auto& b : r.TracksAt(t0 + k * step).agents)
+                  if (b.id == a.id) return Eigen::Vector2d(b.x_m, b.y_m);
+                return Eigen::Vector2d(a.x_m, a.y_m);
+              },
+              {a.x_m, a.y_m}, {a.vx_mps, a.vy_mps});
+        }
+        const dds::Status st = dds::WritePredictions(bag, set, true, t0);
+        EXPECT_TRUE(st.ok()) << st.error();
+      }
+    }
+    return path;
+  };
+  auto run = [&](const std::string& pred) {
+    const std::string json = (dir / "out.json").string();
+    const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc eval prediction --drive " +
+                            root + " --predictions " + pred + " --json " + json +
+                            " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream in(json);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json perfect = run(write("truth.db3", true));
+  const nlohmann::json cv = run(write("cv.db3", false));
+  ASSERT_GT(perfect["count"].get<int>(), 0);
+  ASSERT_GT(perfect["ego"]["count"].get<int>(), 0);
+  EXPECT_NEAR(perfect["minADE"].get<double>(), 0.0, 1e-3);
+  EXPECT_NEAR(perfect["ego"]["minFDE"].get<double>(), 0.0, 1e-3);
+  EXPECT_DOUBLE_EQ(perfect["MR"].get<double>(), 0.0);
+  EXPECT_EQ(cv["count"].get<int>(), perfect["count"].get<int>());
+  EXPECT_GT(cv["minFDE"].get<double>(), 0.1);
+  std::printf(
+      "count %d (ego %d); constant velocity: minADE %.3f minFDE %.3f MR %.3f, ego minFDE %.3f\n",
+      cv["count"].get<int>(), cv["ego"]["count"].get<int>(), cv["minADE"].get<double>(),
+      cv["minFDE"].get<double>(), cv["MR"].get<double>(), cv["ego"]["minFDE"].get<double>());
+  fs::remove_all(dir);
 }
 
 }  // namespace

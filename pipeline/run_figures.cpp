@@ -178,7 +178,9 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     const PredictionSet* best_with = nullptr;
     const PredictionSet* best_without = nullptr;
     uint32_t best_agent = 0;
-    for (const auto& w : in.predictions) {
+    const auto& with_sets =
+        in.predictions_with_uncertainty.empty() ? in.predictions : in.predictions_with_uncertainty;
+    for (const auto& w : with_sets) {
       auto it = without.find(w.stamp_ns);
       if (it == without.end() || w.map_stamp_ns == 0) continue;
       for (const auto& a : w.agents)
@@ -200,13 +202,13 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     const int s2 = used ? truth.SceneAt(used->stamp_ns) : -1;
     if (used && s2 >= 0) {
       char shift[64];
-      std::snprintf(shift, sizeof(shift), " (top endpoint moved %.1f m)", best_shift);
+      std::snprintf(shift, sizeof(shift), " (moved %.1f m)", best_shift);
       const std::string p = in.out_dir + "/uncertainty_effect.png";
       cv::imwrite(p, viz::SideBySide({PredictionPanel(truth, s2, *used, *best_with,
-                                                      std::string("with map uncertainty") + shift,
+                                                      std::string("with map unc.") + shift,
                                                       {best_agent}),
                                       PredictionPanel(truth, s2, *used, *best_without,
-                                                      "without map uncertainty", {best_agent})}));
+                                                      "without map unc.", {best_agent})}));
       out["uncertainty_effect"] = p;
       out["uncertainty_effect_shift_m"] = best_shift;
     }

@@ -19,6 +19,9 @@ struct FigureInputs {
   std::vector<VectorMap> maps;                         // as recorded (ego frame)
   std::vector<PredictionSet> predictions;              // live, with map uncertainty
   std::vector<PredictionSet> predictions_without_uncertainty;  // the ablation (may be empty)
+  /// The ablation's "with" rerun: compared with the "without" one, so the two
+  /// differ only in the switch. Empty: `predictions` is used.
+  std::vector<PredictionSet> predictions_with_uncertainty;
   int max_animation_frames = 400;
   double animation_fps = 10.0;
 };

@@ -798,6 +798,11 @@ int RunRun(int argc, char** argv) {
           BagReader ab(ablation_bag);
           fi.predictions_without_uncertainty = dds::ReadPredictions(ab);
         }
+        const std::string with_bag = o.out + "/predictions_offline_with_map_uncertainty.db3";
+        if (fs::exists(with_bag)) {
+          BagReader wb(with_bag);
+          fi.predictions_with_uncertainty = dds::ReadPredictions(wb);
+        }
         s["figures"] = pipeline::DrawRunFigures(fi);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mapunc run: figures failed: %s\n", e.what());

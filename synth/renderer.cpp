@@ -1,0 +1,602 @@
+// Camera image synthesis (see renderer.hpp).
+#include "synth/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <string>
+#include <cstdio>
+#include <ctime>
+
+#include <opencv2/imgproc.hpp>
+
+#include "synth/ground_texture.hpp"
+
+namespace mapunc::synth {
+
+const char* ConditionName(Condition c) {
+  switch (c) {
+    case Condition::kDay:
+      return "day";
+    case Condition::kNight:
+      return "night";
+    case Condition::kRain:
+      return "rain";
+  }
+  return "day";
+}
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+constexpr int kNoiseMargin = 128;
+constexpr double kNear = 0.15;
+constexpr double kNearBandM = 9.0;  // beyond: the half-resolution texture (less aliasing, cache)
+
+struct Part {
+  double x0, x1, y0, y1, z0, z1;  // box in the solid's frame
+  Vec3 side_bgr, top_bgr;
+  enum Extra { kNone, kVehicleLights, kWindows, kLamp } extra = kNone;
+};
+
+struct Solid {
+  Pose2 pose;
+  double half_l = 1.0, half_w = 1.0;
+  std::vector<Part> parts;
+  int id = 0;
+};
+
+Vec3 ToVec(const std::array<unsigned char, 3>& c) { return Vec3(c[0], c[1], c[2]); }
+
+struct Style {
+  Vec3 sky_zenith, sky_horizon, haze;
+  cv::Scalar far_ground;
+  double fog_m;
+  double ambient, sun;
+  int noise_sigma;
+};
+
+Style StyleOf(Condition c) {
+  switch (c) {
+    case Condition::kNight:
+      return {Vec3(28, 14, 8), Vec3(60, 48, 42), Vec3(30, 26, 24), cv::Scalar(14, 18, 16), 140.0, 0.10, 0.0, 7};
+    case Condition::kRain:
+      return {Vec3(150, 148, 145), Vec3(185, 183, 180), Vec3(172, 170, 168), cv::Scalar(110, 115, 112), 75.0,
+              0.55, 0.2, 5};
+    case Condition::kDay:
+    default:
+      return {Vec3(225, 165, 105), Vec3(235, 220, 205), Vec3(220, 212, 204), cv::Scalar(120, 150, 140), 500.0,
+              0.5, 0.5, 3};
+  }
+}
+
+Eigen::Matrix3d RotZ(double yaw) {
+  Eigen::Matrix3d r;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  r << c, -s, 0, s, c, 0, 0, 0, 1;
+  return r;
+}
+
+#ifdef SYNTH_PROFILE
+double g_prof[8];
+double g_prof_t;
+#define PROF_T(i) do { timespec ts_; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts_); double n_ = ts_.tv_sec * 1e3 + ts_.tv_nsec * 1e-6; if (i) g_prof[i] += n_ - g_prof_t; g_prof_t = n_; } while (0)
+#else
+#define PROF_T(i) do {} while (0)
+#endif
+
+unsigned char Sat(double v) { return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L)); }
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  struct CamLayer {
+    int r0 = 0, r1 = 0;    // first ground row; rows [0, r1) may hold sky
+    int r_near = 0;        // rows >= r_near sample the full-resolution texture
+    cv::Mat sky, sky_mask;  // r1 rows
+    cv::Mat gain;           // rows [r0, H): 32 = 1.0 (night headlights), may be empty
+    cv::Mat fog_keep, fog_add;  // rows [r0, H)
+  };
+
+  Impl(const World& w, Condition c, uint64_t seed, const std::vector<CameraCalibration>& r,
+       const Vec2& lo, const Vec2& hi, const RenderOptions& o)
+      : world(w), cond(c), rig(r), opt(o), style(StyleOf(c)), tex(lo, hi, o.texture_res_m) {
+    Rng rng(seed, "ground");
+    PROF_T(0);
+    tex.DrawWorld(world, rng);
+    PROF_T(5);
+    if (opt.weather && cond == Condition::kNight) tex.ApplyNightLighting(world);
+    if (opt.weather && cond == Condition::kRain) tex.ApplyWet();
+    PROF_T(6);
+    world_from_texel = tex.WorldFromTexel();
+    cv::resize(tex.Image(), tex_half, cv::Size((tex.Image().cols + 1) / 2, (tex.Image().rows + 1) / 2), 0, 0,
+               cv::INTER_AREA);
+    Eigen::Matrix3d half = Eigen::Matrix3d::Identity();
+    // Texel centre (i, j) of the half texture covers full texels 2i..2i+1: centre 2i + 0.5.
+    half << 2, 0, 0.5, 0, 2, 0.5, 0, 0, 1;
+    world_from_half = world_from_texel * half;
+    PROF_T(7);
+    if (!opt.weather) style = StyleOf(Condition::kDay), style.fog_m = 1e9;
+    assets = SharedAssets();
+    MakeStatics(seed);
+  }
+
+  CamLayer MakeLayer(const CameraCalibration& cam) const {
+    CamLayer L;
+    const int W = cam.width, H = cam.height;
+    const Eigen::Matrix3d R = cam.sensor_to_ego.rotation.toRotationMatrix();
+    const Vec3 t = cam.sensor_to_ego.translation;
+    std::vector<double> dist(static_cast<size_t>(W) * H, -1.0);
+    std::vector<Vec3> gp(static_cast<size_t>(W) * H);
+    int r0 = H, r1 = 0;
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const Vec3 d = R * Vec3((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+        const size_t i = static_cast<size_t>(v) * W + u;
+        if (d.z() < -1e-6) {
+          const double s = t.z() / -d.z();
+          const Vec3 g = t + s * d;
+          const double dd = std::hypot(g.x() - t.x(), g.y() - t.y());
+          if (dd < 400.0) {
+            dist[i] = dd;
+            gp[i] = g;
+            r0 = std::min(r0, v);
+            continue;
+          }
+        }
+        r1 = std::max(r1, v + 1);
+      }
+    L.r0 = std::min(r0, H - 1);
+    L.r1 = r1;
+    L.r_near = H;
+    for (int v = H - 1; v >= L.r0; --v) {
+      const double d = dist[static_cast<size_t>(v) * W + W / 2];
+      if (d < 0.0 || d > kNearBandM) break;
+      L.r_near = v;
+    }
+    L.sky = cv::Mat(std::max(1, r1), W, CV_8UC3, cv::Scalar(0, 0, 0));
+    L.sky_mask = cv::Mat(std::max(1, r1), W, CV_8UC1, cv::Scalar(0));
+    for (int v = 0; v < r1; ++v)
+      for (int u = 0; u < W; ++u) {
+        const size_t i = static_cast<size_t>(v) * W + u;
+        if (dist[i] >= 0.0) continue;
+        const Vec3 d = (R * Vec3((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0)).normalized();
+        const double e = std::clamp(std::asin(std::max(-1.0, std::min(1.0, d.z()))) / 0.45, 0.0, 1.0);
+        const Vec3 col = style.sky_horizon + (style.sky_zenith - style.sky_horizon) * std::sqrt(e);
+        L.sky.at<cv::Vec3b>(v, u) = cv::Vec3b(Sat(col[0]), Sat(col[1]), Sat(col[2]));
+        L.sky_mask.at<unsigned char>(v, u) = 255;
+      }
+    const int gh = H - L.r0;
+    L.fog_keep = cv::Mat(gh, W, CV_8UC3);
+    L.fog_add = cv::Mat(gh, W, CV_8UC3);
+    const bool night = opt.weather && cond == Condition::kNight;
+    if (night) L.gain = cv::Mat(gh, W, CV_8UC3);
+    for (int v = L.r0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const size_t i = static_cast<size_t>(v) * W + u;
+        const double dd = dist[i] >= 0.0 ? dist[i] : 400.0;
+        const double a = 1.0 - std::exp(-dd / style.fog_m);
+        const unsigned char keep = Sat(255.0 * (1.0 - a));
+        L.fog_keep.at<cv::Vec3b>(v - L.r0, u) = cv::Vec3b(keep, keep, keep);
+        L.fog_add.at<cv::Vec3b>(v - L.r0, u) =
+            cv::Vec3b(Sat(style.haze[0] * a), Sat(style.haze[1] * a), Sat(style.haze[2] * a));
+        if (night) {
+          double gw = 1.0, gr = 1.0;
+          if (dist[i] >= 0.0) {
+            const Vec3& g = gp[i];
+            gw += HeadlightOnGround(g.x(), g.y());
+            if (g.x() < -0.5) gr += 1.2 * std::exp(-std::hypot(g.x() + 0.5, g.y()) / 2.0);  // tail lights
+          }
+          L.gain.at<cv::Vec3b>(v - L.r0, u) = cv::Vec3b(Sat(32 * gw * 0.92), Sat(32 * gw * 0.97), Sat(32 * gw * gr));
+        }
+      }
+    return L;
+  }
+
+  /// Extra light of the ego's headlights on a ground point (ego frame).
+  static double HeadlightOnGround(double x, double y) {
+    if (x < 1.8) return 0.0;
+    const double r = std::hypot(x - 1.8, y);
+    const double ang = std::atan2(y, x - 1.8);
+    const double cone = std::exp(-(ang / 0.42) * (ang / 0.42));
+    const double fall = std::min(1.0, std::pow(16.0 / std::max(r, 1.0), 1.7));
+    const double near = std::clamp((r - 1.0) / 4.0, 0.0, 1.0);
+    return 4.5 * cone * fall * near;
+  }
+
+  struct Assets {
+    std::vector<CamLayer> layers;
+    cv::Mat noise_pos, noise_neg, streaks;
+  };
+
+  /// Per-camera layers and noise tiles depend only on the rig and the
+  /// condition, not on the scene: built once and shared by all scenes.
+  std::shared_ptr<const Assets> SharedAssets() const {
+    static std::mutex mu;
+    static std::map<std::string, std::shared_ptr<const Assets>> cache;
+    std::string key = std::to_string(static_cast<int>(cond)) + (opt.weather ? "w" : "-") + (opt.sensor_noise ? "n" : "-");
+    for (const auto& c : rig) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "|%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", c.width, c.height,
+                    c.fx, c.fy, c.cx, c.cy, c.sensor_to_ego.translation.x(), c.sensor_to_ego.translation.y(),
+                    c.sensor_to_ego.translation.z(), c.sensor_to_ego.rotation.x(), c.sensor_to_ego.rotation.y(),
+                    c.sensor_to_ego.rotation.z());
+      key += buf;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    auto a = std::make_shared<Assets>();
+    for (const auto& cam : rig) a->layers.push_back(MakeLayer(cam));
+    MakeTiles(*a);
+    cache[key] = a;
+    return a;
+  }
+
+  void MakeTiles(Assets& A) const {
+    Rng rng(0x5EEDULL, "noise/" + std::string(ConditionName(cond)));
+    cv::Mat& noise_pos = A.noise_pos;
+    cv::Mat& noise_neg = A.noise_neg;
+    cv::Mat& streaks = A.streaks;
+    const int W = rig[0].width + kNoiseMargin, H = rig[0].height + kNoiseMargin;
+    noise_pos = cv::Mat(H, W, CV_8UC3);
+    noise_neg = cv::Mat(H, W, CV_8UC3);
+    const double sigma = opt.sensor_noise ? style.noise_sigma : 0.0;
+    for (int y = 0; y < H; ++y) {
+      cv::Vec3b* p = noise_pos.ptr<cv::Vec3b>(y);
+      cv::Vec3b* n = noise_neg.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < W; ++x) {
+        const double luma = rng.Normalish() * sigma;
+        for (int c = 0; c < 3; ++c) {
+          const double v = luma + 0.5 * sigma * rng.Normalish();
+          p[x][c] = v > 0 ? Sat(v) : 0;
+          n[x][c] = v < 0 ? Sat(-v) : 0;
+        }
+      }
+    }
+    if (opt.weather && cond == Condition::kRain) {
+      streaks = cv::Mat(H, W, CV_8UC3, cv::Scalar(0, 0, 0));
+      for (int k = 0; k < 900; ++k) {
+        const cv::Point a(rng.Int(W), rng.Int(H));
+        const double len = rng.Uniform(15.0, 45.0);
+        const cv::Point b(a.x + static_cast<int>(len * 0.18), a.y + static_cast<int>(len));
+        const int v = rng.Range(18, 45);
+        cv::line(streaks, a, b, cv::Scalar(v, v, v), 1, cv::LINE_AA);
+      }
+    }
+  }
+
+  void MakeStatics(uint64_t seed) {
+    Rng rng(seed, "statics");
+    int id = 1000000;
+    for (const auto& b : world.buildings) {
+      Solid s;
+      s.pose = b.pose;
+      s.half_l = b.length_m / 2;
+      s.half_w = b.width_m / 2;
+      s.id = id++;
+      const Vec3 c = ToVec(b.bgr);
+      s.parts.push_back({-s.half_l, s.half_l, -s.half_w, s.half_w, 0.0, b.height_m, c, c * 0.7, Part::kWindows});
+      statics.push_back(s);
+    }
+    for (const auto& p : world.street_lights) {
+      Solid s;
+      s.pose = {p.x(), p.y(), 0.0};
+      s.half_l = s.half_w = 0.3;
+      s.id = id++;
+      const Vec3 grey(105, 105, 110);
+      s.parts.push_back({-0.08, 0.08, -0.08, 0.08, 0.0, 6.5, grey, grey, Part::kNone});
+      s.parts.push_back({-0.3, 0.3, -0.18, 0.18, 6.5, 6.75, grey, grey, Part::kLamp});
+      statics.push_back(s);
+    }
+    (void)rng;
+  }
+
+  static Solid AgentSolid(const RenderBox& b) {
+    Solid s;
+    s.pose = b.pose;
+    s.id = b.id;
+    const double L = b.length_m / 2, W = b.width_m / 2, H = b.height_m;
+    s.half_l = L;
+    s.half_w = W;
+    const Vec3 c = ToVec(b.bgr);
+    const Vec3 dark(25, 25, 28), glass(70, 58, 50);
+    switch (b.kind) {
+      case AgentKind::kPedestrian: {
+        const Vec3 legs(45, 40, 40), skin(120, 150, 195);
+        s.parts.push_back({-0.25 * L, 0.25 * L, -0.6 * W, 0.6 * W, 0.0, 0.47 * H, legs, legs, Part::kNone});
+        s.parts.push_back({-0.5 * L, 0.5 * L, -W, W, 0.47 * H, 0.84 * H, c, c, Part::kNone});
+        s.parts.push_back({-0.12, 0.12, -0.11, 0.11, 0.86 * H, H, skin, skin * 0.6, Part::kNone});
+        break;
+      }
+      case AgentKind::kTruck: {
+        const Vec3 cargo(205, 205, 200);
+        s.parts.push_back({-L + 0.4, L - 0.4, -W + 0.1, W - 0.1, 0.0, 0.6, dark, dark, Part::kNone});
+        s.parts.push_back({-L, L - 2.2, -W, W, 0.55, H, cargo, cargo * 0.9, Part::kVehicleLights});
+        s.parts.push_back({L - 2.1, L, -W, W, 0.55, 0.8 * H, c, c, Part::kVehicleLights});
+        break;
+      }
+      case AgentKind::kBus: {
+        s.parts.push_back({-L + 0.6, L - 0.6, -W + 0.1, W - 0.1, 0.0, 0.5, dark, dark, Part::kNone});
+        s.parts.push_back({-L, L, -W, W, 0.35, H, c, c * 0.85, Part::kVehicleLights});
+        s.parts.push_back({-L + 0.4, L - 0.2, -W - 0.02, W + 0.02, 1.3, 2.5, glass, c * 0.85, Part::kNone});
+        break;
+      }
+      case AgentKind::kCar:
+      default: {
+        s.parts.push_back({-L + 0.35, L - 0.35, -W + 0.08, W - 0.08, 0.0, 0.38, dark, dark, Part::kNone});
+        s.parts.push_back({-L, L, -W, W, 0.25, 0.55 * H, c, c, Part::kVehicleLights});
+        s.parts.push_back({-0.62 * L, 0.42 * L, -0.9 * W, 0.9 * W, 0.55 * H, H, glass, c, Part::kNone});
+        break;
+      }
+    }
+    return s;
+  }
+
+  struct Frame {
+    Eigen::Matrix3d Rcw;  // world -> camera rotation
+    Vec3 C;               // camera centre (world)
+    const CameraCalibration* cam;
+    Pose2 ego;
+  };
+
+  /// Light on a surface point for the current condition (1 = full daylight).
+  double Lighting(const Frame& f, const Vec3& p, const Vec3& n) const {
+    if (!opt.weather) return 1.0;
+    const Vec3 sun = Vec3(0.35, 0.25, 0.9).normalized();
+    double l = style.ambient + style.sun * std::max(0.0, n.dot(sun)) + (n.z() > 0.5 ? 0.08 : 0.0);
+    if (cond == Condition::kNight) {
+      const Vec2 e = f.ego.FromParent(Vec2(p.x(), p.y()));
+      l += 0.22 * HeadlightOnGround(e.x(), e.y());
+      double best = 1e9;
+      for (const auto& s : world.street_lights) best = std::min(best, (s - Vec2(p.x(), p.y())).squaredNorm());
+      l += 0.5 * std::exp(-best / (2.0 * 6.0 * 6.0));
+    }
+    return l;
+  }
+
+  void FillFace(cv::Mat& img, const Frame& f, const std::vector<Vec3>& world_pts, const cv::Scalar& col) const {
+    // Camera frame, clip at the near plane, project.
+    std::vector<Vec3> in;
+    in.reserve(world_pts.size());
+    for (const auto& p : world_pts) in.push_back(f.Rcw * (p - f.C));
+    std::vector<Vec3> clipped;
+    for (size_t i = 0; i < in.size(); ++i) {
+      const Vec3& a = in[i];
+      const Vec3& b = in[(i + 1) % in.size()];
+      const bool ia = a.z() >= kNear, ib = b.z() >= kNear;
+      if (ia) clipped.push_back(a);
+      if (ia != ib) {
+        const double t = (kNear - a.z()) / (b.z() - a.z());
+        clipped.push_back(a + t * (b - a));
+      }
+    }
+    if (clipped.size() < 3) return;
+    const CameraCalibration& c = *f.cam;
+    std::vector<cv::Point> px;
+    px.reserve(clipped.size());
+    double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
+    for (const auto& q : clipped) {
+      const double u = c.fx * q.x() / q.z() + c.cx, v = c.fy * q.y() / q.z() + c.cy;
+      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+      const double cu = std::clamp(u, -2e5, 2e5), cvv = std::clamp(v, -2e5, 2e5);
+      px.emplace_back(static_cast<int>(std::lround(cu * 16)), static_cast<int>(std::lround(cvv * 16)));
+    }
+    if (umax < 0 || vmax < 0 || umin > c.width || vmin > c.height) return;
+    const cv::Point* data = px.data();
+    const int n = static_cast<int>(px.size());
+    cv::fillPoly(img, &data, &n, 1, col, cv::LINE_AA, 4);
+  }
+
+  cv::Scalar Shade(const Frame& f, const Vec3& base, const Vec3& p, const Vec3& n, double dist) const {
+    const double l = Lighting(f, p, n);
+    const double a = 1.0 - std::exp(-dist / style.fog_m);
+    const Vec3 c = base * l * (1.0 - a) + style.haze * a;
+    return cv::Scalar(Sat(c[0]), Sat(c[1]), Sat(c[2]));
+  }
+
+  void DrawSolid(cv::Mat& img, const Frame& f, const Solid& s) const {
+    const Eigen::Matrix3d R = RotZ(s.pose.yaw);
+    const Vec3 o(s.pose.x, s.pose.y, 0.0);
+    for (const Part& p : s.parts) {
+      auto W = [&](double x, double y, double z) { return Vec3(R * Vec3(x, y, z) + o); };
+      // Faces: +x (front), -x (rear), +y (left), -y (right), top.
+      struct Face {
+        Vec3 n_local;
+        std::array<Vec3, 4> c;
+        int which;  // 0 front, 1 rear, 2 left, 3 right, 4 top
+      };
+      const Face faces[5] = {
+          {Vec3(1, 0, 0), {Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y1, p.z0), Vec3(p.x1, p.y1, p.z1), Vec3(p.x1, p.y0, p.z1)}, 0},
+          {Vec3(-1, 0, 0), {Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y0, p.z0), Vec3(p.x0, p.y0, p.z1), Vec3(p.x0, p.y1, p.z1)}, 1},
+          {Vec3(0, 1, 0), {Vec3(p.x1, p.y1, p.z0), Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y1, p.z1), Vec3(p.x1, p.y1, p.z1)}, 2},
+          {Vec3(0, -1, 0), {Vec3(p.x0, p.y0, p.z0), Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y0, p.z1), Vec3(p.x0, p.y0, p.z1)}, 3},
+          {Vec3(0, 0, 1), {Vec3(p.x0, p.y0, p.z1), Vec3(p.x1, p.y0, p.z1), Vec3(p.x1, p.y1, p.z1), Vec3(p.x0, p.y1, p.z1)}, 4},
+      };
+      for (const Face& fc : faces) {
+        std::vector<Vec3> pts;
+        Vec3 centre = Vec3::Zero();
+        for (const auto& c : fc.c) {
+          pts.push_back(W(c.x(), c.y(), c.z()));
+          centre += pts.back();
+        }
+        centre /= 4.0;
+        const Vec3 n = R * fc.n_local;
+        if (n.dot(centre - f.C) >= 0.0) continue;  // back face
+        const double dist = (centre - f.C).norm();
+        const Vec3& base = fc.which == 4 ? p.top_bgr : p.side_bgr;
+        if (p.extra == Part::kLamp && cond == Condition::kNight && opt.weather) {
+          FillFace(img, f, pts, cv::Scalar(200, 240, 255));
+          continue;
+        }
+        FillFace(img, f, pts, Shade(f, base, centre, n, dist));
+        if (p.extra == Part::kVehicleLights && (fc.which == 0 || fc.which == 1) && dist < 90.0)
+          DrawVehicleLights(img, f, p, fc.which == 0, W, n, dist);
+        if (p.extra == Part::kWindows && fc.which < 4 && dist < 90.0)
+          DrawWindows(img, f, s, p, fc.which, W, n, dist);
+      }
+    }
+  }
+
+  template <typename ToWorld>
+  void DrawVehicleLights(cv::Mat& img, const Frame& f, const Part& p, bool front, ToWorld W, const Vec3& n,
+                         double dist) const {
+    const bool night = cond == Condition::kNight && opt.weather;
+    const double x = front ? p.x1 + 0.01 : p.x0 - 0.01;
+    const double zb = p.z0 + 0.45 * (p.z1 - p.z0), zt = p.z0 + 0.8 * (p.z1 - p.z0);
+    const double w = std::min(0.35, 0.25 * (p.y1 - p.y0));
+    cv::Scalar col;
+    if (front) col = night ? cv::Scalar(255, 255, 250) : Shade(f, Vec3(215, 220, 225), Vec3(0, 0, 0), n, dist);
+    else col = night ? cv::Scalar(50, 50, 255) : Shade(f, Vec3(30, 30, 170), Vec3(0, 0, 0), n, dist);
+    for (int side : {-1, 1}) {
+      const double ya = side > 0 ? p.y1 - 0.08 - w : p.y0 + 0.08;
+      const double yb = ya + w;
+      FillFace(img, f, {W(x, ya, zb), W(x, yb, zb), W(x, yb, zt), W(x, ya, zt)}, col);
+    }
+  }
+
+  template <typename ToWorld>
+  void DrawWindows(cv::Mat& img, const Frame& f, const Solid& s, const Part& p, int which, ToWorld W,
+                   const Vec3& n, double dist) const {
+    const bool night = cond == Condition::kNight && opt.weather;
+    const bool along_x = which >= 2;  // left/right faces span x
+    const double a0 = along_x ? p.x0 : p.y0, a1 = along_x ? p.x1 : p.y1;
+    const double fixed = which == 0 ? p.x1 + 0.02 : which == 1 ? p.x0 - 0.02 : which == 2 ? p.y1 + 0.02 : p.y0 - 0.02;
+    int k = 0;
+    for (double z = 1.2; z + 1.6 < p.z1; z += 3.2) {
+      for (double a = a0 + 1.2; a + 1.3 < a1 - 0.8; a += 2.7, ++k) {
+        const uint64_t h = Mix64(static_cast<uint64_t>(s.id) * 7919 + which * 131 + k);
+        cv::Scalar col;
+        if (night) {
+          if ((h & 7) < 3) col = cv::Scalar(90, 190, 240);
+          else col = cv::Scalar(18, 15, 14);
+        } else {
+          col = Shade(f, Vec3(95, 80, 70), Vec3(0, 0, 0), n, dist);
+        }
+        auto P = [&](double u, double zz) { return along_x ? W(u, fixed, zz) : W(fixed, u, zz); };
+        FillFace(img, f, {P(a, z), P(a + 1.3, z), P(a + 1.3, z + 1.5), P(a, z + 1.5)}, col);
+      }
+    }
+  }
+
+  void Render(int ci, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t key, cv::Mat& out) const {
+    const CameraCalibration& cam = rig[ci];
+    const CamLayer& L = assets->layers[ci];
+    const int W = cam.width, H = cam.height;
+    out.create(H, W, CV_8UC3);
+    Frame f;
+    f.cam = &cam;
+    f.ego = ego;
+    const Eigen::Matrix3d Rwe = RotZ(ego.yaw);
+    const Eigen::Matrix3d Rwc = Rwe * cam.sensor_to_ego.rotation.toRotationMatrix();
+    f.Rcw = Rwc.transpose();
+    f.C = Vec3(ego.x, ego.y, 0.0) + Rwe * cam.sensor_to_ego.translation;
+    // Ground: image <- world plane z = 0 <- texel.
+    Eigen::Matrix3d K;
+    K << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
+    Eigen::Matrix3d P;
+    P.col(0) = f.Rcw.col(0);
+    P.col(1) = f.Rcw.col(1);
+    P.col(2) = -f.Rcw * f.C;
+    auto warp = [&](const cv::Mat& src, const Eigen::Matrix3d& world_from_src, int row0, int row1) {
+      if (row1 <= row0) return;
+      const Eigen::Matrix3d img_from_src = K * P * world_from_src;
+      Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+      shift(1, 2) = row0;
+      const Eigen::Matrix3d src_from_roi = img_from_src.inverse() * shift;
+      cv::Mat M(3, 3, CV_64F);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) M.at<double>(r, c) = src_from_roi(r, c);
+      cv::Mat band = out(cv::Rect(0, row0, W, row1 - row0));
+      cv::warpPerspective(src, band, M, band.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                          cv::BORDER_CONSTANT, style.far_ground);
+    };
+    PROF_T(0);
+    warp(tex_half, world_from_half, L.r0, L.r_near);
+    warp(tex.Image(), world_from_texel, L.r_near, H);
+    cv::Mat ground = out(cv::Rect(0, L.r0, W, H - L.r0));
+    PROF_T(1);
+    if (!L.gain.empty()) cv::multiply(ground, L.gain, ground, 1.0 / 32.0);
+    if (opt.weather) {
+      cv::multiply(ground, L.fog_keep, ground, 1.0 / 255.0);
+      cv::add(ground, L.fog_add, ground);
+    }
+    if (L.r1 > 0) {
+      cv::Mat top = out(cv::Rect(0, 0, W, L.r1));
+      L.sky.copyTo(top, L.sky_mask);
+    }
+    PROF_T(2);
+    // Solids far to near.
+    std::vector<std::pair<double, const Solid*>> order;
+    std::vector<Solid> dyn;
+    dyn.reserve(agents.size());
+    for (const auto& b : agents) dyn.push_back(AgentSolid(b));
+    auto consider = [&](const Solid& s) {
+      const Vec2 c(f.C.x(), f.C.y());
+      const Vec2 local = s.pose.FromParent(c);
+      const Vec2 clamped(std::clamp(local.x(), -s.half_l, s.half_l), std::clamp(local.y(), -s.half_w, s.half_w));
+      const double d = (local - clamped).norm();
+      if (d > 150.0) return;
+      // Entirely behind the camera?
+      const Vec3 cc = f.Rcw * (Vec3(s.pose.x, s.pose.y, 1.0) - f.C);
+      if (cc.z() < -(std::hypot(s.half_l, s.half_w) + 1.0)) return;
+      order.push_back({d, &s});
+    };
+    for (const auto& s : statics) consider(s);
+    for (const auto& s : dyn) consider(s);
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first > b.first;
+      return a.second->id < b.second->id;
+    });
+    for (const auto& [d, s] : order) DrawSolid(out, f, *s);
+    PROF_T(3);
+    // Weather and sensor.
+    if (opt.weather && cond == Condition::kRain) {
+      out.convertTo(out, -1, 0.84, 20.0);
+      const int ox = static_cast<int>(Mix64(key ^ 0xA5A5) % kNoiseMargin);
+      const int oy = static_cast<int>(Mix64(key ^ 0x5A5A) % kNoiseMargin);
+      cv::add(out, assets->streaks(cv::Rect(ox, oy, W, H)), out);
+    }
+    if (opt.sensor_noise) {
+      const int ox = static_cast<int>(Mix64(key) % kNoiseMargin);
+      const int oy = static_cast<int>(Mix64(key + 1) % kNoiseMargin);
+      cv::add(out, assets->noise_pos(cv::Rect(ox, oy, W, H)), out);
+      cv::subtract(out, assets->noise_neg(cv::Rect(ox, oy, W, H)), out);
+    }
+    PROF_T(4);
+  }
+
+  const World& world;
+  Condition cond;
+  std::vector<CameraCalibration> rig;
+  RenderOptions opt;
+  Style style;
+  synth::GroundTexture tex;
+  Eigen::Matrix3d world_from_texel, world_from_half;
+  cv::Mat tex_half;
+  std::shared_ptr<const Assets> assets;
+  std::vector<Solid> statics;
+};
+
+SceneRenderer::SceneRenderer(const World& world, Condition condition, uint64_t seed,
+                             const std::vector<CameraCalibration>& rig, const Vec2& area_min,
+                             const Vec2& area_max, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(world, condition, seed, rig, area_min, area_max, options)) {}
+
+SceneRenderer::~SceneRenderer() {
+#ifdef SYNTH_PROFILE
+  std::fprintf(stderr, "prof warp=%.0f gainfogsky=%.0f solids=%.0f post=%.0f ms draw=%.0f light=%.0f half=%.0f\n", g_prof[1], g_prof[2], g_prof[3], g_prof[4], g_prof[5], g_prof[6], g_prof[7]);
+  for (double& v : g_prof) v = 0;
+#endif
+}
+
+void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t noise_key,
+                           cv::Mat& out) const {
+  impl_->Render(cam, ego, agents, noise_key, out);
+}
+
+const cv::Mat& SceneRenderer::GroundImage() const { return impl_->tex.Image(); }
+
+}  // namespace mapunc::synth

@@ -1,0 +1,67 @@
+// `mapunc synth`: writes a generated six-camera drive in the nuScenes v1.0 layout.
+#include <cstdio>
+#include <string>
+
+#include "common/args.hpp"
+#include "synth/drive_generator.hpp"
+#include "tools/command_registry.hpp"
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: mapunc synth --out DIR [--seed N] [--scenes K] [--duration-s T]\n"
+    "                    [--conditions day,night,rain] [--preset default] [--threads N]\n"
+    "\n"
+    "Generates a deterministic drive: procedural roads, traffic and pedestrians seen by\n"
+    "six nuScenes-calibrated cameras, written as a nuScenes v1.0 dataroot:\n"
+    "  DIR/v1.0-synth/*.json     the 13 tables\n"
+    "  DIR/samples/CAM_*/        keyframe images (2 Hz), DIR/sweeps/CAM_*/ the other 12 Hz frames\n"
+    "  DIR/maps/expansion/*.json vector map (map-expansion schema), DIR/maps/*.png basemap\n"
+    "  DIR/mapunc_truth/*.json   true 10 Hz motion of the ego and every agent\n"
+    "\n"
+    "  --out DIR          output directory (created)\n"
+    "  --seed N           random seed (default 1); same seed and options, same bytes\n"
+    "  --scenes K         number of scenes (default 6)\n"
+    "  --duration-s T     seconds per scene (default 20; keyframes at 2 Hz)\n"
+    "  --conditions L     comma list cycled over the scenes (default day,night,rain)\n"
+    "  --preset NAME      'default': the main drive (6 x 20 s, day/night/rain); flags override it\n"
+    "  --threads N        rendering threads (default 2; output does not depend on it)\n"
+    "  --no-images        tables and map only\n"
+    "  --contact-sheets P write the six cameras of each condition's first scene to P_<condition>.jpg\n";
+
+int RunSynth(int argc, char** argv) {
+  mapunc::Args args(argc, argv, {"out", "seed", "scenes", "duration-s", "conditions", "preset", "threads",
+                     "contact-sheets"},
+                    {"no-images"});
+  if (args.Help()) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  mapunc::synth::SynthOptions opt;
+  if (args.Has("preset")) opt = mapunc::synth::PresetOptions(args.Get("preset"));
+  opt.out_dir = args.Required("out");
+  const int seed = args.Int("seed", static_cast<int>(opt.seed));
+  if (seed < 0) throw mapunc::ArgError("--seed must be >= 0");
+  opt.seed = static_cast<uint64_t>(seed);
+  opt.scenes = args.Int("scenes", opt.scenes);
+  opt.duration_s = args.Double("duration-s", opt.duration_s);
+  if (args.Has("conditions")) opt.conditions = mapunc::synth::ParseConditions(args.Get("conditions"));
+  opt.threads = args.Int("threads", opt.threads);
+  if (opt.threads < 1 || opt.threads > 64) throw mapunc::ArgError("--threads must be in [1, 64]");
+  opt.write_images = !args.Has("no-images");
+  opt.contact_sheet_prefix = args.Get("contact-sheets");
+  const auto s = mapunc::synth::GenerateDrive(opt);
+  std::printf(
+      "synth: %s  scenes=%d (day=%d night=%d rain=%d) keyframes=%d sweeps=%d images=%d agents=%d "
+      "instances=%d annotations=%d\n",
+      opt.out_dir.c_str(), s.scenes, s.day, s.night, s.rain, s.keyframes, s.sweeps, s.images, s.agents,
+      s.instances, s.annotations);
+  std::printf("synth: time world+traffic=%.2fs tables+map=%.2fs render=%.2fs total=%.2fs (%.1f ms/keyframe)\n",
+              s.world_s, s.tables_s, s.render_s, s.total_s,
+              s.keyframes ? 1000.0 * s.total_s / s.keyframes : 0.0);
+  return 0;
+}
+
+mapunc::tools::RegisterCommand reg("synth", "generate a six-camera drive in the nuScenes layout", RunSynth);
+
+}  // namespace

@@ -60,7 +60,7 @@ int EvalMap(const Args& args) {
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
   metrics::MapEvaluator evaluator;
-  int64_t frames = 0, outside = 0, invalid_flag = 0, gt_failed = 0;
+  int64_t frames = 0, outside = 0, invalid_flag = 0, gt_failed = 0, pose_mismatch = 0;
   std::map<std::string, int64_t> frames_by_condition;
   for (const auto& [map, valid] : recorded) {
     const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, map.stamp_ns);
@@ -69,6 +69,12 @@ int EvalMap(const Args& args) {
       continue;
     }
     if (!valid) ++invalid_flag;  // still scored: it is what consumers received
+    // The ground truth is taken at the pose the map claims; say so when that pose is not the
+    // drive's own ego pose at the map's stamp (the map would then be scored in a wrong frame).
+    const Pose2 drive_pose = scene->EgoPoseAt(map.stamp_ns).Planar();
+    if (std::hypot(drive_pose.x - map.ego_pose.x, drive_pose.y - map.ego_pose.y) > 0.1 ||
+        std::abs(WrapAngle(drive_pose.yaw - map.ego_pose.yaw)) > 0.01)
+      ++pose_mismatch;
     drive::GtOptions gt_options;
     gt_options.range_x_m = map.range_x_m;
     gt_options.range_y_m = map.range_y_m;
@@ -100,6 +106,9 @@ int EvalMap(const Args& args) {
                                      << " were rejected (skipped), first: " << counts.first_error);
   if (outside > 0)
     LOG_WARN("eval", outside << " maps fall outside every scene of the drive (skipped)");
+  if (pose_mismatch > 0)
+    LOG_WARN("eval", pose_mismatch << " maps carry an ego pose more than 0.1 m / 0.01 rad from "
+                                      "the drive's ego pose at their stamp");
   if (gt_failed > 0)
     LOG_WARN("eval", gt_failed << " maps skipped: their ground truth could not be extracted");
   if (frames == 0) throw std::runtime_error("no map of " + maps_path + " could be scored");
@@ -120,6 +129,7 @@ int EvalMap(const Args& args) {
     j["maps_rejected"] = counts.rejected;
     j["maps_outside_drive"] = outside;
     j["maps_ground_truth_failed"] = gt_failed;
+    j["maps_pose_mismatch"] = pose_mismatch;
     j["frames_by_condition"] = frames_by_condition;
     j["drive"] = dataroot;
     j["maps_file"] = maps_path;

@@ -8,7 +8,7 @@ target_include_directories(mapunc PRIVATE ${PROJECT_SOURCE_DIR})
 # so they are listed here.
 target_link_libraries(mapunc PRIVATE mapunc_common)
 foreach(lib mapunc_dds mapunc_drive mapunc_synth mapunc_mapping mapunc_prediction mapunc_metrics
-            mapunc_recording mapunc_pipeline mapunc_viz)
+            mapunc_recording mapunc_pipeline mapunc_viz mapunc_predictor_service)
   if(TARGET ${lib})
     target_link_libraries(mapunc PRIVATE ${lib})
   endif()

@@ -40,12 +40,12 @@
 #include "dds/topic_registry.hpp"
 #include "drive/nuscenes_drive.hpp"
 #include "pipeline/child_process.hpp"
-#include "pipeline/offline_prediction.hpp"
 #include "pipeline/run_figures.hpp"
 #include "pipeline/run_stats.hpp"
-#include "prediction/predictor_options.hpp"
+#include "predictor_service/service_options.hpp"
 #include "recording/bag.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/run_ablation.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -435,7 +435,10 @@ LiveOutcome RunLive(const RunOptions& o, const std::string& bag_path) {
 struct Recorded {
   std::map<std::string, std::vector<pipeline::Arrival>> arrivals;  // per topic
   pipeline::LatencyInputs latency;
-  std::vector<pipeline::PredictionRequest> requests;
+  struct Request {
+    int64_t stamp_ns, map_stamp_ns, tracks_stamp_ns;
+  };
+  std::vector<Request> requests;
   std::map<std::string, std::vector<double>> health_p50, health_p99;  // per service
   std::map<std::string, std::map<std::string, int64_t>> health_states;
   std::map<std::string, std::string> health_last_error;
@@ -557,52 +560,41 @@ json EvalPrediction(const RunOptions& o, const std::string& bag, const std::stri
   return LoadJson(out);
 }
 
-// The ablation: predictor core rerun on the recorded maps and tracks.
+// The ablation: the predictor engine replayed on the recording (run_ablation.hpp).
 json Ablation(const RunOptions& o, const std::string& bag_path, const Recorded& rec) {
   json result;
   BagReader bag(bag_path);
-  pipeline::OfflinePredictionInputs in;
-  dds::ReadCounts counts;
-  in.maps = dds::ReadMaps(bag, dds::kMapTopic, &counts);
-  in.tracks = dds::ReadTracks(bag, dds::kTracksTopic, &counts);
-  in.ego = dds::ReadEgoStates(bag, dds::kEgoStateTopic, &counts);
-  in.requests = rec.requests;
-  auto cfg = ConfigReader::FromFile(o.config_dir + "/predictor.yaml");
-  {
-    auto service = cfg.Child("service");
-    in.predict_ego = service.Bool("predict_ego");
-    in.ego_track_id = static_cast<uint32_t>(
-        std::stoul(service.String("ego_track_id")));
-  }
-  prediction::PredictorOptions options = prediction::ParsePredictorOptions(cfg.Child("predictor"));
+  std::unordered_map<int64_t, int64_t> live_map_of_tracks;
+  for (const auto& q : rec.requests) live_map_of_tracks[q.tracks_stamp_ns] = q.map_stamp_ns;
+  const auto config = predictor_service::LoadPredictorServiceConfig(o.config_dir + "/predictor.yaml");
   for (bool use_unc : {false, true}) {
-    prediction::PredictorOptions opt = options;
-    opt.use_map_uncertainty = use_unc;
-    pipeline::OfflinePredictionCounts made;
-    const auto sets = pipeline::RerunPredictor(in, opt, &made);
+    auto c = config;
+    c.predictor.use_map_uncertainty = use_unc;
+    const run_ablation::ReplayResult made = run_ablation::Replay(bag, c, live_map_of_tracks);
     const std::string tag = use_unc ? "offline_with_map_uncertainty" : "without_map_uncertainty";
     const std::string path = o.out + "/predictions_" + tag + ".db3";
     {
       BagWriter out(path);
       dds::AddRegisteredTopic(out, dds::kPredictionsTopic);
       int64_t bad = 0;
-      for (size_t i = 0; i < sets.size(); ++i)
-        if (!dds::WritePredictions(out, sets[i], use_unc, sets[i].tracks_stamp_ns).ok()) ++bad;
-      if (bad) std::fprintf(stderr, "mapunc run: %lld offline prediction sets not stored\n",
-                            static_cast<long long>(bad));
+      for (size_t i = 0; i < made.sets.size(); ++i)
+        if (!dds::WritePredictions(out, made.sets[i], use_unc && made.map_used[i],
+                                   made.sets[i].stamp_ns)
+                 .ok())
+          ++bad;
+      if (bad)
+        std::fprintf(stderr, "mapunc run: %lld offline prediction sets not stored\n",
+                     static_cast<long long>(bad));
     }
     json j = EvalPrediction(o, path, tag);
     if (!j.is_null()) {
       j["recording"] = path;
-      j["sets"] = made.made;
-      j["maps_missing"] = made.map_missing;
+      j["sets"] = made.sets.size();
+      j["maps_missing"] = made.maps_missing;
+      j["inputs_rejected"] = made.rejected;
     }
     result[tag] = j;
   }
-  if (counts.rejected || counts.undecodable)
-    std::fprintf(stderr, "mapunc run: ablation inputs: %lld rejected (%s), %lld undecodable\n",
-                 static_cast<long long>(counts.rejected), counts.first_error.c_str(),
-                 static_cast<long long>(counts.undecodable));
   return result;
 }
 
@@ -764,9 +756,9 @@ int RunRun(int argc, char** argv) {
     p["with_map_uncertainty"] = EvalPrediction(o, bag_path, "live");
     p["method"] =
         "with_map_uncertainty: the live mapunc-predictor (use_map_uncertainty from its config); "
-        "without_map_uncertainty / offline_with_map_uncertainty: the predictor core rerun offline "
-        "on the recorded maps and tracks each live prediction used, with use_map_uncertainty "
-        "false / true and every other option from the same config";
+        "without_map_uncertainty / offline_with_map_uncertainty: the predictor service's engine "
+        "replayed offline on the recording, fed the map and tracks each live prediction named, "
+        "with use_map_uncertainty false / true and every other option from the same config";
     if (o.ablation) {
       try {
         json a = Ablation(o, bag_path, rec);

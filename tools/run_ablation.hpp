@@ -1,0 +1,85 @@
+// The ablation of `mapunc run`: the predictor service's own engine
+// (predictor_service/prediction_engine.hpp, the service without DDS) replayed
+// on a recording, with the map each live prediction named fed just before the
+// tracks it named ([map stamp, tracks stamp] in header.input_stamps_ns), ego
+// states and tracks in their recorded order. Changing only
+// use_map_uncertainty then gives the "without" row on exactly the same maps.
+// Header-only so each command stays one file (tools/CMakeLists.txt globs cmd_*.cpp).
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "common/agent_types.hpp"
+#include "common/map_types.hpp"
+#include "dds/adapters.hpp"
+#include "dds/bag_io.hpp"
+#include "dds/topic_registry.hpp"
+#include "predictor_service/prediction_engine.hpp"
+#include "predictor_service/service_options.hpp"
+#include "recording/bag.hpp"
+
+namespace mapunc::tools::run_ablation {
+
+struct ReplayResult {
+  std::vector<PredictionSet> sets;  // one per live prediction whose tracks were recorded
+  std::vector<bool> map_used;
+  int64_t maps_missing = 0;         // a named map that was not recorded
+  int64_t rejected = 0;             // recorded samples the adapters refused
+};
+
+/// `live_map_of_tracks`: tracks stamp -> map stamp the live predictor used (0: none).
+inline ReplayResult Replay(const BagReader& bag,
+                           const predictor_service::PredictorServiceConfig& config,
+                           const std::unordered_map<int64_t, int64_t>& live_map_of_tracks) {
+  ReplayResult r;
+  predictor_service::PredictionEngine engine(config);
+  struct StoredMap {
+    VectorMap map;
+    bool valid = true;
+  };
+  std::unordered_map<int64_t, StoredMap> maps;
+  int64_t fed_map = 0;
+  msg::ProbVectorMap map_msg;
+  msg::EgoState ego_msg;
+  msg::TrackedObjects tracks_msg;
+  bag.ForEach("", [&](const BagMessage& m) {
+    if (m.topic == dds::kMapTopic) {
+      StoredMap s;
+      if (dds::DeserializeSample(m.data, &map_msg) && dds::FromMsg(map_msg, &s.map, &s.valid).ok())
+        maps[s.map.stamp_ns] = std::move(s);
+      else
+        ++r.rejected;
+    } else if (m.topic == dds::kEgoStateTopic) {
+      EgoState e;
+      if (dds::DeserializeSample(m.data, &ego_msg) && dds::FromMsg(ego_msg, &e).ok())
+        engine.OnEgo(e);
+      else
+        ++r.rejected;
+    } else if (m.topic == dds::kTracksTopic) {
+      TrackedObjects t;
+      if (!dds::DeserializeSample(m.data, &tracks_msg) || !dds::FromMsg(tracks_msg, &t).ok()) {
+        ++r.rejected;
+        return;
+      }
+      auto live = live_map_of_tracks.find(t.stamp_ns);
+      if (live != live_map_of_tracks.end() && live->second != 0 && live->second != fed_map) {
+        auto it = maps.find(live->second);
+        if (it != maps.end()) {
+          engine.OnMap(it->second.map, it->second.valid);
+          fed_map = live->second;
+        } else {
+          ++r.maps_missing;
+        }
+      }
+      predictor_service::EngineOutput out = engine.OnTracks(t);
+      if (live == live_map_of_tracks.end()) return;  // the live predictor made none here
+      r.map_used.push_back(out.map_used);
+      r.sets.push_back(std::move(out.set));
+    }
+  });
+  return r;
+}
+
+}  // namespace mapunc::tools::run_ablation

@@ -1,5 +1,6 @@
 # DDS layer tests. Every participant uses configs/dds/localhost.xml and a
-# domain id of its own in 10..19.
+# domain id of its own in 10..19 (10, 14: in-process; 11-13: map processes;
+# 15, 16, 18: topic tools; 17: health).
 add_executable(test_map_writer test_map_writer.cpp)
 target_include_directories(test_map_writer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_map_writer PRIVATE mapunc_dds)
@@ -7,8 +8,18 @@ target_link_libraries(test_map_writer PRIVATE mapunc_dds)
 # The registry test parses the XML profile files itself.
 find_library(MAPUNC_TINYXML2_LIB tinyxml2 REQUIRED)
 
-file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(SRCS)
-  mapunc_add_test(dds_tests SOURCES ${SRCS} LIBS mapunc_dds ${MAPUNC_TINYXML2_LIB})
-  add_dependencies(dds_tests test_map_writer)
-endif()
+set(DDS_TEST_SRCS
+    adapters_test.cpp
+    cdr_codec_test.cpp
+    health_reporter_test.cpp
+    participant_test.cpp
+    topic_registry_test.cpp
+    two_process_test.cpp)
+list(TRANSFORM DDS_TEST_SRCS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+mapunc_add_test(dds_tests SOURCES ${DDS_TEST_SRCS} LIBS mapunc_dds ${MAPUNC_TINYXML2_LIB})
+add_dependencies(dds_tests test_map_writer)
+
+# `mapunc topic` in separate processes: needs the mapunc executable.
+mapunc_add_test(dds_tool_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/topic_tool_test.cpp LIBS)
+add_dependencies(dds_tool_tests mapunc)
+target_include_directories(dds_tool_tests PRIVATE ${PROJECT_SOURCE_DIR})

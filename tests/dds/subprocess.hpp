@@ -42,6 +42,10 @@ class Subprocess {
     if (out_fd_ >= 0) ::close(out_fd_);
   }
   bool started() const { return pid_ > 0; }
+  /// The line the last successful WaitForLine found.
+  const std::string& matched_line() const { return matched_line_; }
+  /// Every stdout line read so far.
+  const std::vector<std::string>& lines() const { return lines_; }
 
   /// Waits up to `timeout` for a stdout line containing `needle`.
   bool WaitForLine(const std::string& needle, std::chrono::milliseconds timeout) {
@@ -52,7 +56,10 @@ class Subprocess {
         const std::string line = buffer_.substr(0, nl);
         buffer_.erase(0, nl + 1);
         lines_.push_back(line);
-        if (line.find(needle) != std::string::npos) return true;
+        if (line.find(needle) != std::string::npos) {
+          matched_line_ = line;
+          return true;
+        }
       }
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
           end - std::chrono::steady_clock::now());
@@ -99,6 +106,7 @@ class Subprocess {
   int exit_code_ = -1;
   std::string buffer_;
   std::vector<std::string> lines_;
+  std::string matched_line_;
 };
 
 }  // namespace mapunc::dds::testing

@@ -1,0 +1,88 @@
+// `mapunc topic` against live writers in other processes (pub-test), on
+// private domains. Rates are checked only loosely: timing figures belong to
+// measurements, not to tests.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "tests/dds/subprocess.hpp"
+
+namespace mapunc::dds {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+using testing::Subprocess;
+
+const std::string kMapunc = std::string(MAPUNC_BIN_DIR) + "/mapunc";
+
+std::vector<std::string> Cmd(std::vector<std::string> args, int domain) {
+  args.insert(args.begin(), "topic");
+  args.insert(args.end(), {"--domain-id", std::to_string(domain), "--dds-profiles",
+                           std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml"});
+  return args;
+}
+
+TEST(TopicToolTest, HzMeasuresAPubTestWriter) {
+  constexpr int kDomain = 15;
+  Subprocess pub(kMapunc, Cmd({"pub-test", "mapunc/ego_state", "--rate", "10", "--duration-s",
+                               "120"},
+                              kDomain));
+  ASSERT_TRUE(pub.started());
+  Subprocess hz(kMapunc, Cmd({"hz", "mapunc/ego_state", "--duration-s", "6"}, kDomain));
+  ASSERT_TRUE(hz.started());
+  ASSERT_TRUE(hz.WaitForLine("final: average rate:", seconds(90))) << "hz printed no final rate";
+  const std::string line = hz.matched_line();
+  const double rate = std::atof(line.substr(line.find(':', 7) + 1).c_str());
+  EXPECT_GT(rate, 5.0) << line;
+  EXPECT_LT(rate, 15.0) << line;
+  EXPECT_EQ(hz.Wait(seconds(30)), 0);
+  pub.Stop();
+}
+
+TEST(TopicToolTest, ListShowsWhoPublishes) {
+  constexpr int kDomain = 16;
+  Subprocess pub(kMapunc, Cmd({"pub-test", "mapunc/tracks", "--rate", "5", "--duration-s",
+                               "120"},
+                              kDomain));
+  ASSERT_TRUE(pub.started());
+  ASSERT_TRUE(pub.WaitForLine("published", seconds(60)));
+  Subprocess list(kMapunc, Cmd({"list", "--wait-s", "3"}, kDomain));
+  ASSERT_TRUE(list.WaitForLine("mapunc/tracks", seconds(60)));
+  EXPECT_NE(list.matched_line().find("mapunc_topic_pub_test"), std::string::npos)
+      << list.matched_line();
+  ASSERT_TRUE(list.WaitForLine("mapunc/map", seconds(30)));
+  EXPECT_NE(list.matched_line().find(" -"), std::string::npos)
+      << "nobody publishes the map here: " << list.matched_line();
+  EXPECT_EQ(list.Wait(seconds(30)), 0);
+  pub.Stop();
+}
+
+TEST(TopicToolTest, EchoSummarisesACameraFrameFromAnotherProcess) {
+  constexpr int kDomain = 18;
+  Subprocess pub(kMapunc, Cmd({"pub-test", "mapunc/camera/CAM_BACK/image", "--rate", "12",
+                               "--duration-s", "120"},
+                              kDomain));
+  ASSERT_TRUE(pub.started());
+  Subprocess echo(kMapunc, Cmd({"echo", "mapunc/camera/CAM_BACK/image", "--count", "1",
+                                "--timeout-s", "60"},
+                               kDomain));
+  // The full 4.32 MB bgr8 frame crossed processes; echo shows only its size.
+  ASSERT_TRUE(echo.WaitForLine("data: <4320000 bytes", seconds(90)));
+  ASSERT_TRUE(echo.WaitForLine("---", seconds(30)));
+  EXPECT_EQ(echo.Wait(seconds(30)), 0);
+  size_t chars = 0;
+  bool camera_id = false;
+  for (const auto& l : echo.lines()) {
+    chars += l.size();
+    camera_id |= l == "camera_id: CAM_BACK";
+  }
+  EXPECT_TRUE(camera_id);
+  EXPECT_LT(chars, 4000u) << "the byte payload must be summarised, not printed";
+  pub.Stop();
+}
+
+}  // namespace
+}  // namespace mapunc::dds

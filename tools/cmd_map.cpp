@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
 #include "drive/nuscenes_drive.hpp"
+#include "mapping/geometric_mapper.hpp"
 #include "mapping/mapper_interface.hpp"
 #include "mapping/mapper_options.hpp"
 #include "recording/bag.hpp"
@@ -39,7 +41,8 @@ constexpr const char* kHelp =
     "  --config FILE    mapper configuration (default configs/mapper.yaml, section mapper:)\n"
     "  --scene NAME     only this scene (repeatable)\n"
     "  --rate-hz R      tick rate (default 10)\n"
-    "  --no-streaming   turn the streaming memory off\n";
+    "  --no-streaming   turn the streaming memory off\n"
+    "  --bev-png DIR    also write the BEV image of every 20th map as PNG (diagnostics)\n";
 
 std::string DetectVersion(const std::string& root) {
   std::vector<std::string> found;
@@ -69,7 +72,7 @@ bool ReadFile(const std::string& path, std::vector<uint8_t>* out) {
 }
 
 int RunMap(int argc, char** argv) {
-  Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz"},
+  Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png"},
             {"no-streaming"});
   if (args.Help()) {
     std::printf("%s", kHelp);
@@ -138,6 +141,12 @@ int RunMap(int argc, char** argv) {
         std::fprintf(stderr, "warning: %s t=%lld: %s\n", scene.name.c_str(),
                      static_cast<long long>(t), r.c_str());
       map_ms += report.total_ms;
+      if (args.Has("bev-png") && maps % 20 == 0) {
+        if (const auto* g = dynamic_cast<const mapping::GeometricMapper*>(mapper.get())) {
+          std::filesystem::create_directories(args.Get("bev-png"));
+          cv::imwrite(args.Get("bev-png") + "/bev_" + std::to_string(t) + ".png", g->last_bev().gray);
+        }
+      }
       map.producer = "mapunc-map";
       msg::ProbVectorMap m;
       const dds::Status st = dds::ToMsg(map, ok, &m);

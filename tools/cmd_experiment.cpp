@@ -15,11 +15,10 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
@@ -192,8 +191,9 @@ int RunUncertainty(int argc, char** argv) {
   for (const drive::SceneInfo& scene : drv.scenes()) {
     if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
     auto& exp = expansions[scene.location];
-    if (!exp) exp = std::make_unique<drive::MapExpansion>(
-                  drive::MapExpansion::Load(drv.MapExpansionPath(scene.location)));
+    if (!exp)
+      exp = std::make_unique<drive::MapExpansion>(
+          drive::MapExpansion::Load(drv.MapExpansionPath(scene.location)));
     const drive::TrackResampler rs(scene);
     const std::vector<int64_t>& ticks = rs.TickStamps();
     const int n = static_cast<int>(ticks.size());
@@ -250,8 +250,10 @@ int RunUncertainty(int argc, char** argv) {
         std::vector<Eigen::Vector2d> truth;
         for (int k = 1; k <= F && full; ++k) {
           auto it = where[i + k].find(id);
-          if (it == where[i + k].end()) full = false;
-          else truth.push_back(it->second);
+          if (it == where[i + k].end())
+            full = false;
+          else
+            truth.push_back(it->second);
         }
         if (!full) continue;
         prediction::AgentTrack track;

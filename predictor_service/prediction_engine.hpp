@@ -1,0 +1,59 @@
+// The predictor service without DDS: what it does with each input.
+//   map    -> prepared once (MapContext: global frame, lanes, boundary raster)
+//   ego    -> kept; joins each tracks message as the agent kEgoTrackId
+//   tracks -> histories updated, every agent (and the ego) predicted at the
+//             tracks stamp, on the latest map unless it is missing, invalid or
+//             older than max_map_age_s (then the kinematic fallback: DEGRADED).
+// Bad input (NaN, out-of-order) is counted and skipped; nothing here throws.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/agent_types.hpp"
+#include "common/map_types.hpp"
+#include "prediction/agent_history.hpp"
+#include "prediction/goal_predictor.hpp"
+#include "prediction/map_context.hpp"
+#include "predictor_service/service_options.hpp"
+
+namespace mapunc::predictor_service {
+
+struct EngineOutput {
+  PredictionSet set;  // map_stamp_ns = 0 when no map was used
+  bool map_used = false;
+  bool map_uncertainty_used = false;
+  bool degraded = false;
+  std::string reason;  // why degraded
+};
+
+struct EngineCounters {
+  uint64_t maps = 0, maps_invalid = 0, tracks = 0, ego_states = 0;
+  uint64_t ego_rejected = 0;  // non-finite ego states
+  uint64_t outputs = 0, fallback_outputs = 0;
+};
+
+class PredictionEngine {
+ public:
+  explicit PredictionEngine(const PredictorServiceConfig& config);
+
+  /// A new map (ego frame of map.ego_pose); `valid` false maps are not used.
+  void OnMap(const VectorMap& map, bool valid);
+  void OnEgo(const EgoState& ego);
+  /// Predicts everything the tracks message holds (plus the ego).
+  EngineOutput OnTracks(const TrackedObjects& tracks);
+
+  const EngineCounters& counters() const { return counters_; }
+  const prediction::HistoryCounters& history_counters() const { return history_.counters(); }
+
+ private:
+  PredictorServiceConfig config_;
+  prediction::GoalPredictor predictor_;
+  prediction::AgentHistoryBuffer history_;
+  std::optional<prediction::MapContext> map_;
+  std::optional<EgoState> ego_;
+  EngineCounters counters_;
+};
+
+}  // namespace mapunc::predictor_service

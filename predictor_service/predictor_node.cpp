@@ -1,0 +1,108 @@
+#include "predictor_service/predictor_node.hpp"
+
+#include <chrono>
+
+#include "common/log.hpp"
+#include "dds/adapters.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/topic_registry.hpp"
+
+namespace mapunc::predictor_service {
+namespace {
+constexpr const char* kComponent = "mapunc-predictor";
+}  // namespace
+
+PredictorNode::PredictorNode(const PredictorServiceConfig& config)
+    : config_(config), engine_(config) {
+  participant_ = std::make_unique<dds::Participant>(config_.dds, kComponent);
+  map_reader_ = participant_->CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox_, 2);
+  tracks_reader_ = participant_->CreateReader<msg::TrackedObjects>(dds::kTracksTopic, &inbox_, 8);
+  ego_reader_ = participant_->CreateReader<msg::EgoState>(dds::kEgoStateTopic, &inbox_, 64);
+  writer_ = participant_->CreateWriter<msg::PredictedTrajectories>(dds::kPredictionsTopic);
+  dds::HealthReporterOptions ho;
+  ho.period =
+      std::chrono::milliseconds(static_cast<int64_t>(config_.service.health_period_s * 1e3));
+  health_ = std::make_unique<dds::HealthReporter>(*participant_, kComponent, ho);
+  health_->AddInput(*map_reader_);
+  health_->AddInput(*tracks_reader_);
+  health_->AddInput(*ego_reader_);
+  health_->SetOutput(*writer_);
+  health_->SetState(dds::HealthState::kDegraded, "waiting for a map");
+}
+
+PredictorNode::~PredictorNode() = default;
+
+NodeCounters PredictorNode::counters() const {
+  return {published_.load(), rejected_.load(), fallback_.load()};
+}
+
+void PredictorNode::DrainMapsAndEgo() {
+  while (auto m = ego_reader_->Take()) {
+    EgoState ego;
+    const dds::Status st = dds::FromMsg(*m, &ego);
+    if (!st.ok()) {
+      ++rejected_;
+      health_->CountRejected(dds::kEgoStateTopic, st.error());
+      continue;
+    }
+    engine_.OnEgo(ego);
+  }
+  while (auto m = map_reader_->Take()) {
+    VectorMap map;
+    bool valid = false;
+    const dds::Status st = dds::FromMsg(*m, &map, &valid);
+    if (!st.ok()) {
+      ++rejected_;
+      health_->CountRejected(dds::kMapTopic, st.error());
+      continue;
+    }
+    engine_.OnMap(map, valid);
+  }
+}
+
+void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrackedObjects tracks;
+  const dds::Status st = dds::FromMsg(m, &tracks);
+  if (!st.ok()) {
+    ++rejected_;
+    health_->CountRejected(dds::kTracksTopic, st.error());
+    return;
+  }
+  const uint64_t nan_before = engine_.history_counters().rejected_non_finite;
+  EngineOutput out = engine_.OnTracks(tracks);
+  if (engine_.history_counters().rejected_non_finite > nan_before)
+    health_->CountRejected(dds::kTracksTopic, "agent with a non-finite field skipped");
+  msg::PredictedTrajectories msg_out;
+  const dds::Status ws = dds::ToMsg(out.set, out.map_uncertainty_used, &msg_out);
+  if (!ws.ok()) {
+    health_->SetState(dds::HealthState::kError, "predictions not publishable: " + ws.error());
+    return;
+  }
+  msg_out.header().producer(kComponent);
+  writer_->Write(msg_out);
+  ++published_;
+  if (out.degraded) {
+    ++fallback_;
+    health_->SetState(dds::HealthState::kDegraded, "kinematic fallback: " + out.reason);
+  } else {
+    health_->SetState(dds::HealthState::kOk);
+  }
+  health_->RecordLatency(std::chrono::steady_clock::now() - t0);
+}
+
+void PredictorNode::Run() {
+  LOG_INFO(kComponent, "predicting on every tracks message, domain "
+                           << config_.dds.domain_id << ", map uncertainty "
+                           << (config_.predictor.use_map_uncertainty ? "on" : "off"));
+  while (!stop_ && !dds::ShutdownRequested()) {
+    inbox_.WaitFor(std::chrono::milliseconds(50));
+    DrainMapsAndEgo();
+    while (auto m = tracks_reader_->Take()) {
+      DrainMapsAndEgo();  // the freshest map and ego state for each tracks message
+      HandleTracks(*m);
+    }
+  }
+}
+
+}  // namespace mapunc::predictor_service

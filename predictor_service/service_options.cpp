@@ -1,0 +1,25 @@
+#include "predictor_service/service_options.hpp"
+
+#include "prediction/goal_predictor.hpp"
+
+namespace mapunc::predictor_service {
+
+PredictorServiceConfig LoadPredictorServiceConfig(const std::string& path) {
+  ConfigReader root = ConfigReader::FromFile(path);
+  PredictorServiceConfig c;
+  ConfigReader s = root.Child("service");
+  c.service.rate_hz = s.Double("rate_hz", 0.1, 100.0);
+  c.service.max_tracks_age_s = s.Double("max_tracks_age_s", 0.01, 60.0);
+  const double ego_id = s.Double("ego_track_id", 0.0, 4294967295.0);
+  if (ego_id != static_cast<double>(prediction::kEgoTrackId))
+    throw s.Error("ego_track_id", "must be 4294967295 (0xFFFFFFFF), the id the contract reserves");
+  c.service.ego_track_id = prediction::kEgoTrackId;
+  c.service.predict_ego = s.Bool("predict_ego");
+  c.service.health_period_s = s.Double("health_period_s", 0.1, 60.0);
+  c.predictor = prediction::ParsePredictorOptions(root.Child("predictor"));
+  c.dds = dds::ParseDdsOptions(root.Child("dds"));
+  root.Finish();
+  return c;
+}
+
+}  // namespace mapunc::predictor_service

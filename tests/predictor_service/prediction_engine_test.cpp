@@ -1,0 +1,89 @@
+// The service's logic without DDS: ego joins the agents, stale maps fall back.
+#include "predictor_service/prediction_engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "tests/predictor_service/service_fixtures.hpp"
+
+namespace mapunc::predictor_service {
+namespace {
+
+using namespace testing;
+
+TEST(PredictionEngine, PredictsEveryAgentAndTheEgoOnTheMap) {
+  PredictionEngine engine(Config(0));
+  EngineOutput out;
+  for (int k = 0; k < 25; ++k) {
+    engine.OnEgo(Ego(k));
+    engine.OnMap(Map(k), true);
+    out = engine.OnTracks(Tracks(k));
+  }
+  EXPECT_TRUE(out.map_used);
+  EXPECT_TRUE(out.map_uncertainty_used);
+  EXPECT_FALSE(out.degraded);
+  EXPECT_EQ(out.set.map_stamp_ns, kT0 + 24 * kStep);
+  EXPECT_EQ(out.set.tracks_stamp_ns, kT0 + 24 * kStep);
+  ASSERT_EQ(out.set.agents.size(), 3u);
+  bool ego = false;
+  for (const auto& a : out.set.agents) {
+    ego |= a.agent_id == prediction::kEgoTrackId;
+    ASSERT_EQ(a.modes.size(), 6u);
+    double sum = 0.0;
+    for (const auto& m : a.modes) sum += m.probability;
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    // Every mode ends ahead along the road, inside its two boundaries.
+    const auto& end = a.modes.front().steps.back();
+    const Eigen::Vector2d d = Eigen::Vector2d(end.x, end.y) - OnRoad(0, 0);
+    const double lateral = -d.x() * std::sin(kRoadYaw) + d.y() * std::cos(kRoadYaw);
+    EXPECT_LT(lateral, 1.75);
+    EXPECT_GT(lateral, -5.25);
+  }
+  EXPECT_TRUE(ego);
+}
+
+TEST(PredictionEngine, MissingOrStaleMapFallsBackAndDegrades) {
+  PredictionEngine engine(Config(0));
+  EngineOutput out = engine.OnTracks(Tracks(0));
+  EXPECT_FALSE(out.map_used);
+  EXPECT_TRUE(out.degraded);
+  engine.OnMap(Map(1), true);
+  out = engine.OnTracks(Tracks(1));
+  EXPECT_TRUE(out.map_used);
+  out = engine.OnTracks(Tracks(30));  // 2.9 s after the map
+  EXPECT_FALSE(out.map_used);
+  EXPECT_FALSE(out.map_uncertainty_used);
+  EXPECT_NE(out.reason.find("stale"), std::string::npos);
+  EXPECT_EQ(out.set.map_stamp_ns, 0);
+  engine.OnMap(Map(31), false);  // an invalid map is not used either
+  out = engine.OnTracks(Tracks(31));
+  EXPECT_FALSE(out.map_used);
+  EXPECT_EQ(engine.counters().maps_invalid, 1u);
+}
+
+TEST(PredictionEngine, AblationSwitchReportsNoUncertainty) {
+  PredictorServiceConfig c = Config(0);
+  c.predictor.use_map_uncertainty = false;
+  PredictionEngine engine(c);
+  engine.OnMap(Map(0), true);
+  const EngineOutput out = engine.OnTracks(Tracks(0));
+  EXPECT_TRUE(out.map_used);
+  EXPECT_FALSE(out.map_uncertainty_used);
+}
+
+TEST(PredictionEngine, NonFiniteInputsAreCountedAndSkipped) {
+  PredictionEngine engine(Config(0));
+  EgoState bad = Ego(0);
+  bad.vx_mps = std::numeric_limits<double>::quiet_NaN();
+  engine.OnEgo(bad);
+  EXPECT_EQ(engine.counters().ego_rejected, 1u);
+  TrackedObjects t = Tracks(0);
+  t.agents[0].x_m = std::numeric_limits<double>::infinity();
+  const EngineOutput out = engine.OnTracks(t);
+  EXPECT_EQ(out.set.agents.size(), 1u);
+  EXPECT_EQ(engine.history_counters().rejected_non_finite, 1u);
+}
+
+}  // namespace
+}  // namespace mapunc::predictor_service

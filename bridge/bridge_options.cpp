@@ -40,6 +40,7 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
     o.resample.method = t.Enum("interpolation", {"cubic_hermite", "linear"}) == "linear"
                             ? drive::InterpolationMethod::kLinear
                             : drive::InterpolationMethod::kCubicHermite;
+    o.resample.max_gap_s = t.Double("max_gap_s", 0.1, 60.0);
   }
   {
     const std::string p = b.Enum("progress", {"auto", "bar", "log", "off"});

@@ -22,6 +22,7 @@ bridge:
   tracks:
     rate_hz: 10.0                # ego state and tracks
     interpolation: cubic_hermite # or linear (trajdata's); see docs/drive.md
+    max_gap_s: 1.0               # an annotation gap longer than this splits a track
   progress: auto                 # auto: bar on a terminal, log lines otherwise; bar, log, off
   log_interval_s: 5.0
   wait_for_subscribers_s: 0.0    # wait up to this for a reader on every camera topic

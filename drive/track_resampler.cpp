@@ -43,9 +43,23 @@ TrackResampler::TrackResampler(const SceneInfo& scene, const ResampleOptions& op
       tr.cls = a.cls;
       tr.keys.push_back({s.stamp_ns(), a.translation, a.yaw(), a.size_wlh});
     }
-  for (auto& [id, tr] : by_id) {
-    std::stable_sort(tr.keys.begin(), tr.keys.end(),
+  const int64_t max_gap_ns = static_cast<int64_t>(std::llround(options_.max_gap_s * 1e9));
+  std::vector<Track> runs;
+  for (auto& [id, whole] : by_id) {
+    std::stable_sort(whole.keys.begin(), whole.keys.end(),
                      [](const Key& a, const Key& b) { return a.t_ns < b.t_ns; });
+    // Split at long gaps: each continuous run is interpolated on its own.
+    Track run{whole.id, whole.cls, {}, {}};
+    for (const Key& k : whole.keys) {
+      if (!run.keys.empty() && k.t_ns - run.keys.back().t_ns > max_gap_ns) {
+        runs.push_back(std::move(run));
+        run = Track{whole.id, whole.cls, {}, {}};
+      }
+      run.keys.push_back(k);
+    }
+    runs.push_back(std::move(run));
+  }
+  for (Track& tr : runs) {
     const size_t n = tr.keys.size();
     tr.tangents.assign(n, Eigen::Vector3d::Zero());
     if (n == 2) {

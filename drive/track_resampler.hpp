@@ -5,7 +5,9 @@
 //
 // Agents (per instance, between its first and last annotation; a track exists
 // exactly on the ticks within that span — it appears and disappears where its
-// instance does):
+// instance does; an annotation gap longer than max_gap_s (an instance out of
+// sight for a while) splits the track, which is absent during the gap rather
+// than interpolated across it):
 //   * kCubicHermite (default): position is a cubic Hermite spline through the
 //     keyframe positions; the tangent at each key is the derivative of the
 //     quadratic through it and its neighbours (a central difference for even
@@ -38,6 +40,7 @@ struct ResampleOptions {
   double rate_hz = 10.0;
   InterpolationMethod method = InterpolationMethod::kCubicHermite;
   double diff_half_window_s = 0.05;  // half window of the ego's central differences
+  double max_gap_s = 1.0;  // keyframes further apart split a track: absent in between
 };
 
 class TrackResampler {

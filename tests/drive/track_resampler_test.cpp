@@ -114,6 +114,41 @@ TEST(TrackResampler, TracksAppearAndDisappearWithTheirInstances) {
   EXPECT_EQ(bike_ticks, 1);
 }
 
+TEST(TrackResampler, LongAnnotationGapSplitsTheTrack) {
+  SceneInfo s;
+  const int64_t t0 = 1'600'000'000'000'000'000;
+  for (int k = 0; k < 8; ++k) {
+    Sample smp;
+    smp.timestamp_us = (t0 + k * 500'000'000) / 1000;
+    if (k <= 1 || k >= 6) {  // seen at 0.0, 0.5 s; unseen 1.0..2.5 s; seen again at 3.0, 3.5 s
+      Annotation a;
+      a.instance_id = 7;
+      a.cls = AgentClass::kVehicle;
+      a.translation = {10.0 * k * 0.5, 0.0, 0.0};
+      a.size_wlh = {2, 4, 1.5};
+      smp.annotations.push_back(a);
+    }
+    s.samples.push_back(smp);
+  }
+  const TrackResampler r(s);
+  int present = 0;
+  for (int64_t t : r.TickStamps()) {
+    const double ts = 1e-9 * (t - t0);
+    const bool here = Find(r.TracksAt(t), 7) != nullptr;
+    present += here;
+    EXPECT_EQ(here, ts <= 0.5 + 1e-6 || ts >= 3.0 - 1e-6) << ts;
+    if (const AgentState* a = Find(r.TracksAt(t), 7)) {
+      EXPECT_NEAR(a->x_m, 10.0 * ts, 1e-6);
+      EXPECT_NEAR(a->vx_mps, 10.0, 1e-6);
+    }
+  }
+  EXPECT_EQ(present, 12);
+  ResampleOptions wide;
+  wide.max_gap_s = 5.0;  // one run: interpolated across the gap
+  const TrackResampler across(s, wide);
+  for (int64_t t : across.TickStamps()) EXPECT_NE(Find(across.TracksAt(t), 7), nullptr);
+}
+
 TEST(TrackResampler, EgoStateFromDensePoses) {
   const SceneInfo& s = Fixture().scenes()[0];
   const TrackResampler r(s);

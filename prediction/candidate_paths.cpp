@@ -219,7 +219,7 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
         const double w = var_lane / (var_lane + sk * sk);
         st.p = lane_pt + nrm * (w * (kin - lane_pt).dot(nrm));
         st.s = s;
-        st.heading = std::atan2(dir.y(), dir.x());
+        // Headings follow from the fused points (FinishGeometry).
         path.st.push_back(st);
       }
       // Station arc lengths follow the lane; the fused points differ slightly. Fine for goals.

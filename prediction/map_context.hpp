@@ -73,7 +73,7 @@ class MapContext {
     int nearest = -1;        // the segment nearest to the cell centre, if within kNearReachM
     std::vector<int> close;  // every segment within kCloseReachM of the cell
   };
-  static constexpr double kNearReachM = 3.5;
+  static constexpr double kNearReachM = 3.0;
   static constexpr double kCloseReachM = 1.0;
   const Cell* CellAt(const Eigen::Vector2d& p) const;
 

@@ -625,7 +625,7 @@ void PrintTable(const json& s) {
   for (const char* k : {"end_to_end", "mapper", "predictor"})
     std::printf("%-34s %s %s\n", k, ms(s["latency_ms"][k], "p50").c_str(),
                 ms(s["latency_ms"][k], "p99").c_str());
-  const json& m = s["map"];
+  const json m = s.value("map", json());
   if (m.is_object() && m.contains("mAP")) {
     std::printf("\nmap: mAP %.3f", m.value("mAP", 0.0));
     if (m.contains("calibration"))
@@ -636,7 +636,7 @@ void PrintTable(const json& s) {
   } else {
     std::printf("\nmap: not scored\n");
   }
-  const json& p = s["prediction"];
+  const json p = s.value("prediction", json::object());
   std::printf("\n%-34s %8s %8s %8s %7s\n", "prediction", "minADE", "minFDE", "MR", "count");
   for (const char* k : {"with_map_uncertainty", "offline_with_map_uncertainty",
                         "without_map_uncertainty"}) {
@@ -743,8 +743,8 @@ int RunRun(int argc, char** argv) {
   }
   s["bridge"] = LoadJson(o.out + "/bridge_summary.json");
 
-  s["map"] = json::object();
-  s["prediction"] = json::object();
+  // map.* and prediction.* appear only when they were scored (a failed
+  // evaluation leaves map_error / prediction_error instead).
   if (!live.interrupted) {
     std::fprintf(stderr, "mapunc run: scoring the maps and predictions\n");
     if (RunTool(o, "eval",
@@ -752,7 +752,9 @@ int RunRun(int argc, char** argv) {
                  "--json", o.out + "/eval_map.json"},
                 o.out + "/logs/eval_map.log"))
       s["map"] = LoadJson(o.out + "/eval_map.json");
-    json& p = s["prediction"];
+    else
+      s["map_error"] = "mapunc eval map failed; see " + o.out + "/logs/eval_map.log";
+    json p = json::object();
     p["with_map_uncertainty"] = EvalPrediction(o, bag_path, "live");
     p["method"] =
         "with_map_uncertainty: the live mapunc-predictor (use_map_uncertainty from its config); "
@@ -775,6 +777,10 @@ int RunRun(int argc, char** argv) {
     for (const char* k : {"minADE", "minFDE", "MR", "count"})
       if (p["with_map_uncertainty"].is_object() && p["with_map_uncertainty"].contains(k))
         p[k] = p["with_map_uncertainty"][k];
+    if (p["with_map_uncertainty"].is_object())
+      s["prediction"] = p;
+    else
+      s["prediction_error"] = "mapunc eval prediction failed; see " + o.out + "/logs";
     if (o.figures) {
       std::fprintf(stderr, "mapunc run: drawing figures\n");
       try {

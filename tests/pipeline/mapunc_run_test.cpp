@@ -113,6 +113,8 @@ TEST_F(MapuncRunTest, WholePipelineRunsRecordsScoresAndStopsCleanly) {
     EXPECT_TRUE(s["latency_ms"][k]["p99"].is_number()) << k << ": " << s["latency_ms"][k];
   }
   EXPECT_GT(s["latency_ms"]["end_to_end"]["p50"].get<double>(), 0.0);
+  ASSERT_TRUE(s.contains("map")) << s.value("map_error", std::string());
+  ASSERT_TRUE(s.contains("prediction")) << s.value("prediction_error", std::string());
   EXPECT_TRUE(s["map"]["mAP"].is_number()) << s["map"];
   EXPECT_TRUE(s["map"]["calibration"]["coverage_90"].is_number()) << s["map"];
   for (const char* row : {"with_map_uncertainty", "without_map_uncertainty"})

@@ -34,11 +34,17 @@ const TopicInfo& Registered(const std::string& topic) {
   throw DdsError("topic '" + topic + "' is not in the topic registry (see `mapunc topic list`)");
 }
 
+// Enough queue for a tool thread that wakes every 50 ms, but no more than a
+// few camera frames (4.3 MB each).
+size_t QueueFor(const std::string& topic) {
+  return Registered(topic).qos_profile == "camera_image" ? 4 : 64;
+}
+
 template <class T>
 class TypedProbe : public TopicProbe {
  public:
   TypedProbe(Participant& p, const std::string& topic, Inbox* inbox, bool with_text)
-      : reader_(p.CreateReader<T>(topic, inbox, 64)), with_text_(with_text) {}
+      : reader_(p.CreateReader<T>(topic, inbox, QueueFor(topic))), with_text_(with_text) {}
   std::optional<ProbeSample> Take() override {
     auto r = reader_->TakeReceived();
     if (!r) return std::nullopt;
@@ -91,8 +97,10 @@ void Fill(msg::CameraRig& m, uint32_t, const std::string&) {
     c.cy_px(491.5);
     c.sensor_to_ego().position_m().x(1.0);
     c.sensor_to_ego().position_m().z(1.5);
-    // Camera looking along ego yaw i*60 deg: x right, y down, z forward.
-    const double yaw = i * kPi / 3.0;
+    // Looking roughly where the nuScenes rig looks (kCameraChannels order):
+    // camera frame x right, y down, z forward.
+    constexpr double kYawDeg[6] = {0.0, -55.0, 55.0, 180.0, 110.0, -110.0};
+    const double yaw = kYawDeg[i] * kPi / 180.0;
     const Eigen::Quaterniond q =
         QuatFromYaw(yaw) * Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5);
     c.sensor_to_ego().orientation().w(q.w());

@@ -97,6 +97,14 @@ MapEvaluator::ApSet MapEvaluator::NewApSet() const {
   return set;
 }
 
+const std::string* MapEvaluator::BandOf(double x, double y) const {
+  const auto& edges = options_.distance_band_edges_m;
+  const double dist = std::hypot(x, y);
+  for (size_t i = 0; i + 1 < edges.size(); ++i)
+    if (dist >= edges[i] && dist < edges[i + 1]) return &report_.distance_bands[i];
+  return nullptr;
+}
+
 void MapEvaluator::AddScaleStats(const MapElement& element, const std::string& condition) {
   const int cls = static_cast<int>(element.Label());
   const auto& edges = options_.distance_band_edges_m;
@@ -163,6 +171,8 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
         report_.calibration.AddVertex(truth[k], p.vertices[k]);
         report_.calibration_by_class[c].AddVertex(truth[k], p.vertices[k]);
         cond_calibration.AddVertex(truth[k], p.vertices[k]);
+        if (const std::string* band = BandOf(p.vertices[k].x, p.vertices[k].y))
+          report_.calibration_by_distance[*band].AddVertex(truth[k], p.vertices[k]);
       }
       const Points2 gt_points = MeansOf(*gts[m.matched_gt[i]]);
       for (const auto& v : p.vertices) {
@@ -212,6 +222,9 @@ nlohmann::json ToJson(const MapEvalReport& r) {
   j["calibration"] = CalibrationJson(r.calibration);
   j["calibration"]["matched_elements"] = r.matched_elements;
   j["calibration_nearest"] = CalibrationJson(r.calibration_nearest);
+  nlohmann::json cal_dist = nlohmann::json::object();
+  for (const auto& [band, cal] : r.calibration_by_distance) cal_dist[band] = CalibrationJson(cal);
+  j["calibration_by_distance"] = cal_dist;
   nlohmann::json cal_class = nlohmann::json::object();
   for (int c = 0; c < kNumMapClasses; ++c)
     if (r.calibration_by_class[c].Overall().count > 0)
@@ -297,6 +310,10 @@ std::string FormatTable(const MapEvalReport& r) {
   cal_row("y", r.calibration.Axis(1));
   cal_row("overall", r.calibration.Overall());
   cal_row("nearest", r.calibration_nearest.Overall());
+  for (const auto& band : r.distance_bands) {
+    const auto it = r.calibration_by_distance.find(band);
+    if (it != r.calibration_by_distance.end()) cal_row((band + " m").c_str(), it->second.Overall());
+  }
   os << "  (calibrated: cov50 0.500, cov90 0.900, mean_z 1.000; 'nearest' is a diagnostic: each\n"
         "   vertex against the nearest point of its ground truth, without along-line error)\n";
 

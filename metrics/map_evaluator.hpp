@@ -58,6 +58,8 @@ struct MapEvalReport {
   // Diagnostic only: each predicted vertex against the nearest point of the matched ground
   // truth (no along-line error), to tell position errors from extent/spacing errors.
   LaplaceCalibration calibration_nearest;
+  // Calibration by distance band of the vertex mean from the ego (same bands as b).
+  std::map<std::string, LaplaceCalibration> calibration_by_distance;
   int64_t matched_elements = 0;
   int64_t skipped_elements = 0;  // predictions without vertices or with non-finite values
   std::map<std::string, MeanStat> b_by_distance;
@@ -85,6 +87,8 @@ class MapEvaluator {
   ApSet NewApSet() const;
   ApSummary Summarize(const ApSet& set) const;
   void AddScaleStats(const MapElement& element, const std::string& condition);
+  /// The distance band of an ego-frame point, or nullptr beyond the last band.
+  const std::string* BandOf(double x, double y) const;
 
   MapEvalOptions options_;
   size_t calibration_index_ = 0;

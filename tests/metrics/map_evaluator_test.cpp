@@ -160,6 +160,10 @@ TEST(MapEvaluator, ShortPredictionHasAlongLineErrorsThatTheNearestDiagnosticLeav
   EXPECT_NEAR(r.calibration.Axis(0).coverage_90, 2.0 / 20.0, 1e-12);
   EXPECT_NEAR(r.calibration.Axis(1).coverage_90, 1.0, 1e-12);
   EXPECT_NEAR(r.calibration_nearest.Overall().coverage_50, 1.0, 1e-12);
+  // Vertices at x = 17k/19 from 0 to 17 m, y = 2: bands by their distance from the ego.
+  EXPECT_EQ(r.calibration_by_distance.at("0-10").Overall().count, 2 * 11);
+  EXPECT_EQ(r.calibration_by_distance.at("10-20").Overall().count, 2 * 9);
+  EXPECT_EQ(r.calibration_by_distance.count("20-30"), 0u);
 }
 
 TEST(MapEvaluator, MeanScaleByDistanceBand) {

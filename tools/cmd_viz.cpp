@@ -28,7 +28,8 @@ constexpr const char* kHelp =
     "Draws recorded maps (topic mapunc/map in FILE) next to the drive's ground truth as PNG\n"
     "files OUT/map_<stamp_ns>.png: boundary green, divider yellow, crossing blue, centerline\n"
     "grey; ellipses of one standard deviation (sigma = sqrt(2) b per axis) at every predicted\n"
-    "vertex; less confident elements lighter; the ego box at the centre (x forward is up).\n"
+    "vertex; less confident elements lighter; the ego box at the centre (x forward is up);\n"
+    "grid lines every 10 m.\n"
     "\n"
     "options:\n"
     "  --drive DIR      dataroot of the drive (nuScenes layout)\n"
@@ -49,6 +50,7 @@ cv::Mat Panel(const std::vector<MapElement>& elements, const viz::BevView& view,
   style.draw_ellipses = ellipses;
   style.draw_vertices = ellipses;
   style.fade_by_confidence = ellipses;
+  viz::DrawGrid(canvas);
   viz::DrawMap(canvas, elements, style);
   viz::DrawEgo(canvas);
   viz::DrawLegend(canvas);

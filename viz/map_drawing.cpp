@@ -138,6 +138,15 @@ void DrawTrueFuture(BevCanvas& canvas, const std::vector<Eigen::Vector2d>& futur
   }
 }
 
+void DrawGrid(BevCanvas& canvas, double spacing_m, const cv::Scalar& colour) {
+  if (!(spacing_m > 0.0)) return;
+  const double hx = 0.5 * canvas.view().range_x_m, hy = 0.5 * canvas.view().range_y_m;
+  for (double x = -std::floor(hx / spacing_m) * spacing_m; x <= hx; x += spacing_m)
+    Polyline(canvas, {{x, -hy}, {x, hy}}, false, colour, 1.0);
+  for (double y = -std::floor(hy / spacing_m) * spacing_m; y <= hy; y += spacing_m)
+    Polyline(canvas, {{-hx, y}, {hx, y}}, false, colour, 1.0);
+}
+
 void DrawLegend(BevCanvas& canvas) {
   cv::Mat& im = canvas.image();
   int y = im.rows - 8 - 16 * (kNumMapClasses - 1);

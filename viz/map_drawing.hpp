@@ -54,6 +54,10 @@ void DrawPrediction(BevCanvas& canvas, const AgentPrediction& prediction, const 
 void DrawTrueFuture(BevCanvas& canvas, const std::vector<Eigen::Vector2d>& future_global,
                     const Pose2& ego_global, const cv::Scalar& colour = {30, 30, 30});
 
+/// Faint grid lines every `spacing_m` through the ego origin, so distances can be read.
+void DrawGrid(BevCanvas& canvas, double spacing_m = 10.0,
+              const cv::Scalar& colour = {235, 235, 235});
+
 /// A small legend of the map classes at the bottom-left corner.
 void DrawLegend(BevCanvas& canvas);
 

@@ -105,6 +105,17 @@ TEST(DrawPrediction, MoreProbableModesAreDrawnWider) {
   EXPECT_GT(InkAcross(im, row, 190, 210), 0);
 }
 
+TEST(DrawGrid, LinesEveryTenMetresThroughTheEgo) {
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  DrawGrid(canvas, 10.0, {0, 0, 0});
+  const cv::Mat& im = canvas.image();
+  EXPECT_NE(im.at<cv::Vec3b>(300, 20), cv::Vec3b(255, 255, 255));   // x = 0
+  EXPECT_NE(im.at<cv::Vec3b>(200, 20), cv::Vec3b(255, 255, 255));   // x = 10 m
+  EXPECT_NE(im.at<cv::Vec3b>(50, 150), cv::Vec3b(255, 255, 255));   // y = 0
+  EXPECT_NE(im.at<cv::Vec3b>(50, 50), cv::Vec3b(255, 255, 255));    // y = 10 m
+  EXPECT_EQ(im.at<cv::Vec3b>(250, 100), cv::Vec3b(255, 255, 255));  // x = 5, y = 5: empty
+}
+
 TEST(SideBySide, PadsToTheTallestAndKeepsOrder) {
   cv::Mat a(10, 20, CV_8UC3, cv::Scalar(0, 0, 255)), b(30, 5, CV_8UC3, cv::Scalar(255, 0, 0));
   const cv::Mat out = SideBySide({a, b}, 4);

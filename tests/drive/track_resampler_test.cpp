@@ -117,7 +117,7 @@ TEST(TrackResampler, TracksAppearAndDisappearWithTheirInstances) {
 TEST(TrackResampler, LongAnnotationGapSplitsTheTrack) {
   SceneInfo s;
   const int64_t t0 = 1'600'000'000'000'000'000;
-  for (int k = 0; k < 8; ++k) {
+  for (int64_t k = 0; k < 8; ++k) {
     Sample smp;
     smp.timestamp_us = (t0 + k * 500'000'000) / 1000;
     if (k <= 1 || k >= 6) {  // seen at 0.0, 0.5 s; unseen 1.0..2.5 s; seen again at 3.0, 3.5 s
@@ -134,10 +134,11 @@ TEST(TrackResampler, LongAnnotationGapSplitsTheTrack) {
   int present = 0;
   for (int64_t t : r.TickStamps()) {
     const double ts = 1e-9 * (t - t0);
-    const bool here = Find(r.TracksAt(t), 7) != nullptr;
+    const TrackedObjects objs = r.TracksAt(t);
+    const bool here = Find(objs, 7) != nullptr;
     present += here;
     EXPECT_EQ(here, ts <= 0.5 + 1e-6 || ts >= 3.0 - 1e-6) << ts;
-    if (const AgentState* a = Find(r.TracksAt(t), 7)) {
+    if (const AgentState* a = Find(objs, 7)) {
       EXPECT_NEAR(a->x_m, 10.0 * ts, 1e-6);
       EXPECT_NEAR(a->vx_mps, 10.0, 1e-6);
     }
@@ -146,7 +147,10 @@ TEST(TrackResampler, LongAnnotationGapSplitsTheTrack) {
   ResampleOptions wide;
   wide.max_gap_s = 5.0;  // one run: interpolated across the gap
   const TrackResampler across(s, wide);
-  for (int64_t t : across.TickStamps()) EXPECT_NE(Find(across.TracksAt(t), 7), nullptr);
+  for (int64_t t : across.TickStamps()) {
+    const TrackedObjects objs = across.TracksAt(t);
+    EXPECT_NE(Find(objs, 7), nullptr);
+  }
 }
 
 TEST(TrackResampler, EgoStateFromDensePoses) {

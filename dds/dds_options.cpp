@@ -69,12 +69,22 @@ void ApplyDdsArgs(DdsOptions& options, const Args& args) {
     options.participant_profile = args.Get("dds-participant-profile");
 }
 
+namespace {
+// One spelling per file, so that a file reached by two paths is loaded once.
+std::string Canonical(const std::string& path) {
+  char buf[PATH_MAX];
+  return ::realpath(path.c_str(), buf) != nullptr ? std::string(buf) : path;
+}
+}  // namespace
+
 std::string ResolveProfilesFile(const std::string& path) {
-  if (path.empty() || FileExists(path) || path.front() == '/') return path;
+  if (path.empty()) return path;
+  if (FileExists(path)) return Canonical(path);
+  if (path.front() == '/') return path;
   const std::string exe_dir = ExecutableDir();
   if (!exe_dir.empty()) {
     const std::string from_exe = exe_dir + "/../../" + path;
-    if (FileExists(from_exe)) return from_exe;
+    if (FileExists(from_exe)) return Canonical(from_exe);
   }
   return path;
 }

@@ -112,6 +112,15 @@ TEST(ParticipantTest, FullQueueDropsTheOldestAndCountsIt) {
   EXPECT_EQ(std::string(reader->Take()->service().c_str()), "svc4");
 }
 
+TEST(ParticipantTest, OneProfilesFileReachedByTwoPathsLoadsOnce) {
+  DdsOptions a = Domain(14);
+  DdsOptions b = Domain(14);
+  b.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/../configs/dds/localhost.xml";
+  Participant pa(a, "path_a");
+  Participant pb(b, "path_b");  // a second load logs duplicate-profile errors
+  EXPECT_EQ(pa.profiles_file(), pb.profiles_file()) << "one canonical path, loaded once";
+}
+
 TEST(ParticipantTest, EndpointsMayOutliveTheParticipantObject) {
   std::unique_ptr<Writer<msg::TrackedObjects>> writer;
   {

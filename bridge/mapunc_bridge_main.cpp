@@ -6,6 +6,7 @@
 #include "bridge/dds_sink.hpp"
 #include "bridge/replay_runner.hpp"
 #include "common/log.hpp"
+#include "common/sd_notify.hpp"
 #include "dds/shutdown.hpp"
 #include "drive/nuscenes_drive.hpp"
 
@@ -26,13 +27,20 @@ int main(int argc, char** argv) {
     LOG_INFO("bridge", "loading " << options.dataroot << "/" << options.version);
     const drive::NuScenesDrive drive = drive::NuScenesDrive::Load(options.dataroot, options.version);
     bridge::DdsSink sink(options);
-    bridge::ReplayRunner runner(options, drive, sink, dds::SleepUnlessShutdown,
-                                [] { return dds::ShutdownRequested(); });
+    // The runner asks "stop?" between publications: that is where the
+    // systemd watchdog is fed (a replay loop that stalls stops feeding it).
+    sd::Watchdog watchdog;
+    bridge::ReplayRunner runner(options, drive, sink, dds::SleepUnlessShutdown, [&watchdog] {
+      watchdog.Feed();
+      return dds::ShutdownRequested();
+    });
     if (!sink.WaitForSubscribers(options.wait_for_subscribers_s))
       LOG_WARN("bridge", "not every camera topic has a subscriber after "
                              << options.wait_for_subscribers_s << " s; replaying anyway");
 
+    sd::NotifyReady();
     const bridge::ReplaySummary summary = runner.Run();
+    sd::NotifyStopping();
     std::printf("%s", summary.ToText().c_str());
     std::fflush(stdout);
     if (!options.summary_json.empty()) {

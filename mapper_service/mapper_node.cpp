@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/log.hpp"
+#include "common/sd_notify.hpp"
 #include "common/time.hpp"
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
@@ -150,7 +151,9 @@ void MapperNode::Run() {
   auto next = Clock::now() + period;
   LOG_INFO(kComponent, "mapping at " << config_.service.rate_hz << " Hz on domain "
                                      << config_.dds.domain_id);
+  sd::Watchdog watchdog;  // systemd WatchdogSec: fed while this loop turns
   while (!stop_ && !dds::ShutdownRequested()) {
+    watchdog.Feed();
     const auto now = Clock::now();
     if (now < next) {
       const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next - now);

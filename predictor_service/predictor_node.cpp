@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common/log.hpp"
+#include "common/sd_notify.hpp"
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
@@ -95,7 +96,9 @@ void PredictorNode::Run() {
   LOG_INFO(kComponent, "predicting on every tracks message, domain "
                            << config_.dds.domain_id << ", map uncertainty "
                            << (config_.predictor.use_map_uncertainty ? "on" : "off"));
+  sd::Watchdog watchdog;  // systemd WatchdogSec: fed while this loop turns
   while (!stop_ && !dds::ShutdownRequested()) {
+    watchdog.Feed();
     inbox_.WaitFor(std::chrono::milliseconds(50));
     DrainMapsAndEgo();
     while (auto m = tracks_reader_->Take()) {

@@ -578,9 +578,11 @@ class Generator {
 SynthOptions PresetOptions(const std::string& name) {
   if (name == "default") {
     SynthOptions o;
+    // 6 x 15 s (2 day, 2 night, 2 rain): what two threads generate in well
+    // under a minute here (measured figures in docs/synth.md).
     o.seed = 1;
     o.scenes = 6;
-    o.duration_s = 20.0;
+    o.duration_s = 15.0;
     o.conditions = {Condition::kDay, Condition::kNight, Condition::kRain};
     return o;
   }

@@ -185,7 +185,7 @@ class Builder {
         const double u = rng_.Uniform();
         box.arm_left = u < 0.75;
         box.arm_right = u > 0.4;
-        box.all_way_stop = rng_.Chance(0.5);
+        box.all_way_stop = rng_.Chance(0.35);
         JunctionSpec spec;
         spec.piece = static_cast<int>(main.pieces.size());
         pending_arm_sections_.push_back({arm, wc});
@@ -421,7 +421,7 @@ class Builder {
       const int sign = turn > 0 ? 1 : -1;
       const double dx = q.x(), dy = std::abs(q.y());
       const double r = std::max(2.0, std::min(dx, dy));
-      const Vec2 p1 = fa.ToParent(Vec2(dx - r, 0.0));
+      const Vec2 p1 = dx - r > 0.05 ? fa.ToParent(Vec2(dx - r, 0.0)) : pa;
       if (dx - r > 0.05) straight(pa, p1);
       else c.center.push_back(pa);
       ArcPiece arc;

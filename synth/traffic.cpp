@@ -66,6 +66,7 @@ struct Stop {
   int junction = -1;
   double wait_s = 1.5;
   double waited_s = 0.0;
+  double ready_since = -1.0;  // time the mandatory wait was over (first come, first served)
   bool priority = false;  // main road at a yield junction: no stop, entry point only
   bool done = false;
 };
@@ -128,6 +129,14 @@ class Simulator {
  public:
   Simulator(const World& w, Rng& rng, const TrafficOptions& o) : w_(w), rng_(rng), opt_(o) {
     n_steps_ = static_cast<int>(std::llround(o.duration_s / kDt)) + 1;
+    for (const auto& sg : w_.segments) {
+      std::array<double, 4> bb{1e18, 1e18, -1e18, -1e18};
+      for (const auto& p : sg.polygon) {
+        bb[0] = std::min(bb[0], p.x() - 0.3), bb[1] = std::min(bb[1], p.y() - 0.3);
+        bb[2] = std::max(bb[2], p.x() + 0.3), bb[3] = std::max(bb[3], p.y() + 0.3);
+      }
+      seg_boxes_.push_back(bb);
+    }
   }
 
   Traffic Run() {
@@ -246,7 +255,7 @@ class Simulator {
     std::vector<int> lanes;
     for (size_t i = 0; i < w_.lanes.size(); ++i)
       if (!w_.lanes[i].connector) lanes.push_back(static_cast<int>(i));
-    const int n = static_cast<int>(std::lround((8 + 2.0 * lanes.size() / 3.0) * opt_.density));
+    const int n = static_cast<int>(std::lround((5 + lanes.size() / 4.0) * opt_.density));
     for (int k = 0, tries = 0; k < n && tries < 10 * n; ++tries) {
       const int lane = lanes[rng_.Int(static_cast<int>(lanes.size()))];
       const double len = PolylineLength(w_.lanes[lane].center);
@@ -358,7 +367,8 @@ class Simulator {
       }
       a.path.Finish();
       if (a.path.Length() < 1.0) continue;
-      a.v_base = rng_.Chance(0.12) ? 0.0 : speed;  // a few stand and wait
+      a.v_base = rng_.Chance(0.12) ? 0.0 : speed;  // a few stand and wait (on the sidewalk)
+      if (a.v_base == 0.0 && OnRoad(a.path.Point(0.0))) a.v_base = speed;
       a.v = a.v_base;
       a.pose = a.path.PoseAt(0.0);
       if (!FarFromPedestrians(Vec2(a.pose.x, a.pose.y))) continue;
@@ -380,7 +390,7 @@ class Simulator {
       double t = rng_.Uniform(1.0, 7.0);
       while (t < opt_.duration_s - 2.0) {
         spawns_.push_back({static_cast<int>(std::llround(t / kDt)), static_cast<int>(i)});
-        t += rng_.Uniform(5.0, 12.0) / std::max(0.1, opt_.density);
+        t += rng_.Uniform(8.0, 16.0) / std::max(0.1, opt_.density);
       }
     }
     std::stable_sort(spawns_.begin(), spawns_.end());
@@ -390,6 +400,39 @@ class Simulator {
     const Junction& jn = w_.junctions[j];
     for (const auto& o : agents_) {
       if (&o == self || !o.alive || !o.vehicle) continue;
+      if ((Vec2(o.pose.x, o.pose.y) - jn.center).norm() > jn.radius_m + 2.0) continue;
+      if (PointInPolygon(jn.polygon, Vec2(o.pose.x, o.pose.y))) return true;
+    }
+    return false;
+  }
+
+  bool OnRoad(const Vec2& p) const {
+    for (size_t k = 0; k < w_.segments.size(); ++k) {
+      const auto& bb = seg_boxes_[k];
+      if (p.x() < bb[0] || p.x() > bb[2] || p.y() < bb[1] || p.y() > bb[3]) continue;
+      if (PointInPolygon(w_.segments[k].polygon, p)) return true;
+    }
+    return false;
+  }
+
+  /// No other vehicle has been ready to enter junction j for longer.
+  bool FirstInLine(int j, double ready_since, size_t self) const {
+    for (size_t k = 0; k < agents_.size(); ++k) {
+      const Agent& o = agents_[k];
+      if (k == self || !o.alive || !o.vehicle) continue;
+      for (const auto& st : o.stops) {
+        if (st.junction != j || st.done || st.priority || st.ready_since < 0.0) continue;
+        if (st.ready_since < ready_since || (st.ready_since == ready_since && k < self)) return false;
+      }
+    }
+    return true;
+  }
+
+  bool CrossingVehicleInJunction(int j, const Agent& self) const {
+    const Junction& jn = w_.junctions[j];
+    for (const auto& o : agents_) {
+      if (&o == &self || !o.alive || !o.vehicle) continue;
+      if (std::abs(WrapAngle(o.pose.yaw - self.pose.yaw)) < 0.5) continue;
       if ((Vec2(o.pose.x, o.pose.y) - jn.center).norm() > jn.radius_m + 2.0) continue;
       if (PointInPolygon(jn.polygon, Vec2(o.pose.x, o.pose.y))) return true;
     }
@@ -427,11 +470,13 @@ class Simulator {
       bool alive, ped;
       int id;
     };
+    // Pedestrians matter to drivers once they are on the carriageway.
     std::vector<Snap> snap(agents_.size());
     for (size_t i = 0; i < agents_.size(); ++i) {
       const Agent& a = agents_[i];
       snap[i] = {Vec2(a.pose.x, a.pose.y), a.pose.yaw, a.v, a.track.length_m, a.track.width_m,
                  a.alive, a.track.kind == AgentKind::kPedestrian, static_cast<int>(i)};
+      if (snap[i].ped && snap[i].alive && !OnRoad(snap[i].p)) snap[i].alive = false;
     }
     std::vector<bool> junction_released(w_.junctions.size(), false);
     for (size_t i = 0; i < agents_.size(); ++i) {
@@ -443,7 +488,7 @@ class Simulator {
       }
       if (a.track.kind == AgentKind::kPedestrian) {
         StepPedestrian(a);
-        Record(a, step);
+        if (a.alive) Record(a, step);
         continue;
       }
       // Desired speed changes now and then (accelerate / slow down).
@@ -467,7 +512,9 @@ class Simulator {
         const double dx = d.dot(dir);
         if (dx < -1.0) continue;
         const double dh = std::abs(WrapAngle(snap[j].yaw - me.yaw));
-        if (!snap[j].ped && dh > 1.3 && snap[j].id > static_cast<int>(i) && snap[j].v > 0.5) continue;
+        // Crossing and oncoming vehicles are left to the junction rules below
+        // (waiting on them here could deadlock two vehicles in a box).
+        if (!snap[j].ped && dh > 1.3) continue;
         double best = 1e9, s_at = 0.0;
         for (double u = std::max(0.0, dx - 6.0); u <= dx + 6.0; u += 1.0) {
           const double dist = (a.path.Point(a.s + u) - snap[j].p).norm();
@@ -484,14 +531,25 @@ class Simulator {
       }
       // Stop lines.
       for (auto& st : a.stops) {
-        if (st.done || st.priority) continue;
+        if (st.done) continue;
         const double g = st.s - (a.s + 0.5 * a.track.length_m);
+        if (st.priority) {
+          // Main road: no stop, but do not enter while a crossing vehicle is in the box.
+          if (g < -1.0) {
+            st.done = true;
+            continue;
+          }
+          if (g < 25.0 && CrossingVehicleInJunction(st.junction, a) && g < gap) gap = std::max(0.05, g), v_lead = 0.0;
+          break;
+        }
         if (g < -3.0) {
           st.done = true;
           continue;
         }
         if (g < 2.0 && a.v < 0.5) st.waited_s += kDt;
-        const bool may_go = st.waited_s >= st.wait_s && !junction_released[st.junction] &&
+        if (st.waited_s >= st.wait_s && st.ready_since < 0.0) st.ready_since = t;
+        const bool may_go = st.ready_since >= 0.0 && !junction_released[st.junction] &&
+                            FirstInLine(st.junction, st.ready_since, i) &&
                             !JunctionOccupied(st.junction, &a) &&
                             (w_.junctions[st.junction].all_way_stop || !PriorityTrafficNear(st.junction, &a));
         if (may_go) {
@@ -535,12 +593,17 @@ class Simulator {
       a.pause_left -= kDt;
       a.v = 0.0;
     } else if (a.next_pause < a.pauses.size() && a.s >= a.pauses[a.next_pause].first) {
-      a.pause_left = a.pauses[a.next_pause++].second;
+      // Pauses happen at the kerb or on the sidewalk, never on the road.
+      const double len = a.pauses[a.next_pause++].second;
+      if (!OnRoad(Vec2(a.pose.x, a.pose.y))) a.pause_left = len;
       a.v = 0.0;
     } else {
       a.v = a.v_base;
       a.s = std::min(a.path.Length(), a.s + a.v * kDt);
-      if (a.s >= a.path.Length()) a.v = 0.0;
+      if (a.s >= a.path.Length()) {
+        a.alive = false;  // walked out of the scene
+        return;
+      }
     }
     const Pose2 p = a.path.PoseAt(a.s);
     a.pose = {p.x, p.y, a.v > 0.0 || a.track.poses.empty() ? p.yaw : a.pose.yaw};
@@ -559,6 +622,7 @@ class Simulator {
   std::vector<Agent> agents_;
   std::vector<std::pair<int, int>> spawns_;  // (step, lane)
   size_t next_spawn_ = 0;
+  std::vector<std::array<double, 4>> seg_boxes_;  // x0, y0, x1, y1 of each road segment
 };
 
 }  // namespace

@@ -24,7 +24,7 @@ constexpr const char* kHelp =
     "  --scenes K         number of scenes (default 6)\n"
     "  --duration-s T     seconds per scene (default 20; keyframes at 2 Hz)\n"
     "  --conditions L     comma list cycled over the scenes (default day,night,rain)\n"
-    "  --preset NAME      'default': the main drive (6 x 20 s, day/night/rain); flags override it\n"
+    "  --preset NAME      'default': the main drive (6 x 15 s, day/night/rain); flags override it\n"
     "  --threads N        rendering threads (default 2; output does not depend on it)\n"
     "  --no-images        tables and map only\n"
     "  --contact-sheets P write the six cameras of each condition's first scene to P_<condition>.jpg\n";

@@ -1,0 +1,15 @@
+file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(SRCS AND TARGET mapunc_synth)
+  mapunc_add_test(synth_tests SOURCES ${SRCS} LIBS mapunc_synth mapunc_common nlohmann_json::nlohmann_json)
+endif()
+
+# The independent nuScenes schema checker on a short generated drive (needs python3).
+find_program(MAPUNC_PYTHON3 python3)
+if(MAPUNC_PYTHON3 AND TARGET mapunc AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/tools/nuscenes_check.py)
+  add_test(NAME synth_nuscenes_check
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+                   "rm -rf \"$0\" && \"$1\" synth --out \"$0\" --seed 4 --scenes 3 --duration-s 3 >/dev/null && \"$2\" \"$3\" \"$0\" v1.0-synth"
+                   ${CMAKE_CURRENT_BINARY_DIR}/nuscenes_check_drive $<TARGET_FILE:mapunc> ${MAPUNC_PYTHON3}
+                   ${PROJECT_SOURCE_DIR}/../shared/tools/nuscenes_check.py)
+  set_tests_properties(synth_nuscenes_check PROPERTIES TIMEOUT 600)
+endif()

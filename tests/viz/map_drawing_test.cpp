@@ -105,6 +105,20 @@ TEST(DrawPrediction, MoreProbableModesAreDrawnWider) {
   EXPECT_GT(InkAcross(im, row, 190, 210), 0);
 }
 
+TEST(DrawTrueFuture, DashedLineEndsInAMarkerInTheEgoFrame) {
+  BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+  std::vector<Eigen::Vector2d> future;
+  for (int k = 1; k <= 30; ++k) future.emplace_back(100.0 + 0.5 * k, 50.0 - 5.0);  // y = -5 m
+  DrawTrueFuture(canvas, future, Pose2{100.0, 50.0, 0.0}, {0, 0, 0});
+  const cv::Mat& im = canvas.image();
+  EXPECT_NE(im.at<cv::Vec3b>(150, 200), cv::Vec3b(255, 255, 255));  // end marker at (15, -5)
+  int inked = 0;
+  for (int row = 160; row < 300; ++row)
+    inked += im.at<cv::Vec3b>(row, 200) != cv::Vec3b(255, 255, 255);
+  EXPECT_GT(inked, 40);   // drawn along x = 0.5 .. 15 m
+  EXPECT_LT(inked, 140);  // but dashed
+}
+
 TEST(DrawGrid, LinesEveryTenMetresThroughTheEgo) {
   BevCanvas canvas(BevView{60.0, 30.0, 10.0});
   DrawGrid(canvas, 10.0, {0, 0, 0});

@@ -289,6 +289,156 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
   return out;
 }
 
+// Where one road piece's markings end and the next one's begin. The map's
+// dividers are separate elements per road piece, and the dash pattern restarts
+// at every piece: a dash longer or shorter than the others, or a shorter gap,
+// marks the boundary. Each irregularity gives two hypotheses (the pattern may
+// run either way along the line).
+struct SplitCandidate {
+  Eigen::Vector2d h1, h2;  // pattern running against / along the line's +x direction
+  Eigen::Vector2d u;       // road direction there
+  double lateral = 0.0;    // the line's offset (ego y) where it was found
+};
+
+// A regular dashed line (dash and gap lengths repeat) and its irregularities.
+struct DashedLine {
+  double lo = 0, hi = 0;  // extent along the ego x axis
+  double lateral = 0;
+  std::vector<SplitCandidate> candidates;
+};
+
+bool DashSplits(const std::vector<const Piece*>& chain, const RawElement& line,
+                const cv::Mat& observed, const BevGrid& grid, DashedLine* out) {
+  if (chain.size() < 3 || line.line.size() < 2) return false;
+  Eigen::Vector2d o = line.line.front();
+  Eigen::Vector2d u = (line.line.back() - o).normalized();
+  if (u.x() < 0) o = line.line.back(), u = -u;
+  auto cut_short = [&](const Eigen::Vector2d& p) {  // beyond a dash end: unseen or outside
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    const int r = static_cast<int>(g.x()), c = static_cast<int>(g.y());
+    if (r < 0 || c < 0 || r >= grid.rows || c >= grid.cols) return true;
+    return observed.at<uint8_t>(r, c) == 0;
+  };
+  struct Dash {
+    double a, b;
+    bool clipped;
+  };
+  std::vector<Dash> d;
+  for (const Piece* p : chain) {
+    const Eigen::Vector2d e0 = p->centre + p->tmin * p->u, e1 = p->centre + p->tmax * p->u;
+    double a = (e0 - o).dot(u), b = (e1 - o).dot(u);
+    if (a > b) std::swap(a, b);
+    const bool clipped = cut_short(o + (a - 0.6) * u) || cut_short(o + (b + 0.6) * u);
+    d.push_back({a, b + grid.cell_m, clipped});
+  }
+  std::sort(d.begin(), d.end(), [](const Dash& x, const Dash& y) { return x.a < y.a; });
+  std::vector<double> lens, gaps;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (!d[i].clipped) lens.push_back(d[i].b - d[i].a);
+    if (i + 1 < d.size() && !d[i].clipped && !d[i + 1].clipped) gaps.push_back(d[i + 1].a - d[i].b);
+  }
+  if (lens.size() < 2 || gaps.size() < 1) return false;
+  const double dash = Median(lens), gap = Median(gaps);
+  if (dash < 1.5 || dash > 5.0 || gap < 2.0 || gap > 12.0) return false;  // not a dash pattern
+  int regular = 0;
+  for (double l : lens) regular += std::abs(l - dash) < 0.5;
+  if (regular < 2) return false;
+  out->lo = (o + d.front().a * u).x();
+  out->hi = (o + d.back().b * u).x();
+  out->lateral = o.y() + (0.0 - o.x()) * (std::abs(u.x()) > 1e-6 ? u.y() / u.x() : 0.0);
+  auto add = [&](double against, double along) {
+    out->candidates.push_back({o + against * u, o + along * u, u, out->lateral});
+  };
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (d[i].clipped) continue;
+    const double len = d[i].b - d[i].a;
+    // Pattern running against +x: the piece boundary is where its first dash
+    // ends (a + dash), at a truncated dash's near end, or right after a dash
+    // followed by a short gap; running along +x, mirrored.
+    if (len > dash + 0.7) add(d[i].a + dash, d[i].b - dash);
+    else if (len < dash - 0.7) add(d[i].a, d[i].b);
+    if (i + 1 < d.size() && !d[i + 1].clipped && d[i + 1].a - d[i].b < gap - 0.8)
+      add(d[i].b, d[i + 1].a);
+  }
+  return true;
+}
+
+// Chooses the cuts. Right-hand traffic: the ego drives along the road's
+// reference direction, so lines beyond the solid centre line on its left
+// have their pattern running against +x, the others along it. A cut must be
+// seen on two lines unless only one dashed line covers that place.
+std::vector<SplitCandidate> ChooseSplits(const std::vector<DashedLine>& lines,
+                                         double centre_lateral) {
+  std::vector<SplitCandidate> picks;
+  for (const auto& l : lines)
+    for (auto c : l.candidates) {
+      c.h1 = c.lateral > centre_lateral ? c.h1 : c.h2;
+      picks.push_back(c);
+    }
+  std::vector<SplitCandidate> cuts;
+  for (size_t i = 0; i < picks.size(); ++i) {
+    const SplitCandidate& k = picks[i];
+    int agree = 0, covering = 0;
+    for (size_t j = 0; j < picks.size(); ++j)
+      if (j != i && std::abs(picks[j].lateral - k.lateral) > 1.0 &&
+          std::abs((picks[j].h1 - k.h1).dot(k.u)) < 1.0)
+        ++agree;
+    for (const auto& l : lines) covering += k.h1.x() > l.lo + 1.0 && k.h1.x() < l.hi - 1.0;
+    if (agree == 0 && covering > 1) continue;
+    bool merged = false;
+    for (const auto& m : cuts) merged |= std::abs((m.h1 - k.h1).dot(m.u)) < 2.5;
+    if (!merged) cuts.push_back(k);
+  }
+  return cuts;
+}
+
+// Cuts every divider roughly along a split's direction where it crosses the
+// split's cross-section.
+std::vector<RawElement> CutAtSplits(std::vector<RawElement> lines,
+                                    const std::vector<SplitCandidate>& cuts) {
+  for (const auto& cut : cuts) {
+    std::vector<RawElement> next;
+    for (auto& e : lines) {
+      const Eigen::Vector2d dir = (e.line.back() - e.line.front());
+      if (dir.norm() < 1e-6 || std::abs(dir.normalized().dot(cut.u)) < std::cos(20.0 * kPi / 180.0)) {
+        next.push_back(std::move(e));
+        continue;
+      }
+      size_t k = 1;
+      bool found = false;
+      for (; k < e.line.size(); ++k) {
+        const double s0 = (e.line[k - 1] - cut.h1).dot(cut.u), s1 = (e.line[k] - cut.h1).dot(cut.u);
+        if ((s0 < 0) != (s1 < 0)) {
+          found = true;
+          break;
+        }
+      }
+      const Eigen::Vector2d n(-cut.u.y(), cut.u.x());
+      if (!found || std::abs((e.line[k - 1] - cut.h1).dot(n)) > 25.0) {
+        next.push_back(std::move(e));
+        continue;
+      }
+      const double s0 = (e.line[k - 1] - cut.h1).dot(cut.u), s1 = (e.line[k] - cut.h1).dot(cut.u);
+      const double f = s0 / (s0 - s1);
+      const Eigen::Vector2d p = e.line[k - 1] + f * (e.line[k] - e.line[k - 1]);
+      const double g = e.gap_m[k - 1] + f * (e.gap_m[k] - e.gap_m[k - 1]);
+      RawElement a = e, b = e;
+      a.line.assign(e.line.begin(), e.line.begin() + k);
+      a.gap_m.assign(e.gap_m.begin(), e.gap_m.begin() + k);
+      a.line.push_back(p), a.gap_m.push_back(g);
+      a.end = EndKind::kEvidence;
+      b.line.assign(e.line.begin() + k, e.line.end());
+      b.gap_m.assign(e.gap_m.begin() + k, e.gap_m.end());
+      b.line.insert(b.line.begin(), p), b.gap_m.insert(b.gap_m.begin(), g);
+      b.start = EndKind::kEvidence;
+      for (RawElement* part : {&a, &b})
+        if (PolylineLength(part->line, false) >= 1.5) next.push_back(std::move(*part));
+    }
+    lines = std::move(next);
+  }
+  return lines;
+}
+
 // Lane dividers: thin pieces joined along their direction (dashes).
 std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
                                      const BevGrid& grid, const ExtractionOptions& o,
@@ -331,18 +481,89 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
   std::vector<std::vector<const Piece*>> chains(pieces.size());
   for (int i : cand) chains[uf.Find(i)].push_back(&pieces[i]);
   std::vector<RawElement> out;
+  std::vector<DashedLine> dashed;
+  double centre_lateral = 1e9;  // the nearest long solid line on the ego's left
   for (const auto& ch : chains) {
     if (ch.empty()) continue;
     double evidence = 0;
     for (const Piece* p : ch) evidence += p->length;
     RawElement e = FitLine(ch, observed, grid, o);
+    DashedLine dl;
+    if (DashSplits(ch, e, observed, grid, &dl)) {
+      dashed.push_back(dl);
+    } else if (ch.size() <= 3 && evidence > 15.0) {
+      const Eigen::Vector2d a = e.line.front(), b = e.line.back();
+      if (std::abs(b.x() - a.x()) > 1.0) {
+        const double lat = a.y() + (0.0 - a.x()) * (b.y() - a.y()) / (b.x() - a.x());
+        if (lat > 0.5 && lat < centre_lateral) centre_lateral = lat;
+      }
+    }
     const double len = PolylineLength(e.line, false);
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
     e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
     out.push_back(std::move(e));
   }
-  return out;
+  const auto chosen = ChooseSplits(dashed, centre_lateral);
+  return CutAtSplits(std::move(out), chosen);
+}
+
+// Joins open lines of one class whose ends face each other across a gap
+// (occluded or unobserved ground between them): the bridge gets gap_m.
+Eigen::Vector2d EndTangent(const std::vector<Eigen::Vector2d>& l, bool at_end) {
+  const size_t n = l.size();
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  if (at_end) {
+    size_t k = n - 1;
+    while (k > 0 && (l[n - 1] - l[k]).norm() < 2.0) --k;
+    d = l[n - 1] - l[k];
+  } else {
+    size_t k = 0;
+    while (k + 1 < n && (l[k] - l[0]).norm() < 2.0) ++k;
+    d = l[0] - l[k];
+  }
+  return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d(1, 0);
+}
+
+std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_gap,
+                                      double max_lateral) {
+  const double cos_max = std::cos(25.0 * kPi / 180.0);
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < lines.size() && !merged; ++i) {
+      for (size_t j = 0; j < lines.size() && !merged; ++j) {
+        if (i == j || lines[i].closed || lines[j].closed) continue;
+        for (int flip = 0; flip < 4 && !merged; ++flip) {
+          RawElement a = lines[i], b = lines[j];
+          if (flip & 1) std::reverse(a.line.begin(), a.line.end()), std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end);
+          if (flip & 2) std::reverse(b.line.begin(), b.line.end()), std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end);
+          const Eigen::Vector2d pa = a.line.back(), pb = b.line.front();
+          const Eigen::Vector2d ta = EndTangent(a.line, true), tb = -EndTangent(b.line, false);
+          const Eigen::Vector2d gap = pb - pa;
+          const double d = gap.norm();
+          if (d > max_gap || ta.dot(tb) < cos_max) continue;
+          if (d > 1.0 && gap.normalized().dot(ta) < cos_max) continue;
+          if (std::abs(gap.dot(Eigen::Vector2d(-ta.y(), ta.x()))) > max_lateral + 0.1 * d) continue;
+          const double la = PolylineLength(a.line, false), lb = PolylineLength(b.line, false);
+          RawElement m = a;
+          for (double s = 0.5; s < d; s += 0.5) {
+            m.line.push_back(pa + gap * (s / d));
+            m.gap_m.push_back(std::min(s, d - s));
+          }
+          m.line.insert(m.line.end(), b.line.begin(), b.line.end());
+          m.gap_m.insert(m.gap_m.end(), b.gap_m.begin(), b.gap_m.end());
+          m.end = b.end;
+          m.spread_m = (a.spread_m * la + b.spread_m * lb) / std::max(1e-6, la + lb);
+          m.quality = std::max(a.quality, b.quality);
+          m.contrast = std::max(a.contrast, b.contrast);
+          lines[i] = std::move(m);
+          lines.erase(lines.begin() + j);
+          merged = true;
+        }
+      }
+    }
+  }
+  return lines;
 }
 
 // Road boundaries: the outline of the asphalt region around the ego.
@@ -438,11 +659,15 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
       e.end = at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
       // Boundary contrast: the background step across the edge.
       e.contrast = threshold;
-      e.quality = std::min(1.0, len * grid.cell_m / 15.0);
+      // Kerbs run smooth and long; outlines of parked cars and shadows wiggle.
+      const double chord = (smooth.back() - smooth.front()).norm();
+      const double arc = std::max(1e-6, PolylineLength(e.line, false));
+      const double straight = std::min(1.0, chord / arc);
+      e.quality = std::min(1.0, arc / 15.0) * straight * straight;
       out.push_back(std::move(e));
     }
   }
-  return out;
+  return JoinCollinear(std::move(out), 15.0, 1.2);
 }
 
 // Centerlines: midway between neighbouring roughly parallel lines 2.5-5 m apart.
@@ -536,6 +761,21 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   std::vector<RawElement> boundaries =
       FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
   for (auto& b : boundaries) b.snr = road_threshold / std::max(1.0, noise);
+  // A bright line along a found road edge is the kerb stone, not a divider.
+  dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
+                                [&](const RawElement& d) {
+                                  for (const auto& b : boundaries) {
+                                    int near = 0;
+                                    for (const auto& p : d.line) {
+                                      double best = 1e9;
+                                      for (const auto& q : b.line) best = std::min(best, (p - q).squaredNorm());
+                                      near += best < 0.8 * 0.8;
+                                    }
+                                    if (near > 0.6 * d.line.size()) return true;
+                                  }
+                                  return false;
+                                }),
+                 dividers.end());
 
   if (debug) {
     debug->marking_threshold = threshold;

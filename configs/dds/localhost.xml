@@ -12,6 +12,14 @@
   Everything is tuned for a 10 Hz pipeline (cameras ~12 Hz). Reasoning is
   given beside each profile and in docs/dds.md.
 
+  Liveliness: every writer offers AUTOMATIC liveliness with a 2 s lease
+  (asserted every 0.5 s by its participant) and every reader requests 3 s, so
+  a crashed or cut-off writer shows as a liveliness change (counted per reader)
+  within about 2 s, before the participant lease ends. A reader only tracks
+  liveliness with a finite requested lease; a writer of another stack must
+  then offer a lease of at most 3 s to match (it must match reliability and
+  durability anyway).
+
   Not used anywhere: lifespan. Depth-1 histories plus deadlines already bound
   staleness, and lifespan compares the writer's clock with the reader's, which
   only holds with synchronised clocks.
@@ -114,6 +122,16 @@
         <data_sharing>
           <kind>AUTOMATIC</kind>
         </data_sharing>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -140,6 +158,12 @@
         <data_sharing>
           <kind>AUTOMATIC</kind>
         </data_sharing>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -162,6 +186,16 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -179,6 +213,12 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -210,6 +250,16 @@
             <nanosec>250000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -233,6 +283,12 @@
             <nanosec>250000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -264,6 +320,16 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -287,6 +353,12 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -311,6 +383,16 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -334,6 +416,12 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -358,6 +446,16 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -381,6 +479,12 @@
             <nanosec>150000000</nanosec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -410,6 +514,16 @@
             <sec>3</sec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>2</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>500000000</nanosec>
+          </announcement_period>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -432,6 +546,12 @@
             <sec>3</sec>
           </period>
         </deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>3</sec>
+          </lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

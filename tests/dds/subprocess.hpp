@@ -90,6 +90,13 @@ class Subprocess {
     return -1;
   }
 
+  /// SIGKILL: the process gets no chance to say goodbye (a crash).
+  void Kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    Wait(std::chrono::seconds(5));
+  }
+
   /// SIGTERM, then SIGKILL if it does not exit within 5 s.
   void Stop() {
     if (pid_ <= 0) return;

@@ -46,6 +46,16 @@ std::vector<msg::ProbVectorMap> Collect(Reader<msg::ProbVectorMap>& reader, Inbo
   return got;
 }
 
+template <class F>
+bool WaitUntil(F done, seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  return true;
+}
+
 TEST(TwoProcessMapTest, ReaderReceivesEveryMapWithItsContent) {
   constexpr int kDomain = 11;
   constexpr int kCount = 20;
@@ -106,7 +116,37 @@ TEST(TwoProcessMapTest, DeadlineMissIsCountedWhenTheWriterStops) {
     std::this_thread::sleep_for(milliseconds(50));
   EXPECT_GT(reader->Stats().deadline_misses, 0u);
   EXPECT_EQ(reader->Matched(), 1u) << "the writer is still there: a deadline miss, not a loss";
+  EXPECT_GE(reader->Stats().liveliness_changes, 1u) << "the writer became alive on matching";
   writer.Stop();
+  // A writer that exits cleanly is unmatched (no lease expiry needed).
+  ASSERT_TRUE(WaitUntil([&] { return reader->Matched() == 0; }, seconds(30)));
+  EXPECT_EQ(reader->Stats().alive_writers, 0u);
+}
+
+TEST(TwoProcessMapTest, CrashedWriterShowsAsALivelinessChange) {
+  constexpr int kDomain = 19;
+  Participant participant(Domain(kDomain), "liveliness_reader_test");
+  Inbox inbox;
+  auto reader = participant.CreateReader<msg::ProbVectorMap>(kMapTopic, &inbox, 16);
+  Subprocess writer(kWriter, WriterArgs(kDomain, {"--count", "3", "--rate-hz", "10",
+                                                  "--wait-readers", "1", "--linger-s", "60"}));
+  ASSERT_TRUE(writer.started());
+  ASSERT_EQ(Collect(*reader, inbox, 3, seconds(60)).size(), 3u);
+  ASSERT_TRUE(WaitUntil([&] { return reader->Stats().alive_writers == 1; }, seconds(30)));
+  const uint64_t changes = reader->Stats().liveliness_changes;
+  writer.Kill();  // no unmatching message: only the liveliness lease can tell
+  ASSERT_TRUE(WaitUntil([&] { return reader->Stats().alive_writers == 0; }, seconds(30)))
+      << "the killed writer is still considered alive";
+  EXPECT_GT(reader->Stats().liveliness_changes, changes);
+}
+
+TEST(TwoProcessMapTest, WriterCountsOfferedDeadlineMisses) {
+  Participant participant(Domain(13), "offered_deadline_test");
+  auto writer = participant.CreateWriter<msg::ProbVectorMap>(kMapTopic);
+  msg::ProbVectorMap m = testing::MakeTestMap(0);
+  ASSERT_TRUE(writer->Write(m));
+  // Silent from now on: the offered map deadline (250 ms) expires.
+  ASSERT_TRUE(WaitUntil([&] { return writer->Stats().deadline_misses > 0; }, seconds(30)));
 }
 
 }  // namespace

@@ -2,13 +2,11 @@
 #include "synth/renderer.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <string>
-#include <cstdio>
-#include <ctime>
 
 #include <opencv2/imgproc.hpp>
 
@@ -79,13 +77,6 @@ Eigen::Matrix3d RotZ(double yaw) {
   return r;
 }
 
-#ifdef SYNTH_PROFILE
-double g_prof[8];
-double g_prof_t;
-#define PROF_T(i) do { timespec ts_; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts_); double n_ = ts_.tv_sec * 1e3 + ts_.tv_nsec * 1e-6; if (i) g_prof[i] += n_ - g_prof_t; g_prof_t = n_; } while (0)
-#else
-#define PROF_T(i) do {} while (0)
-#endif
 
 unsigned char Sat(double v) { return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L)); }
 
@@ -104,12 +95,9 @@ struct SceneRenderer::Impl {
        const Vec2& lo, const Vec2& hi, const RenderOptions& o)
       : world(w), cond(c), rig(r), opt(o), style(StyleOf(c)), tex(lo, hi, o.texture_res_m) {
     Rng rng(seed, "ground");
-    PROF_T(0);
     tex.DrawWorld(world, rng);
-    PROF_T(5);
     if (opt.weather && cond == Condition::kNight) tex.ApplyNightLighting(world);
     if (opt.weather && cond == Condition::kRain) tex.ApplyWet();
-    PROF_T(6);
     world_from_texel = tex.WorldFromTexel();
     cv::resize(tex.Image(), tex_half, cv::Size((tex.Image().cols + 1) / 2, (tex.Image().rows + 1) / 2), 0, 0,
                cv::INTER_AREA);
@@ -117,7 +105,6 @@ struct SceneRenderer::Impl {
     // Texel centre (i, j) of the half texture covers full texels 2i..2i+1: centre 2i + 0.5.
     half << 2, 0, 0.5, 0, 2, 0.5, 0, 0, 1;
     world_from_half = world_from_texel * half;
-    PROF_T(7);
     if (!opt.weather) style = StyleOf(Condition::kDay), style.fog_m = 1e9;
     assets = SharedAssets();
     MakeStatics(seed);
@@ -513,11 +500,9 @@ struct SceneRenderer::Impl {
       cv::warpPerspective(src, band, M, band.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                           cv::BORDER_CONSTANT, style.far_ground);
     };
-    PROF_T(0);
     warp(tex_half, world_from_half, L.r0, L.r_near);
     warp(tex.Image(), world_from_texel, L.r_near, H);
     cv::Mat ground = out(cv::Rect(0, L.r0, W, H - L.r0));
-    PROF_T(1);
     if (!L.gain.empty()) cv::multiply(ground, L.gain, ground, 1.0 / 32.0);
     if (opt.weather) {
       cv::multiply(ground, L.fog_keep, ground, 1.0 / 255.0);
@@ -527,7 +512,6 @@ struct SceneRenderer::Impl {
       cv::Mat top = out(cv::Rect(0, 0, W, L.r1));
       L.sky.copyTo(top, L.sky_mask);
     }
-    PROF_T(2);
     // Solids far to near.
     std::vector<std::pair<double, const Solid*>> order;
     std::vector<Solid> dyn;
@@ -551,7 +535,6 @@ struct SceneRenderer::Impl {
       return a.second->id < b.second->id;
     });
     for (const auto& [d, s] : order) DrawSolid(out, f, *s);
-    PROF_T(3);
     // Weather and sensor.
     if (opt.weather && cond == Condition::kRain) {
       out.convertTo(out, -1, 0.84, 20.0);
@@ -565,7 +548,6 @@ struct SceneRenderer::Impl {
       cv::add(out, assets->noise_pos(cv::Rect(ox, oy, W, H)), out);
       cv::subtract(out, assets->noise_neg(cv::Rect(ox, oy, W, H)), out);
     }
-    PROF_T(4);
   }
 
   const World& world;
@@ -585,12 +567,7 @@ SceneRenderer::SceneRenderer(const World& world, Condition condition, uint64_t s
                              const Vec2& area_max, const RenderOptions& options)
     : impl_(std::make_unique<Impl>(world, condition, seed, rig, area_min, area_max, options)) {}
 
-SceneRenderer::~SceneRenderer() {
-#ifdef SYNTH_PROFILE
-  std::fprintf(stderr, "prof warp=%.0f gainfogsky=%.0f solids=%.0f post=%.0f ms draw=%.0f light=%.0f half=%.0f\n", g_prof[1], g_prof[2], g_prof[3], g_prof[4], g_prof[5], g_prof[6], g_prof[7]);
-  for (double& v : g_prof) v = 0;
-#endif
-}
+SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t noise_key,
                            cv::Mat& out) const {

@@ -321,10 +321,9 @@ LiveOutcome RunLive(const RunOptions& o, const std::string& bag_path) {
     children.push_back(std::make_unique<ChildProcess>(svc, argv, logs + "/" + svc + ".log"));
     return children.back().get();
   };
-  auto stop_all = [&](const char* why) {
-    // Upstream first, so the others see their inputs end rather than vanish.
-    for (auto it = children.begin(); it != children.end(); ++it) (*it)->Signal(SIGTERM);
-    (void)why;
+  auto stop_all = [&]() {
+    // SIGTERM to every service at once, then reap each (SIGKILL after the timeout).
+    for (auto& c : children) c->Signal(SIGTERM);
     for (auto& c : children) {
       ProcessReport r;
       r.name = c->name();
@@ -421,7 +420,7 @@ LiveOutcome RunLive(const RunOptions& o, const std::string& bag_path) {
   }
   out.interrupted = dds::ShutdownRequested();
   if (out.interrupted) std::fprintf(stderr, "mapunc run: interrupted: stopping every process\n");
-  stop_all(out.interrupted ? "interrupted" : "end");
+  stop_all();
   out.recorder_stats = live.Stats();
   out.camera_stats = live.CameraStats();
   live.Finish();

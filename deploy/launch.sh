@@ -97,7 +97,7 @@ for svc in predictor mapper bridge; do
     fi
   done
 done
-echo "launch.sh: domain $domain, profiles $profiles; check with: mapunc topic hz --domain-id $domain"
+echo "launch.sh: domain $domain, profiles $profiles; check with: mapunc topic hz mapunc/map --domain-id $domain"
 
 # Wait until one exits (e.g. the bridge at the end of a drive), then stop the rest.
 status=0

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   auto ego = p.CreateReader<msg::EgoState>(dds::kEgoStateTopic, &inbox, 256);
   auto tracks = p.CreateReader<msg::TrackedObjects>(dds::kTracksTopic, &inbox, 256);
   auto map = p.CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox, 256);
+  auto health = p.CreateReader<msg::ServiceHealth>(dds::kHealthTopic, &inbox, 64);
   auto answer = p.CreateWriter<msg::PredictedTrajectories>(dds::kPredictionsTopic);
   std::printf("ready\n");
   std::fflush(stdout);
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   out["tracks"] = nlohmann::json::array();
   out["maps"] = nlohmann::json::array();
   out["rig"] = nlohmann::json::array();
+  out["health"] = nlohmann::json::array();
   const int64_t start = MonoNowNs();
   int64_t last = 0;
   for (;;) {
@@ -87,6 +89,9 @@ int main(int argc, char** argv) {
       ps.tracks_stamp_ns = t.stamp_ns;
       msg::PredictedTrajectories reply;
       if (dds::ToMsg(ps, false, &reply).ok()) answer->Write(reply);
+    }
+    while (auto m = health->Take()) {
+      out["health"].push_back({{"service", m->service().c_str()}, {"state", static_cast<int>(m->state())}});
     }
     while (auto m = map->Take()) {
       got = true;

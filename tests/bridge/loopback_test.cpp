@@ -62,7 +62,8 @@ TEST(BridgeLoopback, LockstepReplayDeliversEveryMessageAsTabled) {
   const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
                                             {"timeout_s: 2.0", "timeout_s: 10.0"},
                                             {"map_source: none ", "map_source: ground_truth "},
-                                            {"progress: auto ", "progress: log "}});
+                                            {"progress: auto ", "progress: log "},
+                                            {"health_period_s: 1.0", "health_period_s: 0.2"}});
   const std::string got = dir + "/received.json", summary = dir + "/summary.json";
   Subprocess sub(kBin + "/bridge_loopback_subscriber",
                  {"--domain-id", "23", "--out", got, "--idle-s", "3", "--max-s", "120"});
@@ -162,6 +163,39 @@ TEST(BridgeLoopback, BrokenImageIsReportedCountedAndSkipped) {
   EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_LEFT/image"].get<size_t>(), s.FramesOfCamera(4).size() - 1);
   EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_RIGHT/image"].get<size_t>(), s.FramesOfCamera(5).size());
   EXPECT_GT(sum["realtime_factor"].get<double>(), 0.0);
+}
+
+TEST(BridgeLoopback, PacedReplayReportsHealthAndDegradesOnSkips) {
+  const std::string dir = FreshDir("health");
+  const std::string root = dir + "/drive";
+  testing::WriteNuScenesFixture(root);
+  const auto drive = drive::NuScenesDrive::Load(root, "v1.0-fixture");
+  const drive::SceneInfo& s = drive.scenes()[0];
+  fs::remove(s.camera_frames[s.FramesOfCamera(1)[2]].image_path);
+  const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
+                                            {"progress: auto ", "progress: log "},
+                                            {"health_period_s: 1.0", "health_period_s: 0.2"}});
+  const std::string got = dir + "/received.json";
+  Subprocess sub(kBin + "/bridge_loopback_subscriber",
+                 {"--domain-id", "26", "--out", got, "--idle-s", "2", "--max-s", "60"});
+  ASSERT_TRUE(sub.started());
+  ASSERT_TRUE(sub.WaitForLine("ready", std::chrono::seconds(20)));
+  Subprocess bridge(kBin + "/mapunc-bridge", {"--config", cfg, "--dataroot", root, "--version",
+                                              "v1.0-fixture", "--rate", "1", "--domain-id", "26"});
+  ASSERT_TRUE(bridge.started());
+  ASSERT_EQ(bridge.Wait(std::chrono::seconds(60)), 0);
+  ASSERT_EQ(sub.Wait(std::chrono::seconds(60)), 0);
+  const Json rx = ReadJson(got);
+  int reports = 0, degraded = 0;
+  for (const Json& h : rx["health"]) {
+    if (h["service"] != "mapunc-bridge") continue;
+    ++reports;
+    degraded += h["state"].get<int>() == 1;  // HEALTH_DEGRADED
+  }
+  // A 2 s paced replay at a 0.2 s period: about ten reports; DEGRADED after the skip.
+  EXPECT_GE(reports, 5) << rx["health"].dump();
+  EXPECT_GE(degraded, 1) << rx["health"].dump();
+  EXPECT_EQ(rx["images"]["CAM_FRONT_RIGHT"].size(), s.FramesOfCamera(1).size() - 1);
 }
 
 TEST(BridgeLoopback, MissingTableStopsWithTheFileNamed) {

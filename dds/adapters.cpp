@@ -8,9 +8,9 @@ namespace {
 
 // Field paths are built only when a check fails (the happy path of a 256-element
 // map at 10 Hz must not format thousands of strings).
-#define MAPUNC_REQUIRE(cond, field_expr, what) \
-  do {                                         \
-    if (!(cond)) return Status::Error((field_expr), (what));  \
+#define MAPUNC_REQUIRE(cond, field_expr, what)               \
+  do {                                                       \
+    if (!(cond)) return Status::Error((field_expr), (what)); \
   } while (0)
 #define MAPUNC_RETURN_IF_ERROR(expr) \
   do {                               \
@@ -33,9 +33,9 @@ Status CheckFinite(double v, const std::string& field) {
 
 Status CheckRange(double v, double lo, double hi, const std::string& field) {
   MAPUNC_RETURN_IF_ERROR(CheckFinite(v, field));
-  MAPUNC_REQUIRE(v >= lo && v <= hi, field,
-                 std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+  MAPUNC_REQUIRE(
+      v >= lo && v <= hi, field,
+      std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return Status::Ok();
 }
 
@@ -284,7 +284,8 @@ namespace {
 
 Status CheckIntrinsics(int w, int h, double fx, double fy, double cx, double cy,
                        const std::string& base) {
-  MAPUNC_REQUIRE(w > 0 && w <= 100000, Sub(base, "width_px"), std::to_string(w) + " is not a width");
+  MAPUNC_REQUIRE(w > 0 && w <= 100000, Sub(base, "width_px"),
+                 std::to_string(w) + " is not a width");
   MAPUNC_REQUIRE(h > 0 && h <= 100000, Sub(base, "height_px"),
                  std::to_string(h) + " is not a height");
   MAPUNC_RETURN_IF_ERROR(CheckFinite(fx, Sub(base, "fx_px")));
@@ -310,8 +311,8 @@ Status CalibrationFromMsg(const msg::CameraCalibration& in, const std::string& b
   c.cx = in.cx_px();
   c.cy = in.cy_px();
   MAPUNC_RETURN_IF_ERROR(CheckIntrinsics(c.width, c.height, c.fx, c.fy, c.cx, c.cy, base));
-  MAPUNC_RETURN_IF_ERROR(PoseFromMsg(in.sensor_to_ego(), Sub(base, "sensor_to_ego"),
-                                     &c.sensor_to_ego));
+  MAPUNC_RETURN_IF_ERROR(
+      PoseFromMsg(in.sensor_to_ego(), Sub(base, "sensor_to_ego"), &c.sensor_to_ego));
   *out = std::move(c);
   return Status::Ok();
 }
@@ -377,20 +378,28 @@ Status FromMsg(const msg::CameraRig& in, std::vector<CameraCalibration>* out) {
 
 msg::ObjectClass ToMsg(AgentClass c) {
   switch (c) {
-    case AgentClass::kVehicle: return msg::OBJECT_VEHICLE;
-    case AgentClass::kPedestrian: return msg::OBJECT_PEDESTRIAN;
-    case AgentClass::kCyclist: return msg::OBJECT_CYCLIST;
-    case AgentClass::kOther: break;
+    case AgentClass::kVehicle:
+      return msg::OBJECT_VEHICLE;
+    case AgentClass::kPedestrian:
+      return msg::OBJECT_PEDESTRIAN;
+    case AgentClass::kCyclist:
+      return msg::OBJECT_CYCLIST;
+    case AgentClass::kOther:
+      break;
   }
   return msg::OBJECT_OTHER;
 }
 
 AgentClass FromMsg(msg::ObjectClass c) {
   switch (c) {
-    case msg::OBJECT_VEHICLE: return AgentClass::kVehicle;
-    case msg::OBJECT_PEDESTRIAN: return AgentClass::kPedestrian;
-    case msg::OBJECT_CYCLIST: return AgentClass::kCyclist;
-    default: return AgentClass::kOther;
+    case msg::OBJECT_VEHICLE:
+      return AgentClass::kVehicle;
+    case msg::OBJECT_PEDESTRIAN:
+      return AgentClass::kPedestrian;
+    case msg::OBJECT_CYCLIST:
+      return AgentClass::kCyclist;
+    default:
+      return AgentClass::kOther;
   }
 }
 
@@ -538,7 +547,8 @@ Status ToMsg(const PredictionSet& set, bool map_uncertainty_used, msg::Predicted
       out_mode.points().reserve(mode.steps.size());
       for (size_t s = 0; s < mode.steps.size(); ++s) {
         const TrajectoryStep& st = mode.steps[s];
-        MAPUNC_RETURN_IF_ERROR(CheckLaplaceCore(st.x, st.y, st.b_x, st.b_y, At(Sub(mb, "steps"), s)));
+        MAPUNC_RETURN_IF_ERROR(
+            CheckLaplaceCore(st.x, st.y, st.b_x, st.b_y, At(Sub(mb, "steps"), s)));
         msg::TrajectoryPoint p;
         p.x_m(static_cast<float>(st.x));
         p.y_m(static_cast<float>(st.y));

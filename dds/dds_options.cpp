@@ -1,12 +1,12 @@
 #include "dds/dds_options.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <climits>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
-#include <sys/stat.h>
 
 namespace mapunc::dds {
 namespace {

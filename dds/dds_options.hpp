@@ -13,7 +13,7 @@
 namespace mapunc::dds {
 
 struct DdsOptions {
-  int domain_id = 0;                                   // 0..232 (RTPS port mapping limit)
+  int domain_id = 0;  // 0..232 (RTPS port mapping limit)
   std::string profiles_file = "configs/dds/localhost.xml";
   std::string participant_profile = "mapunc_localhost";
 };
@@ -37,10 +37,11 @@ void ApplyDdsArgs(DdsOptions& options, const Args& args);
 inline const char* const kDdsFlagsHelp =
     "  --domain-id N                  DDS domain id (default 0, or $MAPUNC_DOMAIN_ID)\n"
     "  --dds-profiles FILE            Fast DDS XML profiles (default configs/dds/localhost.xml)\n"
-    "  --dds-participant-profile NAME participant profile in that file (default mapunc_localhost)\n";
+    "  --dds-participant-profile NAME participant profile in that file (default "
+    "mapunc_localhost)\n";
 /// Value flags ApplyDdsArgs reads; append them to a command's own flags.
 inline const std::vector<std::string> kDdsValueFlags = {"domain-id", "dds-profiles",
-                                                       "dds-participant-profile"};
+                                                        "dds-participant-profile"};
 
 /// Finds a profiles file: the path itself when it exists (absolute, or relative
 /// to the working directory), else relative to the repository root seen from

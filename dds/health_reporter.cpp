@@ -13,9 +13,12 @@ namespace {
 
 msg::HealthState ToMsg(HealthState s) {
   switch (s) {
-    case HealthState::kOk: return msg::HEALTH_OK;
-    case HealthState::kDegraded: return msg::HEALTH_DEGRADED;
-    case HealthState::kError: break;
+    case HealthState::kOk:
+      return msg::HEALTH_OK;
+    case HealthState::kDegraded:
+      return msg::HEALTH_DEGRADED;
+    case HealthState::kError:
+      break;
   }
   return msg::HEALTH_ERROR;
 }
@@ -37,9 +40,12 @@ float Percentile(std::vector<double> v, double q) {
 
 const char* HealthStateName(HealthState s) {
   switch (s) {
-    case HealthState::kOk: return "OK";
-    case HealthState::kDegraded: return "DEGRADED";
-    case HealthState::kError: break;
+    case HealthState::kOk:
+      return "OK";
+    case HealthState::kDegraded:
+      return "DEGRADED";
+    case HealthState::kError:
+      break;
   }
   return "ERROR";
 }
@@ -151,7 +157,7 @@ msg::ServiceHealth HealthReporter::BuildReport() {
   h.latency_p99_ms(Percentile(latencies_ms_, 0.99));
   h.state(ToMsg(state));
   h.last_error(state != state_ && !starving.empty() ? Clip(starving, kMaxLastErrorLength)
-                                                     : last_error_);
+                                                    : last_error_);
   return h;
 }
 

@@ -29,9 +29,9 @@ enum class HealthState { kOk, kDegraded, kError };
 const char* HealthStateName(HealthState s);
 
 struct HealthReporterOptions {
-  std::chrono::milliseconds period{1000};       // publishing period
-  std::chrono::milliseconds log_every{5000};    // one status line this often (0: never)
-  size_t latency_window = 512;                  // cycles the percentiles are taken over
+  std::chrono::milliseconds period{1000};     // publishing period
+  std::chrono::milliseconds log_every{5000};  // one status line this often (0: never)
+  size_t latency_window = 512;                // cycles the percentiles are taken over
 };
 
 class HealthReporter {

@@ -36,8 +36,8 @@ std::string List(const Seq& seq, F item) {
 std::string Header(const msg::MessageHeader& h) {
   std::ostringstream os;
   os << "header:\n  stamp_ns: " << h.stamp_ns() << "\n  publish_time_ns: " << h.publish_time_ns()
-     << "\n  seq: " << h.seq() << "\n  frame_id: \"" << h.frame_id().c_str()
-     << "\"\n  producer: \"" << h.producer().c_str() << "\"\n  input_stamps_ns: "
+     << "\n  seq: " << h.seq() << "\n  frame_id: \"" << h.frame_id().c_str() << "\"\n  producer: \""
+     << h.producer().c_str() << "\"\n  input_stamps_ns: "
      << List(h.input_stamps_ns(), [](int64_t v) { return std::to_string(v); }) << "\n";
   return os.str();
 }
@@ -60,19 +60,26 @@ std::string Laplace(const P& p) {
 
 const char* ClassName(msg::ObjectClass c) {
   switch (c) {
-    case msg::OBJECT_VEHICLE: return "vehicle";
-    case msg::OBJECT_PEDESTRIAN: return "pedestrian";
-    case msg::OBJECT_CYCLIST: return "cyclist";
-    case msg::OBJECT_OTHER: return "other";
+    case msg::OBJECT_VEHICLE:
+      return "vehicle";
+    case msg::OBJECT_PEDESTRIAN:
+      return "pedestrian";
+    case msg::OBJECT_CYCLIST:
+      return "cyclist";
+    case msg::OBJECT_OTHER:
+      return "other";
   }
   return "unknown";
 }
 
 const char* StateName(msg::HealthState s) {
   switch (s) {
-    case msg::HEALTH_OK: return "OK";
-    case msg::HEALTH_DEGRADED: return "DEGRADED";
-    case msg::HEALTH_ERROR: return "ERROR";
+    case msg::HEALTH_OK:
+      return "OK";
+    case msg::HEALTH_DEGRADED:
+      return "DEGRADED";
+    case msg::HEALTH_ERROR:
+      return "ERROR";
   }
   return "unknown";
 }
@@ -134,8 +141,8 @@ std::string ToText(const msg::ProbVectorMap& m) {
      << "\nvalid: " << (m.valid() ? "true" : "false") << "\nelements: " << m.elements().size()
      << "\n";
   for (const auto& e : m.elements())
-    os << "  - {element_id: " << e.element_id() << ", class_probabilities: "
-       << List(e.class_probabilities(), [](float p) { return Num(p); })
+    os << "  - {element_id: " << e.element_id()
+       << ", class_probabilities: " << List(e.class_probabilities(), [](float p) { return Num(p); })
        << ", score: " << Num(e.score()) << ", closed: " << (e.closed() ? "true" : "false")
        << ", vertices (x, y | b_x, b_y): "
        << List(e.vertices(), [](const msg::MapVertex& v) { return Laplace(v); }) << "}\n";
@@ -160,16 +167,16 @@ std::string ToText(const msg::PredictedTrajectories& m) {
 
 std::string ToText(const msg::ServiceHealth& m) {
   std::ostringstream os;
-  os << Header(m.header()) << "service: " << m.service().c_str() << "\nstate: "
-     << StateName(m.state()) << "\ninputs:\n";
+  os << Header(m.header()) << "service: " << m.service().c_str()
+     << "\nstate: " << StateName(m.state()) << "\ninputs:\n";
   for (const auto& in : m.inputs())
     os << "  - {topic: " << in.topic().c_str() << ", rate_hz: " << Num(in.rate_hz())
        << ", received: " << in.received() << ", deadline_misses: " << in.deadline_misses()
        << ", samples_lost: " << in.samples_lost() << ", rejected: " << in.rejected() << "}\n";
-  os << "outputs_published: " << m.outputs_published() << "\ndeadline_misses: "
-     << m.deadline_misses() << "\nlatency_ms: {p50: " << Num(m.latency_p50_ms())
-     << ", p99: " << Num(m.latency_p99_ms()) << "}\nlast_error: \"" << m.last_error().c_str()
-     << "\"\n";
+  os << "outputs_published: " << m.outputs_published()
+     << "\ndeadline_misses: " << m.deadline_misses()
+     << "\nlatency_ms: {p50: " << Num(m.latency_p50_ms()) << ", p99: " << Num(m.latency_p99_ms())
+     << "}\nlast_error: \"" << m.last_error().c_str() << "\"\n";
   return os.str();
 }
 

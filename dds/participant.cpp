@@ -15,7 +15,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <map>
 #include <set>
 #include <sstream>
@@ -46,8 +45,8 @@ struct ParticipantCore {
   }
 
   std::string Where() const {
-    return "participant '" + name + "' (profile '" + participant_profile + "' in " +
-           profiles_file + ", domain " + std::to_string(domain_id) + ")";
+    return "participant '" + name + "' (profile '" + participant_profile + "' in " + profiles_file +
+           ", domain " + std::to_string(domain_id) + ")";
   }
 
   // One Topic per name per participant, shared by its writers and readers.
@@ -177,8 +176,8 @@ void ReaderListener::on_liveliness_changed(fdds::DataReader*,
 void ReaderListener::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {
   c_->samples_rejected += Change(s.total_count_change);
 }
-void ReaderListener::on_requested_incompatible_qos(
-    fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
+void ReaderListener::on_requested_incompatible_qos(fdds::DataReader*,
+                                                   const fdds::RequestedIncompatibleQosStatus& s) {
   c_->incompatible_qos += Change(s.total_count_change);
 }
 void ReaderListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
@@ -214,8 +213,8 @@ EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
   EndpointPtr e(new Endpoint);
   e->core = core;
   e->writer_listener = std::make_unique<WriterListener>(counters, match);
-  e->writer = core->publisher->create_datawriter(t, qos, e->writer_listener.get(),
-                                                 fdds::StatusMask::all());
+  e->writer =
+      core->publisher->create_datawriter(t, qos, e->writer_listener.get(), fdds::StatusMask::all());
   if (e->writer == nullptr)
     throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile +
                    "' (inconsistent QoS?) in " + core->Where());
@@ -272,11 +271,12 @@ std::string Text(const T& v) {
 class DiscoveryForwarder : public fdds::DomainParticipantListener {
  public:
   explicit DiscoveryForwarder(DiscoveryObserver* o) : o_(o) {}
-  void on_participant_discovery(fdds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
-    const bool alive = info.status == S::DISCOVERED_PARTICIPANT ||
-                       info.status == S::CHANGED_QOS_PARTICIPANT;
+    const bool alive =
+        info.status == S::DISCOVERED_PARTICIPANT || info.status == S::CHANGED_QOS_PARTICIPANT;
     o_->OnParticipant(Text(info.info.m_guid.guidPrefix), info.info.m_participantName.to_string(),
                       alive);
   }

@@ -37,7 +37,8 @@ std::vector<TopicDirectory::Topic> TopicDirectory::Topics() const {
   return out;
 }
 
-std::vector<TopicDirectory::Publisher> TopicDirectory::PublishersOf(const std::string& topic) const {
+std::vector<TopicDirectory::Publisher> TopicDirectory::PublishersOf(
+    const std::string& topic) const {
   for (auto& t : Topics())
     if (t.name == topic) return t.publishers;
   return {};

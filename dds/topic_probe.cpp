@@ -101,8 +101,7 @@ void Fill(msg::CameraRig& m, uint32_t, const std::string&) {
     // camera frame x right, y down, z forward.
     constexpr double kYawDeg[6] = {0.0, -55.0, 55.0, 180.0, 110.0, -110.0};
     const double yaw = kYawDeg[i] * kPi / 180.0;
-    const Eigen::Quaterniond q =
-        QuatFromYaw(yaw) * Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5);
+    const Eigen::Quaterniond q = QuatFromYaw(yaw) * Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5);
     c.sensor_to_ego().orientation().w(q.w());
     c.sensor_to_ego().orientation().x(q.x());
     c.sensor_to_ego().orientation().y(q.y());

@@ -15,11 +15,11 @@ namespace mapunc::dds {
 struct ProbeSample {
   int64_t receive_mono_ns = 0;
   int64_t source_timestamp_ns = 0;
-  int64_t stamp_ns = 0;      // header.stamp_ns
-  uint32_t seq = 0;          // header.seq
-  std::string producer;      // header.producer
-  size_t cdr_bytes = 0;      // serialized size (with_text only)
-  std::string text;          // ToText(sample) (with_text only)
+  int64_t stamp_ns = 0;  // header.stamp_ns
+  uint32_t seq = 0;      // header.seq
+  std::string producer;  // header.producer
+  size_t cdr_bytes = 0;  // serialized size (with_text only)
+  std::string text;      // ToText(sample) (with_text only)
 };
 
 class TopicProbe {

@@ -73,8 +73,7 @@ int RunList(const Args& args) {
 
   std::map<std::string, dds::TopicDirectory::Topic> live;
   for (auto& t : directory.Topics()) live[t.name] = t;
-  std::printf("%-36s %-36s %7s  %-13s %s\n", "TOPIC", "TYPE", "RATE_HZ", "QOS_ROLE",
-              "PUBLISHERS");
+  std::printf("%-36s %-36s %7s  %-13s %s\n", "TOPIC", "TYPE", "RATE_HZ", "QOS_ROLE", "PUBLISHERS");
   for (const auto& t : dds::AllTopics()) {
     std::string pubs;
     auto it = live.find(t.name);
@@ -84,7 +83,8 @@ int RunList(const Args& args) {
         ++by_name[p.participant_name.empty() ? "?" : p.participant_name];
       for (const auto& [name, n] : by_name)
         pubs += (pubs.empty() ? "" : ", ") + name + (n > 1 ? " x" + std::to_string(n) : "");
-      if (it->second.type_name != t.type_name) pubs += "  (TYPE MISMATCH: " + it->second.type_name + ")";
+      if (it->second.type_name != t.type_name)
+        pubs += "  (TYPE MISMATCH: " + it->second.type_name + ")";
       live.erase(it);
     }
     char rate[16];
@@ -141,7 +141,7 @@ int RunHz(const Args& args) {
   dds::Inbox inbox;
   auto probe = dds::TopicProbe::Create(participant, topic, &inbox, false);
 
-  std::deque<int64_t> times;    // receive times in the window (monotonic ns)
+  std::deque<int64_t> times;  // receive times in the window (monotonic ns)
   std::deque<double> latency_ms;
   size_t total = 0;
   const int64_t start = MonoNowNs();
@@ -182,8 +182,8 @@ int RunHz(const Args& args) {
   }
   const dds::EndpointStats st = probe->Stats();
   print("final: ");
-  std::printf("%s: %zu samples in %.1f s, lost %llu, deadline misses %llu\n", topic.c_str(),
-              total, static_cast<double>(MonoNowNs() - start) * 1e-9,
+  std::printf("%s: %zu samples in %.1f s, lost %llu, deadline misses %llu\n", topic.c_str(), total,
+              static_cast<double>(MonoNowNs() - start) * 1e-9,
               static_cast<unsigned long long>(st.samples_lost + st.dropped_queue_full),
               static_cast<unsigned long long>(st.deadline_misses));
   return total >= 2 ? 0 : 1;
@@ -213,8 +213,10 @@ int RunEcho(const Args& args) {
       if (count > 0 && ++shown >= count) break;
       if (count <= 0) ++shown;
     }
-    if (shown == 0 && timeout_s > 0 && MonoNowNs() - start > static_cast<int64_t>(timeout_s * 1e9)) {
-      std::fprintf(stderr, "mapunc topic echo: nothing on %s within %.1f s (%zu writer(s) matched)\n",
+    if (shown == 0 && timeout_s > 0 &&
+        MonoNowNs() - start > static_cast<int64_t>(timeout_s * 1e9)) {
+      std::fprintf(stderr,
+                   "mapunc topic echo: nothing on %s within %.1f s (%zu writer(s) matched)\n",
                    topic.c_str(), timeout_s, probe->Matched());
       return 1;
     }
@@ -235,8 +237,8 @@ int RunPubTest(const Args& args) {
   dds::InstallShutdownHandlers();
 
   using clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<clock::duration>(
-      std::chrono::duration<double>(1.0 / rate));
+  const auto period =
+      std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / rate));
   const auto start = clock::now();
   auto next = start;
   auto next_report = start + std::chrono::seconds(1);

@@ -34,8 +34,7 @@ std::string ConfigErrorOf(const std::function<void()>& f) {
 
 // Writes `text` to a scratch file and returns its path.
 std::string WriteTemp(const std::string& text) {
-  const std::string path =
-      "/tmp/mapunc_config_reader_test_" + std::to_string(::getpid()) + ".yaml";
+  const std::string path = "/tmp/mapunc_config_reader_test_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
@@ -134,7 +133,9 @@ TEST(ConfigReaderTest, OutOfRangeNamesFileAndKeyPath) {
             "range.yaml: svc.domain_id: 300 is out of range [0, 232]");
   EXPECT_EQ(ConfigErrorOf([&] { svc.DoubleList("weights", 0.0, 5.0); }),
             "range.yaml: svc.weights[1]: 7 is out of range [0, 5]");
-  EXPECT_EQ(ConfigErrorOf([&] { svc.Enum("mode", {"fast", "accurate"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] {
+              svc.Enum("mode", {"fast", "accurate"});
+            }),
             "range.yaml: svc.mode: 'turbo' is not one of fast accurate");
 }
 

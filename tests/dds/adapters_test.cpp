@@ -25,7 +25,8 @@ VectorMap SampleMap() {
     e.class_probs = {0.1, 0.2, 0.3, 0.4};
     e.score = 0.8 - 0.1 * i;
     e.closed = (i == 1);
-    for (int v = 0; v < 20; ++v) e.vertices.push_back({1.0 * v, -0.5 * v, 0.125, 0.25 + 0.0625 * i});
+    for (int v = 0; v < 20; ++v)
+      e.vertices.push_back({1.0 * v, -0.5 * v, 0.125, 0.25 + 0.0625 * i});
     m.elements.push_back(e);
   }
   return m;

@@ -88,10 +88,10 @@ TEST(CdrCodecTest, KnownBytesOfASmallSample) {
   v.z(-2.0);
   const std::vector<uint8_t> bytes = SerializeCdr(v);
   // Header, then three little-endian doubles (8-byte aligned after the header).
-  const std::vector<uint8_t> want = {0x00, 0x01, 0x00, 0x00,                          //
-                                     0, 0, 0, 0, 0, 0, 0xf0, 0x3f,                    // 1.0
-                                     0, 0, 0, 0, 0, 0, 0,    0,                       // 0.0
-                                     0, 0, 0, 0, 0, 0, 0,    0xc0};                   // -2.0
+  const std::vector<uint8_t> want = {0x00, 0x01, 0x00, 0x00,                     //
+                                     0,    0,    0,    0,    0, 0, 0xf0, 0x3f,   // 1.0
+                                     0,    0,    0,    0,    0, 0, 0,    0,      // 0.0
+                                     0,    0,    0,    0,    0, 0, 0,    0xc0};  // -2.0
   EXPECT_EQ(bytes, want);
 }
 

@@ -3,7 +3,6 @@
 #include "dds/participant.hpp"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -168,8 +167,8 @@ TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
   EXPECT_NE(e.find("svc.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("dds.domain_id"), std::string::npos) << e;
 
-  auto missing = ConfigReader::FromString("dds:\n  domain_id: 1\n  profiles_file: x.xml\n",
-                                          "svc.yaml");
+  auto missing =
+      ConfigReader::FromString("dds:\n  domain_id: 1\n  profiles_file: x.xml\n", "svc.yaml");
   e = ErrorOf([&] { ParseDdsOptions(missing.Child("dds")); });
   EXPECT_NE(e.find("dds.participant_profile"), std::string::npos) << e;
 }

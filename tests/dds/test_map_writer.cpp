@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
     }
     std::printf("published %d\n", count);
     std::fflush(stdout);
-    dds::SleepUnlessShutdown(std::chrono::milliseconds(
-        static_cast<int64_t>(1000.0 * args.Double("linger-s", 5.0))));
+    dds::SleepUnlessShutdown(
+        std::chrono::milliseconds(static_cast<int64_t>(1000.0 * args.Double("linger-s", 5.0))));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "test_map_writer: %s\n", e.what());

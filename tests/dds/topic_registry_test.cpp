@@ -78,9 +78,9 @@ TEST(TopicRegistryTest, TopicNamesAreUniqueAndLookupsWork) {
 
 TEST(TopicRegistryTest, RegisteredTypesAreGeneratedTypes) {
   const std::set<std::string> generated = {
-      msg::CameraRigPubSubType().getName(),      msg::CameraImagePubSubType().getName(),
-      msg::EgoStatePubSubType().getName(),       msg::TrackedObjectsPubSubType().getName(),
-      msg::ProbVectorMapPubSubType().getName(),  msg::PredictedTrajectoriesPubSubType().getName(),
+      msg::CameraRigPubSubType().getName(),     msg::CameraImagePubSubType().getName(),
+      msg::EgoStatePubSubType().getName(),      msg::TrackedObjectsPubSubType().getName(),
+      msg::ProbVectorMapPubSubType().getName(), msg::PredictedTrajectoriesPubSubType().getName(),
       msg::ServiceHealthPubSubType().getName()};
   for (const auto& t : AllTopics())
     EXPECT_TRUE(generated.count(t.type_name)) << t.name << " carries unknown type " << t.type_name;
@@ -111,8 +111,8 @@ TEST(TopicRegistryTest, LateJoinerRolesAreReliableTransientLocalDepthOne) {
     ProfilesFile f(path);
     ASSERT_TRUE(f.ok) << path;
     for (const std::string role : {"calibration", "map"}) {
-      for (const auto& [kind, suffix] : {std::pair{"data_writer", "_writer"},
-                                         std::pair{"data_reader", "_reader"}}) {
+      for (const auto& [kind, suffix] :
+           {std::pair{"data_writer", "_writer"}, std::pair{"data_reader", "_reader"}}) {
         const auto* p = f.Profile(kind, role + suffix);
         ASSERT_NE(p, nullptr);
         EXPECT_EQ(TextAt(p, {"qos", "reliability", "kind"}), "RELIABLE") << path << " " << role;
@@ -168,7 +168,8 @@ TEST(TopicRegistryTest, LocalhostProfileStaysOnLoopback) {
     const auto* l = builtin->FirstChildElement(list);
     ASSERT_NE(l, nullptr) << list;
     int n = 0;
-    for (auto* loc = l->FirstChildElement("locator"); loc; loc = loc->NextSiblingElement("locator")) {
+    for (auto* loc = l->FirstChildElement("locator"); loc;
+         loc = loc->NextSiblingElement("locator")) {
       EXPECT_EQ(TextAt(loc, {"udpv4", "address"}), "127.0.0.1") << list;
       ++n;
     }

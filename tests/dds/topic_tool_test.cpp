@@ -27,9 +27,9 @@ std::vector<std::string> Cmd(std::vector<std::string> args, int domain) {
 
 TEST(TopicToolTest, HzMeasuresAPubTestWriter) {
   constexpr int kDomain = 15;
-  Subprocess pub(kMapunc, Cmd({"pub-test", "mapunc/ego_state", "--rate", "10", "--duration-s",
-                               "120"},
-                              kDomain));
+  Subprocess pub(
+      kMapunc,
+      Cmd({"pub-test", "mapunc/ego_state", "--rate", "10", "--duration-s", "120"}, kDomain));
   ASSERT_TRUE(pub.started());
   Subprocess hz(kMapunc, Cmd({"hz", "mapunc/ego_state", "--duration-s", "6"}, kDomain));
   ASSERT_TRUE(hz.started());
@@ -44,9 +44,8 @@ TEST(TopicToolTest, HzMeasuresAPubTestWriter) {
 
 TEST(TopicToolTest, ListShowsWhoPublishes) {
   constexpr int kDomain = 16;
-  Subprocess pub(kMapunc, Cmd({"pub-test", "mapunc/tracks", "--rate", "5", "--duration-s",
-                               "120"},
-                              kDomain));
+  Subprocess pub(kMapunc,
+                 Cmd({"pub-test", "mapunc/tracks", "--rate", "5", "--duration-s", "120"}, kDomain));
   ASSERT_TRUE(pub.started());
   ASSERT_TRUE(pub.WaitForLine("published", seconds(60)));
   Subprocess list(kMapunc, Cmd({"list", "--wait-s", "3"}, kDomain));
@@ -66,9 +65,9 @@ TEST(TopicToolTest, EchoSummarisesACameraFrameFromAnotherProcess) {
                                "--duration-s", "120"},
                               kDomain));
   ASSERT_TRUE(pub.started());
-  Subprocess echo(kMapunc, Cmd({"echo", "mapunc/camera/CAM_BACK/image", "--count", "1",
-                                "--timeout-s", "60"},
-                               kDomain));
+  Subprocess echo(
+      kMapunc,
+      Cmd({"echo", "mapunc/camera/CAM_BACK/image", "--count", "1", "--timeout-s", "60"}, kDomain));
   // The full 4.32 MB bgr8 frame crossed processes; echo shows only its size.
   ASSERT_TRUE(echo.WaitForLine("data: <4320000 bytes", seconds(90)));
   ASSERT_TRUE(echo.WaitForLine("---", seconds(30)));

@@ -35,8 +35,8 @@ std::vector<std::string> WriterArgs(int domain, std::vector<std::string> more) {
 }
 
 // Takes samples until `n` arrived or the (generous) timeout passes.
-std::vector<msg::ProbVectorMap> Collect(Reader<msg::ProbVectorMap>& reader, Inbox& inbox,
-                                        size_t n, seconds timeout) {
+std::vector<msg::ProbVectorMap> Collect(Reader<msg::ProbVectorMap>& reader, Inbox& inbox, size_t n,
+                                        seconds timeout) {
   std::vector<msg::ProbVectorMap> got;
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (got.size() < n && std::chrono::steady_clock::now() < end) {
@@ -63,8 +63,7 @@ TEST(TwoProcessMapTest, ReaderReceivesEveryMapWithItsContent) {
   Inbox inbox;
   auto reader = participant.CreateReader<msg::ProbVectorMap>(kMapTopic, &inbox, kCount);
   Subprocess writer(kWriter, WriterArgs(kDomain, {"--count", std::to_string(kCount), "--rate-hz",
-                                                  "10", "--wait-readers", "1", "--linger-s",
-                                                  "2"}));
+                                                  "10", "--wait-readers", "1", "--linger-s", "2"}));
   ASSERT_TRUE(writer.started());
 
   const auto maps = Collect(*reader, inbox, kCount, seconds(60));

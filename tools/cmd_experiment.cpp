@@ -35,6 +35,7 @@
 #include "prediction/map_context.hpp"
 #include "prediction/predictor_options.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/eval_inputs.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -57,7 +58,10 @@ constexpr const char* kHelp =
     "                       agents.<row>.* (tracked agents), plus counts\n"
     "  --config FILE        predictor configuration (default configs/predictor.yaml)\n"
     "  --mapper-config FILE mapper configuration (default configs/mapper.yaml)\n"
-    "  --scene NAME         only this scene (repeatable)\n";
+    "  --scene NAME         only this scene (repeatable)\n"
+    "  --maps FILE          use maps recorded by `mapunc map` instead of mapping here (the\n"
+    "                       newest map at or before each tick, within 100 ms): for quick\n"
+    "                       iterations; the reported figures come from the default path\n";
 
 const char* const kRows[] = {"gt_map", "online_no_unc", "online_unc", "constant_velocity"};
 constexpr int kNumRows = 4;
@@ -154,7 +158,7 @@ nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
 }
 
 int RunUncertainty(int argc, char** argv) {
-  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene"}, {});
+  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene", "maps"}, {});
   if (args.Help()) {
     std::printf("%s", kHelp);
     return 0;
@@ -178,10 +182,24 @@ int RunUncertainty(int argc, char** argv) {
   auto mapper = mapping::CreateMapper(mopts);
 
   const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
+  std::map<int64_t, eval_inputs::RecordedMap> recorded;
+  if (args.Has("maps")) {
+    BagReader bag(eval_inputs::ResolveBagPath(args.Get("maps")));
+    dds::ReadCounts counts;
+    for (auto& r : eval_inputs::ReadRecordedMaps(bag, &counts)) {
+      const int64_t stamp = r.map.stamp_ns;
+      recorded[stamp] = std::move(r);
+    }
+    std::printf("%zu recorded maps from %s\n", recorded.size(), args.Get("maps").c_str());
+  }
   std::map<std::string, std::unique_ptr<drive::MapExpansion>> expansions;
   const prediction::GoalPredictor pred_with(with), pred_without(without);
 
   metrics::PredictionScorer ego_scorers[kNumRows], agent_scorers[kNumRows];
+  // What the online maps hold, and which misses the uncertainty turns into hits.
+  int64_t map_elements[kNumMapClasses] = {}, derived_lanes = 0, maps_seen = 0;
+  double map_b_sum[kNumMapClasses] = {};
+  int64_t fixed[2] = {}, broken[2] = {};  // [ego, agents]
   int64_t ticks_total = 0, maps_made = 0, maps_missing = 0, unreadable = 0, gt_failed = 0;
   const auto t_all = std::chrono::steady_clock::now();
   double map_s = 0.0, predict_s = 0.0;
@@ -205,7 +223,14 @@ int RunUncertainty(int argc, char** argv) {
     std::vector<EgoState> ego(n);
     const auto t_map = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) {
-      online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+      if (args.Has("maps")) {
+        auto it = recorded.upper_bound(ticks[i]);
+        online_ok[i] = it != recorded.begin() && (--it)->second.valid &&
+                       ticks[i] - it->first <= 100'000'000;
+        if (online_ok[i]) online[i] = it->second.map;
+      } else {
+        online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+      }
       online_ok[i] ? ++maps_made : ++maps_missing;
       tracks[i] = rs.TracksAt(ticks[i]);
       ego[i] = rs.EgoAt(ticks[i]);
@@ -241,6 +266,15 @@ int RunUncertainty(int argc, char** argv) {
       if (online_ok[i]) {
         ctx_with = prediction::MapContext::Build(online[i], with);
         ctx_without = prediction::MapContext::Build(online[i], without);
+        ++maps_seen;
+        derived_lanes += ctx_with.counters().derived_centerlines;
+        for (const MapElement& e : online[i].elements) {
+          const int c = static_cast<int>(e.Label());
+          ++map_elements[c];
+          double b = 0.0;
+          for (const MapVertex& v : e.vertices) b += 0.5 * (v.b_x + v.b_y);
+          map_b_sum[c] += e.vertices.empty() ? 0.0 : b / e.vertices.size();
+        }
       }
       for (const auto& [id, pos] : where[i]) {
         (void)pos;
@@ -265,6 +299,12 @@ int RunUncertainty(int argc, char** argv) {
             pred_with.Predict(track, ctx_with), prediction::PredictConstantVelocity(track, with)};
         for (int r = 0; r < kNumRows; ++r)
           (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(p[r], truth, is_ego);
+        const auto s_without = metrics::ScoreTrajectory(p[1].modes, truth);
+        const auto s_with = metrics::ScoreTrajectory(p[2].modes, truth);
+        if (s_without && s_with) {
+          fixed[is_ego ? 0 : 1] += s_without->miss && !s_with->miss;
+          broken[is_ego ? 0 : 1] += !s_without->miss && s_with->miss;
+        }
       }
     }
     predict_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_pred).count();
@@ -274,15 +314,23 @@ int RunUncertainty(int argc, char** argv) {
   (void)step_ns;
 
   metrics::DisplacementSummary ego_rows[kNumRows], agent_rows[kNumRows];
+  metrics::DisplacementSummary class_rows[kNumAgentClasses][kNumRows];
   for (int r = 0; r < kNumRows; ++r) {
     ego_rows[r] = ego_scorers[r].Report().ego;
-    agent_rows[r] = agent_scorers[r].Report().overall;
+    const metrics::PredictionReport rep = agent_scorers[r].Report();
+    agent_rows[r] = rep.overall;
+    for (int c = 0; c < kNumAgentClasses; ++c) class_rows[c][r] = rep.by_class[c];
   }
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
   std::printf("\nmap uncertainty in trajectory prediction (%% change against online_no_unc)\n");
   PrintTable("ego vehicle (headline, as in the paper)", ego_rows);
   PrintTable("tracked agents with full 2 s history and 3 s future", agent_rows);
+  for (int c = 0; c < kNumAgentClasses; ++c) {
+    if (class_rows[c][0].count == 0) continue;
+    const std::string title = std::string("  of which ") + kAgentClassNames[c];
+    PrintTable(title.c_str(), class_rows[c]);
+  }
   std::printf(
       "\n%lld ticks, %lld online maps (%lld ticks without a map), %lld unreadable images, "
       "%lld ground-truth extractions failed; mapping %.1f s, prediction %.1f s, total %.1f s\n",
@@ -290,11 +338,26 @@ int RunUncertainty(int argc, char** argv) {
       static_cast<long long>(maps_missing), static_cast<long long>(unreadable),
       static_cast<long long>(gt_failed), map_s, predict_s, total_s);
 
+  std::printf("online maps: %lld used;", static_cast<long long>(maps_seen));
+  for (int c = 0; c < kNumMapClasses; ++c)
+    std::printf(" %s %.1f/map (mean b %.2f m)", kMapClassNames[c],
+                maps_seen ? double(map_elements[c]) / maps_seen : 0.0,
+                map_elements[c] ? map_b_sum[c] / map_elements[c] : 0.0);
+  std::printf("; derived lane centerlines %.1f/map\n",
+              maps_seen ? double(derived_lanes) / maps_seen : 0.0);
+  std::printf(
+      "misses of online_no_unc that online_unc avoids / misses online_unc adds: ego %lld / %lld, "
+      "agents %lld / %lld\n",
+      static_cast<long long>(fixed[0]), static_cast<long long>(broken[0]),
+      static_cast<long long>(fixed[1]), static_cast<long long>(broken[1]));
+
   if (args.Has("json")) {
     nlohmann::json j;
     j["headline"] = "ego";
     j["rows"] = RowsJson(ego_rows);
     j["agents"] = RowsJson(agent_rows);
+    for (int c = 0; c < kNumAgentClasses; ++c)
+      if (class_rows[c][0].count > 0) j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c]);
     j["counts"] = {{"ticks", ticks_total},
                    {"online_maps", maps_made},
                    {"ticks_without_map", maps_missing},

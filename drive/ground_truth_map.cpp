@@ -146,31 +146,45 @@ void ClipRing(const BRing& ring, const BBox& box, std::vector<Piece>& out) {
 }
 
 // Union of the valid polygons of some layers, each clipped to the range first.
+// Pairwise (a balanced tree of unions) so each union stays small.
 BMultiPolygon ClippedUnion(const MapExpansion& map, const std::vector<const std::vector<int>*>& layers,
                            const Pose2& ego, const GtOptions& o) {
   const Eigen::Vector4d q = GlobalQueryBounds(ego, o);
   const BBox range = RangeBox(o, 0.0);
-  BMultiPolygon acc;
+  std::vector<BMultiPolygon> parts;
   for (const std::vector<int>* layer : layers) {
     for (int idx : *layer) {
       if (!Overlaps(map.PolygonBounds(idx), q)) continue;
       BPolygon poly;
       if (!PolygonToEgo(ego, map.polygons()[idx], poly)) continue;  // MapTR skips invalid polygons
       BMultiPolygon clipped;
-      bg::intersection(poly, range, clipped);
-      if (clipped.empty()) continue;
-      BMultiPolygon merged;
       try {
-        bg::union_(acc, clipped, merged);
+        bg::intersection(poly, range, clipped);
       } catch (const std::exception& e) {
         LOG_WARN("gt_map", map.path() << ": polygon " << map.polygons()[idx].token
-                                      << " could not be merged (" << e.what() << "); skipped");
+                                      << " could not be clipped (" << e.what() << "); skipped");
         continue;
       }
-      acc = std::move(merged);
+      if (!clipped.empty()) parts.push_back(std::move(clipped));
     }
   }
-  return acc;
+  while (parts.size() > 1) {
+    std::vector<BMultiPolygon> next;
+    for (size_t i = 0; i + 1 < parts.size(); i += 2) {
+      BMultiPolygon merged;
+      try {
+        bg::union_(parts[i], parts[i + 1], merged);
+      } catch (const std::exception& e) {
+        LOG_WARN("gt_map", map.path() << ": polygons could not be merged (" << e.what()
+                                      << "); one part dropped near (" << ego.x << ", " << ego.y << ")");
+        merged = parts[i];
+      }
+      next.push_back(std::move(merged));
+    }
+    if (parts.size() % 2 == 1) next.push_back(std::move(parts.back()));
+    parts = std::move(next);
+  }
+  return parts.empty() ? BMultiPolygon() : std::move(parts.front());
 }
 
 // Rings of a union: exteriors clockwise, holes counter-clockwise (boost's

@@ -165,7 +165,7 @@ TEST(BridgeLoopback, BrokenImageIsReportedCountedAndSkipped) {
   EXPECT_GT(sum["realtime_factor"].get<double>(), 0.0);
 }
 
-TEST(BridgeLoopback, PacedReplayReportsHealthAndDegradesOnSkips) {
+TEST(BridgeLoopback, PacedBgr8ReplayReportsHealthAndDegradesOnSkips) {
   const std::string dir = FreshDir("health");
   const std::string root = dir + "/drive";
   testing::WriteNuScenesFixture(root);
@@ -174,7 +174,8 @@ TEST(BridgeLoopback, PacedReplayReportsHealthAndDegradesOnSkips) {
   fs::remove(s.camera_frames[s.FramesOfCamera(1)[2]].image_path);
   const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
                                             {"progress: auto ", "progress: log "},
-                                            {"health_period_s: 1.0", "health_period_s: 0.2"}});
+                                            {"health_period_s: 1.0", "health_period_s: 0.2"},
+                                            {"image_encoding: jpeg", "image_encoding: bgr8"}});
   const std::string got = dir + "/received.json";
   Subprocess sub(kBin + "/bridge_loopback_subscriber",
                  {"--domain-id", "26", "--out", got, "--idle-s", "2", "--max-s", "60"});
@@ -196,6 +197,11 @@ TEST(BridgeLoopback, PacedReplayReportsHealthAndDegradesOnSkips) {
   EXPECT_GE(reports, 5) << rx["health"].dump();
   EXPECT_GE(degraded, 1) << rx["health"].dump();
   EXPECT_EQ(rx["images"]["CAM_FRONT_RIGHT"].size(), s.FramesOfCamera(1).size() - 1);
+  // bgr8 on request: decoded pixels of the stated size.
+  for (const Json& m : rx["images"]["CAM_BACK"]) {
+    EXPECT_EQ(m["encoding"].get<std::string>(), "bgr8");
+    EXPECT_EQ(m["bytes"].get<size_t>(), 160u * 90u * 3u);
+  }
 }
 
 TEST(BridgeLoopback, MissingTableStopsWithTheFileNamed) {

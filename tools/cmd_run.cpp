@@ -533,39 +533,58 @@ json LoadJson(const std::string& path) {
   }
 }
 
-// Runs `mapunc <args>` (a sibling subcommand), output in `log`.
-bool RunTool(const RunOptions& o, const std::string& name, std::vector<std::string> args,
-             const std::string& log) {
-  args.insert(args.begin(), o.self);
-  try {
-    ChildProcess p(name, args, log);
-    const auto s = p.WaitFor(std::chrono::hours(1));
-    if (s && s->Success()) return true;
-    std::fprintf(stderr, "mapunc run: `mapunc %s` failed (%s); see %s\n", name.c_str(),
-                 s ? s->Describe().c_str() : "timeout", log.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mapunc run: %s\n", e.what());
+// A `mapunc` subcommand (a sibling process) running in the background, so the
+// evaluations overlap each other and the ablation replay; Finish() waits.
+class ToolRun {
+ public:
+  ToolRun(const RunOptions& o, const std::string& what, std::vector<std::string> args,
+          const std::string& log)
+      : what_(what), log_(log) {
+    args.insert(args.begin(), o.self);
+    try {
+      process_ = std::make_unique<ChildProcess>(what, args, log);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mapunc run: %s\n", e.what());
+    }
   }
-  return false;
+  bool Finish() {
+    if (!process_) return false;
+    const auto s = process_->WaitFor(std::chrono::hours(1));
+    if (s && s->Success()) return true;
+    std::fprintf(stderr, "mapunc run: `mapunc %s` failed (%s); see %s\n", what_.c_str(),
+                 s ? s->Describe().c_str() : "timeout", log_.c_str());
+    return false;
+  }
+
+ private:
+  std::string what_, log_;
+  std::unique_ptr<ChildProcess> process_;
+};
+
+std::unique_ptr<ToolRun> StartEvalPrediction(const RunOptions& o, const std::string& bag,
+                                             const std::string& tag) {
+  return std::make_unique<ToolRun>(
+      o, "eval prediction",
+      std::vector<std::string>{"eval", "prediction", "--drive", o.drive, "--version", o.version,
+                               "--predictions", bag, "--json",
+                               o.out + "/eval_prediction_" + tag + ".json"},
+      o.out + "/logs/eval_prediction_" + tag + ".log");
 }
 
-json EvalPrediction(const RunOptions& o, const std::string& bag, const std::string& tag) {
-  const std::string out = o.out + "/eval_prediction_" + tag + ".json";
-  if (!RunTool(o, "eval",
-               {"eval", "prediction", "--drive", o.drive, "--version", o.version, "--predictions",
-                bag, "--json", out},
-               o.out + "/logs/eval_prediction_" + tag + ".log"))
-    return json();
-  return LoadJson(out);
+json FinishEvalPrediction(const RunOptions& o, ToolRun& run, const std::string& tag) {
+  return run.Finish() ? LoadJson(o.out + "/eval_prediction_" + tag + ".json") : json();
 }
 
-// The ablation: the predictor engine replayed on the recording (run_ablation.hpp).
+// The ablation: the predictor engine replayed on the recording (run_ablation.hpp),
+// once without and once with map uncertainty; both scored like the live run.
 json Ablation(const RunOptions& o, const std::string& bag_path, const Recorded& rec) {
   json result;
   BagReader bag(bag_path);
   std::unordered_map<int64_t, int64_t> live_map_of_tracks;
   for (const auto& q : rec.requests) live_map_of_tracks[q.tracks_stamp_ns] = q.map_stamp_ns;
   const auto config = predictor_service::LoadPredictorServiceConfig(o.config_dir + "/predictor.yaml");
+  std::map<std::string, std::unique_ptr<ToolRun>> evals;
+  std::map<std::string, json> facts;
   for (bool use_unc : {false, true}) {
     auto c = config;
     c.predictor.use_map_uncertainty = use_unc;
@@ -585,13 +604,15 @@ json Ablation(const RunOptions& o, const std::string& bag_path, const Recorded& 
         std::fprintf(stderr, "mapunc run: %lld offline prediction sets not stored\n",
                      static_cast<long long>(bad));
     }
-    json j = EvalPrediction(o, path, tag);
-    if (!j.is_null()) {
-      j["recording"] = path;
-      j["sets"] = made.sets.size();
-      j["maps_missing"] = made.maps_missing;
-      j["inputs_rejected"] = made.rejected;
-    }
+    evals[tag] = StartEvalPrediction(o, path, tag);
+    facts[tag] = {{"recording", path},
+                  {"sets", made.sets.size()},
+                  {"maps_missing", made.maps_missing},
+                  {"inputs_rejected", made.rejected}};
+  }
+  for (auto& [tag, run] : evals) {
+    json j = FinishEvalPrediction(o, *run, tag);
+    if (!j.is_null()) j.update(facts[tag]);
     result[tag] = j;
   }
   return result;
@@ -744,17 +765,18 @@ int RunRun(int argc, char** argv) {
 
   // map.* and prediction.* appear only when they were scored (a failed
   // evaluation leaves map_error / prediction_error instead).
-  if (!live.interrupted) {
+  // Nothing to score when the services never ran (a start-up failure).
+  const bool scorable = !live.interrupted && !(live.failed && rec.requests.empty() &&
+                                               rec.latency.map_inputs.empty());
+  if (scorable) {
     std::fprintf(stderr, "mapunc run: scoring the maps and predictions\n");
-    if (RunTool(o, "eval",
-                {"eval", "map", "--drive", o.drive, "--version", o.version, "--maps", bag_path,
-                 "--json", o.out + "/eval_map.json"},
-                o.out + "/logs/eval_map.log"))
-      s["map"] = LoadJson(o.out + "/eval_map.json");
-    else
-      s["map_error"] = "mapunc eval map failed; see " + o.out + "/logs/eval_map.log";
+    const int64_t score_start = MonoNowNs();
+    ToolRun eval_map(o, "eval map",
+                     {"eval", "map", "--drive", o.drive, "--version", o.version, "--maps", bag_path,
+                      "--json", o.out + "/eval_map.json"},
+                     o.out + "/logs/eval_map.log");
+    auto eval_live = StartEvalPrediction(o, bag_path, "live");
     json p = json::object();
-    p["with_map_uncertainty"] = EvalPrediction(o, bag_path, "live");
     p["method"] =
         "with_map_uncertainty: the live mapunc-predictor (use_map_uncertainty from its config); "
         "without_map_uncertainty / offline_with_map_uncertainty: the predictor service's engine "
@@ -773,6 +795,12 @@ int RunRun(int argc, char** argv) {
         p["ablation_error"] = e.what();
       }
     }
+    p["with_map_uncertainty"] = FinishEvalPrediction(o, *eval_live, "live");
+    if (eval_map.Finish())
+      s["map"] = LoadJson(o.out + "/eval_map.json");
+    else
+      s["map_error"] = "mapunc eval map failed; see " + o.out + "/logs/eval_map.log";
+    std::fprintf(stderr, "mapunc run: scored in %.1f s\n", (MonoNowNs() - score_start) / 1e9);
     for (const char* k : {"minADE", "minFDE", "MR", "count"})
       if (p["with_map_uncertainty"].is_object() && p["with_map_uncertainty"].contains(k))
         p[k] = p["with_map_uncertainty"][k];
@@ -800,7 +828,9 @@ int RunRun(int argc, char** argv) {
           BagReader wb(with_bag);
           fi.predictions_with_uncertainty = dds::ReadPredictions(wb);
         }
+        const int64_t figures_start = MonoNowNs();
         s["figures"] = pipeline::DrawRunFigures(fi);
+        std::fprintf(stderr, "mapunc run: figures in %.1f s\n", (MonoNowNs() - figures_start) / 1e9);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mapunc run: figures failed: %s\n", e.what());
         s["figures_error"] = e.what();

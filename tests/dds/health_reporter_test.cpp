@@ -85,15 +85,16 @@ TEST(HealthReporterTest, ReportsArriveOnTheHealthTopic) {
 
   std::optional<msg::ServiceHealth> got;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!got && std::chrono::steady_clock::now() < end) {
+  // Wait for the third report: by then the reporter has also logged its status line.
+  while ((!got || got->header().seq() < 3) && std::chrono::steady_clock::now() < end) {
     inbox.WaitFor(std::chrono::milliseconds(100));
-    got = reader->Take();
+    while (auto h = reader->Take()) got = std::move(h);
   }
   ASSERT_TRUE(got.has_value()) << "no health report within 30 s";
   EXPECT_EQ(std::string(got->service().c_str()), "predictor");
   EXPECT_EQ(got->state(), msg::HEALTH_DEGRADED);
   EXPECT_EQ(std::string(got->last_error().c_str()), "no map yet");
-  EXPECT_GE(got->header().seq(), 1u);
+  EXPECT_GE(got->header().seq(), 3u);
 }
 
 TEST(HealthReporterTest, OverlongServiceNameIsAStartupError) {

@@ -120,6 +120,20 @@ TEST(ParticipantTest, OneProfilesFileReachedByTwoPathsLoadsOnce) {
   EXPECT_EQ(pa.profiles_file(), pb.profiles_file()) << "one canonical path, loaded once";
 }
 
+TEST(ParticipantTest, SampleBeyondItsBoundsIsRefusedNotSent) {
+  Participant p(Domain(14), "over_bound");
+  auto writer = p.CreateWriter<msg::CameraImage>(CameraImageTopic("CAM_FRONT"));
+  msg::CameraImage image;
+  image.header().frame_id("camera:CAM_FRONT");
+  image.data().resize(4320000 + 4096);  // over sequence<octet, 4320000>
+  EXPECT_FALSE(writer->Write(image));
+  EXPECT_EQ(writer->Stats().write_failures, 1u);
+  EXPECT_EQ(writer->Stats().published, 0u);
+  image.data().resize(4320000);
+  EXPECT_TRUE(writer->Write(image));
+  EXPECT_EQ(writer->Stats().published, 1u);
+}
+
 TEST(ParticipantTest, EndpointsMayOutliveTheParticipantObject) {
   std::unique_ptr<Writer<msg::TrackedObjects>> writer;
   {

@@ -36,7 +36,7 @@ void GroundTexture::FillPolygon(const std::vector<Vec2>& poly, const cv::Scalar&
   for (const auto& p : poly) pts.push_back(Px(p));
   const cv::Point* data = pts.data();
   const int n = static_cast<int>(pts.size());
-  cv::fillPoly(image_, &data, &n, 1, color, cv::LINE_8, kShift);
+  cv::fillPoly(image_, &data, &n, 1, color, cv::LINE_AA, kShift);  // smooth paint and kerb edges
 }
 
 void GroundTexture::Stroke(const std::vector<Vec2>& line, double width, const cv::Scalar& color) {

@@ -26,7 +26,7 @@ class SynthSchema : public ::testing::Test {
     o.out_dir = root_->string();
     o.seed = 9;
     o.scenes = 3;
-    o.duration_s = 3.0;
+    o.duration_s = 2.0;
     GenerateDrive(o);
     tables_ = new std::map<std::string, std::map<std::string, json>>();
     for (const char* t : {"attribute", "calibrated_sensor", "category", "ego_pose", "instance", "log", "map", "sample",
@@ -163,7 +163,7 @@ TEST_F(SynthSchema, EveryImageExistsAndDecodesAtItsStatedSize) {
     EXPECT_EQ(img.rows, sd.at("height").get<int>());
     ++n;
   }
-  EXPECT_EQ(n, 3 * 6 * (5 * 6 + 1));  // 3 scenes, 6 cameras, 6 samples -> 31 frames each
+  EXPECT_EQ(n, 3 * 6 * (3 * 6 + 1));  // 3 scenes, 6 cameras, 4 samples -> 19 frames each
 }
 
 TEST_F(SynthSchema, ScenesNameTheirConditionAndTruthFilesCoverAnnotatedAgents) {

@@ -32,11 +32,19 @@ int FindStamp(const std::vector<TimedPosition>& series, int64_t t, int64_t toler
 
 std::optional<TrajectoryScore> ScoreTrajectory(const std::vector<TrajectoryMode>& modes,
                                                const std::vector<Eigen::Vector2d>& truth,
-                                               double miss_threshold_m) {
+                                               double miss_threshold_m, int max_modes) {
   if (truth.empty()) return std::nullopt;
   const size_t horizon = truth.size();
+  std::vector<size_t> considered(modes.size());
+  for (size_t m = 0; m < modes.size(); ++m) considered[m] = m;
+  if (max_modes >= 0 && considered.size() > static_cast<size_t>(max_modes)) {
+    std::stable_sort(considered.begin(), considered.end(), [&](size_t a, size_t b) {
+      return modes[a].probability > modes[b].probability;
+    });
+    considered.resize(max_modes);
+  }
   std::optional<TrajectoryScore> best;
-  for (size_t m = 0; m < modes.size(); ++m) {
+  for (size_t m : considered) {
     const auto& steps = modes[m].steps;
     if (steps.size() < horizon) continue;
     double sum = 0.0;

@@ -25,12 +25,13 @@ struct TrajectoryScore {
   bool miss = false;
 };
 
-/// Scores the modes against `truth` (truth[k] at t0 + (k + 1) step). Modes shorter than the
-/// truth, or with non-finite points, are ignored; std::nullopt when no mode is usable or the
-/// truth is empty.
+/// Scores the modes against `truth` (truth[k] at t0 + (k + 1) step). Only the `max_modes` most
+/// probable modes take part (K = 6 as in the paper; ties keep their order), so a predictor
+/// cannot gain by emitting more. Modes shorter than the truth, or with non-finite points, are
+/// ignored; std::nullopt when no mode is usable or the truth is empty. best_mode indexes `modes`.
 std::optional<TrajectoryScore> ScoreTrajectory(const std::vector<TrajectoryMode>& modes,
                                                const std::vector<Eigen::Vector2d>& truth,
-                                               double miss_threshold_m = 2.0);
+                                               double miss_threshold_m = 2.0, int max_modes = 6);
 
 /// A position sampled on the 10 Hz grid of a drive.
 struct TimedPosition {

@@ -57,6 +57,22 @@ TEST(ScoreTrajectory, MissWhenBestEndpointIsBeyondTwoMetres) {
   EXPECT_FALSE(ok->miss);
 }
 
+TEST(ScoreTrajectory, OnlyTheSixMostProbableModesCount) {
+  const auto truth = StraightTruth();
+  std::vector<TrajectoryMode> modes;
+  for (int m = 0; m < 6; ++m)
+    modes.push_back(Mode(0.15, [m](int k) { return Eigen::Vector2d(k, 3.0 + m); }));
+  modes.push_back(
+      Mode(0.1, [](int k) { return Eigen::Vector2d(k, 0.0); }));  // perfect, least likely
+  const auto six = ScoreTrajectory(modes, truth);
+  ASSERT_TRUE(six.has_value());
+  EXPECT_EQ(six->best_mode, 0);
+  EXPECT_NEAR(six->min_fde, 3.0, 1e-12);
+  const auto all = ScoreTrajectory(modes, truth, 2.0, 7);
+  EXPECT_EQ(all->best_mode, 6);
+  EXPECT_NEAR(all->min_fde, 0.0, 1e-12);
+}
+
 TEST(ScoreTrajectory, ShortOrNonFiniteModesAreIgnored) {
   const auto truth = StraightTruth();
   TrajectoryMode short_mode = Mode(0.5, [](int k) { return Eigen::Vector2d(k, 0); });

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::drive {
@@ -205,6 +208,107 @@ TEST(GroundTruthMap, OptionsSelectClassesAndVertexCount) {
   EXPECT_EQ(OfClass(els, MapClass::kDivider).size(), 0u);
   EXPECT_EQ(OfClass(els, MapClass::kBoundary).size(), 2u);
   for (const auto& e : els) EXPECT_EQ(e.vertices.size(), 7u);
+}
+
+// A road patch with an island (a hole), overlapped by a second road leaving
+// the range, and a lane that turns left through a connector on a 10 m arc.
+const MapExpansion& IslandAndTurn() {
+  static const MapExpansion m = [] {
+    using Json = nlohmann::json;
+    Json node = Json::array(), polygon = Json::array();
+    int n = 0;
+    auto nodes = [&](std::vector<std::pair<double, double>> pts) {
+      Json t = Json::array();
+      for (auto [x, y] : pts) {
+        node.push_back({{"token", "n" + std::to_string(n)}, {"x", x}, {"y", y}});
+        t.push_back("n" + std::to_string(n++));
+      }
+      return t;
+    };
+    polygon.push_back({{"token", "p-island-road"},
+                       {"exterior_node_tokens", nodes({{-20, -10}, {20, -10}, {20, 10}, {-20, 10}})},
+                       {"holes", Json::array({{{"node_tokens", nodes({{-5, -2}, {5, -2}, {5, 2}, {-5, 2}})}}})}});
+    polygon.push_back({{"token", "p-spur"},
+                       {"exterior_node_tokens", nodes({{10, -3}, {40, -3}, {40, 3}, {10, 3}})},
+                       {"holes", Json::array()}});
+    polygon.push_back({{"token", "p-lane-in"},
+                       {"exterior_node_tokens", nodes({{-20, -9}, {0, -9}, {0, -5}, {-20, -5}})},
+                       {"holes", Json::array()}});
+    polygon.push_back({{"token", "p-conn"},
+                       {"exterior_node_tokens", nodes({{0, -9}, {12, -9}, {12, 5}, {0, 5}})},
+                       {"holes", Json::array()}});
+    const double pi = 3.14159265358979323846;
+    Json j = {{"version", "1.3"}, {"canvas_edge", {100.0, 100.0}}, {"node", node}, {"line", Json::array()},
+              {"polygon", polygon},
+              {"road_segment", Json::array({{{"token", "rs-0"}, {"polygon_token", "p-island-road"}},
+                                            {{"token", "rs-1"}, {"polygon_token", "p-spur"}}})},
+              {"lane", Json::array({{{"token", "lane-in"}, {"polygon_token", "p-lane-in"}}})},
+              {"lane_connector", Json::array({{{"token", "conn"}, {"polygon_token", "p-conn"}}})},
+              {"ped_crossing", Json::array()}, {"road_divider", Json::array()}, {"lane_divider", Json::array()},
+              {"arcline_path_3",
+               {{"lane-in", Json::array({{{"start_pose", {-20.0, -7.0, 0.0}}, {"end_pose", {0.0, -7.0, 0.0}},
+                                          {"shape", "LSR"}, {"radius", 999.0},
+                                          {"segment_length", {0.0, 20.0, 0.0}}}})},
+                {"conn", Json::array({{{"start_pose", {0.0, -7.0, 0.0}}, {"end_pose", {10.0, 3.0, pi / 2}},
+                                       {"shape", "LSL"}, {"radius", 10.0},
+                                       {"segment_length", {pi * 10.0 / 2, 0.0, 0.0}}}})}}},
+              {"connectivity", {{"lane-in", {{"incoming", Json::array()}, {"outgoing", {"conn"}}}},
+                                {"conn", {{"incoming", {"lane-in"}}, {"outgoing", Json::array()}}}}}};
+    const fs::path d = fs::temp_directory_path() / ("mapunc-gt-test-" + std::to_string(getpid()));
+    fs::create_directories(d);
+    const std::string path = (d / "island.json").string();
+    std::ofstream(path) << j.dump();
+    return MapExpansion::Load(path);
+  }();
+  return m;
+}
+
+TEST(GroundTruthMap, UnionWithHoleAndOverlap) {
+  GtOptions o;
+  o.num_vertices = 100;
+  const std::vector<MapElement> els = ExtractGroundTruth(IslandAndTurn(), Pose2{0, 0, 0}, o);
+  const auto b = OfClass(els, MapClass::kBoundary);
+  // The island is a closed counter-clockwise ring; the outline of road + spur
+  // (and the lanes inside it) leaves the range at x = 29.8: one open piece.
+  ASSERT_EQ(b.size(), 2u);
+  int holes = 0, outer = 0;
+  for (const MapElement* e : b) {
+    if (e->closed) {
+      ++holes;
+      EXPECT_GT(SignedArea(*e), 0.0);  // counter-clockwise
+      for (const MapVertex& v : e->vertices) EXPECT_LT(ToRectOutline(v.x, v.y, -5, -2, 5, 2), 1e-9);
+    } else {
+      ++outer;
+      EXPECT_NEAR(e->vertices.front().x, 29.8, 1e-9);
+      EXPECT_NEAR(e->vertices.back().x, 29.8, 1e-9);
+      // Every vertex lies on the union's outline: the road rectangle's or the spur's.
+      for (const MapVertex& v : e->vertices) {
+        const double d = std::min(ToRectOutline(v.x, v.y, -20, -10, 20, 10), ToRectOutline(v.x, v.y, 10, -3, 40, 3));
+        EXPECT_LT(d, 1e-9) << v.x << ", " << v.y;
+        // Nothing of the spur inside the road (x in [10, 20], |y| < 3) survives the union.
+        EXPECT_FALSE(v.x > 10.5 && v.x < 19.5 && std::abs(v.y) < 2.5) << v.x << ", " << v.y;
+      }
+    }
+  }
+  EXPECT_EQ(holes, 1);
+  EXPECT_EQ(outer, 1);
+}
+
+TEST(GroundTruthMap, TurningCenterlineFollowsTheArc) {
+  const std::vector<MapElement> els = ExtractGroundTruth(IslandAndTurn(), Pose2{0, 0, 0});
+  const auto c = OfClass(els, MapClass::kCenterline);
+  ASSERT_EQ(c.size(), 1u);  // lane and connector chained
+  const MapElement& e = *c[0];
+  EXPECT_NEAR(e.vertices.front().x, -20.0, 1e-6);
+  EXPECT_NEAR(e.vertices.front().y, -7.0, 1e-6);
+  EXPECT_NEAR(e.vertices.back().x, 10.0, 1e-3);
+  EXPECT_NEAR(e.vertices.back().y, 3.0, 1e-3);
+  // Points past x = 0 lie on the 10 m circle around (0, 3), within the 0.2 m simplification.
+  for (const MapVertex& v : e.vertices) {
+    if (v.x > 0.5) {
+      EXPECT_NEAR(std::hypot(v.x, v.y - 3.0), 10.0, 0.25) << v.x << ", " << v.y;
+    }
+  }
 }
 
 TEST(Resample, OpenAndClosed) {

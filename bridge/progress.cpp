@@ -27,16 +27,16 @@ std::string Progress::FormatBar(const ProgressState& s, int width) {
   return buf;
 }
 
-void Progress::Update(const ProgressState& s) {
+void Progress::Update(const ProgressState& s, bool force) {
   if (!enabled_) return;
   const int64_t now = MonoNowNs();
   const double since = 1e-9 * static_cast<double>(now - last_draw_ns_);
   if (bar_) {
-    if (drawn_ && since < 0.1) return;
+    if (drawn_ && since < 0.1 && !force) return;
     std::fprintf(stderr, "\r%s\033[K", FormatBar(s, 30).c_str());
     std::fflush(stderr);
   } else {
-    if (drawn_ && since < interval_s_) return;
+    if (drawn_ && since < interval_s_ && !force) return;
     char buf[256];
     std::snprintf(buf, sizeof(buf), "%s (%d/%d): %.1f/%.1f s, %.1f%% done, x%.2f real time",
                   s.scene.c_str(), s.scene_index + 1, s.scene_count, s.scene_time_s,

@@ -22,8 +22,9 @@ struct ProgressState {
 class Progress {
  public:
   Progress(ProgressMode mode, double log_interval_s);
-  /// Cheap to call often: draws at most 10 times a second (bar) or every interval (log).
-  void Update(const ProgressState& s);
+  /// Cheap to call often: draws at most 10 times a second (bar) or every
+  /// interval (log); `force` draws now (a scene's last state).
+  void Update(const ProgressState& s, bool force = false);
   /// Ends the bar line.
   void Finish();
   bool uses_bar() const { return bar_; }

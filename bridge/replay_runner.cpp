@@ -156,6 +156,7 @@ bool ReplayRunner::PlayScene(const drive::SceneInfo& scene, int scene_index, int
     progress_.Update(ps);
     sink_.Poll(summary);
   }
+  progress_.Update(ps, /*force=*/true);
   const double played_s = 1e-9 * static_cast<double>(reached_ns - plan.start_ns);
   summary.AddScene(scene.name, played_s);
   sim_done_s_ += played_s;

@@ -5,7 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <dirent.h>
+
 #include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "dds/dds_options.hpp"
@@ -144,6 +149,52 @@ TEST(ParticipantTest, EndpointsMayOutliveTheParticipantObject) {
   t.header().frame_id("global");
   EXPECT_TRUE(writer->Write(t));
   writer.reset();
+}
+
+// Inodes of the sockets this process holds (from /proc/self/fd).
+std::set<std::string> OwnSocketInodes() {
+  std::set<std::string> inodes;
+  DIR* d = ::opendir("/proc/self/fd");
+  if (d == nullptr) return inodes;
+  while (dirent* e = ::readdir(d)) {
+    char target[256];
+    const std::string link = std::string("/proc/self/fd/") + e->d_name;
+    const ssize_t n = ::readlink(link.c_str(), target, sizeof(target) - 1);
+    if (n <= 0) continue;
+    const std::string t(target, static_cast<size_t>(n));
+    if (t.rfind("socket:[", 0) == 0) inodes.insert(t.substr(8, t.size() - 9));
+  }
+  ::closedir(d);
+  return inodes;
+}
+
+// Local addresses (hex, as /proc shows them) of this process's sockets in a /proc/net table.
+std::vector<std::string> OwnLocalAddresses(const char* table) {
+  const std::set<std::string> own = OwnSocketInodes();
+  std::vector<std::string> out;
+  std::ifstream in(table);
+  std::string line;
+  std::getline(in, line);  // column titles
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string sl, local, remote, st, queues, timer, retr, uid, timeout, inode;
+    f >> sl >> local >> remote >> st >> queues >> timer >> retr >> uid >> timeout >> inode;
+    if (own.count(inode)) out.push_back(local);
+  }
+  return out;
+}
+
+TEST(ParticipantTest, LocalhostProfileBindsLoopbackOnly) {
+  Participant p(Domain(10), "sockets");
+  auto writer = p.CreateWriter<msg::EgoState>(kEgoStateTopic);
+  auto reader = p.CreateReader<msg::EgoState>(kEgoStateTopic, nullptr);
+  ASSERT_TRUE(reader->WaitForMatch(1, std::chrono::seconds(30)));
+  const auto v4 = OwnLocalAddresses("/proc/net/udp");
+  ASSERT_FALSE(v4.empty()) << "no UDP socket found for this process";
+  for (const auto& a : v4)
+    EXPECT_EQ(a.substr(0, 8), "0100007F") << "UDP socket bound to " << a << ", not 127.0.0.1";
+  EXPECT_TRUE(OwnLocalAddresses("/proc/net/udp6").empty()) << "an IPv6 UDP socket is open";
+  EXPECT_TRUE(OwnLocalAddresses("/proc/net/tcp").empty()) << "a TCP socket is open";
 }
 
 TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {

@@ -93,16 +93,19 @@ std::string ResolveVersion(const std::string& dataroot, const std::string& versi
     if (e.is_directory() && e.path().filename().string().rfind("v1.0-", 0) == 0)
       found.push_back(e.path().filename().string());
   if (found.size() != 1)
-    throw std::runtime_error(dataroot + ": version 'auto' needs exactly one v1.0-* directory, found " +
+    throw std::runtime_error(dataroot +
+                             ": version 'auto' needs exactly one v1.0-* directory, found " +
                              std::to_string(found.size()) + " (pass --version)");
   return found[0];
 }
 
 std::string BridgeUsage() {
-  return "usage: mapunc-bridge --config configs/bridge.yaml [--dataroot DIR] [--version v1.0-mini]\n"
+  return "usage: mapunc-bridge --config configs/bridge.yaml [--dataroot DIR] [--version "
+         "v1.0-mini]\n"
          "                     [--scene NAME ...] [--rate R] [--lockstep] [--loop]\n"
          "                     [--summary-json OUT] [--domain-id N]\n"
-         "Replays a drive in the nuScenes v1.0 layout onto DDS: the camera rig (once, transient-local),\n"
+         "Replays a drive in the nuScenes v1.0 layout onto DDS: the camera rig (once, "
+         "transient-local),\n"
          "each camera's images at their recorded times, ego state and tracks at 10 Hz and, with\n"
          "map_source: ground_truth, the ground-truth map at 10 Hz. See docs/bridge.md.\n"
          "  --config FILE        bridge configuration (required)\n"
@@ -110,7 +113,8 @@ std::string BridgeUsage() {
          "  --version V          table directory, e.g. v1.0-mini ('auto': the only v1.0-* one)\n"
          "  --scene NAME         replay only these scenes (repeatable; default all)\n"
          "  --rate R             1 real time, 2 twice as fast, 0 as fast as possible\n"
-         "  --lockstep           publish the next 10 Hz cycle only when downstream answered the last\n"
+         "  --lockstep           publish the next 10 Hz cycle only when downstream answered the "
+         "last\n"
          "  --loop               start again after the last scene (stamps keep increasing)\n"
          "  --summary-json OUT   write the final summary as JSON\n" +
          std::string(dds::kDdsFlagsHelp);

@@ -35,8 +35,8 @@ DdsSink::DdsSink(const BridgeOptions& options)
     if (options.lockstep.topic == dds::kMapTopic)
       map_reader_ = participant_.CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox_, 64);
     else
-      prediction_reader_ =
-          participant_.CreateReader<msg::PredictedTrajectories>(dds::kPredictionsTopic, &inbox_, 64);
+      prediction_reader_ = participant_.CreateReader<msg::PredictedTrajectories>(
+          dds::kPredictionsTopic, &inbox_, 64);
   }
   dds::HealthReporterOptions ho;
   ho.period = std::chrono::milliseconds(static_cast<int64_t>(options.health_period_s * 1000));
@@ -91,7 +91,8 @@ ImageResult DdsSink::PublishImage(const drive::CameraFrame& f, int64_t stamp_ns)
   } else {
     // bgr8 on request, or a recording that is not JPEG (the contract carries jpeg or bgr8).
     r = ReadImageFile(f.image_path, f.fileformat, 64u * 1024 * 1024, encoded_);
-    if (r.ok()) r = DecodeToBgr8(encoded_, f.image_path, f.width, f.height, dds::kMaxImageBytes, payload);
+    if (r.ok())
+      r = DecodeToBgr8(encoded_, f.image_path, f.width, f.height, dds::kMaxImageBytes, payload);
     m.encoding("bgr8");
   }
   if (!r.ok()) {
@@ -158,7 +159,8 @@ bool DdsSink::WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
   for (;;) {
     bool answered = false;
     if (prediction_reader_)
-      while (auto p = prediction_reader_->Take()) answered |= Answers(p->header(), tick_ns, last_image_ns);
+      while (auto p = prediction_reader_->Take())
+        answered |= Answers(p->header(), tick_ns, last_image_ns);
     if (map_reader_)
       while (auto p = map_reader_->Take()) answered |= Answers(p->header(), tick_ns, last_image_ns);
     if (answered) return true;

@@ -12,12 +12,18 @@ namespace mapunc::bridge {
 
 const char* ImageStatusName(ImageStatus s) {
   switch (s) {
-    case ImageStatus::kOk: return "ok";
-    case ImageStatus::kMissing: return "missing";
-    case ImageStatus::kUnreadable: return "unreadable";
-    case ImageStatus::kTooLarge: return "too_large";
-    case ImageStatus::kCorrupt: return "corrupt";
-    case ImageStatus::kWrongSize: return "wrong_size";
+    case ImageStatus::kOk:
+      return "ok";
+    case ImageStatus::kMissing:
+      return "missing";
+    case ImageStatus::kUnreadable:
+      return "unreadable";
+    case ImageStatus::kTooLarge:
+      return "too_large";
+    case ImageStatus::kCorrupt:
+      return "corrupt";
+    case ImageStatus::kWrongSize:
+      return "wrong_size";
   }
   return "unknown";
 }
@@ -71,7 +77,8 @@ ImageResult ReadImageFile(const std::string& path, const std::string& fileformat
   const bool jpeg = fileformat == "jpg" || fileformat == "jpeg";
   if (jpeg && !LooksLikeCompleteJpeg(buffer.data(), buffer.size())) {
     buffer.clear();
-    return {ImageStatus::kCorrupt, path + ": not a complete JPEG (missing start or end marker; truncated?)"};
+    return {ImageStatus::kCorrupt,
+            path + ": not a complete JPEG (missing start or end marker; truncated?)"};
   }
   if (size == 0) return {ImageStatus::kCorrupt, path + ": empty file"};
   return {};
@@ -85,9 +92,9 @@ ImageResult DecodeToBgr8(const std::vector<uint8_t>& encoded, const std::string&
                                         std::to_string(height) + " exceeds the payload bound"};
   cv::Mat img;
   try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(encoded.size()), CV_8UC1,
-                               const_cast<uint8_t*>(encoded.data())),
-                       cv::IMREAD_COLOR);
+    img = cv::imdecode(
+        cv::Mat(1, static_cast<int>(encoded.size()), CV_8UC1, const_cast<uint8_t*>(encoded.data())),
+        cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     return {ImageStatus::kCorrupt, path + ": cannot decode: " + e.what()};
   }

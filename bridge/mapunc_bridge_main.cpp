@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     dds::InstallShutdownHandlers();
 
     LOG_INFO("bridge", "loading " << options.dataroot << "/" << options.version);
-    const drive::NuScenesDrive drive = drive::NuScenesDrive::Load(options.dataroot, options.version);
+    const drive::NuScenesDrive drive =
+        drive::NuScenesDrive::Load(options.dataroot, options.version);
     bridge::DdsSink sink(options);
     // The runner asks "stop?" between publications: that is where the
     // systemd watchdog is fed (a replay loop that stalls stops feeding it).

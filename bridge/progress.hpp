@@ -13,7 +13,7 @@ struct ProgressState {
   std::string scene;
   int scene_index = 0;  // 0-based
   int scene_count = 0;
-  double scene_time_s = 0.0;      // recorded time since the scene start
+  double scene_time_s = 0.0;  // recorded time since the scene start
   double scene_duration_s = 0.0;
   double overall_fraction = 0.0;  // of all scenes of this pass
   double achieved_rate = 0.0;     // recorded s per wall s so far

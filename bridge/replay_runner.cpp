@@ -67,8 +67,8 @@ void ReplayRunner::PublishTick(const drive::SceneInfo& scene,
     summary.CountSkip("tracks_rejected");
   if (options_.map_source == MapSource::kGroundTruth) {
     const drive::MapExpansion& map = *maps_.at(scene.location);
-    VectorMap m =
-        drive::ExtractGroundTruthMap(map, ego.pose.Planar(), t_ns + offset_ns, options_.ground_truth);
+    VectorMap m = drive::ExtractGroundTruthMap(map, ego.pose.Planar(), t_ns + offset_ns,
+                                               options_.ground_truth);
     if (m.elements.size() > kMaxMapElements) {
       LOG_WARN("bridge", scene.name << ": ground-truth map at " << t_ns << " has "
                                     << m.elements.size() << " elements; the first "
@@ -151,7 +151,8 @@ bool ReplayRunner::PlayScene(const drive::SceneInfo& scene, int scene_index, int
     reached_ns = ev.t_ns;
     const double wall_s = 1e-9 * static_cast<double>(MonoNowNs() - wall_start_ns_);
     ps.scene_time_s = 1e-9 * static_cast<double>(ev.t_ns - plan.start_ns);
-    ps.overall_fraction = pass_duration_s > 0 ? (pass_done_s + ps.scene_time_s) / pass_duration_s : 1.0;
+    ps.overall_fraction =
+        pass_duration_s > 0 ? (pass_done_s + ps.scene_time_s) / pass_duration_s : 1.0;
     ps.achieved_rate = wall_s > 0 ? (sim_done_s_ + ps.scene_time_s) / wall_s : 0.0;
     progress_.Update(ps);
     sink_.Poll(summary);
@@ -180,15 +181,16 @@ ReplaySummary ReplayRunner::Run() {
   for (int64_t pass = 0; go_on; ++pass) {
     double done_s = 0.0;
     for (size_t i = 0; i < scenes_.size() && go_on; ++i) {
-      go_on = PlayScene(*scenes_[i], static_cast<int>(i), pass * loop_span, pass_s, done_s, summary);
+      go_on =
+          PlayScene(*scenes_[i], static_cast<int>(i), pass * loop_span, pass_s, done_s, summary);
       done_s += scenes_[i]->duration_s();
     }
     if (!options_.loop || scenes_.empty()) break;
     if (go_on) LOG_INFO("bridge", "pass " << pass + 1 << " done; looping");
   }
   progress_.Finish();
-  summary.SetWallSeconds(wall_start_ns_ == 0 ? 0.0
-                                             : 1e-9 * static_cast<double>(MonoNowNs() - wall_start_ns_));
+  summary.SetWallSeconds(
+      wall_start_ns_ == 0 ? 0.0 : 1e-9 * static_cast<double>(MonoNowNs() - wall_start_ns_));
   return summary;
 }
 

@@ -41,8 +41,9 @@ std::string ReplaySummary::ToText() const {
                 scenes_.size(), sim_s_, wall_s_, RealtimeFactor());
   os << buf;
   for (const auto& [topic, n] : messages_) {
-    std::snprintf(buf, sizeof(buf), "  %-36s %8llu messages  %8.2f Hz achieved  %6.2f Hz recorded\n",
-                  topic.c_str(), static_cast<unsigned long long>(n), wall_s_ > 0 ? n / wall_s_ : 0.0,
+    std::snprintf(buf, sizeof(buf),
+                  "  %-36s %8llu messages  %8.2f Hz achieved  %6.2f Hz recorded\n", topic.c_str(),
+                  static_cast<unsigned long long>(n), wall_s_ > 0 ? n / wall_s_ : 0.0,
                   sim_s_ > 0 ? n / sim_s_ : 0.0);
     os << buf;
   }
@@ -50,7 +51,8 @@ std::string ReplaySummary::ToText() const {
   for (const auto& [reason, n] : skipped_by_reason_) os << "  " << reason << "=" << n;
   os << "\n";
   if (lockstep_answers_ + lockstep_timeouts_ > 0)
-    os << "  lockstep: " << lockstep_answers_ << " answered, " << lockstep_timeouts_ << " timed out\n";
+    os << "  lockstep: " << lockstep_answers_ << " answered, " << lockstep_timeouts_
+       << " timed out\n";
   return os.str();
 }
 

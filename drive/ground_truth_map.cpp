@@ -147,8 +147,9 @@ void ClipRing(const BRing& ring, const BBox& box, std::vector<Piece>& out) {
 
 // Union of the valid polygons of some layers, each clipped to the range first.
 // Pairwise (a balanced tree of unions) so each union stays small.
-BMultiPolygon ClippedUnion(const MapExpansion& map, const std::vector<const std::vector<int>*>& layers,
-                           const Pose2& ego, const GtOptions& o) {
+BMultiPolygon ClippedUnion(const MapExpansion& map,
+                           const std::vector<const std::vector<int>*>& layers, const Pose2& ego,
+                           const GtOptions& o) {
   const Eigen::Vector4d q = GlobalQueryBounds(ego, o);
   const BBox range = RangeBox(o, 0.0);
   std::vector<BMultiPolygon> parts;
@@ -175,8 +176,9 @@ BMultiPolygon ClippedUnion(const MapExpansion& map, const std::vector<const std:
       try {
         bg::union_(parts[i], parts[i + 1], merged);
       } catch (const std::exception& e) {
-        LOG_WARN("gt_map", map.path() << ": polygons could not be merged (" << e.what()
-                                      << "); one part dropped near (" << ego.x << ", " << ego.y << ")");
+        LOG_WARN("gt_map", map.path()
+                               << ": polygons could not be merged (" << e.what()
+                               << "); one part dropped near (" << ego.x << ", " << ego.y << ")");
         merged = parts[i];
       }
       next.push_back(std::move(merged));
@@ -264,7 +266,8 @@ void Centerlines(const MapExpansion& map, const Pose2& ego, const GtOptions& o,
   std::vector<std::vector<int>> succ;
   std::vector<int> indeg;
   auto node = [&](const Eigen::Vector2d& p) {
-    const std::pair<int64_t, int64_t> key{std::llround(p.x() * 1000.0), std::llround(p.y() * 1000.0)};
+    const std::pair<int64_t, int64_t> key{std::llround(p.x() * 1000.0),
+                                          std::llround(p.y() * 1000.0)};
     auto it = node_of.find(key);
     if (it != node_of.end()) return it->second;
     const int id = static_cast<int>(node_pos.size());
@@ -365,18 +368,20 @@ void Emit(const std::vector<Piece>& pieces, MapClass cls, const GtOptions& o,
     e.class_probs[static_cast<int>(cls)] = 1.0;
     e.score = 1.0;
     e.closed = p.closed;
-    const std::vector<Eigen::Vector2d> pts =
-        p.closed ? ResampleClosed(p.points, o.num_vertices) : ResampleOpen(p.points, o.num_vertices);
+    const std::vector<Eigen::Vector2d> pts = p.closed ? ResampleClosed(p.points, o.num_vertices)
+                                                      : ResampleOpen(p.points, o.num_vertices);
     for (const auto& v : pts) e.vertices.push_back({v.x(), v.y(), 0.0, 0.0});
     out.push_back(std::move(e));
   }
 }
 
 // Point at arc length s along a polyline with cumulative lengths cum.
-Eigen::Vector2d At(const std::vector<Eigen::Vector2d>& l, const std::vector<double>& cum, double s) {
+Eigen::Vector2d At(const std::vector<Eigen::Vector2d>& l, const std::vector<double>& cum,
+                   double s) {
   if (s <= 0) return l.front();
   if (s >= cum.back()) return l.back();
-  const size_t i = std::upper_bound(cum.begin(), cum.end(), s) - cum.begin();  // cum[i-1] <= s < cum[i]
+  const size_t i =
+      std::upper_bound(cum.begin(), cum.end(), s) - cum.begin();  // cum[i-1] <= s < cum[i]
   const double seg = cum[i] - cum[i - 1];
   const double f = seg > 0 ? (s - cum[i - 1]) / seg : 0.0;
   return l[i - 1] + f * (l[i] - l[i - 1]);
@@ -402,7 +407,8 @@ std::vector<Eigen::Vector2d> ResampleClosed(const std::vector<Eigen::Vector2d>& 
   std::vector<Eigen::Vector2d> closed = ring;
   closed.push_back(ring.front());
   std::vector<double> cum(closed.size(), 0.0);
-  for (size_t i = 1; i < closed.size(); ++i) cum[i] = cum[i - 1] + (closed[i] - closed[i - 1]).norm();
+  for (size_t i = 1; i < closed.size(); ++i)
+    cum[i] = cum[i - 1] + (closed[i] - closed[i - 1]).norm();
   std::vector<Eigen::Vector2d> out;
   for (int k = 0; k < n; ++k) out.push_back(At(closed, cum, cum.back() * k / n));
   return out;

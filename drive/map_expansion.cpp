@@ -33,8 +33,7 @@ void SegmentSign(const std::string& shape, int sign[3]) {
 void LieAlgebra(const ArclinePath& path, Pose2 out[3]) {
   int sign[3];
   SegmentSign(path.shape, sign);
-  for (int i = 0; i < 3; ++i)
-    out[i] = {1.0, 0.0, path.radius > 0 ? sign[i] / path.radius : 0.0};
+  for (int i = 0; i < 3; ++i) out[i] = {1.0, 0.0, path.radius > 0 ? sign[i] / path.radius : 0.0};
 }
 
 // Group exponential of a tangent element over `step` metres.
@@ -168,7 +167,8 @@ MapExpansion MapExpansion::Load(const std::string& path) {
     for (const std::string& t : toks) {
       auto it = nodes.find(t);
       if (it == nodes.end())
-        Fail(w, field, "refers to node '" + t + "' which is not in the node layer (dangling token)");
+        Fail(w, field,
+             "refers to node '" + t + "' which is not in the node layer (dangling token)");
       pts.push_back(it->second);
     }
     return pts;
@@ -214,13 +214,15 @@ MapExpansion MapExpansion::Load(const std::string& path) {
   auto polygon_of = [&](const Where& w, const std::string& field, const std::string& tok) {
     auto it = polygon_index.find(tok);
     if (it == polygon_index.end())
-      Fail(w, field, "refers to polygon '" + tok + "' which is not in the polygon layer (dangling token)");
+      Fail(w, field,
+           "refers to polygon '" + tok + "' which is not in the polygon layer (dangling token)");
     return it->second;
   };
   auto line_of = [&](const Where& w, const std::string& field, const std::string& tok) {
     auto it = line_index.find(tok);
     if (it == line_index.end())
-      Fail(w, field, "refers to line '" + tok + "' which is not in the line layer (dangling token)");
+      Fail(w, field,
+           "refers to line '" + tok + "' which is not in the line layer (dangling token)");
     return it->second;
   };
 
@@ -240,7 +242,8 @@ MapExpansion MapExpansion::Load(const std::string& path) {
       m.drivable_areas_.push_back(polygon_of(w, "polygon_tokens", tok));
   }
   for (const char* layer : {"road_divider", "lane_divider"}) {
-    std::vector<int>& dst = std::string(layer) == "road_divider" ? m.road_dividers_ : m.lane_dividers_;
+    std::vector<int>& dst =
+        std::string(layer) == "road_divider" ? m.road_dividers_ : m.lane_dividers_;
     for (const Json& r : Layer(root, path, layer, true)) {
       const Where w{path + ": " + layer, r};
       dst.push_back(line_of(w, "line_token", String(w, "line_token")));
@@ -295,8 +298,8 @@ MapExpansion MapExpansion::Load(const std::string& path) {
           }
           // Real maps have lanes of metres to a few hundred metres; a path longer
           // than the largest map is corrupt and would discretise into billions of poses.
-          if (a.Length() > kMaxArclineLength_m ||
-              std::abs(a.start_pose.x) > kMaxCoordinate_m || std::abs(a.start_pose.y) > kMaxCoordinate_m) {
+          if (a.Length() > kMaxArclineLength_m || std::abs(a.start_pose.x) > kMaxCoordinate_m ||
+              std::abs(a.start_pose.y) > kMaxCoordinate_m) {
             if (++bad_paths <= 3)
               LOG_WARN("drive", path << ": arcline_path_3." << lane.token
                                      << " has an implausible path (length " << a.Length()

@@ -46,11 +46,11 @@ struct ArclinePath {
 /// A lane or a lane_connector.
 struct MapLane {
   std::string token;
-  bool is_connector = false;         // from the lane_connector layer
-  int polygon = -1;                  // index into MapExpansion::polygons(), -1 if none
-  std::vector<ArclinePath> arcline;  // its centreline (may be empty)
-  std::vector<std::string> incoming; // connectivity: lanes / connectors before this one
-  std::vector<std::string> outgoing; // connectivity: lanes / connectors after this one
+  bool is_connector = false;          // from the lane_connector layer
+  int polygon = -1;                   // index into MapExpansion::polygons(), -1 if none
+  std::vector<ArclinePath> arcline;   // its centreline (may be empty)
+  std::vector<std::string> incoming;  // connectivity: lanes / connectors before this one
+  std::vector<std::string> outgoing;  // connectivity: lanes / connectors after this one
 };
 
 /// Discretises one arcline path exactly as nuscenes-devkit's

@@ -15,9 +15,9 @@ using namespace json_fields;
 
 namespace {
 
-const char* const kTables[] = {"attribute", "calibrated_sensor", "category",          "ego_pose",
-                               "instance",  "log",               "map",               "sample",
-                               "sample_annotation", "sample_data", "scene", "sensor", "visibility"};
+const char* const kTables[] = {
+    "attribute", "calibrated_sensor", "category",    "ego_pose", "instance", "log",       "map",
+    "sample",    "sample_annotation", "sample_data", "scene",    "sensor",   "visibility"};
 
 int CameraIndexOf(const std::string& channel) {
   for (int i = 0; i < 6; ++i)
@@ -39,7 +39,8 @@ struct Table {
   const Json& Get(const Where& from, const std::string& field, const std::string& token) const {
     auto it = index.find(token);
     if (it == index.end())
-      Fail(from, field, "refers to token '" + token + "' which is not in " + file + " (dangling token)");
+      Fail(from, field,
+           "refers to token '" + token + "' which is not in " + file + " (dangling token)");
     return rows[it->second];
   }
   bool Has(const std::string& token) const { return index.count(token) > 0; }
@@ -80,7 +81,8 @@ CameraCalibration CalibrationOf(const Where& w, const Json& cs, const std::strin
       m[r][col] = k[r][col].get<double>();
     }
   }
-  if (!(m[0][0] > 0 && m[1][1] > 0)) Fail(wc, "camera_intrinsic", "has a non-positive focal length");
+  if (!(m[0][0] > 0 && m[1][1] > 0))
+    Fail(wc, "camera_intrinsic", "has a non-positive focal length");
   c.fx = m[0][0];
   c.fy = m[1][1];
   c.cx = m[0][2];
@@ -163,9 +165,8 @@ CameraSet SceneInfo::NearestCameraSet(int64_t t_ns, int64_t max_offset_ns) const
   for (int c = 0; c < 6; ++c) {
     const std::vector<int>& idx = camera_frame_indices[c];
     if (idx.empty()) continue;
-    auto it = std::lower_bound(idx.begin(), idx.end(), t_ns, [&](int i, int64_t t) {
-      return camera_frames[i].stamp_ns() < t;
-    });
+    auto it = std::lower_bound(idx.begin(), idx.end(), t_ns,
+                               [&](int i, int64_t t) { return camera_frames[i].stamp_ns() < t; });
     int best = -1;
     int64_t best_dt = INT64_MAX;
     for (auto cand : {it, it == idx.begin() ? idx.end() : it - 1}) {
@@ -204,7 +205,7 @@ NuScenesDrive NuScenesDrive::Load(const std::string& dataroot, const std::string
   const Table& vis_t = t.at("visibility");
 
   // Scenes in table order; samples by following the chain.
-  std::unordered_map<std::string, size_t> scene_of_sample;    // sample token -> scene index
+  std::unordered_map<std::string, size_t> scene_of_sample;  // sample token -> scene index
   std::unordered_map<std::string, std::pair<size_t, size_t>> sample_pos;  // -> (scene, sample)
   for (const Json& sr : scene_t.rows) {
     const Where w{scene_t.file, sr};
@@ -313,8 +314,9 @@ NuScenesDrive NuScenesDrive::Load(const std::string& dataroot, const std::string
     const int cam = CameraIndexOf(channel);
     if (cam < 0) {
       if (unknown_cameras.insert(channel).second)
-        LOG_WARN("drive", sd_t.file << ": camera channel " << channel
-                                    << " is not one of the six rig cameras; its frames are ignored");
+        LOG_WARN("drive", sd_t.file
+                              << ": camera channel " << channel
+                              << " is not one of the six rig cameras; its frames are ignored");
       continue;
     }
     CameraFrame f;

@@ -100,23 +100,24 @@ struct EgoPoseRecord {
 /// For one time, the nearest frame of each camera (index into
 /// SceneInfo::camera_frames, or -1 when that camera has no frame close enough).
 struct CameraSet {
-  int64_t stamp_ns = 0;  // the requested time
+  int64_t stamp_ns = 0;                                      // the requested time
   std::array<int, 6> frame_index{{-1, -1, -1, -1, -1, -1}};  // in kCameraChannels order
   int Count() const;
 };
 
 struct SceneInfo {
   std::string token;
-  std::string name;         // e.g. "scene-0061"
+  std::string name;  // e.g. "scene-0061"
   std::string description;
   std::string log_token;
-  std::string location;     // log.location, names maps/expansion/<location>.json
-  std::string condition;    // "day", "night" or "rain" (ConditionOfDescription)
-  std::vector<Sample> samples;              // keyframes, first..last in order
-  std::vector<CameraFrame> camera_frames;   // all cameras, ascending timestamp (ties: channel order)
-  std::vector<EgoPoseRecord> ego_poses;     // ascending timestamp
-  std::array<CameraCalibration, 6> rig;     // first calibration of each channel (kCameraChannels order)
-  std::array<bool, 6> has_camera{};         // channel present in this scene
+  std::string location;                    // log.location, names maps/expansion/<location>.json
+  std::string condition;                   // "day", "night" or "rain" (ConditionOfDescription)
+  std::vector<Sample> samples;             // keyframes, first..last in order
+  std::vector<CameraFrame> camera_frames;  // all cameras, ascending timestamp (ties: channel order)
+  std::vector<EgoPoseRecord> ego_poses;    // ascending timestamp
+  std::array<CameraCalibration, 6>
+      rig;                           // first calibration of each channel (kCameraChannels order)
+  std::array<bool, 6> has_camera{};  // channel present in this scene
   std::array<std::vector<int>, 6> camera_frame_indices;  // per channel: indices into camera_frames
 
   /// First and last time of the scene: min/max over samples and camera frames.

@@ -72,7 +72,8 @@ TrackResampler::TrackResampler(const SceneInfo& scene, const ResampleOptions& op
       const size_t a = i == 0 ? 0 : (i + 1 == n ? n - 3 : i - 1);
       const Key &k0 = tr.keys[a], &k1 = tr.keys[a + 1], &k2 = tr.keys[a + 2];
       const double t = 1e-9 * static_cast<double>(tr.keys[i].t_ns);
-      const double t0 = 1e-9 * static_cast<double>(k0.t_ns), t1 = 1e-9 * static_cast<double>(k1.t_ns),
+      const double t0 = 1e-9 * static_cast<double>(k0.t_ns),
+                   t1 = 1e-9 * static_cast<double>(k1.t_ns),
                    t2 = 1e-9 * static_cast<double>(k2.t_ns);
       if (t1 <= t0 || t2 <= t1) continue;
       tr.tangents[i] = k0.p * ((2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2))) +

@@ -40,12 +40,13 @@ struct ResampleOptions {
   double rate_hz = 10.0;
   InterpolationMethod method = InterpolationMethod::kCubicHermite;
   double diff_half_window_s = 0.05;  // half window of the ego's central differences
-  double max_gap_s = 1.0;  // keyframes further apart split a track: absent in between
+  double max_gap_s = 1.0;            // keyframes further apart split a track: absent in between
 };
 
 class TrackResampler {
  public:
-  explicit TrackResampler(const SceneInfo& scene, const ResampleOptions& options = ResampleOptions());
+  explicit TrackResampler(const SceneInfo& scene,
+                          const ResampleOptions& options = ResampleOptions());
 
   /// The tick times (ns): first keyframe, then every 1 / rate_hz through the last keyframe.
   const std::vector<int64_t>& TickStamps() const { return ticks_; }
@@ -66,7 +67,7 @@ class TrackResampler {
   struct Track {
     uint32_t id;
     AgentClass cls;
-    std::vector<Key> keys;       // ascending time
+    std::vector<Key> keys;                  // ascending time
     std::vector<Eigen::Vector3d> tangents;  // dp/dt at each key (m/s), Hermite only
   };
   AgentState StateOf(const Track& track, int64_t t_ns) const;

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
       got = true;
       std::vector<CameraCalibration> cams;
       if (!dds::FromMsg(*m, &cams).ok()) continue;
-      for (const auto& c : cams) out["rig"].push_back({{"channel", c.channel}, {"fx", c.fx}, {"width", c.width}});
+      for (const auto& c : cams)
+        out["rig"].push_back({{"channel", c.channel}, {"fx", c.fx}, {"width", c.width}});
     }
     while (auto m = ego->Take()) {
       got = true;
@@ -91,11 +92,13 @@ int main(int argc, char** argv) {
       if (dds::ToMsg(ps, false, &reply).ok()) answer->Write(reply);
     }
     while (auto m = health->Take()) {
-      out["health"].push_back({{"service", m->service().c_str()}, {"state", static_cast<int>(m->state())}});
+      out["health"].push_back(
+          {{"service", m->service().c_str()}, {"state", static_cast<int>(m->state())}});
     }
     while (auto m = map->Take()) {
       got = true;
-      out["maps"].push_back({{"stamp_ns", m->header().stamp_ns()}, {"elements", m->elements().size()}});
+      out["maps"].push_back(
+          {{"stamp_ns", m->header().stamp_ns()}, {"elements", m->elements().size()}});
     }
     const int64_t now = MonoNowNs();
     if (got) last = now;

@@ -26,7 +26,8 @@ using Json = nlohmann::json;
 using mapunc::dds::testing::Subprocess;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mapunc-bridge-loop-" + std::to_string(getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("mapunc-bridge-loop-" + std::to_string(getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
@@ -59,19 +60,20 @@ TEST(BridgeLoopback, LockstepReplayDeliversEveryMessageAsTabled) {
   const std::string dir = FreshDir("lockstep");
   const std::string root = dir + "/drive";
   testing::WriteNuScenesFixture(root);
-  const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
-                                            {"timeout_s: 2.0", "timeout_s: 10.0"},
-                                            {"map_source: none ", "map_source: ground_truth "},
-                                            {"progress: auto ", "progress: log "},
-                                            {"health_period_s: 1.0", "health_period_s: 0.2"}});
+  const std::string cfg =
+      WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
+                        {"timeout_s: 2.0", "timeout_s: 10.0"},
+                        {"map_source: none ", "map_source: ground_truth "},
+                        {"progress: auto ", "progress: log "},
+                        {"health_period_s: 1.0", "health_period_s: 0.2"}});
   const std::string got = dir + "/received.json", summary = dir + "/summary.json";
   Subprocess sub(kBin + "/bridge_loopback_subscriber",
                  {"--domain-id", "23", "--out", got, "--idle-s", "3", "--max-s", "120"});
   ASSERT_TRUE(sub.started());
   ASSERT_TRUE(sub.WaitForLine("ready", std::chrono::seconds(20)));
   Subprocess bridge(kBin + "/mapunc-bridge",
-                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate", "0",
-                     "--lockstep", "--summary-json", summary, "--domain-id", "23"});
+                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate",
+                     "0", "--lockstep", "--summary-json", summary, "--domain-id", "23"});
   ASSERT_TRUE(bridge.started());
   ASSERT_EQ(bridge.Wait(std::chrono::seconds(120)), 0);
   ASSERT_EQ(sub.Wait(std::chrono::seconds(60)), 0);
@@ -153,15 +155,17 @@ TEST(BridgeLoopback, BrokenImageIsReportedCountedAndSkipped) {
   const std::string cfg = WriteConfig(dir, {{"progress: auto ", "progress: log "}});
   const std::string summary = dir + "/summary.json";
   Subprocess bridge(kBin + "/mapunc-bridge",
-                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate", "0",
-                     "--summary-json", summary, "--domain-id", "24"});
+                    {"--config", cfg, "--dataroot", root, "--version", "v1.0-fixture", "--rate",
+                     "0", "--summary-json", summary, "--domain-id", "24"});
   ASSERT_TRUE(bridge.started());
   ASSERT_EQ(bridge.Wait(std::chrono::seconds(60)), 0);
   const Json sum = ReadJson(summary);
   EXPECT_EQ(sum["skipped"].get<int>(), 1);
   EXPECT_EQ(sum["skipped_by_reason"]["image_corrupt"].get<int>(), 1);
-  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_LEFT/image"].get<size_t>(), s.FramesOfCamera(4).size() - 1);
-  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_RIGHT/image"].get<size_t>(), s.FramesOfCamera(5).size());
+  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_LEFT/image"].get<size_t>(),
+            s.FramesOfCamera(4).size() - 1);
+  EXPECT_EQ(sum["messages"]["mapunc/camera/CAM_BACK_RIGHT/image"].get<size_t>(),
+            s.FramesOfCamera(5).size());
   EXPECT_GT(sum["realtime_factor"].get<double>(), 0.0);
 }
 
@@ -172,10 +176,11 @@ TEST(BridgeLoopback, PacedBgr8ReplayReportsHealthAndDegradesOnSkips) {
   const auto drive = drive::NuScenesDrive::Load(root, "v1.0-fixture");
   const drive::SceneInfo& s = drive.scenes()[0];
   fs::remove(s.camera_frames[s.FramesOfCamera(1)[2]].image_path);
-  const std::string cfg = WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
-                                            {"progress: auto ", "progress: log "},
-                                            {"health_period_s: 1.0", "health_period_s: 0.2"},
-                                            {"image_encoding: jpeg", "image_encoding: bgr8"}});
+  const std::string cfg =
+      WriteConfig(dir, {{"wait_for_subscribers_s: 0.0", "wait_for_subscribers_s: 20.0"},
+                        {"progress: auto ", "progress: log "},
+                        {"health_period_s: 1.0", "health_period_s: 0.2"},
+                        {"image_encoding: jpeg", "image_encoding: bgr8"}});
   const std::string got = dir + "/received.json";
   Subprocess sub(kBin + "/bridge_loopback_subscriber",
                  {"--domain-id", "26", "--out", got, "--idle-s", "2", "--max-s", "60"});
@@ -209,9 +214,10 @@ TEST(BridgeLoopback, MissingTableStopsWithTheFileNamed) {
   const std::string root = dir + "/drive";
   testing::WriteNuScenesFixture(root);
   fs::remove(root + "/v1.0-fixture/ego_pose.json");
-  Subprocess bridge(kBin + "/mapunc-bridge",
-                    {"--config", std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml", "--dataroot",
-                     root, "--version", "v1.0-fixture", "--rate", "0", "--domain-id", "25"});
+  Subprocess bridge(
+      kBin + "/mapunc-bridge",
+      {"--config", std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml", "--dataroot", root,
+       "--version", "v1.0-fixture", "--rate", "0", "--domain-id", "25"});
   ASSERT_TRUE(bridge.started());
   EXPECT_EQ(bridge.Wait(std::chrono::seconds(60)), 2);
 }

@@ -24,14 +24,16 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mapunc-bridge-test-" + std::to_string(getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("mapunc-bridge-test-" + std::to_string(getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
 }
 
 BridgeOptions RepoOptions() {
-  ConfigReader cfg = ConfigReader::FromFile(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
+  ConfigReader cfg =
+      ConfigReader::FromFile(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
   BridgeOptions o = ParseBridgeOptions(cfg);
   o.progress = ProgressMode::kOff;
   return o;
@@ -91,7 +93,8 @@ TEST(ReplayPlan, MergesFramesAndTicksInTimeOrder) {
   for (size_t i = 1; i < p.events.size(); ++i) {
     EXPECT_LE(p.events[i - 1].t_ns, p.events[i].t_ns);
     if (p.events[i - 1].t_ns == p.events[i].t_ns) {
-      EXPECT_FALSE(p.events[i - 1].kind == ReplayEvent::kTick && p.events[i].kind == ReplayEvent::kImage);
+      EXPECT_FALSE(p.events[i - 1].kind == ReplayEvent::kTick &&
+                   p.events[i].kind == ReplayEvent::kImage);
     }
   }
   EXPECT_EQ(p.start_ns, std::min(s.camera_frames.front().stamp_ns(), r.TickStamps().front()));
@@ -130,9 +133,25 @@ TEST(BridgeOptions, RepoConfigParsesAndFlagsOverride) {
   EXPECT_EQ(o.encoding, ImageEncoding::kJpeg);
   EXPECT_EQ(o.map_source, MapSource::kNone);
   EXPECT_EQ(o.resample.rate_hz, 10.0);
-  const char* argv[] = {"mapunc-bridge", "--config", "x.yaml", "--dataroot", "/d", "--version", "v1.0-mini",
-                        "--scene", "a", "--scene", "b", "--rate", "0", "--lockstep", "--loop",
-                        "--summary-json", "/tmp/s.json", "--domain-id", "27"};
+  const char* argv[] = {"mapunc-bridge",
+                        "--config",
+                        "x.yaml",
+                        "--dataroot",
+                        "/d",
+                        "--version",
+                        "v1.0-mini",
+                        "--scene",
+                        "a",
+                        "--scene",
+                        "b",
+                        "--rate",
+                        "0",
+                        "--lockstep",
+                        "--loop",
+                        "--summary-json",
+                        "/tmp/s.json",
+                        "--domain-id",
+                        "27"};
   const Args args(19, const_cast<char**>(argv), BridgeValueFlags(), BridgeBoolFlags());
   ApplyBridgeArgs(o, args);
   EXPECT_EQ(o.dataroot, "/d");
@@ -188,7 +207,8 @@ TEST(ImageLoader, DetectsMissingTruncatedAndOversizedFiles) {
   EXPECT_EQ(r.status, ImageStatus::kWrongSize);
 
   const std::string cut = dir + "/cut.jpg";
-  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(buf.data()), buf.size() / 2);
+  std::ofstream(cut, std::ios::binary)
+      .write(reinterpret_cast<const char*>(buf.data()), buf.size() / 2);
   r = ReadImageFile(cut, "jpg", 4320000, buf);
   EXPECT_EQ(r.status, ImageStatus::kCorrupt);
   EXPECT_NE(r.message.find(cut), std::string::npos);
@@ -303,7 +323,8 @@ TEST(ReplayRunner, LoopKeepsStampsIncreasingAndStopEnds) {
   int polls = 0;
   const size_t per_pass = drive.scenes()[0].camera_frames.size();
   // Stop after a bit more than two passes' worth of images.
-  ReplayRunner runner(o, drive, sink, NoSleep, [&] { return ++polls > static_cast<int>(2 * per_pass + 100); });
+  ReplayRunner runner(o, drive, sink, NoSleep,
+                      [&] { return ++polls > static_cast<int>(2 * per_pass + 100); });
   const ReplaySummary sum = runner.Run();
   int64_t prev = 0;
   size_t images = 0;

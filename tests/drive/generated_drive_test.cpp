@@ -51,7 +51,7 @@ Json ReadTable(const std::string& root, const std::string& name) {
   return Json::parse(in);
 }
 
-#define NEED_DRIVE()                                                       \
+#define NEED_DRIVE() \
   if (GeneratedDrive().empty()) GTEST_SKIP() << "build/bin/mapunc synth not available"
 
 TEST(GeneratedDrive, ReaderCountsAndOrderMatchTheTables) {
@@ -114,10 +114,11 @@ struct ErrorStats {
       for (double x : v) s += x;
       return v.empty() ? 0.0 : s / v.size();
     };
-    std::printf("%-28s n=%zu  pos mean %.3f p95 %.3f max %.3f m | speed mean %.3f p95 %.3f max %.3f m/s | "
-                "yaw mean %.4f p95 %.4f max %.4f rad\n",
-                what, pos.size(), mean(pos), q(pos, 0.95), q(pos, 1.0), mean(speed), q(speed, 0.95),
-                q(speed, 1.0), mean(yaw), q(yaw, 0.95), q(yaw, 1.0));
+    std::printf(
+        "%-28s n=%zu  pos mean %.3f p95 %.3f max %.3f m | speed mean %.3f p95 %.3f max %.3f m/s | "
+        "yaw mean %.4f p95 %.4f max %.4f rad\n",
+        what, pos.size(), mean(pos), q(pos, 0.95), q(pos, 1.0), mean(speed), q(speed, 0.95),
+        q(speed, 1.0), mean(yaw), q(yaw, 0.95), q(yaw, 1.0));
   }
   double P95Pos() const {
     std::vector<double> v = pos;
@@ -159,8 +160,10 @@ void Measure(InterpolationMethod method, ErrorStats& agents, ErrorStats& moving,
         auto it = by_id.find(id_of[tok]);
         if (it == by_id.end()) continue;  // outside the annotated span
         const AgentState& st = *it->second;
-        agents.pos.push_back(std::hypot(st.x_m - a["x"][k].get<double>(), st.y_m - a["y"][k].get<double>()));
-        agents.speed.push_back(std::abs(std::hypot(st.vx_mps, st.vy_mps) - a["speed_mps"][k].get<double>()));
+        agents.pos.push_back(
+            std::hypot(st.x_m - a["x"][k].get<double>(), st.y_m - a["y"][k].get<double>()));
+        agents.speed.push_back(
+            std::abs(std::hypot(st.vx_mps, st.vy_mps) - a["speed_mps"][k].get<double>()));
         agents.yaw.push_back(std::abs(WrapAngle(st.yaw_rad - a["yaw"][k].get<double>())));
         if (a["speed_mps"][k].get<double>() > 0.5) {
           moving.pos.push_back(agents.pos.back());
@@ -174,7 +177,8 @@ void Measure(InterpolationMethod method, ErrorStats& agents, ErrorStats& moving,
         const EgoState es = r.EgoAt(t_ns);
         ego.pos.push_back(std::hypot(es.pose.translation.x() - e["x"][k].get<double>(),
                                      es.pose.translation.y() - e["y"][k].get<double>()));
-        ego.speed.push_back(std::abs(std::hypot(es.vx_mps, es.vy_mps) - e["speed_mps"][k].get<double>()));
+        ego.speed.push_back(
+            std::abs(std::hypot(es.vx_mps, es.vy_mps) - e["speed_mps"][k].get<double>()));
         ego.yaw.push_back(std::abs(WrapAngle(YawOf(es.pose.rotation) - e["yaw"][k].get<double>())));
       }
     }

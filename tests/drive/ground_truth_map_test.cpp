@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -189,7 +188,8 @@ TEST(GroundTruthMap, MovedAndRotatedEgoSeesTheSameWorld) {
       const double d = std::min(ToRectOutline(g.x(), g.y(), 10, -7, 14, 7),
                                 ToRectOutline(g.x(), g.y(), 28, -7, 32, 7));
       // On a crossing's outline, or on the range edge where the range cuts it.
-      const bool on_range_edge = std::abs(std::abs(v.x) - 30.0) < 1e-6 || std::abs(std::abs(v.y) - 15.0) < 1e-6;
+      const bool on_range_edge =
+          std::abs(std::abs(v.x) - 30.0) < 1e-6 || std::abs(std::abs(v.y) - 15.0) < 1e-6;
       EXPECT_TRUE(d < 1e-6 || on_range_edge) << g.x() << ", " << g.y();
     }
 }
@@ -225,9 +225,10 @@ const MapExpansion& IslandAndTurn() {
       }
       return t;
     };
-    polygon.push_back({{"token", "p-island-road"},
-                       {"exterior_node_tokens", nodes({{-20, -10}, {20, -10}, {20, 10}, {-20, 10}})},
-                       {"holes", Json::array({{{"node_tokens", nodes({{-5, -2}, {5, -2}, {5, 2}, {-5, 2}})}}})}});
+    polygon.push_back(
+        {{"token", "p-island-road"},
+         {"exterior_node_tokens", nodes({{-20, -10}, {20, -10}, {20, 10}, {-20, 10}})},
+         {"holes", Json::array({{{"node_tokens", nodes({{-5, -2}, {5, -2}, {5, 2}, {-5, 2}})}}})}});
     polygon.push_back({{"token", "p-spur"},
                        {"exterior_node_tokens", nodes({{10, -3}, {40, -3}, {40, 3}, {10, 3}})},
                        {"holes", Json::array()}});
@@ -238,22 +239,32 @@ const MapExpansion& IslandAndTurn() {
                        {"exterior_node_tokens", nodes({{0, -9}, {12, -9}, {12, 5}, {0, 5}})},
                        {"holes", Json::array()}});
     const double pi = 3.14159265358979323846;
-    Json j = {{"version", "1.3"}, {"canvas_edge", {100.0, 100.0}}, {"node", node}, {"line", Json::array()},
+    Json j = {{"version", "1.3"},
+              {"canvas_edge", {100.0, 100.0}},
+              {"node", node},
+              {"line", Json::array()},
               {"polygon", polygon},
               {"road_segment", Json::array({{{"token", "rs-0"}, {"polygon_token", "p-island-road"}},
                                             {{"token", "rs-1"}, {"polygon_token", "p-spur"}}})},
               {"lane", Json::array({{{"token", "lane-in"}, {"polygon_token", "p-lane-in"}}})},
               {"lane_connector", Json::array({{{"token", "conn"}, {"polygon_token", "p-conn"}}})},
-              {"ped_crossing", Json::array()}, {"road_divider", Json::array()}, {"lane_divider", Json::array()},
+              {"ped_crossing", Json::array()},
+              {"road_divider", Json::array()},
+              {"lane_divider", Json::array()},
               {"arcline_path_3",
-               {{"lane-in", Json::array({{{"start_pose", {-20.0, -7.0, 0.0}}, {"end_pose", {0.0, -7.0, 0.0}},
-                                          {"shape", "LSR"}, {"radius", 999.0},
+               {{"lane-in", Json::array({{{"start_pose", {-20.0, -7.0, 0.0}},
+                                          {"end_pose", {0.0, -7.0, 0.0}},
+                                          {"shape", "LSR"},
+                                          {"radius", 999.0},
                                           {"segment_length", {0.0, 20.0, 0.0}}}})},
-                {"conn", Json::array({{{"start_pose", {0.0, -7.0, 0.0}}, {"end_pose", {10.0, 3.0, pi / 2}},
-                                       {"shape", "LSL"}, {"radius", 10.0},
+                {"conn", Json::array({{{"start_pose", {0.0, -7.0, 0.0}},
+                                       {"end_pose", {10.0, 3.0, pi / 2}},
+                                       {"shape", "LSL"},
+                                       {"radius", 10.0},
                                        {"segment_length", {pi * 10.0 / 2, 0.0, 0.0}}}})}}},
-              {"connectivity", {{"lane-in", {{"incoming", Json::array()}, {"outgoing", {"conn"}}}},
-                                {"conn", {{"incoming", {"lane-in"}}, {"outgoing", Json::array()}}}}}};
+              {"connectivity",
+               {{"lane-in", {{"incoming", Json::array()}, {"outgoing", {"conn"}}}},
+                {"conn", {{"incoming", {"lane-in"}}, {"outgoing", Json::array()}}}}}};
     const fs::path d = fs::temp_directory_path() / ("mapunc-gt-test-" + std::to_string(getpid()));
     fs::create_directories(d);
     const std::string path = (d / "island.json").string();
@@ -283,7 +294,8 @@ TEST(GroundTruthMap, UnionWithHoleAndOverlap) {
       EXPECT_NEAR(e->vertices.back().x, 29.8, 1e-9);
       // Every vertex lies on the union's outline: the road rectangle's or the spur's.
       for (const MapVertex& v : e->vertices) {
-        const double d = std::min(ToRectOutline(v.x, v.y, -20, -10, 20, 10), ToRectOutline(v.x, v.y, 10, -3, 40, 3));
+        const double d = std::min(ToRectOutline(v.x, v.y, -20, -10, 20, 10),
+                                  ToRectOutline(v.x, v.y, 10, -3, 40, 3));
         EXPECT_LT(d, 1e-9) << v.x << ", " << v.y;
         // Nothing of the spur inside the road (x in [10, 20], |y| < 3) survives the union.
         EXPECT_FALSE(v.x > 10.5 && v.x < 19.5 && std::abs(v.y) < 2.5) << v.x << ", " << v.y;

@@ -22,7 +22,8 @@ std::string TempFile(const std::string& name) {
   return (d / name).string();
 }
 
-ArclinePath Path(Pose2 start, const std::string& shape, double radius, double a, double b, double c) {
+ArclinePath Path(Pose2 start, const std::string& shape, double radius, double a, double b,
+                 double c) {
   ArclinePath p;
   p.start_pose = start;
   p.shape = shape;

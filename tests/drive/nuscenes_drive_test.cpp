@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "tests/drive/nuscenes_fixture.hpp"
 
@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mapunc-drive-test-" + std::to_string(getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("mapunc-drive-test-" + std::to_string(getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();

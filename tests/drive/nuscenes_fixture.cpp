@@ -78,7 +78,8 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
       {1.0357, 0.4848, 1.5910, 0.692419, -0.703162, -0.116483, 0.112033, 1256.741, 792.113},
       {1.0149, -0.4806, 1.5624, 0.122810, -0.132401, -0.700431, 0.690496, 1259.514, 807.253}};
   for (int c = 0; c < 6; ++c) {
-    sensor.push_back({{"token", std::string("sensor-") + kCams[c]}, {"channel", kCams[c]},
+    sensor.push_back({{"token", std::string("sensor-") + kCams[c]},
+                      {"channel", kCams[c]},
                       {"modality", "camera"}});
     const double f = rig[c][7] / 10.0, cx = rig[c][8] / 10.0;
     calibrated.push_back({{"token", std::string("cs-") + kCams[c]},
@@ -87,7 +88,8 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
                           {"rotation", {rig[c][3], rig[c][4], rig[c][5], rig[c][6]}},
                           {"camera_intrinsic", {{f, 0.0, cx}, {0.0, f, 45.0}, {0.0, 0.0, 1.0}}}});
   }
-  sensor.push_back({{"token", "sensor-LIDAR_TOP"}, {"channel", "LIDAR_TOP"}, {"modality", "lidar"}});
+  sensor.push_back(
+      {{"token", "sensor-LIDAR_TOP"}, {"channel", "LIDAR_TOP"}, {"modality", "lidar"}});
   calibrated.push_back({{"token", "cs-LIDAR_TOP"},
                         {"sensor_token", "sensor-LIDAR_TOP"},
                         {"translation", {0.94, 0.0, 1.84}},
@@ -121,7 +123,8 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
     for (int k = 0; k < n_samples; ++k) {
       size_t best = 0;
       for (size_t j = 1; j < times.size(); ++j)
-        if (std::llabs(times[j] - (t0 + k * sample_dt)) < std::llabs(times[best] - (t0 + k * sample_dt)))
+        if (std::llabs(times[j] - (t0 + k * sample_dt)) <
+            std::llabs(times[best] - (t0 + k * sample_dt)))
           best = j;
       key_of[best] = k;
     }
@@ -131,7 +134,8 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
       const std::string file = std::string(key ? "samples/" : "sweeps/") + kCams[c] + "/" +
                                "fixture__" + kCams[c] + "__" + std::to_string(times[j]) + ".jpg";
       std::ofstream(root / file, std::ios::binary)
-          .write(reinterpret_cast<const char*>(jpeg.data()), static_cast<std::streamsize>(jpeg.size()));
+          .write(reinterpret_cast<const char*>(jpeg.data()),
+                 static_cast<std::streamsize>(jpeg.size()));
       add_ego("ep-" + tok, times[j]);
       sample_data.push_back(
           {{"token", tok},
@@ -145,8 +149,9 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
            {"timestamp", times[j]},
            {"is_key_frame", key},
            {"prev", j == 0 ? "" : std::string("sd-") + kCams[c] + "-" + std::to_string(j - 1)},
-           {"next", j + 1 == times.size() ? ""
-                                          : std::string("sd-") + kCams[c] + "-" + std::to_string(j + 1)}});
+           {"next", j + 1 == times.size()
+                        ? ""
+                        : std::string("sd-") + kCams[c] + "-" + std::to_string(j + 1)}});
       ++counts.camera_frames;
       counts.key_camera_frames += key;
     }
@@ -158,18 +163,19 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
     const std::string tok = "sd-LIDAR_TOP-" + std::to_string(j);
     add_ego("ep-" + tok, t);
     const bool key = j % 10 == 0;
-    sample_data.push_back({{"token", tok},
-                           {"sample_token", key ? "sample-" + std::to_string(j / 10) : sample_after(t)},
-                           {"ego_pose_token", "ep-" + tok},
-                           {"calibrated_sensor_token", "cs-LIDAR_TOP"},
-                           {"filename", "samples/LIDAR_TOP/fixture__LIDAR_TOP__" + std::to_string(t) + ".pcd.bin"},
-                           {"fileformat", "pcd"},
-                           {"width", 0},
-                           {"height", 0},
-                           {"timestamp", t},
-                           {"is_key_frame", key},
-                           {"prev", j == 0 ? "" : "sd-LIDAR_TOP-" + std::to_string(j - 1)},
-                           {"next", j + 1 == n_lidar ? "" : "sd-LIDAR_TOP-" + std::to_string(j + 1)}});
+    sample_data.push_back(
+        {{"token", tok},
+         {"sample_token", key ? "sample-" + std::to_string(j / 10) : sample_after(t)},
+         {"ego_pose_token", "ep-" + tok},
+         {"calibrated_sensor_token", "cs-LIDAR_TOP"},
+         {"filename", "samples/LIDAR_TOP/fixture__LIDAR_TOP__" + std::to_string(t) + ".pcd.bin"},
+         {"fileformat", "pcd"},
+         {"width", 0},
+         {"height", 0},
+         {"timestamp", t},
+         {"is_key_frame", key},
+         {"prev", j == 0 ? "" : "sd-LIDAR_TOP-" + std::to_string(j - 1)},
+         {"next", j + 1 == n_lidar ? "" : "sd-LIDAR_TOP-" + std::to_string(j + 1)}});
     ++counts.lidar_frames;
   }
 
@@ -207,18 +213,19 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
       } else {
         p = {15.0, -8.0, 0.5};
       }
-      ann.push_back({{"token", tok(k)},
-                     {"sample_token", "sample-" + std::to_string(k)},
-                     {"instance_token", "inst-" + in.name},
-                     {"visibility_token", std::to_string(1 + (k % 4))},
-                     {"attribute_tokens", in.name == "car" ? Json::array({"attr-moving"}) : Json::array()},
-                     {"translation", {p.x(), p.y(), p.z()}},
-                     {"size", {in.size.x(), in.size.y(), in.size.z()}},
-                     {"rotation", Quat(yaw)},
-                     {"prev", k == in.first ? "" : tok(k - 1)},
-                     {"next", k == in.last ? "" : tok(k + 1)},
-                     {"num_lidar_pts", 10},
-                     {"num_radar_pts", 0}});
+      ann.push_back(
+          {{"token", tok(k)},
+           {"sample_token", "sample-" + std::to_string(k)},
+           {"instance_token", "inst-" + in.name},
+           {"visibility_token", std::to_string(1 + (k % 4))},
+           {"attribute_tokens", in.name == "car" ? Json::array({"attr-moving"}) : Json::array()},
+           {"translation", {p.x(), p.y(), p.z()}},
+           {"size", {in.size.x(), in.size.y(), in.size.z()}},
+           {"rotation", Quat(yaw)},
+           {"prev", k == in.first ? "" : tok(k - 1)},
+           {"next", k == in.last ? "" : tok(k + 1)},
+           {"num_lidar_pts", 10},
+           {"num_radar_pts", 0}});
       ++counts.annotations;
     }
   }
@@ -230,17 +237,24 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
   WriteJson(tables / "ego_pose.json", ego_pose);
   WriteJson(tables / "instance.json", instance);
   WriteJson(tables / "sample_annotation.json", ann);
-  WriteJson(tables / "category.json",
-            Json::array({{{"token", "cat-car"}, {"name", "vehicle.car"}, {"description", "car"}},
-                         {{"token", "cat-ped"}, {"name", "human.pedestrian.adult"}, {"description", "adult"}},
-                         {{"token", "cat-bike"}, {"name", "vehicle.bicycle"}, {"description", "bicycle"}},
-                         {{"token", "cat-barrier"}, {"name", "movable_object.barrier"}, {"description", "barrier"}}}));
-  WriteJson(tables / "attribute.json",
-            Json::array({{{"token", "attr-moving"}, {"name", "vehicle.moving"}, {"description", "moving"}}}));
+  WriteJson(
+      tables / "category.json",
+      Json::array(
+          {{{"token", "cat-car"}, {"name", "vehicle.car"}, {"description", "car"}},
+           {{"token", "cat-ped"}, {"name", "human.pedestrian.adult"}, {"description", "adult"}},
+           {{"token", "cat-bike"}, {"name", "vehicle.bicycle"}, {"description", "bicycle"}},
+           {{"token", "cat-barrier"},
+            {"name", "movable_object.barrier"},
+            {"description", "barrier"}}}));
+  WriteJson(
+      tables / "attribute.json",
+      Json::array(
+          {{{"token", "attr-moving"}, {"name", "vehicle.moving"}, {"description", "moving"}}}));
   Json vis = Json::array();
   const char* levels[4] = {"v0-40", "v40-60", "v60-80", "v80-100"};
   for (int i = 0; i < 4; ++i)
-    vis.push_back({{"token", std::to_string(i + 1)}, {"level", levels[i]}, {"description", levels[i]}});
+    vis.push_back(
+        {{"token", std::to_string(i + 1)}, {"level", levels[i]}, {"description", levels[i]}});
   WriteJson(tables / "visibility.json", vis);
   WriteJson(tables / "log.json", Json::array({{{"token", "log-0"},
                                                {"logfile", "fixture-log"},
@@ -251,13 +265,14 @@ FixtureCounts WriteNuScenesFixture(const std::string& dataroot) {
                                                {"log_tokens", {"log-0"}},
                                                {"category", "semantic_prior"},
                                                {"filename", "maps/fixture.png"}}}));
-  WriteJson(tables / "scene.json", Json::array({{{"token", "scene-0"},
-                                                 {"name", "scene-fixture"},
-                                                 {"description", "Night, light traffic, turn"},
-                                                 {"log_token", "log-0"},
-                                                 {"nbr_samples", n_samples},
-                                                 {"first_sample_token", "sample-0"},
-                                                 {"last_sample_token", "sample-" + std::to_string(n_samples - 1)}}}));
+  WriteJson(tables / "scene.json",
+            Json::array({{{"token", "scene-0"},
+                          {"name", "scene-fixture"},
+                          {"description", "Night, light traffic, turn"},
+                          {"log_token", "log-0"},
+                          {"nbr_samples", n_samples},
+                          {"first_sample_token", "sample-0"},
+                          {"last_sample_token", "sample-" + std::to_string(n_samples - 1)}}}));
   WriteStraightRoadExpansion((root / "maps" / "expansion" / "test-town.json").string());
   return counts;
 }
@@ -275,7 +290,8 @@ void WriteStraightRoadExpansion(const std::string& path) {
     return toks;
   };
   auto add_polygon = [&](const std::string& tok, const std::vector<Eigen::Vector2d>& ext) {
-    polygon.push_back({{"token", tok}, {"exterior_node_tokens", add_nodes(ext)}, {"holes", Json::array()}});
+    polygon.push_back(
+        {{"token", tok}, {"exterior_node_tokens", add_nodes(ext)}, {"holes", Json::array()}});
   };
   auto add_line = [&](const std::string& tok, const std::vector<Eigen::Vector2d>& pts) {
     line.push_back({{"token", tok}, {"node_tokens", add_nodes(pts)}});
@@ -306,16 +322,24 @@ void WriteStraightRoadExpansion(const std::string& path) {
             {"line", line},
             {"polygon", polygon},
             {"drivable_area", Json::array({{{"token", "da-0"}, {"polygon_tokens", {"p-road"}}}})},
-            {"road_segment", Json::array({{{"token", "rs-0"}, {"polygon_token", "p-road"},
-                                           {"is_intersection", false}, {"drivable_area_token", "da-0"}}})},
+            {"road_segment", Json::array({{{"token", "rs-0"},
+                                           {"polygon_token", "p-road"},
+                                           {"is_intersection", false},
+                                           {"drivable_area_token", "da-0"}}})},
             {"road_block", Json::array()},
-            {"lane", Json::array({{{"token", "lane-a1"}, {"polygon_token", "p-lane-a1"}, {"lane_type", "CAR"},
+            {"lane", Json::array({{{"token", "lane-a1"},
+                                   {"polygon_token", "p-lane-a1"},
+                                   {"lane_type", "CAR"},
                                    {"left_lane_divider_segments", Json::array()},
                                    {"right_lane_divider_segments", Json::array()}},
-                                  {{"token", "lane-a2"}, {"polygon_token", "p-lane-a2"}, {"lane_type", "CAR"},
+                                  {{"token", "lane-a2"},
+                                   {"polygon_token", "p-lane-a2"},
+                                   {"lane_type", "CAR"},
                                    {"left_lane_divider_segments", Json::array()},
                                    {"right_lane_divider_segments", Json::array()}},
-                                  {{"token", "lane-b"}, {"polygon_token", "p-lane-b"}, {"lane_type", "CAR"},
+                                  {{"token", "lane-b"},
+                                   {"polygon_token", "p-lane-b"},
+                                   {"lane_type", "CAR"},
                                    {"left_lane_divider_segments", Json::array()},
                                    {"right_lane_divider_segments", Json::array()}}})},
             {"ped_crossing", Json::array({{{"token", "pc-1"}, {"polygon_token", "p-cross-1"}},
@@ -324,18 +348,22 @@ void WriteStraightRoadExpansion(const std::string& path) {
             {"stop_line", Json::array()},
             {"carpark_area", Json::array()},
             {"road_divider", Json::array({{{"token", "rd-0"}, {"line_token", "l-road-div"}}})},
-            {"lane_divider", Json::array({{{"token", "ld-0"}, {"line_token", "l-lane-div"},
+            {"lane_divider", Json::array({{{"token", "ld-0"},
+                                           {"line_token", "l-lane-div"},
                                            {"lane_divider_segments", Json::array()}},
-                                          {{"token", "ld-1"}, {"line_token", "l-bulge"},
+                                          {{"token", "ld-1"},
+                                           {"line_token", "l-bulge"},
                                            {"lane_divider_segments", Json::array()}}})},
             {"traffic_light", Json::array()},
             {"lane_connector", Json::array()},
-            {"arcline_path_3", {{"lane-a1", straight(-100, 1.75, 0)},
-                                {"lane-a2", straight(0, 1.75, 100)},
-                                {"lane-b", straight(100, -1.75, -100)}}},
-            {"connectivity", {{"lane-a1", {{"incoming", Json::array()}, {"outgoing", {"lane-a2"}}}},
-                              {"lane-a2", {{"incoming", {"lane-a1"}}, {"outgoing", Json::array()}}},
-                              {"lane-b", {{"incoming", Json::array()}, {"outgoing", Json::array()}}}}}};
+            {"arcline_path_3",
+             {{"lane-a1", straight(-100, 1.75, 0)},
+              {"lane-a2", straight(0, 1.75, 100)},
+              {"lane-b", straight(100, -1.75, -100)}}},
+            {"connectivity",
+             {{"lane-a1", {{"incoming", Json::array()}, {"outgoing", {"lane-a2"}}}},
+              {"lane-a2", {{"incoming", {"lane-a1"}}, {"outgoing", Json::array()}}},
+              {"lane-b", {{"incoming", Json::array()}, {"outgoing", Json::array()}}}}}};
   WriteJson(path, j);
 }
 

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 const NuScenesDrive& Fixture() {
   static const NuScenesDrive d = [] {
-    const fs::path p = fs::temp_directory_path() / ("mapunc-resampler-test-" + std::to_string(getpid()));
+    const fs::path p =
+        fs::temp_directory_path() / ("mapunc-resampler-test-" + std::to_string(getpid()));
     fs::remove_all(p);
     testing::WriteNuScenesFixture(p.string());
     return NuScenesDrive::Load(p.string(), "v1.0-fixture");

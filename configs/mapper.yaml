@@ -14,7 +14,7 @@ mapper:
     marking_contrast: 28.0
     marking_max_width_m: 0.45
     min_divider_length_m: 3.0
-    dash_join_gap_m: 12.0
+    dash_join_gap_m: 18.0
     join_lateral_m: 0.5
     extend_to_edge_m: 6.0
     crossing_stripe_min_m: 0.35
@@ -22,6 +22,7 @@ mapper:
     crossing_min_stripes: 3
     road_contrast: 25.0
     min_boundary_length_m: 4.0
+    min_quality: 0.3         # elements with weaker evidence (0..1) are not reported
     centerlines: false
   uncertainty:
     pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels
@@ -29,12 +30,12 @@ mapper:
     yaw_sigma_rad: 0.003
     height_sigma_m: 0.02
     gap_b_per_m: 0.25
-    end_b_m: 1.0
+    end_b_m: 4.0
     snr_reference: 8.0
-    unobserved_b_m: 3.0
+    unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0
-    calibration_factor: 1.0  # fitted on a drive other than the one scored (docs/mapper.md)
+    calibration_factor: 0.85 # fitted on a drive other than the one scored (docs/mapper.md)
   streaming:
     enabled: true
     match_distance_m: 1.5

@@ -181,6 +181,10 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observ
       e.line.insert(e.line.end(), ext.begin(), ext.end());
       e.gap_m.insert(e.gap_m.end(), gaps.begin(), gaps.end());
     }
+    double ext_len = 0;
+    for (size_t k = 1; k < ext.size(); ++k) ext_len += (ext[k] - ext[k - 1]).norm();
+    if (!ext.empty()) ext_len += (at_start ? (ext.back() - p) : (ext.front() - p)).norm();
+    (at_start ? e.extrap_start_m : e.extrap_end_m) = ext_len;
     return reached ? EndKind::kExtended : EndKind::kEvidence;
   };
   e.start = finish_end(true);
@@ -427,10 +431,12 @@ std::vector<RawElement> CutAtSplits(std::vector<RawElement> lines,
       a.gap_m.assign(e.gap_m.begin(), e.gap_m.begin() + k);
       a.line.push_back(p), a.gap_m.push_back(g);
       a.end = EndKind::kEvidence;
+      a.extrap_end_m = 0.0;
       b.line.assign(e.line.begin() + k, e.line.end());
       b.gap_m.assign(e.gap_m.begin() + k, e.gap_m.end());
       b.line.insert(b.line.begin(), p), b.gap_m.insert(b.gap_m.begin(), g);
       b.start = EndKind::kEvidence;
+      b.extrap_start_m = 0.0;
       for (RawElement* part : {&a, &b})
         if (PolylineLength(part->line, false) >= 1.5) next.push_back(std::move(*part));
     }
@@ -535,8 +541,8 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
         if (i == j || lines[i].closed || lines[j].closed) continue;
         for (int flip = 0; flip < 4 && !merged; ++flip) {
           RawElement a = lines[i], b = lines[j];
-          if (flip & 1) std::reverse(a.line.begin(), a.line.end()), std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end);
-          if (flip & 2) std::reverse(b.line.begin(), b.line.end()), std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end);
+          if (flip & 1) std::reverse(a.line.begin(), a.line.end()), std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end), std::swap(a.extrap_start_m, a.extrap_end_m);
+          if (flip & 2) std::reverse(b.line.begin(), b.line.end()), std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end), std::swap(b.extrap_start_m, b.extrap_end_m);
           const Eigen::Vector2d pa = a.line.back(), pb = b.line.front();
           const Eigen::Vector2d ta = EndTangent(a.line, true), tb = -EndTangent(b.line, false);
           const Eigen::Vector2d gap = pb - pa;
@@ -553,6 +559,7 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
           m.line.insert(m.line.end(), b.line.begin(), b.line.end());
           m.gap_m.insert(m.gap_m.end(), b.gap_m.begin(), b.gap_m.end());
           m.end = b.end;
+          m.extrap_end_m = b.extrap_end_m;
           m.spread_m = (a.spread_m * la + b.spread_m * lb) / std::max(1e-6, la + lb);
           m.quality = std::max(a.quality, b.quality);
           m.contrast = std::max(a.contrast, b.contrast);

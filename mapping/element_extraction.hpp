@@ -38,6 +38,10 @@ struct RawElement {
   double quality = 0.0;               // [0, 1], drives the score and class confidence
   EndKind start = EndKind::kEvidence;
   EndKind end = EndKind::kEvidence;
+  // Arc length at each end continued beyond the last evidence (extrapolated);
+  // gaps in between are interpolated between evidence on both sides.
+  double extrap_start_m = 0.0;
+  double extrap_end_m = 0.0;
 };
 
 struct ExtractionDebug {

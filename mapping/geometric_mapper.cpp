@@ -130,7 +130,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   std::vector<VectorElement> elements;
   elements.reserve(raw.size());
   for (const RawElement& r : raw)
-    elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
+    if (r.quality >= opt_.extraction.min_quality)
+      elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
   rep.vectorize_ms = MsSince(t0);
 
   t0 = Clock::now();

@@ -21,7 +21,7 @@ struct ExtractionOptions {
   double marking_contrast = 28.0;      // min brightness over local asphalt (0-255) of a marking
   double marking_max_width_m = 0.45;   // wider bright structures are not painted lines
   double min_divider_length_m = 3.0;   // shorter line evidence is dropped
-  double dash_join_gap_m = 12.0;       // dashes closer than this along a line join one divider
+  double dash_join_gap_m = 18.0;       // dashes closer than this along a line join one divider
   double join_lateral_m = 0.5;         // max lateral offset of joined dash pieces
   double extend_to_edge_m = 6.0;       // lines ending this close to the range edge are extended
   double crossing_stripe_min_m = 0.35; // stripe width range of a zebra crossing
@@ -29,6 +29,7 @@ struct ExtractionOptions {
   int crossing_min_stripes = 3;        // fewer stripes: not a crossing
   double road_contrast = 25.0;         // min brightness step asphalt -> kerb/sidewalk/grass
   double min_boundary_length_m = 4.0;
+  double min_quality = 0.3;            // elements with weaker evidence are not reported
   bool centerlines = false;            // derive centerlines between neighbouring lines
 };
 
@@ -38,12 +39,12 @@ struct UncertaintyOptions {
   double yaw_sigma_rad = 0.003;
   double height_sigma_m = 0.02;
   double gap_b_per_m = 0.25;           // b added per metre of distance to the nearest evidence
-  double end_b_m = 1.0;                // along-line b of an end where the evidence stops
+  double end_b_m = 4.0;                // along-line b of an end where the evidence stops
   double snr_reference = 8.0;          // evidence SNR at which pixel noise is pixel_noise_px
-  double unobserved_b_m = 3.0;         // b of a vertex in cells no camera saw
+  double unobserved_b_m = 2.0;         // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;
-  double calibration_factor = 1.0;     // global scale on b, fitted on a different drive
+  double calibration_factor = 0.85;     // global scale on b, fitted on a different drive
 };
 
 struct StreamingOptions {

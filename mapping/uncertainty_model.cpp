@@ -30,7 +30,9 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   const Eigen::Vector2d n(-v.tangent.y(), v.tangent.x());
 
   const bool seen = bev.observed.at<uint8_t>(r, c) != 0;
-  if (seen && cell.best.camera >= 0) {
+  if (!seen && v.extrapolated) {
+    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * Eigen::Matrix2d::Identity();
+  } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
     const double snr = element.snr > 0 ? element.snr : o.snr_reference;
     const double s_px = o.pixel_noise_px * lookup.reduction() *
@@ -39,22 +41,24 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     // Seen only through the second view (best camera missing): coarser.
     if (bev.camera.at<int8_t>(r, c) != cell.best.camera) geo *= 2.0;
     cov += geo;
-  } else {
-    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * Eigen::Matrix2d::Identity();
   }
-  // 2. Evidence spread about the line, and quantisation.
+  // 2. Evidence spread about the line, and quantisation. A dim, noisy image
+  // (night, rain) shows the evidence's extent less surely than its measured
+  // spread suggests: scaled like the pixel noise, by sqrt(snr_reference / snr).
   const double q = grid.cell_m * grid.cell_m / 12.0;
   cov += q * Eigen::Matrix2d::Identity();
+  const double snr = element.snr > 0 ? element.snr : o.snr_reference;
+  const double spread = element.spread_m * std::sqrt(std::clamp(o.snr_reference / snr, 1.0, 6.0));
   if (element.closed) {
-    cov += 2.0 * element.spread_m * element.spread_m * Eigen::Matrix2d::Identity();
+    cov += 2.0 * spread * spread * Eigen::Matrix2d::Identity();
   } else {
-    cov += 2.0 * element.spread_m * element.spread_m * n * n.transpose();
+    cov += 2.0 * spread * spread * n * n.transpose();
     // 3. Along the line, from the ends.
     const double b_al = (1.0 - v.t) * EndScale(element.start, o) + v.t * EndScale(element.end, o);
     cov += 2.0 * b_al * b_al * v.tangent * v.tangent.transpose();
   }
   // 4. Missing evidence.
-  const double b_gap = o.gap_b_per_m * v.gap_m;
+  const double b_gap = (v.extrapolated ? 1.0 : 0.25) * o.gap_b_per_m * v.gap_m;
   cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
   return cov;
 }

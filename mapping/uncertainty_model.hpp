@@ -16,8 +16,11 @@
 //     inherits (1 - t) b_start + t b_end along the tangent (the ground truth
 //     is resampled evenly between its own ends).
 //  4. Missing evidence: b grows by gap_b_per_m per metre of distance to the
-//     nearest evidence (interpolated or extrapolated stretches), and a vertex
-//     in ground no camera saw gets at least unobserved_b_m.
+//     nearest evidence where the line is extrapolated beyond its last
+//     evidence, and by a quarter of that where it is interpolated between
+//     evidence on both sides (a smooth line deviates from its chord ~ L^2);
+//     an extrapolated vertex in ground no camera saw gets at least
+//     unobserved_b_m.
 //  kappa = calibration_factor is one global factor fitted on a different
 //  drive than the one scored (docs/mapper.md).
 #pragma once
@@ -36,6 +39,7 @@ struct VertexContext {
   Eigen::Vector2d tangent{1, 0};   // unit
   double t = 0.0;                  // fraction along the element (0 start, 1 end)
   double gap_m = 0.0;              // distance to the nearest evidence
+  bool extrapolated = false;       // beyond the last evidence (else between evidence)
 };
 
 /// Covariance (m^2, ego axes, before kappa) of one vertex.

@@ -142,12 +142,14 @@ TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {
 TEST(GeometricMapper, StaticSceneSeenOverSeveralFramesLowersB) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
   const CameraSet set = RenderSet(scene, {0, 0, 0}, false);
+  // Lateral b of the two painted dividers (y = +-3.5 m), on their well-seen stretch.
   auto mean_divider_b = [](const VectorMap& m) {
     double s = 0;
     int n = 0;
     for (const auto& e : m.elements)
       if (e.Label() == MapClass::kDivider)
-        for (const auto& v : e.vertices) s += v.b_y, ++n;
+        for (const auto& v : e.vertices)
+          if (std::abs(std::abs(v.y) - 3.5) < 0.3 && std::abs(v.x) < 20.0) s += v.b_y, ++n;
     return n ? s / n : 0.0;
   };
   for (bool streaming : {true, false}) {

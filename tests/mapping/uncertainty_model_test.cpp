@@ -64,7 +64,7 @@ TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   const double in_gap_full = MeanB(vf, 12.0, 18.0), in_gap_cut = MeanB(vc, 12.0, 18.0);
   ASSERT_GT(in_gap_full, 0);
   ASSERT_GT(in_gap_cut, 0);
-  EXPECT_GT(in_gap_cut, 2.0 * in_gap_full);
+  EXPECT_GT(in_gap_cut, in_gap_full + 0.1);  // 10 m interpolated: ~0.3 m more (b_x + b_y)
   // Away from the gap the evidence is the same, and so is b (within 30 %).
   const double away_full = MeanB(vf, -20.0, -5.0), away_cut = MeanB(vc, -20.0, -5.0);
   EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);
@@ -102,6 +102,8 @@ TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
   const Eigen::Matrix2d dark = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
   EXPECT_GT(dark(0, 0), 1.5 * bright(0, 0));
   f.bev.observed.setTo(0);
+  v.extrapolated = true;  // continued into ground no camera saw
+  f.opt.uncertainty.calibration_factor = 1.0;
   const Eigen::Matrix2d unseen = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
   const Eigen::Vector2d b = ScaleFromCovariance(unseen, f.opt.uncertainty);
   EXPECT_GE(b.x(), f.opt.uncertainty.unobserved_b_m);
@@ -110,6 +112,7 @@ TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
 
 TEST(UncertaintyModel, CalibrationFactorScalesBAndClampsApply) {
   UncertaintyOptions o;
+  o.calibration_factor = 1.0;
   Eigen::Matrix2d cov;
   cov << 2 * 0.04, 0, 0, 2 * 0.25;  // b = 0.2, 0.5
   Eigen::Vector2d b = ScaleFromCovariance(cov, o);

@@ -1,6 +1,7 @@
 # DDS layer tests. Every participant uses configs/dds/localhost.xml and a
-# domain id of its own in 10..19 (10, 14: in-process; 11-13: map processes;
-# 15, 16, 18: topic tools; 17: health).
+# domain id in 10..19; tests that run in parallel never share a topic on one
+# domain (10, 14: in-process; 11-13, 19: map processes; 15, 16, 18: topic
+# tools; 17: health).
 add_executable(test_map_writer test_map_writer.cpp)
 target_include_directories(test_map_writer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_map_writer PRIVATE mapunc_dds)

@@ -185,9 +185,9 @@ std::vector<std::string> OwnLocalAddresses(const char* table) {
 }
 
 TEST(ParticipantTest, LocalhostProfileBindsLoopbackOnly) {
-  Participant p(Domain(10), "sockets");
-  auto writer = p.CreateWriter<msg::EgoState>(kEgoStateTopic);
-  auto reader = p.CreateReader<msg::EgoState>(kEgoStateTopic, nullptr);
+  Participant p(Domain(14), "sockets");
+  auto writer = p.CreateWriter<msg::PredictedTrajectories>(kPredictionsTopic);
+  auto reader = p.CreateReader<msg::PredictedTrajectories>(kPredictionsTopic, nullptr);
   ASSERT_TRUE(reader->WaitForMatch(1, std::chrono::seconds(30)));
   const auto v4 = OwnLocalAddresses("/proc/net/udp");
   ASSERT_FALSE(v4.empty()) << "no UDP socket found for this process";

@@ -140,7 +140,7 @@ TEST(TwoProcessMapTest, CrashedWriterShowsAsALivelinessChange) {
 }
 
 TEST(TwoProcessMapTest, WriterCountsOfferedDeadlineMisses) {
-  Participant participant(Domain(13), "offered_deadline_test");
+  Participant participant(Domain(14), "offered_deadline_test");  // 13 has a map reader
   auto writer = participant.CreateWriter<msg::ProbVectorMap>(kMapTopic);
   msg::ProbVectorMap m = testing::MakeTestMap(0);
   ASSERT_TRUE(writer->Write(m));

@@ -37,7 +37,7 @@ predictor:
     heading_scale_rad: 0.3
     driver_lateral_b_m: 0.3
     kinematic_prior: 0.3
-    road_weight: 1.0
+    road_weight: 0.25          # weight of log P(path inside the road); see docs/predictor.md
     boundary_floor_b_m: 0.15
     road_probability_floor: 0.001
     kinematic_sigma0_m: 0.1

@@ -128,9 +128,8 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
   }
 
   // Non-maximum suppression: greedily the best goal farther than nms_radius
-  // from every chosen one among goals that stay on the road; when those run
-  // out, the best remaining ones regardless of distance (a sure boundary is
-  // never crossed just to make a mode look diverse).
+  // from every chosen one among goals that stay on the road (P >= 0.02); when
+  // those run out, the best remaining ones regardless of distance and road.
   const double r2 = std::pow(pedestrian ? 0.5 * o.nms_radius_m : o.nms_radius_m, 2);
   std::vector<int> chosen;
   std::vector<char> used(goals.size(), 0), suppressed(goals.size(), 0);

@@ -33,7 +33,7 @@ struct PredictorOptions {
   double heading_scale_rad = 0.3;    // Laplace scale of the lane/agent heading mismatch
   double driver_lateral_b_m = 0.3;   // Laplace scale of a driver's offset from the lane centre
   double kinematic_prior = 0.3;      // prior weight of a kinematic (map-free) goal
-  double road_weight = 1.0;          // weight of log P(path inside the road)
+  double road_weight = 0.25;         // weight of log P(path inside the road)
   double boundary_floor_b_m = 0.15;  // scale added to every boundary b (also when b = 0)
   double road_probability_floor = 1e-3;
 

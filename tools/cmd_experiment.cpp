@@ -158,7 +158,8 @@ nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
 }
 
 int RunUncertainty(int argc, char** argv) {
-  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene", "maps"}, {});
+  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene", "maps"},
+            {});
   if (args.Help()) {
     std::printf("%s", kHelp);
     return 0;
@@ -225,8 +226,8 @@ int RunUncertainty(int argc, char** argv) {
     for (int i = 0; i < n; ++i) {
       if (args.Has("maps")) {
         auto it = recorded.upper_bound(ticks[i]);
-        online_ok[i] = it != recorded.begin() && (--it)->second.valid &&
-                       ticks[i] - it->first <= 100'000'000;
+        online_ok[i] =
+            it != recorded.begin() && (--it)->second.valid && ticks[i] - it->first <= 100'000'000;
         if (online_ok[i]) online[i] = it->second.map;
       } else {
         online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
@@ -357,7 +358,8 @@ int RunUncertainty(int argc, char** argv) {
     j["rows"] = RowsJson(ego_rows);
     j["agents"] = RowsJson(agent_rows);
     for (int c = 0; c < kNumAgentClasses; ++c)
-      if (class_rows[c][0].count > 0) j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c]);
+      if (class_rows[c][0].count > 0)
+        j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c]);
     j["counts"] = {{"ticks", ticks_total},
                    {"online_maps", maps_made},
                    {"ticks_without_map", maps_missing},

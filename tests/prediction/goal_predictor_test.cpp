@@ -109,6 +109,7 @@ TEST(GoalPredictor, TJunctionGivesBothTurns) {
 // A wall across the road 15 m ahead of an agent doing 10 m/s.
 int ModesPastWall(double wall_b, bool use_uncertainty) {
   PredictorOptions o;
+  o.road_weight = 1.0;  // the road term at full weight, to see it act alone
   o.use_map_uncertainty = use_uncertainty;
   VectorMap map = MakeMap({Line(1, MapClass::kBoundary, {{15, -30}, {15, 30}}, wall_b, 0.05)});
   const MapContext ctx = MapContext::Build(map, o);
@@ -133,6 +134,7 @@ TEST(GoalPredictor, AblationIsTheSamePredictorWithZeroScales) {
   for (auto& e : zeroed.elements)
     for (auto& v : e.vertices) v.b_x = v.b_y = 0.0;
   PredictorOptions with, without;
+  with.road_weight = without.road_weight = 1.0;
   without.use_map_uncertainty = false;
   const auto track = StraightTrack(1, AgentClass::kVehicle, 0, -1.0, 0.1, 8);
   const AgentPrediction a =

@@ -29,6 +29,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/args.hpp"
 #include "common/camera_model.hpp"
 #include "common/config_reader.hpp"
@@ -286,9 +288,26 @@ struct ProcessReport {
   }
 };
 
+// The bridge's config for a run: configs/bridge.yaml with one change, it waits
+// (up to 10 s) until every camera topic has a reader before it publishes, so
+// the first images and tracks are not sent before discovery has matched the
+// mapper, the predictor and the recorder (a vehicle's sensor stand-in does not
+// wait: the shipped config says 0).
+std::string WriteBridgeConfig(const RunOptions& o) {
+  YAML::Node root = YAML::LoadFile(o.config_dir + "/bridge.yaml");
+  root["bridge"]["wait_for_subscribers_s"] = 10.0;
+  const std::string path = o.out + "/bridge.yaml";
+  std::ofstream out(path);
+  out << "# configs/bridge.yaml as mapunc run uses it (wait_for_subscribers_s: 10)\n"
+      << YAML::Dump(root) << "\n";
+  return path;
+}
+
 std::vector<std::string> ServiceArgs(const RunOptions& o, const std::string& svc) {
-  return {o.bin_dir + "/mapunc-" + svc, "--config", o.config_dir + "/" + svc + ".yaml",
-          "--domain-id", std::to_string(o.domain_id)};
+  const std::string config =
+      svc == "bridge" ? WriteBridgeConfig(o) : o.config_dir + "/" + svc + ".yaml";
+  return {o.bin_dir + "/mapunc-" + svc, "--config", config, "--domain-id",
+          std::to_string(o.domain_id)};
 }
 
 std::string Fmt(const char* f, double v) {

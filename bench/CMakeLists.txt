@@ -17,3 +17,9 @@ if(TARGET mapunc_synth)
   add_executable(bench_synth bench_synth.cpp)
   target_link_libraries(bench_synth PRIVATE mapunc_synth mapunc_common)
 endif()
+
+# Recorded drives: table load, 10 Hz resampling, GT map per tick, image reads (bench_drive --help).
+if(TARGET mapunc_bridge)
+  add_executable(bench_drive bench_drive.cpp)
+  target_link_libraries(bench_drive PRIVATE mapunc_bridge nlohmann_json::nlohmann_json)
+endif()

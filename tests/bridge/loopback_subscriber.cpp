@@ -18,6 +18,13 @@ using namespace mapunc;
 
 int main(int argc, char** argv) {
   const Args args(argc, argv, {"domain-id", "out", "idle-s", "max-s"}, {});
+  if (args.Help()) {
+    std::printf(
+        "usage: bridge_loopback_subscriber --domain-id N --out FILE [--idle-s S] [--max-s S]\n"
+        "Test helper: receives everything mapunc-bridge publishes, answers each tracks message on\n"
+        "mapunc/predictions, and writes what it got as JSON once nothing arrived for --idle-s.\n");
+    return 0;
+  }
   dds::DdsOptions o;
   o.domain_id = args.Int("domain-id", 20);
   const double idle_s = args.Double("idle-s", 3.0), max_s = args.Double("max-s", 120.0);

@@ -30,8 +30,14 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   const Eigen::Vector2d n(-v.tangent.y(), v.tangent.x());
 
   const bool seen = bev.observed.at<uint8_t>(r, c) != 0;
+  const Eigen::Matrix2d along = v.tangent * v.tangent.transpose();
+  const Eigen::Matrix2d across = n * n.transpose();
   if (!seen && v.extrapolated) {
-    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * Eigen::Matrix2d::Identity();
+    // Where an unseen line goes on (or ends) is unknown; that it runs on
+    // straight is the likelier part: the lateral share is a quarter.
+    const Eigen::Matrix2d shape =
+        element.closed ? Eigen::Matrix2d::Identity() : Eigen::Matrix2d(along + 0.0625 * across);
+    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * shape;
   } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
     const double snr = element.snr > 0 ? element.snr : o.snr_reference;
@@ -57,9 +63,13 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     const double b_al = (1.0 - v.t) * EndScale(element.start, o) + v.t * EndScale(element.end, o);
     cov += 2.0 * b_al * b_al * v.tangent * v.tangent.transpose();
   }
-  // 4. Missing evidence.
+  // 4. Missing evidence: along the line the full rate; across it a quarter
+  // (a line's heading is known better than where it ends).
   const double b_gap = (v.extrapolated ? 1.0 : 0.25) * o.gap_b_per_m * v.gap_m;
-  cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
+  if (element.closed)
+    cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
+  else
+    cov += 2.0 * b_gap * b_gap * (along + 0.0625 * across);
   return cov;
 }
 

@@ -20,7 +20,8 @@
 //     evidence, and by a quarter of that where it is interpolated between
 //     evidence on both sides (a smooth line deviates from its chord ~ L^2);
 //     an extrapolated vertex in ground no camera saw gets at least
-//     unobserved_b_m.
+//     unobserved_b_m. Both act along the line; across it a quarter of the
+//     scale (the heading of a line is known better than where it ends).
 //  kappa = calibration_factor is one global factor fitted on a different
 //  drive than the one scored (docs/mapper.md).
 #pragma once

@@ -64,7 +64,7 @@ TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   const double in_gap_full = MeanB(vf, 12.0, 18.0), in_gap_cut = MeanB(vc, 12.0, 18.0);
   ASSERT_GT(in_gap_full, 0);
   ASSERT_GT(in_gap_cut, 0);
-  EXPECT_GT(in_gap_cut, in_gap_full + 0.1);  // 10 m interpolated: ~0.3 m more (b_x + b_y)
+  EXPECT_GT(in_gap_cut, in_gap_full + 0.02);  // interpolated over 10 m: b grows (in quadrature)
   // Away from the gap the evidence is the same, and so is b (within 30 %).
   const double away_full = MeanB(vf, -20.0, -5.0), away_cut = MeanB(vc, -20.0, -5.0);
   EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);

@@ -97,21 +97,6 @@ std::vector<Vec2> Band(const Piece& pc, double o1, double o2) {
   return a;
 }
 
-/// Band between offsets restricted to reference arc length [s0, s1].
-std::vector<Vec2> BandRange(const Piece& pc, double o1, double o2, double s0, double s1) {
-  Piece sub;
-  const int n = static_cast<int>(pc.p.size()) - 1;
-  for (int i = 0; i <= n; ++i) {
-    const double s = pc.length * i / n;
-    if (s + 1e-9 >= s0 && s - 1e-9 <= s1) {
-      sub.p.push_back(pc.p[i]);
-      sub.h.push_back(pc.h[i]);
-    }
-  }
-  if (sub.p.size() < 2) return {};
-  return Band(sub, o1, o2);
-}
-
 template <typename T>
 std::vector<T> Reversed(std::vector<T> v) {
   std::reverse(v.begin(), v.end());
@@ -176,9 +161,6 @@ class Builder {
       if (s + 10.0 >= next_junction && last.kind != PieceKind::kJunction) {
         // Junction: a short straight approach, the box, and an exit straight.
         CrossSection arm = RandomSection(false);
-        const double arm_half = arm.median + std::max(arm.n_fwd, arm.n_bwd) * arm.lane_w +
-                                std::max(arm.shoulder_l, arm.shoulder_r);
-        (void)arm_half;
         const double wc = std::max(-arm.CurbRight(), arm.CurbLeft());
         const double lb = wc + kKerbWidth + kArmWalk;
         Piece box = MakeStraight(p, h, 2.0 * lb, PieceKind::kJunction);

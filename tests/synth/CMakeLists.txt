@@ -7,9 +7,8 @@ endif()
 find_program(MAPUNC_PYTHON3 python3)
 if(MAPUNC_PYTHON3 AND TARGET mapunc AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/tools/nuscenes_check.py)
   add_test(NAME synth_nuscenes_check
-           COMMAND ${CMAKE_COMMAND} -E env bash -c
-                   "rm -rf \"$0\" && \"$1\" synth --out \"$0\" --seed 4 --scenes 3 --duration-s 3 >/dev/null && \"$2\" \"$3\" \"$0\" v1.0-synth"
-                   ${CMAKE_CURRENT_BINARY_DIR}/nuscenes_check_drive $<TARGET_FILE:mapunc> ${MAPUNC_PYTHON3}
-                   ${PROJECT_SOURCE_DIR}/../shared/tools/nuscenes_check.py)
+           COMMAND bash -c
+                   "d=$(mktemp -d) && \"$0\" synth --out \"$d\" --seed 4 --scenes 3 --duration-s 3 >/dev/null && \"$1\" \"$2\" \"$d\" v1.0-synth; rc=$?; rm -rf \"$d\"; exit $rc"
+                   $<TARGET_FILE:mapunc> ${MAPUNC_PYTHON3} ${PROJECT_SOURCE_DIR}/../shared/tools/nuscenes_check.py)
   set_tests_properties(synth_nuscenes_check PROPERTIES TIMEOUT 600)
 endif()

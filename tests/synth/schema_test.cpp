@@ -88,8 +88,9 @@ TEST_F(SynthSchema, ChainsAreSymmetricAndIncreaseInTime) {
         ASSERT_TRUE(T(table).count(prev)) << table << " " << tok;
         EXPECT_EQ(T(table).at(prev).at("next"), tok);
       }
-      if (!next.empty() && std::string(table) != "sample_annotation")
+      if (!next.empty() && std::string(table) != "sample_annotation") {
         EXPECT_LT(r.at("timestamp").get<int64_t>(), T(table).at(next).at("timestamp").get<int64_t>());
+      }
       if (!next.empty() && std::string(table) == "sample_annotation") {
         const auto& s0 = T("sample").at(r.at("sample_token"));
         const auto& s1 = T("sample").at(T(table).at(next).at("sample_token"));
@@ -106,10 +107,14 @@ TEST_F(SynthSchema, ChainsAreSymmetricAndIncreaseInTime) {
     while (!cur.empty()) {
       const auto& s = T("sample").at(cur);
       EXPECT_EQ(s.at("scene_token"), tok);
-      if (n > 0) EXPECT_EQ(s.at("timestamp").get<int64_t>() - last_ts, 500000);
+      if (n > 0) {
+        EXPECT_EQ(s.at("timestamp").get<int64_t>() - last_ts, 500000);
+      }
       last_ts = s.at("timestamp");
       ++n;
-      if (s.at("next") == "") EXPECT_EQ(cur, sc.at("last_sample_token").get<std::string>());
+      if (s.at("next") == "") {
+        EXPECT_EQ(cur, sc.at("last_sample_token").get<std::string>());
+      }
       cur = s.at("next");
     }
     EXPECT_EQ(n, sc.at("nbr_samples").get<int>());
@@ -183,7 +188,9 @@ TEST_F(SynthSchema, ScenesNameTheirConditionAndTruthFilesCoverAnnotatedAgents) {
     }
     for (const auto& [itok, inst] : T("instance")) {
       const auto& first = T("sample_annotation").at(inst.at("first_annotation_token"));
-      if (T("sample").at(first.at("sample_token")).at("scene_token") == tok) EXPECT_TRUE(with_truth.count(itok));
+      if (T("sample").at(first.at("sample_token")).at("scene_token") == tok) {
+        EXPECT_TRUE(with_truth.count(itok));
+      }
     }
   }
   EXPECT_EQ(conds, (std::set<std::string>{"day", "night", "rain"}));

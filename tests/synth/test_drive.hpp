@@ -6,14 +6,18 @@
 #include <iterator>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "synth/drive_generator.hpp"
 
 namespace mapunc::synth::testing {
 
+/// A fresh directory of this process (tests of several builds may run at once).
 inline std::filesystem::path ScratchDir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("mapunc_synth_test_" + name);
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("mapunc_synth_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   return p;
 }

@@ -54,6 +54,10 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
   o.health_period_s = b.Double("health_period_s", 0.1, 60.0);
   o.dds = dds::ParseDdsOptions(root.Child("dds"));
   root.Finish();
+  if (o.map_source == MapSource::kGroundTruth && o.lockstep.topic == "mapunc/map")
+    throw b.Error("lockstep.topic",
+                  "mapunc/map cannot be the lockstep answer while the bridge publishes the "
+                  "ground-truth map there (map_source: ground_truth); use mapunc/predictions");
   return o;
 }
 

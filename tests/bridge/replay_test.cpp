@@ -189,6 +189,22 @@ TEST(BridgeOptions, UnknownAndMissingKeysStop) {
   }
 }
 
+TEST(BridgeOptions, GroundTruthMapCannotAnswerItsOwnLockstep) {
+  std::ifstream in(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  t.replace(t.find("map_source: none"), 16, "map_source: ground_truth");
+  t.replace(t.find("topic: mapunc/predictions"), 25, "topic: mapunc/map");
+  ConfigReader cfg = ConfigReader::FromString(t, "test.yaml");
+  try {
+    ParseBridgeOptions(cfg);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bridge.lockstep.topic"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ImageLoader, DetectsMissingTruncatedAndOversizedFiles) {
   const std::string dir = FreshDir("images");
   const std::string root = FreshDir("images-fixture");

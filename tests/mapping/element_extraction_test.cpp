@@ -132,6 +132,28 @@ TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
   EXPECT_NEAR(div->line.front().x(), -20.0, 0.3);
 }
 
+TEST(ElementExtraction, DividersAreCutWhereTheDashPatternRestarts) {
+  Patch p;
+  p.Line({-30, 3.5}, {30, 3.5}, 0.15, 220);  // solid centre line on the ego's left
+  for (double y : {-1.75, -5.25}) {
+    for (double x = -30; x < 0; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);  // piece A
+    for (double x = 5; x < 30; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);   // piece B at 5 m
+  }
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  int ending = 0, starting = 0, dividers = 0;
+  for (const auto& e : els) {
+    if (e.cls != MapClass::kDivider) continue;
+    ++dividers;
+    const double lo = std::min(e.line.front().x(), e.line.back().x());
+    const double hi = std::max(e.line.front().x(), e.line.back().x());
+    ending += std::abs(hi - 5.0) < 0.5;
+    starting += std::abs(lo - 5.0) < 0.5;
+  }
+  EXPECT_EQ(dividers, 6);  // three lines, each cut once
+  EXPECT_EQ(ending, 3);
+  EXPECT_EQ(starting, 3);
+}
+
 TEST(Resample, EvenlySpacedOrderedVertices) {
   const std::vector<Eigen::Vector2d> l = {{0, 0}, {10, 0}, {10, 9}};
   const auto v = ResampleEvenly(l, false, 20);

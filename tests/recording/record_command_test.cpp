@@ -42,6 +42,23 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   auto ego_writer = participant.CreateWriter<msg::EgoState>(kEgoStateTopic);
   ASSERT_TRUE(tracks_writer->WaitForMatch(1, std::chrono::seconds(30)));
   ASSERT_TRUE(ego_writer->WaitForMatch(1, std::chrono::seconds(30)));
+  // A writer can match a reader before that reader has matched the writer, and
+  // samples sent in between are dropped; so probes (stamp 1, not counted) go
+  // out until the recorder has stored one of each.
+  for (int tries = 0; tries < 300; ++tries) {
+    msg::TrackedObjects probe_tracks;
+    probe_tracks.header().stamp_ns(1);
+    msg::EgoState probe_ego;
+    probe_ego.header().stamp_ns(1);
+    ASSERT_TRUE(tracks_writer->Write(probe_tracks));
+    ASSERT_TRUE(ego_writer->Write(probe_ego));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      BagReader peek(bag_path);
+      if (peek.Count(kTracksTopic) > 0 && peek.Count(kEgoStateTopic) > 0) break;
+    } catch (const std::exception&) {
+    }
+  }
 
   std::vector<msg::TrackedObjects> sent_tracks;
   std::vector<msg::EgoState> sent_ego;
@@ -66,11 +83,16 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   // Reliable topics: wait (generously) until the recorder has stored them all.
+  int64_t probes = 0;
+  {
+    BagReader peek(bag_path);
+    probes = peek.Count("");
+  }
   for (int tries = 0; tries < 100; ++tries) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     try {
       BagReader peek(bag_path);
-      if (peek.Count("") >= 60) break;
+      if (peek.Count("") >= probes + 60) break;
     } catch (const std::exception&) {
     }
   }
@@ -80,11 +102,17 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   EXPECT_TRUE(status->Success()) << status->Describe();
 
   BagReader bag(bag_path);
-  EXPECT_EQ(bag.Count(kTracksTopic), 30);
-  EXPECT_EQ(bag.Count(kEgoStateTopic), 30);
+  // The real samples (after the probes) in one window of source stamps.
+  auto real = [](const BagMessage& m) { return m.source_stamp_ns >= 5'000'000'000LL; };
+  int64_t n_tracks = 0, n_ego = 0;
+  bag.ForEach(kTracksTopic, [&](const BagMessage& m) { n_tracks += real(m); });
+  bag.ForEach(kEgoStateTopic, [&](const BagMessage& m) { n_ego += real(m); });
+  EXPECT_EQ(n_tracks, 30);
+  EXPECT_EQ(n_ego, 30);
   size_t i = 0;
   int64_t previous_receive = 0;
   bag.ForEach(kTracksTopic, [&](const BagMessage& m) {
+    if (!real(m)) return;
     ASSERT_LT(i, sent_tracks.size());
     EXPECT_EQ(m.data, SerializeSample(sent_tracks[i])) << "tracks " << i;
     EXPECT_EQ(m.source_stamp_ns, sent_tracks[i].header().stamp_ns());
@@ -95,7 +123,9 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
     ++i;
   });
   EXPECT_EQ(i, sent_tracks.size());
-  const auto ego = ReadSamples<msg::EgoState>(bag, kEgoStateTopic);
+  std::vector<msg::EgoState> ego;
+  for (const auto& e : ReadSamples<msg::EgoState>(bag, kEgoStateTopic))
+    if (const_cast<msg::EgoState&>(e).header().stamp_ns() >= 5'000'000'000LL) ego.push_back(e);
   ASSERT_EQ(ego.size(), sent_ego.size());
   for (size_t k = 0; k < ego.size(); ++k) EXPECT_TRUE(ego[k] == sent_ego[k]) << "ego " << k;
   for (const char* suffix : {"", "-wal", "-shm", ".log"}) std::remove((bag_path + suffix).c_str());

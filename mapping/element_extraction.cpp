@@ -652,26 +652,47 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
         for (int j = std::max(0, k - h); j <= std::min(len - 1, k + h); ++j) s += raw[j], ++cnt;
         smooth[k] = s / cnt;
       }
+      // Cut at sharp turns: a kerb turns gently; the outline of a parked car,
+      // a pedestrian or an occluded patch turns sharply. The smooth pieces
+      // are joined again across such excursions below.
+      const int w = std::max(2, static_cast<int>(std::lround(0.9 / grid.cell_m)));
+      std::vector<int> breaks;
+      for (int k = w; k + w < len; ++k) {
+        const Eigen::Vector2d d0 = smooth[k] - smooth[k - w], d1 = smooth[k + w] - smooth[k];
+        if (d0.norm() < 1e-6 || d1.norm() < 1e-6) continue;
+        if (d0.normalized().dot(d1.normalized()) < std::cos(35.0 * kPi / 180.0)) breaks.push_back(k);
+      }
+      std::vector<std::pair<int, int>> parts;  // [k0, k1)
+      int k0 = 0;
+      for (size_t bi = 0; bi < breaks.size(); ++bi) {
+        const int k = breaks[bi];
+        if (k - w > k0) parts.push_back({k0, k - w});
+        k0 = k + w;
+      }
+      if (len > k0) parts.push_back({k0, len});
+      const int before = (run.front() - 1 + m) % m, after = (run.back() + 1) % m;
+      for (const auto& [p0, p1] : parts) {
+      if ((p1 - p0) * grid.cell_m < o.min_boundary_length_m) continue;
       RawElement e;
       e.cls = MapClass::kBoundary;
       double dev = 0;
-      for (int k = 0; k < len; ++k) dev += (raw[k] - smooth[k]).norm();
-      e.spread_m = dev / len;
+      for (int k = p0; k < p1; ++k) dev += (raw[k] - smooth[k]).norm();
+      e.spread_m = dev / (p1 - p0);
       const int step = std::max(1, h);
-      for (int k = 0; k < len; k += step) e.line.push_back(smooth[k]), e.gap_m.push_back(0.0);
-      if ((e.line.back() - smooth.back()).norm() > 1e-9)
-        e.line.push_back(smooth.back()), e.gap_m.push_back(0.0);
-      const int before = (run.front() - 1 + m) % m, after = (run.back() + 1) % m;
-      e.start = at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
-      e.end = at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
+      for (int k = p0; k < p1; k += step) e.line.push_back(smooth[k]), e.gap_m.push_back(0.0);
+      if ((e.line.back() - smooth[p1 - 1]).norm() > 1e-9)
+        e.line.push_back(smooth[p1 - 1]), e.gap_m.push_back(0.0);
+      e.start = p0 == 0 && at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
+      e.end = p1 == len && at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
       // Boundary contrast: the background step across the edge.
       e.contrast = threshold;
       // Kerbs run smooth and long; outlines of parked cars and shadows wiggle.
-      const double chord = (smooth.back() - smooth.front()).norm();
+      const double chord = (smooth[p1 - 1] - smooth[p0]).norm();
       const double arc = std::max(1e-6, PolylineLength(e.line, false));
       const double straight = std::min(1.0, chord / arc);
       e.quality = std::min(1.0, arc / 15.0) * straight * straight;
       out.push_back(std::move(e));
+      }
     }
   }
   return JoinCollinear(std::move(out), 15.0, 1.2);

@@ -141,7 +141,9 @@ void EnsureDrive(RunOptions& o) {
 
 RunOptions ParseOptions(const Args& args) {
   RunOptions o;
-  o.self = pipeline::ExecutableDir() + "/mapunc";
+  // Subcommands run this very executable (the same build even if the file is
+  // replaced while the run goes on).
+  o.self = "/proc/self/exe";
   o.drive = fs::absolute(args.Required("drive")).lexically_normal().string();
   o.version = args.Get("version");
   o.out = fs::absolute(args.Get("out", "runs/" + UtcStamp())).lexically_normal().string();

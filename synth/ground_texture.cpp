@@ -78,7 +78,7 @@ void GroundTexture::StrokeDashed(const std::vector<Vec2>& line, double width, do
 
 void GroundTexture::DrawWorld(const World& world, Rng& rng) {
   const cv::Size size = image_.size();
-  image_.setTo(Bgr(62, 112, 88));  // grass
+  image_.setTo(Bgr(66, 128, 98));  // grass: clearly brighter than asphalt (a visible road edge)
   for (const auto& w : world.walkways) FillPolygon(w, Bgr(168, 172, 175));
   for (const auto& k : world.kerbs) FillPolygon(k, Bgr(205, 207, 208));
   for (const auto& s : world.segments) FillPolygon(s.polygon, Bgr(70, 70, 72));

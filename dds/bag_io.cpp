@@ -63,9 +63,12 @@ std::unique_ptr<BagRecorder::Channel> MakeChannel(Participant& p, const std::str
 std::unique_ptr<BagRecorder::Channel> ChannelFor(Participant& p, const TopicInfo& info,
                                                  Inbox* inbox, size_t capacity) {
   const std::string& t = info.type_name;
-  if (t == "mapunc::msg::CameraImage") return MakeChannel<msg::CameraImage>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::CameraRig") return MakeChannel<msg::CameraRig>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::EgoState") return MakeChannel<msg::EgoState>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::CameraImage")
+    return MakeChannel<msg::CameraImage>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::CameraRig")
+    return MakeChannel<msg::CameraRig>(p, info.name, inbox, capacity);
+  if (t == "mapunc::msg::EgoState")
+    return MakeChannel<msg::EgoState>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::TrackedObjects")
     return MakeChannel<msg::TrackedObjects>(p, info.name, inbox, capacity);
   if (t == "mapunc::msg::ProbVectorMap")

@@ -175,8 +175,8 @@ struct RecordedTopicStats {
   uint64_t dropped_queue_full = 0;  // reader: overwritten before the recorder drained them
   uint64_t samples_lost = 0;        // reader: lost in transport (reliable topics: 0 expected)
   uint64_t deadline_misses = 0;
-  uint64_t matched = 0;             // writers matched now
-  int64_t first_receive_ns = 0;     // wall clock of the first and last stored sample
+  uint64_t matched = 0;          // writers matched now
+  int64_t first_receive_ns = 0;  // wall clock of the first and last stored sample
   int64_t last_receive_ns = 0;
   /// (n - 1) / (last - first), 0 with fewer than two samples.
   double RateHz() const {

@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <climits>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -34,7 +34,8 @@ ExitStatus FromWaitStatus(int ws) {
 std::string ExitStatus::Describe() const {
   if (exited) return "exit " + std::to_string(code);
   const char* n = ::strsignal(signal);
-  return std::string("killed by signal ") + std::to_string(signal) + (n ? std::string(" (") + n + ")" : "");
+  return std::string("killed by signal ") + std::to_string(signal) +
+         (n ? std::string(" (") + n + ")" : "");
 }
 
 ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv,
@@ -64,7 +65,8 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
   if (!log_path.empty()) {
     log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (log_fd < 0)
-      throw std::runtime_error(name_ + ": cannot open log " + log_path + ": " + std::strerror(errno));
+      throw std::runtime_error(name_ + ": cannot open log " + log_path + ": " +
+                               std::strerror(errno));
   }
   const pid_t parent = ::getpid();
   pid_ = ::fork();

@@ -118,8 +118,9 @@ cv::Mat MapPanel(const std::vector<MapElement>& elements, const std::string& tit
 }
 
 // Predicted modes against the true future over the online map.
-cv::Mat PredictionPanel(DriveTruth& truth, int scene, const VectorMap& map, const PredictionSet& set,
-                        const std::string& title, const std::vector<uint32_t>& only = {}) {
+cv::Mat PredictionPanel(DriveTruth& truth, int scene, const VectorMap& map,
+                        const PredictionSet& set, const std::string& title,
+                        const std::vector<uint32_t>& only = {}) {
   viz::BevCanvas c;
   viz::MapStyle style;
   style.draw_ellipses = false;
@@ -204,11 +205,11 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
       char shift[64];
       std::snprintf(shift, sizeof(shift), " (moved %.1f m)", best_shift);
       const std::string p = in.out_dir + "/uncertainty_effect.png";
-      cv::imwrite(p, viz::SideBySide({PredictionPanel(truth, s2, *used, *best_with,
-                                                      std::string("with map unc.") + shift,
-                                                      {best_agent}),
-                                      PredictionPanel(truth, s2, *used, *best_without,
-                                                      "without map unc.", {best_agent})}));
+      cv::imwrite(
+          p, viz::SideBySide({PredictionPanel(truth, s2, *used, *best_with,
+                                              std::string("with map unc.") + shift, {best_agent}),
+                              PredictionPanel(truth, s2, *used, *best_without, "without map unc.",
+                                              {best_agent})}));
       out["uncertainty_effect"] = p;
       out["uncertainty_effect_shift_m"] = best_shift;
     }
@@ -217,7 +218,8 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
   // The animation: online map with ellipses and the predictions, frame by frame.
   const std::string avi = in.out_dir + "/drive.avi";
   cv::VideoWriter video;
-  const size_t stride = std::max<size_t>(1, in.maps.size() / static_cast<size_t>(in.max_animation_frames));
+  const size_t stride =
+      std::max<size_t>(1, in.maps.size() / static_cast<size_t>(in.max_animation_frames));
   std::unordered_map<int64_t, const PredictionSet*> by_map;
   for (const auto& p : in.predictions)
     if (!by_map.count(p.map_stamp_ns)) by_map[p.map_stamp_ns] = &p;
@@ -233,7 +235,8 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     if (auto it = by_map.find(m.stamp_ns); it != by_map.end())
       for (const auto& a : it->second->agents) viz::DrawPrediction(c, a, m.ego_pose);
     char title[96];
-    std::snprintf(title, sizeof(title), "t = %.1f s", 1e-9 * (m.stamp_ns - in.maps.front().stamp_ns));
+    std::snprintf(title, sizeof(title), "t = %.1f s",
+                  1e-9 * (m.stamp_ns - in.maps.front().stamp_ns));
     c.Title(title);
     if (!video.isOpened()) {
       video.open(avi, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), in.animation_fps,

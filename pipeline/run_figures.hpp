@@ -16,8 +16,8 @@ namespace mapunc::pipeline {
 
 struct FigureInputs {
   std::string dataroot, version, out_dir;
-  std::vector<VectorMap> maps;                         // as recorded (ego frame)
-  std::vector<PredictionSet> predictions;              // live, with map uncertainty
+  std::vector<VectorMap> maps;                                 // as recorded (ego frame)
+  std::vector<PredictionSet> predictions;                      // live, with map uncertainty
   std::vector<PredictionSet> predictions_without_uncertainty;  // the ablation (may be empty)
   /// The ablation's "with" rerun: compared with the "without" one, so the two
   /// differ only in the switch. Empty: `predictions` is used.

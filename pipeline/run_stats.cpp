@@ -50,12 +50,13 @@ RateStats ComputeRate(std::vector<Arrival> arrivals, double nominal_hz) {
     std::sort(seqs.begin(), seqs.end());
     seqs.erase(std::unique(seqs.begin(), seqs.end()), seqs.end());
     if (!seqs.empty() && seqs.front() > 0)
-      r.lost += static_cast<int64_t>(seqs.back() - seqs.front() + 1) -
-                static_cast<int64_t>(seqs.size());
+      r.lost +=
+          static_cast<int64_t>(seqs.back() - seqs.front() + 1) - static_cast<int64_t>(seqs.size());
     if (nominal_hz > 0.0) {
       const double late_gap_ns = 1.5e9 / nominal_hz;
       for (size_t i = 1; i < list.size(); ++i)
-        if (static_cast<double>(list[i].receive_ns - list[i - 1].receive_ns) > late_gap_ns) ++r.late;
+        if (static_cast<double>(list[i].receive_ns - list[i - 1].receive_ns) > late_gap_ns)
+          ++r.late;
     }
     if (list.size() >= 2) {
       const double span_s = (list.back().receive_ns - list.front().receive_ns) / 1e9;

@@ -33,9 +33,9 @@ struct RateStats {
   double achieved_hz = 0.0;  // per producer, averaged: (n - 1) / (last - first)
   int64_t messages = 0;
   int64_t producers = 0;
-  int64_t lost = 0;          // sequence numbers never received (gaps), all producers
-  int64_t late = 0;          // arrivals more than 1.5 nominal periods after the previous one
-  double duration_s = 0.0;   // first to last arrival (longest producer)
+  int64_t lost = 0;         // sequence numbers never received (gaps), all producers
+  int64_t late = 0;         // arrivals more than 1.5 nominal periods after the previous one
+  double duration_s = 0.0;  // first to last arrival (longest producer)
 };
 
 /// Rates of one topic. Each producer is measured on its own (several services
@@ -65,8 +65,8 @@ struct LatencyResult {
   std::vector<double> camera_to_map_ms, map_to_prediction_ms;
   // Spread of the camera images one map used: newest - oldest publish time.
   std::vector<double> camera_spread_ms;
-  int64_t without_map = 0;            // predictions made without a map (kinematic fallback)
-  int64_t untraced = 0;               // map or camera publish time not found
+  int64_t without_map = 0;  // predictions made without a map (kinematic fallback)
+  int64_t untraced = 0;     // map or camera publish time not found
 };
 
 /// For each prediction: its receive time minus the publish time of the oldest

@@ -10,13 +10,13 @@
 #include "recording/bag.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace mapunc {
 namespace {
@@ -47,8 +47,8 @@ sqlite3_stmt* Prepare(sqlite3* db, const std::string& path, const char* sql) {
 
 bool HasTable(sqlite3* db, const char* name) {
   sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", -1,
-                         &stmt, nullptr) != SQLITE_OK)
+  if (sqlite3_prepare_v2(db, "SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", -1, &stmt,
+                         nullptr) != SQLITE_OK)
     return false;
   sqlite3_bind_text(stmt, 1, name, -1, SQLITE_TRANSIENT);
   const bool found = sqlite3_step(stmt) == SQLITE_ROW;
@@ -130,8 +130,8 @@ BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) 
     impl_->insert_topic = Prepare(impl_->db, path,
                                   "INSERT INTO topics(name, type, serialization_format, "
                                   "offered_qos_profiles) VALUES(?, ?, ?, ?)");
-    impl_->insert_message = Prepare(
-        impl_->db, path, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)");
+    impl_->insert_message =
+        Prepare(impl_->db, path, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)");
     impl_->insert_stamp = Prepare(
         impl_->db, path, "INSERT INTO message_stamps(message_id, source_stamp_ns) VALUES(?, ?)");
   } catch (...) {
@@ -155,7 +155,8 @@ void BagWriter::AddTopic(const std::string& name, const std::string& type,
   sqlite3_bind_text(s, 2, type.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 3, "cdr", -1, SQLITE_STATIC);
   sqlite3_bind_text(s, 4, offered_qos_profiles.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(s) != SQLITE_DONE) throw SqlError(impl_->db, impl_->path, "adding topic " + name);
+  if (sqlite3_step(s) != SQLITE_DONE)
+    throw SqlError(impl_->db, impl_->path, "adding topic " + name);
   impl_->topic_ids[name] = sqlite3_last_insert_rowid(impl_->db);
 }
 

@@ -18,7 +18,7 @@ namespace mapunc {
 struct BagTopic {
   int64_t id = 0;
   std::string name;
-  std::string type;                            // IDL scoped name, e.g. "mapunc::msg::ProbVectorMap"
+  std::string type;  // IDL scoped name, e.g. "mapunc::msg::ProbVectorMap"
   std::string serialization_format = "cdr";
 };
 

@@ -82,8 +82,8 @@ int RunRecord(int argc, char** argv) {
     total += recorder.Poll(std::chrono::milliseconds(50));
     if (MonoNowNs() >= next_report) {
       bag.Flush();  // a killed recorder keeps everything up to here
-      std::fprintf(stderr, "mapunc record: %.0f s, %llu messages\n",
-                   (MonoNowNs() - start) / 1e9, static_cast<unsigned long long>(total));
+      std::fprintf(stderr, "mapunc record: %.0f s, %llu messages\n", (MonoNowNs() - start) / 1e9,
+                   static_cast<unsigned long long>(total));
       next_report += 2'000'000'000LL;
     }
   }
@@ -94,8 +94,7 @@ int RunRecord(int argc, char** argv) {
   std::printf("%-32s %9s %8s %8s %8s\n", "topic", "messages", "rate_hz", "dropped", "lost");
   for (const auto& s : recorder.Stats())
     std::printf("%-32s %9llu %8.2f %8llu %8llu\n", s.topic.c_str(),
-                static_cast<unsigned long long>(s.written),
-                s.RateHz(),
+                static_cast<unsigned long long>(s.written), s.RateHz(),
                 static_cast<unsigned long long>(s.dropped_queue_full + s.write_failures),
                 static_cast<unsigned long long>(s.samples_lost));
   std::fprintf(stderr, "mapunc record: %llu messages in %.1f s written to %s\n",

@@ -12,6 +12,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,8 +29,6 @@
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "common/args.hpp"
 #include "common/camera_model.hpp"
@@ -127,7 +126,7 @@ void EnsureDrive(RunOptions& o) {
   }
   std::fprintf(stderr, "mapunc run: no drive in %s: generating the default one\n", o.drive.c_str());
   fs::create_directories(fs::path(o.drive).parent_path().empty() ? fs::path(".")
-                                                                  : fs::path(o.drive).parent_path());
+                                                                 : fs::path(o.drive).parent_path());
   ChildProcess synth("synth", {o.self, "synth", "--out", o.drive, "--preset", "default"}, "");
   const auto s = synth.WaitFor(std::chrono::hours(2));
   if (!s || !s->Success())
@@ -148,7 +147,8 @@ RunOptions ParseOptions(const Args& args) {
   o.version = args.Get("version");
   o.out = fs::absolute(args.Get("out", "runs/" + UtcStamp())).lexically_normal().string();
   o.bin_dir = args.Get("bin-dir", pipeline::ExecutableDir());
-  std::string repo = fs::weakly_canonical(fs::path(pipeline::ExecutableDir()) / ".." / "..").string();
+  std::string repo =
+      fs::weakly_canonical(fs::path(pipeline::ExecutableDir()) / ".." / "..").string();
   std::string config_default = repo + "/configs";
   if (!fs::exists(config_default + "/mapper.yaml") && fs::exists("configs/mapper.yaml"))
     config_default = fs::absolute("configs").string();
@@ -158,7 +158,8 @@ RunOptions ParseOptions(const Args& args) {
   if (o.lockstep && args.Has("rate")) throw ArgError("--rate and --lockstep exclude each other");
   o.rate = args.Double("rate", 1.0);
   if (!(o.rate >= 0.0)) throw ArgError("--rate must be >= 0");
-  o.domain_id = args.Has("domain-id") ? args.Int("domain-id", 0) : 150 + static_cast<int>(::getpid() % 80);
+  o.domain_id =
+      args.Has("domain-id") ? args.Int("domain-id", 0) : 150 + static_cast<int>(::getpid() % 80);
   if (o.domain_id < 0 || o.domain_id > dds::kMaxDomainId)
     throw ArgError("--domain-id must be in 0.." + std::to_string(dds::kMaxDomainId));
   o.startup_timeout_s = args.Double("startup-timeout-s", 60.0);
@@ -189,9 +190,12 @@ struct LiveHealth {
 
 const char* StateName(msg::HealthState s) {
   switch (s) {
-    case msg::HEALTH_OK: return "OK";
-    case msg::HEALTH_DEGRADED: return "DEGRADED";
-    case msg::HEALTH_ERROR: return "ERROR";
+    case msg::HEALTH_OK:
+      return "OK";
+    case msg::HEALTH_DEGRADED:
+      return "DEGRADED";
+    case msg::HEALTH_ERROR:
+      return "ERROR";
   }
   return "?";
 }
@@ -199,7 +203,8 @@ const char* StateName(msg::HealthState s) {
 class LiveRun {
  public:
   LiveRun(const RunOptions& o, const std::string& bag_path)
-      : bag_(bag_path), participant_(MakeDds(o), "mapunc_run"),
+      : bag_(bag_path),
+        participant_(MakeDds(o), "mapunc_run"),
         mono_to_wall_(WallNowNs() - MonoNowNs()) {
     recorder_ = std::make_unique<dds::BagRecorder>(
         participant_, bag_,
@@ -384,7 +389,8 @@ LiveOutcome RunLive(const RunOptions& o, const std::string& bag_path) {
     for (int i = 0; i < 10 && !dds::ShutdownRequested(); ++i)
       live.Poll(std::chrono::milliseconds(50));
 
-    std::vector<std::string> bridge_args = {"--dataroot", o.drive, "--version", o.version,
+    std::vector<std::string> bridge_args = {"--dataroot",     o.drive,
+                                            "--version",      o.version,
                                             "--summary-json", o.out + "/bridge_summary.json"};
     if (o.lockstep) {
       bridge_args.push_back("--lockstep");
@@ -478,15 +484,14 @@ void CollectArrivals(const BagReader& bag, const std::string& topic, Recorded* r
 Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraRecord>& cameras) {
   Recorded r;
   BagReader bag(bag_path);
-  CollectArrivals<msg::ProbVectorMap>(bag, dds::kMapTopic, &r,
-                                      [&](const msg::ProbVectorMap& m, const BagMessage&) {
-                                        r.latency.map_inputs[m.header().stamp_ns()] =
-                                            m.header().input_stamps_ns();
-                                        r.latency.map_publish_ns[m.header().stamp_ns()] =
-                                            m.header().publish_time_ns();
-                                      });
+  CollectArrivals<msg::ProbVectorMap>(
+      bag, dds::kMapTopic, &r, [&](const msg::ProbVectorMap& m, const BagMessage&) {
+        r.latency.map_inputs[m.header().stamp_ns()] = m.header().input_stamps_ns();
+        r.latency.map_publish_ns[m.header().stamp_ns()] = m.header().publish_time_ns();
+      });
   CollectArrivals<msg::PredictedTrajectories>(
-      bag, dds::kPredictionsTopic, &r, [&](const msg::PredictedTrajectories& p, const BagMessage& m) {
+      bag, dds::kPredictionsTopic, &r,
+      [&](const msg::PredictedTrajectories& p, const BagMessage& m) {
         const auto& in = p.header().input_stamps_ns();
         const int64_t map_stamp = p.map_used() && !in.empty() ? in[0] : 0;
         const int64_t tracks_stamp = in.size() >= 2 ? in[1] : p.header().stamp_ns();
@@ -516,7 +521,10 @@ Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraReco
 
 json DistributionJson(const pipeline::Distribution& d) {
   auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  return {{"p50", num(d.p50)}, {"p99", num(d.p99)}, {"mean", num(d.mean)}, {"max", num(d.max)},
+  return {{"p50", num(d.p50)},
+          {"p99", num(d.p99)},
+          {"mean", num(d.mean)},
+          {"max", num(d.max)},
           {"count", d.count}};
 }
 
@@ -534,7 +542,8 @@ std::map<std::string, double> RecordedCameraRates(const RunOptions& o) {
         const auto& idx = s.FramesOfCamera(c);
         if (idx.size() < 2) continue;
         frames += static_cast<double>(idx.size() - 1);
-        span_s += 1e-9 * (s.camera_frames[idx.back()].stamp_ns() - s.camera_frames[idx.front()].stamp_ns());
+        span_s += 1e-9 * (s.camera_frames[idx.back()].stamp_ns() -
+                          s.camera_frames[idx.front()].stamp_ns());
       }
       if (span_s > 0) rates[dds::CameraImageTopic(kCameraChannels[c])] = frames / span_s;
     }
@@ -603,7 +612,8 @@ json Ablation(const RunOptions& o, const std::string& bag_path, const Recorded& 
   BagReader bag(bag_path);
   std::unordered_map<int64_t, int64_t> live_map_of_tracks;
   for (const auto& q : rec.requests) live_map_of_tracks[q.tracks_stamp_ns] = q.map_stamp_ns;
-  const auto config = predictor_service::LoadPredictorServiceConfig(o.config_dir + "/predictor.yaml");
+  const auto config =
+      predictor_service::LoadPredictorServiceConfig(o.config_dir + "/predictor.yaml");
   std::map<std::string, std::unique_ptr<ToolRun>> evals;
   std::map<std::string, json> facts;
   for (bool use_unc : {false, true}) {
@@ -653,14 +663,14 @@ void PrintTable(const json& s) {
   std::printf("\n%-34s %9s %9s %8s %6s %6s %8s\n", "topic", "nominal", "achieved", "messages",
               "lost", "late", "dropped");
   for (const auto& [topic, r] : s["rates"].items())
-    std::printf("%-34s %9.2f %9.2f %8lld %6lld %6lld %8lld\n", topic.c_str(),
-                r.value("nominal_hz", 0.0), r.value("achieved_hz", 0.0),
-                static_cast<long long>(r.value("messages", 0)),
-                static_cast<long long>(r.value("lost", 0)),
-                static_cast<long long>(r.value("late", 0)),
-                static_cast<long long>(r.value("dropped", 0)));
+    std::printf(
+        "%-34s %9.2f %9.2f %8lld %6lld %6lld %8lld\n", topic.c_str(), r.value("nominal_hz", 0.0),
+        r.value("achieved_hz", 0.0), static_cast<long long>(r.value("messages", 0)),
+        static_cast<long long>(r.value("lost", 0)), static_cast<long long>(r.value("late", 0)),
+        static_cast<long long>(r.value("dropped", 0)));
   auto ms = [](const json& d, const char* k) {
-    return d.contains(k) && d[k].is_number() ? Fmt("%8.1f", d[k].get<double>()) : std::string("       -");
+    return d.contains(k) && d[k].is_number() ? Fmt("%8.1f", d[k].get<double>())
+                                             : std::string("       -");
   };
   std::printf("\n%-34s %8s %8s\n", "latency (ms)", "p50", "p99");
   for (const char* k : {"end_to_end", "mapper", "predictor"})
@@ -679,15 +689,16 @@ void PrintTable(const json& s) {
   }
   const json p = s.value("prediction", json::object());
   std::printf("\n%-34s %8s %8s %8s %7s\n", "prediction", "minADE", "minFDE", "MR", "count");
-  for (const char* k : {"with_map_uncertainty", "offline_with_map_uncertainty",
-                        "without_map_uncertainty"}) {
+  for (const char* k :
+       {"with_map_uncertainty", "offline_with_map_uncertainty", "without_map_uncertainty"}) {
     if (!p.contains(k) || !p[k].is_object() || !p[k].contains("minADE")) {
       std::printf("%-34s %8s\n", k, "-");
       continue;
     }
     const json& r = p[k];
-    std::printf("%-34s %8.3f %8.3f %8.3f %7lld\n", k, r.value("minADE", 0.0), r.value("minFDE", 0.0),
-                r.value("MR", 0.0), static_cast<long long>(r.value("count", 0)));
+    std::printf("%-34s %8.3f %8.3f %8.3f %7lld\n", k, r.value("minADE", 0.0),
+                r.value("minFDE", 0.0), r.value("MR", 0.0),
+                static_cast<long long>(r.value("count", 0)));
   }
   if (p.contains("change_pct"))
     std::printf("%-34s %7.1f%% %7.1f%% %7.1f%%\n", "with vs without (offline)",
@@ -726,8 +737,8 @@ int RunRun(int argc, char** argv) {
   if (live.failed) s["failure"] = live.failure;
   s["recording"] = bag_path;
   for (const auto& p : live.processes)
-    s["processes"][p.name] = {{"status", p.status.Describe()}, {"clean", p.Clean()},
-                              {"killed", p.killed}};
+    s["processes"][p.name] = {
+        {"status", p.status.Describe()}, {"clean", p.Clean()}, {"killed", p.killed}};
 
   // Rates: the services' topics at their registered rate (scaled by --rate),
   // cameras at the drive's recorded rate.
@@ -744,10 +755,14 @@ int RunRun(int argc, char** argv) {
     double nominal = dds::FindTopic(topic).nominal_rate_hz;
     if (auto it = camera_rates.find(topic); it != camera_rates.end()) nominal = it->second;
     const pipeline::RateStats r = pipeline::ComputeRate(arrivals, nominal * speed);
-    s["rates"][topic] = {{"nominal_hz", r.nominal_hz}, {"achieved_hz", r.achieved_hz},
-                         {"messages", r.messages},     {"producers", r.producers},
-                         {"lost", r.lost},             {"late", r.late},
-                         {"dropped", dropped[topic]},  {"duration_s", r.duration_s}};
+    s["rates"][topic] = {{"nominal_hz", r.nominal_hz},
+                         {"achieved_hz", r.achieved_hz},
+                         {"messages", r.messages},
+                         {"producers", r.producers},
+                         {"lost", r.lost},
+                         {"late", r.late},
+                         {"dropped", dropped[topic]},
+                         {"duration_s", r.duration_s}};
   }
 
   const pipeline::LatencyResult e2e = pipeline::EndToEndLatency(rec.latency);
@@ -787,8 +802,8 @@ int RunRun(int argc, char** argv) {
   // map.* and prediction.* appear only when they were scored (a failed
   // evaluation leaves map_error / prediction_error instead).
   // Nothing to score when the services never ran (a start-up failure).
-  const bool scorable = !live.interrupted && !(live.failed && rec.requests.empty() &&
-                                               rec.latency.map_inputs.empty());
+  const bool scorable =
+      !live.interrupted && !(live.failed && rec.requests.empty() && rec.latency.map_inputs.empty());
   if (scorable) {
     std::fprintf(stderr, "mapunc run: scoring the maps and predictions\n");
     const int64_t score_start = MonoNowNs();
@@ -809,8 +824,8 @@ int RunRun(int argc, char** argv) {
         p["without_map_uncertainty"] = a["without_map_uncertainty"];
         p["offline_with_map_uncertainty"] = a["offline_with_map_uncertainty"];
         for (const char* k : {"minADE", "minFDE", "MR"})
-          p["change_pct"][k] = PctChange(a["offline_with_map_uncertainty"],
-                                         a["without_map_uncertainty"], k);
+          p["change_pct"][k] =
+              PctChange(a["offline_with_map_uncertainty"], a["without_map_uncertainty"], k);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mapunc run: ablation failed: %s\n", e.what());
         p["ablation_error"] = e.what();
@@ -851,7 +866,8 @@ int RunRun(int argc, char** argv) {
         }
         const int64_t figures_start = MonoNowNs();
         s["figures"] = pipeline::DrawRunFigures(fi);
-        std::fprintf(stderr, "mapunc run: figures in %.1f s\n", (MonoNowNs() - figures_start) / 1e9);
+        std::fprintf(stderr, "mapunc run: figures in %.1f s\n",
+                     (MonoNowNs() - figures_start) / 1e9);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mapunc run: figures failed: %s\n", e.what());
         s["figures_error"] = e.what();

@@ -25,8 +25,8 @@ namespace mapunc::tools::run_ablation {
 struct ReplayResult {
   std::vector<PredictionSet> sets;  // one per live prediction whose tracks were recorded
   std::vector<bool> map_used;
-  int64_t maps_missing = 0;         // a named map that was not recorded
-  int64_t rejected = 0;             // recorded samples the adapters refused
+  int64_t maps_missing = 0;  // a named map that was not recorded
+  int64_t rejected = 0;      // recorded samples the adapters refused
 };
 
 /// `live_map_of_tracks`: tracks stamp -> map stamp the live predictor used (0: none).

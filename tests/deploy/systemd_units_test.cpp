@@ -74,7 +74,8 @@ class SystemdUnitsTest : public ::testing::Test {
     }
     for (const std::string name : {"mapunc-bridge.service", "mapunc-mapper.service",
                                    "mapunc-predictor.service", "mapunc.target"}) {
-      std::string text = ReadFile(std::string(MAPUNC_SOURCE_DIR) + "/deploy/systemd/" + name + ".in");
+      std::string text =
+          ReadFile(std::string(MAPUNC_SOURCE_DIR) + "/deploy/systemd/" + name + ".in");
       ASSERT_FALSE(text.empty()) << name;
       text = ReplaceAll(text, "@MAPUNC_BIN_DIR@", dir_ + "/bin");
       text = ReplaceAll(text, "@MAPUNC_CONF_DIR@", dir_ + "/etc");
@@ -114,7 +115,8 @@ TEST_F(SystemdUnitsTest, VerifyCatchesABrokenUnit) {
   text = ReplaceAll(text, dir_ + "/bin/mapunc-bridge", dir_ + "/bin/absent");
   WriteFile(units_[0], text);
   int status = 0;
-  const std::string out = RunCommand("systemd-analyze verify --man=no '" + units_[0] + "'", &status);
+  const std::string out =
+      RunCommand("systemd-analyze verify --man=no '" + units_[0] + "'", &status);
   EXPECT_NE(status, 0) << out;
 }
 

@@ -5,9 +5,8 @@
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <unistd.h>
-
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cstdlib>
@@ -68,8 +67,8 @@ class MapuncRunTest : public ::testing::Test {
     drive_ = root_ + "/drive";
     std::string missing;
     if (!ServicesBuilt(&missing)) return;
-    drive_ok_ = Shell(kMapunc + " synth --out " + drive_ + " --seed 7 --scenes 1 --duration-s 6 > " +
-                      root_ + "/synth.log 2>&1") == 0;
+    drive_ok_ = Shell(kMapunc + " synth --out " + drive_ +
+                      " --seed 7 --scenes 1 --duration-s 6 > " + root_ + "/synth.log 2>&1") == 0;
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   void SetUp() override {
@@ -119,7 +118,8 @@ TEST_F(MapuncRunTest, WholePipelineRunsRecordsScoresAndStopsCleanly) {
   EXPECT_TRUE(s["map"]["calibration"]["coverage_90"].is_number()) << s["map"];
   for (const char* row : {"with_map_uncertainty", "without_map_uncertainty"})
     for (const char* k : {"minADE", "minFDE", "MR"})
-      EXPECT_TRUE(s["prediction"][row][k].is_number()) << row << "." << k << ": " << s["prediction"];
+      EXPECT_TRUE(s["prediction"][row][k].is_number())
+          << row << "." << k << ": " << s["prediction"];
 
   // The recording holds what went through: every tracks message the bridge
   // sent, maps and predictions without sequence gaps (reliable topics).

@@ -52,11 +52,11 @@ TEST(RunStatsTest, EndToEndUsesTheOldestCameraImageOfTheMap) {
   LatencyInputs in;
   in.camera_publish_ns = {{1000, 5'000'000'000}, {1010, 5'010'000'000}, {2000, 6'000'000'000}};
   in.map_inputs = {{1100, {1000, 1010}}, {2100, {2000, 9999}}, {3100, {7777}}};
-  in.predictions = {{5'080'000'000, 1100},  // 80 ms after camera 1000
-                    {6'050'000'000, 2100},  // 50 ms (unknown camera 9999 ignored)
-                    {7'000'000'000, 0},     // no map
-                    {7'000'000'000, 3100},  // camera publish time unknown
-                    {7'000'000'000, 4100}}; // map not recorded
+  in.predictions = {{5'080'000'000, 1100},   // 80 ms after camera 1000
+                    {6'050'000'000, 2100},   // 50 ms (unknown camera 9999 ignored)
+                    {7'000'000'000, 0},      // no map
+                    {7'000'000'000, 3100},   // camera publish time unknown
+                    {7'000'000'000, 4100}};  // map not recorded
   const LatencyResult r = EndToEndLatency(in);
   ASSERT_EQ(r.end_to_end_ms.size(), 2u);
   EXPECT_DOUBLE_EQ(r.end_to_end_ms[0], 80.0);

@@ -15,7 +15,8 @@ msg::ProbVectorMap MakeMap(int i) {
   msg::ProbVectorMap m;
   m.header().stamp_ns(1'700'000'000'000'000'000LL + i * 100'000'000LL);
   m.header().frame_id("ego");
-  m.header().input_stamps_ns({m.header().stamp_ns() - 30'000'000, m.header().stamp_ns() - 20'000'000});
+  m.header().input_stamps_ns(
+      {m.header().stamp_ns() - 30'000'000, m.header().stamp_ns() - 20'000'000});
   m.range_x_m(60.f);
   m.range_y_m(30.f);
   m.class_names({"divider", "ped_crossing", "boundary", "centerline"});
@@ -68,7 +69,8 @@ TEST(BagIoTest, SamplesRoundTripThroughABag) {
 }
 
 TEST(BagIoTest, UnregisteredTopicIsRefused) {
-  const std::string path = ::testing::TempDir() + "/bag_io_u_" + std::to_string(::getpid()) + ".db3";
+  const std::string path =
+      ::testing::TempDir() + "/bag_io_u_" + std::to_string(::getpid()) + ".db3";
   BagWriter bag(path);
   EXPECT_THROW(AddRegisteredTopic(bag, "mapunc/not_a_topic"), std::out_of_range);
   std::remove(path.c_str());

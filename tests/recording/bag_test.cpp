@@ -91,7 +91,8 @@ TEST(BagTest, ReadsInReceiveTimeOrderWhateverTheWriteOrder) {
   reader.ForEach("a", [&](const BagMessage& m) { times.push_back(m.receive_time_ns); });
   EXPECT_EQ(times, (std::vector<int64_t>{10, 20, 30}));
   std::vector<int64_t> window;
-  reader.ForEachInRange("", 15, 30, [&](const BagMessage& m) { window.push_back(m.source_stamp_ns); });
+  reader.ForEachInRange("", 15, 30,
+                        [&](const BagMessage& m) { window.push_back(m.source_stamp_ns); });
   EXPECT_EQ(window, (std::vector<int64_t>{40}));
   std::remove(path.c_str());
 }

@@ -32,9 +32,9 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   const std::string log = bag_path + ".log";
   pipeline::ChildProcess recorder(
       "record",
-      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/tracks,mapunc/ego_state",
-       "--out", bag_path, "--domain-id", std::to_string(kDomain), "--dds-profiles",
-       TestDds().profiles_file},
+      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics",
+       "mapunc/tracks,mapunc/ego_state", "--out", bag_path, "--domain-id", std::to_string(kDomain),
+       "--dds-profiles", TestDds().profiles_file},
       log);
 
   Participant participant(TestDds(), "record_test");
@@ -132,7 +132,8 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
 }
 
 TEST(RecordCommandTest, UnknownTopicStopsWithItsName) {
-  const std::string log = ::testing::TempDir() + "/record_bad_" + std::to_string(::getpid()) + ".log";
+  const std::string log =
+      ::testing::TempDir() + "/record_bad_" + std::to_string(::getpid()) + ".log";
   pipeline::ChildProcess recorder(
       "record",
       {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/nope", "--out",

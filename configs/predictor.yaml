@@ -5,9 +5,7 @@ dds:
   profiles_file: configs/dds/localhost.xml
   participant_profile: mapunc_localhost
 
-service:
-  rate_hz: 10.0              # informative: one output per tracks message
-  max_tracks_age_s: 0.5      # tracks older than this are not predicted
+service:                     # one output per tracks message (10 Hz with the bridge)
   ego_track_id: 4294967295   # reserved track id of the ego vehicle (0xFFFFFFFF)
   predict_ego: true
   health_period_s: 1.0

@@ -8,8 +8,6 @@ PredictorServiceConfig LoadPredictorServiceConfig(const std::string& path) {
   ConfigReader root = ConfigReader::FromFile(path);
   PredictorServiceConfig c;
   ConfigReader s = root.Child("service");
-  c.service.rate_hz = s.Double("rate_hz", 0.1, 100.0);
-  c.service.max_tracks_age_s = s.Double("max_tracks_age_s", 0.01, 60.0);
   const double ego_id = s.Double("ego_track_id", 0.0, 4294967295.0);
   if (ego_id != static_cast<double>(prediction::kEgoTrackId))
     throw s.Error("ego_track_id", "must be 4294967295 (0xFFFFFFFF), the id the contract reserves");

@@ -205,7 +205,6 @@ int RunUncertainty(int argc, char** argv) {
   const auto t_all = std::chrono::steady_clock::now();
   double map_s = 0.0, predict_s = 0.0;
   const int H = with.history_steps, F = with.future_steps;
-  const int64_t step_ns = static_cast<int64_t>(std::llround(with.step_s * 1e9));
 
   for (const drive::SceneInfo& scene : drv.scenes()) {
     if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
@@ -312,7 +311,6 @@ int RunUncertainty(int argc, char** argv) {
     std::printf("scene %s (%s): %d ticks mapped\n", scene.name.c_str(), scene.condition.c_str(), n);
     std::fflush(stdout);
   }
-  (void)step_ns;
 
   metrics::DisplacementSummary ego_rows[kNumRows], agent_rows[kNumRows];
   metrics::DisplacementSummary class_rows[kNumAgentClasses][kNumRows];

@@ -362,7 +362,10 @@ LiveOutcome RunLive(const RunOptions& o, const std::string& bag_path) {
     }
     children.clear();
   };
+  // A service that ended by itself (not because Ctrl-C reached the whole
+  // process group, which stops the services too).
   auto failed_child = [&]() -> ChildProcess* {
+    if (dds::ShutdownRequested()) return nullptr;
     for (auto& c : children)
       if (c->name() != "bridge" && !c->Running()) return c.get();
     return nullptr;

@@ -2,14 +2,13 @@
 // stage (world + traffic, ground texture, one camera image by condition, JPEG
 // encoding), on this machine. Prints figures; asserts nothing.
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
-#include <string>
-#include <vector>
-
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "common/args.hpp"
 #include "synth/camera_rig.hpp"
@@ -38,8 +37,10 @@ int main(int argc, char** argv) {
   mapunc::Args args(argc, argv, {"scenes", "duration-s", "threads", "out"}, {"stages-only"});
   if (args.Help()) {
     std::puts(
-        "usage: bench_synth [--scenes K] [--duration-s T] [--threads N] [--out DIR] [--stages-only]\n"
-        "Times the stages of one scene per condition, then a whole drive (default 3 scenes x 6 s),\n"
+        "usage: bench_synth [--scenes K] [--duration-s T] [--threads N] [--out DIR] "
+        "[--stages-only]\n"
+        "Times the stages of one scene per condition, then a whole drive (default 3 scenes x 6 "
+        "s),\n"
         "and prints the generation time per keyframe.");
     return 0;
   }
@@ -89,8 +90,10 @@ int main(int argc, char** argv) {
         cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 85});
         jpeg_ms += Ms(t);
       }
-    std::printf("  %-5s world+traffic(10 s)=%.0f ms  texture=%.0f ms  render=%.2f ms/image  jpeg=%.2f ms/image\n",
-                ConditionName(cond), world_ms, tex_ms, render_ms / (6 * reps), jpeg_ms / (6 * reps));
+    std::printf(
+        "  %-5s world+traffic(10 s)=%.0f ms  texture=%.0f ms  render=%.2f ms/image  jpeg=%.2f "
+        "ms/image\n",
+        ConditionName(cond), world_ms, tex_ms, render_ms / (6 * reps), jpeg_ms / (6 * reps));
   }
   if (args.Has("stages-only")) return 0;
   SynthOptions opt;
@@ -100,12 +103,12 @@ int main(int argc, char** argv) {
   opt.out_dir = args.Get("out", "/tmp/bench_synth_drive");
   std::filesystem::remove_all(opt.out_dir);
   const auto s = GenerateDrive(opt);
-  std::printf("drive: %d scenes x %.0f s, %d keyframes, %d images, %d threads\n", s.scenes, opt.duration_s,
-              s.keyframes, s.images, opt.threads);
-  std::printf("  world+traffic=%.2f s tables+map=%.2f s render+encode=%.2f s total=%.2f s\n", s.world_s,
-              s.tables_s, s.render_s, s.total_s);
-  std::printf("generation time per keyframe: %.1f ms (%.2f ms per image)\n", 1000.0 * s.total_s / s.keyframes,
-              1000.0 * s.total_s / s.images);
+  std::printf("drive: %d scenes x %.0f s, %d keyframes, %d images, %d threads\n", s.scenes,
+              opt.duration_s, s.keyframes, s.images, opt.threads);
+  std::printf("  world+traffic=%.2f s tables+map=%.2f s render+encode=%.2f s total=%.2f s\n",
+              s.world_s, s.tables_s, s.render_s, s.total_s);
+  std::printf("generation time per keyframe: %.1f ms (%.2f ms per image)\n",
+              1000.0 * s.total_s / s.keyframes, 1000.0 * s.total_s / s.images);
   std::filesystem::remove_all(opt.out_dir);
   return 0;
 }

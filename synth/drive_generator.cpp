@@ -9,15 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
-#include <sstream>
-#include <stdexcept>
-#include <thread>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include "synth/camera_rig.hpp"
 #include "synth/map_expansion_writer.hpp"
@@ -42,7 +41,9 @@ double Seconds(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
 }
 
-Json Quat(const Eigen::Quaterniond& q) { return Json::array({R6(q.w()), R6(q.x()), R6(q.y()), R6(q.z())}); }
+Json Quat(const Eigen::Quaterniond& q) {
+  return Json::array({R6(q.w()), R6(q.x()), R6(q.y()), R6(q.z())});
+}
 Json YawQuat(double yaw) { return Quat(QuatFromYaw(yaw)); }
 
 /// Days since 1970-01-01 -> civil date (proleptic Gregorian).
@@ -114,8 +115,10 @@ const std::vector<std::pair<const char*, const char*>>& Categories() {
 const std::vector<std::pair<const char*, const char*>>& Attributes() {
   static const std::vector<std::pair<const char*, const char*>> k = {
       {"vehicle.moving", "Vehicle is moving."},
-      {"vehicle.stopped", "Vehicle, with a driver/rider in/on it, is currently stationary but has an intent to move."},
-      {"vehicle.parked", "Vehicle is stationary (usually for longer duration) with no immediate intent to move."},
+      {"vehicle.stopped",
+       "Vehicle, with a driver/rider in/on it, is currently stationary but has an intent to move."},
+      {"vehicle.parked",
+       "Vehicle is stationary (usually for longer duration) with no immediate intent to move."},
       {"cycle.with_rider", "There is a rider on the bicycle or motorcycle."},
       {"cycle.without_rider", "There is NO rider on the bicycle or motorcycle."},
       {"pedestrian.sitting_lying_down", "The human is sitting or lying down."},
@@ -196,7 +199,8 @@ class Generator {
     int y, mo, d;
     CivilFromDays(day, y, mo, d);
     char buf[64];
-    std::snprintf(buf, sizeof(buf), "n015-%04d-%02d-%02d-%02d-%02d-%02d+0800", y, mo, d, local_h, minute, second);
+    std::snprintf(buf, sizeof(buf), "n015-%04d-%02d-%02d-%02d-%02d-%02d+0800", y, mo, d, local_h,
+                  minute, second);
     s.logfile = buf;
     std::snprintf(buf, sizeof(buf), "%04d-%02d-%02d", y, mo, d);
     s.date = buf;
@@ -204,11 +208,18 @@ class Generator {
     s.name = buf;
     s.token = Tok("scene/" + std::to_string(k));
     s.log_token = Tok("log/" + std::to_string(k));
-    for (int i = 0; i < s.n_samples; ++i) s.sample_tokens.push_back(Tok("sample/" + std::to_string(k) + "/" + std::to_string(i)));
+    for (int i = 0; i < s.n_samples; ++i)
+      s.sample_tokens.push_back(Tok("sample/" + std::to_string(k) + "/" + std::to_string(i)));
     switch (s.cond) {
-      case Condition::kDay: ++summary_.day; break;
-      case Condition::kNight: ++summary_.night; break;
-      case Condition::kRain: ++summary_.rain; break;
+      case Condition::kDay:
+        ++summary_.day;
+        break;
+      case Condition::kNight:
+        ++summary_.night;
+        break;
+      case Condition::kRain:
+        ++summary_.rain;
+        break;
     }
     summary_.agents += static_cast<int>(s.traffic.agents.size());
     return s;
@@ -249,14 +260,14 @@ class Generator {
       const std::string t = Tok("calibrated_sensor/" + ks + "/" + std::to_string(c));
       cs_tokens.push_back(t);
       const auto& tr = cam.sensor_to_ego.translation;
-      calibrated_.push_back(Json{{"token", t},
-                                 {"sensor_token", Tok(std::string("sensor/") + kCameraChannels[c])},
-                                 {"translation", {R6(tr.x()), R6(tr.y()), R6(tr.z())}},
-                                 {"rotation", Quat(cam.sensor_to_ego.rotation)},
-                                 {"camera_intrinsic",
-                                  Json::array({Json::array({R6(cam.fx), 0.0, R6(cam.cx)}),
-                                               Json::array({0.0, R6(cam.fy), R6(cam.cy)}),
-                                               Json::array({0.0, 0.0, 1.0})})}});
+      calibrated_.push_back(
+          Json{{"token", t},
+               {"sensor_token", Tok(std::string("sensor/") + kCameraChannels[c])},
+               {"translation", {R6(tr.x()), R6(tr.y()), R6(tr.z())}},
+               {"rotation", Quat(cam.sensor_to_ego.rotation)},
+               {"camera_intrinsic", Json::array({Json::array({R6(cam.fx), 0.0, R6(cam.cx)}),
+                                                 Json::array({0.0, R6(cam.fy), R6(cam.cy)}),
+                                                 Json::array({0.0, 0.0, 1.0})})}});
     }
     // Camera frames: 12 Hz per camera, every 6th a keyframe.
     const int n_frames = (s.n_samples - 1) * kSweepsPerKeyframe + 1;
@@ -268,15 +279,17 @@ class Generator {
         f.cam = c;
         f.j = j;
         f.key = j % kSweepsPerKeyframe == 0;
-        f.ts = s.t0_us + (static_cast<int64_t>(j) * kKeyframeUs) / kSweepsPerKeyframe + CameraExposureOffsetUs(c);
+        f.ts = s.t0_us + (static_cast<int64_t>(j) * kKeyframeUs) / kSweepsPerKeyframe +
+               CameraExposureOffsetUs(c);
         f.token = Tok("sample_data/" + ks + "/" + std::to_string(c) + "/" + std::to_string(j));
-        f.filename = std::string(f.key ? "samples/" : "sweeps/") + kCameraChannels[c] + "/" + s.logfile + "__" +
-                     kCameraChannels[c] + "__" + std::to_string(f.ts) + ".jpg";
+        f.filename = std::string(f.key ? "samples/" : "sweeps/") + kCameraChannels[c] + "/" +
+                     s.logfile + "__" + kCameraChannels[c] + "__" + std::to_string(f.ts) + ".jpg";
         fr.push_back(f);
       }
       for (int j = 0; j < n_frames; ++j) {
         const Frame& f = fr[j];
-        const int sample = (j + kSweepsPerKeyframe - 1) / kSweepsPerKeyframe;  // this or the next keyframe
+        const int sample =
+            (j + kSweepsPerKeyframe - 1) / kSweepsPerKeyframe;  // this or the next keyframe
         const Pose2 ego = s.traffic.ego.PoseAt(SceneTime(s, f.ts), s.traffic.dt_s);
         ego_poses_.push_back(Json{{"token", f.token},
                                   {"timestamp", f.ts},
@@ -321,7 +334,8 @@ class Generator {
       }
       for (const auto& b : s.world.buildings)
         if (std::hypot(b.pose.x - ego.x, b.pose.y - ego.y) < kRenderRange)
-          boxes.push_back({b.pose, b.length_m / 2, b.width_m / 2, b.height_m}), agent_of_box.push_back(-1);
+          boxes.push_back({b.pose, b.length_m / 2, b.width_m / 2, b.height_m}),
+              agent_of_box.push_back(-1);
       for (size_t bi = 0; bi < boxes.size(); ++bi) {
         const int a = agent_of_box[bi];
         if (a < 0) continue;
@@ -332,12 +346,16 @@ class Generator {
         const double vis = VisibleFraction(static_cast<int>(bi), boxes, ego, rig_);
         const double speed = tr.SpeedAt(t, dt);
         std::string attr;
-        if (tr.kind == AgentKind::kPedestrian) attr = speed > 0.2 ? "pedestrian.moving" : "pedestrian.standing";
-        else attr = tr.parked ? "vehicle.parked" : (speed > 0.3 ? "vehicle.moving" : "vehicle.stopped");
+        if (tr.kind == AgentKind::kPedestrian)
+          attr = speed > 0.2 ? "pedestrian.moving" : "pedestrian.standing";
+        else
+          attr =
+              tr.parked ? "vehicle.parked" : (speed > 0.3 ? "vehicle.moving" : "vehicle.stopped");
         // No lidar is simulated: an estimate from size, distance and visibility.
         const double area = 0.5 * (tr.length_m + tr.width_m) * tr.height_m;
         const int lidar = static_cast<int>(std::lround(vis * 6000.0 * area / std::max(4.0, d * d)));
-        Json row{{"token", Tok("sample_annotation/" + ks + "/" + std::to_string(a) + "/" + std::to_string(i))},
+        Json row{{"token", Tok("sample_annotation/" + ks + "/" + std::to_string(a) + "/" +
+                               std::to_string(i))},
                  {"sample_token", s.sample_tokens[i]},
                  {"instance_token", Tok("instance/" + ks + "/" + std::to_string(a))},
                  {"visibility_token", VisibilityToken(vis)},
@@ -360,11 +378,12 @@ class Generator {
         if (i + 1 < rows.size()) rows[i]["next"] = rows[i + 1]["token"];
       }
       const std::string inst = Tok("instance/" + ks + "/" + std::to_string(a));
-      instances_.push_back(Json{{"token", inst},
-                                {"category_token", Tok(std::string("category/") + agents[a].category)},
-                                {"nbr_annotations", static_cast<int>(rows.size())},
-                                {"first_annotation_token", rows.front()["token"]},
-                                {"last_annotation_token", rows.back()["token"]}});
+      instances_.push_back(
+          Json{{"token", inst},
+               {"category_token", Tok(std::string("category/") + agents[a].category)},
+               {"nbr_annotations", static_cast<int>(rows.size())},
+               {"first_annotation_token", rows.front()["token"]},
+               {"last_annotation_token", rows.back()["token"]}});
       for (auto& r : rows) annotations_.push_back(std::move(r));
       annotated_.insert({s.index, static_cast<int>(a)});
       summary_.annotations += static_cast<int>(rows.size());
@@ -374,15 +393,27 @@ class Generator {
 
   void WriteStaticTables() {
     for (const auto& [name, desc] : Categories())
-      categories_.push_back(Json{{"token", Tok(std::string("category/") + name)}, {"name", name}, {"description", desc}});
+      categories_.push_back(Json{
+          {"token", Tok(std::string("category/") + name)}, {"name", name}, {"description", desc}});
     for (const auto& [name, desc] : Attributes())
-      attributes_.push_back(Json{{"token", Tok(std::string("attribute/") + name)}, {"name", name}, {"description", desc}});
-    visibility_ = Json::array({Json{{"description", "visibility of whole object is between 0 and 40%"}, {"token", "1"}, {"level", "v0-40"}},
-                               Json{{"description", "visibility of whole object is between 40 and 60%"}, {"token", "2"}, {"level", "v40-60"}},
-                               Json{{"description", "visibility of whole object is between 60 and 80%"}, {"token", "3"}, {"level", "v60-80"}},
-                               Json{{"description", "visibility of whole object is between 80 and 100%"}, {"token", "4"}, {"level", "v80-100"}}});
+      attributes_.push_back(Json{
+          {"token", Tok(std::string("attribute/") + name)}, {"name", name}, {"description", desc}});
+    visibility_ =
+        Json::array({Json{{"description", "visibility of whole object is between 0 and 40%"},
+                          {"token", "1"},
+                          {"level", "v0-40"}},
+                     Json{{"description", "visibility of whole object is between 40 and 60%"},
+                          {"token", "2"},
+                          {"level", "v40-60"}},
+                     Json{{"description", "visibility of whole object is between 60 and 80%"},
+                          {"token", "3"},
+                          {"level", "v60-80"}},
+                     Json{{"description", "visibility of whole object is between 80 and 100%"},
+                          {"token", "4"},
+                          {"level", "v80-100"}}});
     for (const char* ch : kCameraChannels)
-      sensors_.push_back(Json{{"token", Tok(std::string("sensor/") + ch)}, {"channel", ch}, {"modality", "camera"}});
+      sensors_.push_back(Json{
+          {"token", Tok(std::string("sensor/") + ch)}, {"channel", ch}, {"modality", "camera"}});
   }
 
   void WriteMaps() {
@@ -393,13 +424,17 @@ class Generator {
       hi = hi.cwiseMax(s.world.max_xy);
     }
     const Vec2 canvas = (hi + Vec2(200, 200)).array().ceil();
-    WriteMapExpansion(worlds, opt_.seed, canvas, (root_ / "maps" / "expansion" / (opt_.location + ".json")).string());
+    WriteMapExpansion(worlds, opt_.seed, canvas,
+                      (root_ / "maps" / "expansion" / (opt_.location + ".json")).string());
     const std::string map_token = Tok("map/" + opt_.location);
     const std::string png = "maps/" + map_token + ".png";
     WriteBasemapPng(worlds, canvas, 0.5, (root_ / png).string());
     Json logs = Json::array();
     for (const auto& s : scenes_) logs.push_back(s.log_token);
-    maps_.push_back(Json{{"category", "semantic_prior"}, {"token", map_token}, {"filename", png}, {"log_tokens", logs}});
+    maps_.push_back(Json{{"category", "semantic_prior"},
+                         {"token", map_token},
+                         {"filename", png},
+                         {"log_tokens", logs}});
   }
 
   void WriteTables() {
@@ -463,7 +498,8 @@ class Generator {
       const AgentTrack& tr = s.traffic.agents[a];
       Json j;
       const bool annotated = annotated_.count({s.index, static_cast<int>(a)}) > 0;
-      j["instance_token"] = annotated ? Tok("instance/" + std::to_string(s.index) + "/" + std::to_string(a)) : "";
+      j["instance_token"] =
+          annotated ? Tok("instance/" + std::to_string(s.index) + "/" + std::to_string(a)) : "";
       j["category"] = tr.category;
       j["parked"] = tr.parked;
       j["size_wlh"] = {R6(tr.width_m), R6(tr.length_m), R6(tr.height_m)};
@@ -483,7 +519,8 @@ class Generator {
     }
     lo = (lo - Vec2(95, 95)).cwiseMax(s.world.min_xy);
     hi = (hi + Vec2(95, 95)).cwiseMin(s.world.max_xy);
-    const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo, hi);
+    const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo,
+                                 hi);
     std::vector<const Frame*> work;
     for (const auto& f : frames_)
       if (f.scene == s.index) work.push_back(&f);
@@ -514,11 +551,13 @@ class Generator {
             b.id = a.id;
             boxes.push_back(b);
           }
-          renderer.Render(f.cam, ego, boxes, Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img);
+          renderer.Render(f.cam, ego, boxes,
+                          Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img);
           if (!cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, opt_.jpeg_quality}))
             throw std::runtime_error("JPEG encoding failed for " + f.filename);
           std::ofstream out(root_ / f.filename, std::ios::binary);
-          out.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+          out.write(reinterpret_cast<const char*>(buf.data()),
+                    static_cast<std::streamsize>(buf.size()));
           if (!out) throw std::runtime_error("cannot write " + (root_ / f.filename).string());
         }
       } catch (const std::exception& e) {
@@ -568,9 +607,10 @@ class Generator {
   std::vector<Frame> frames_;
   std::set<std::pair<int, int>> annotated_;
   Json attributes_ = Json::array(), calibrated_ = Json::array(), categories_ = Json::array(),
-       ego_poses_ = Json::array(), instances_ = Json::array(), logs_ = Json::array(), maps_ = Json::array(),
-       samples_ = Json::array(), annotations_ = Json::array(), sample_data_ = Json::array(),
-       scene_rows_ = Json::array(), sensors_ = Json::array(), visibility_ = Json::array();
+       ego_poses_ = Json::array(), instances_ = Json::array(), logs_ = Json::array(),
+       maps_ = Json::array(), samples_ = Json::array(), annotations_ = Json::array(),
+       sample_data_ = Json::array(), scene_rows_ = Json::array(), sensors_ = Json::array(),
+       visibility_ = Json::array();
 };
 
 }  // namespace
@@ -594,10 +634,14 @@ std::vector<Condition> ParseConditions(const std::string& list) {
   std::stringstream ss(list);
   std::string w;
   while (std::getline(ss, w, ',')) {
-    if (w == "day") out.push_back(Condition::kDay);
-    else if (w == "night") out.push_back(Condition::kNight);
-    else if (w == "rain") out.push_back(Condition::kRain);
-    else throw std::invalid_argument("unknown condition '" + w + "' (day, night, rain)");
+    if (w == "day")
+      out.push_back(Condition::kDay);
+    else if (w == "night")
+      out.push_back(Condition::kNight);
+    else if (w == "rain")
+      out.push_back(Condition::kRain);
+    else
+      throw std::invalid_argument("unknown condition '" + w + "' (day, night, rain)");
   }
   if (out.empty()) throw std::invalid_argument("empty condition list");
   return out;

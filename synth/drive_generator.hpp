@@ -16,12 +16,12 @@ struct SynthOptions {
   int scenes = 6;
   double duration_s = 20.0;
   std::vector<Condition> conditions = {Condition::kDay, Condition::kNight, Condition::kRain};
-  int threads = 2;            // fixed partition: image i goes to thread i % threads
+  int threads = 2;  // fixed partition: image i goes to thread i % threads
   std::string version = "v1.0-synth";
   std::string location = "synth-city";
-  double density = 1.0;       // agent density multiplier
+  double density = 1.0;  // agent density multiplier
   int jpeg_quality = 85;
-  bool write_images = true;   // false: tables and map only (fast tests of the layout)
+  bool write_images = true;  // false: tables and map only (fast tests of the layout)
   // When set: for the first scene of each condition, a 3x2 sheet of the six
   // cameras at the scene's middle keyframe is written to <prefix>_<condition>.jpg.
   std::string contact_sheet_prefix;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace mapunc::synth {
@@ -100,7 +99,8 @@ void GroundTexture::DrawWorld(const World& world, Rng& rng) {
         const float fx = static_cast<float>(x % cell) / cell;
         const float* r0 = &coarse[static_cast<size_t>(cy) * cw + cx];
         const float* r1 = r0 + cw;
-        row[x] = (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]) - 12.0f;
+        row[x] = (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]) -
+                 12.0f;
       }
       unsigned char* p = image_.ptr<unsigned char>(y);
       const unsigned char* g = &grain[static_cast<size_t>(y & 255) * 256];
@@ -115,7 +115,8 @@ void GroundTexture::DrawWorld(const World& world, Rng& rng) {
   }
   const cv::Scalar white = Bgr(228, 230, 232), yellow = Bgr(40, 185, 225);
   for (const auto& m : world.markings)
-    StrokeDashed(m.line, m.width_m, m.dash_on_m, m.dash_off_m, m.paint == Paint::kWhite ? white : yellow);
+    StrokeDashed(m.line, m.width_m, m.dash_on_m, m.dash_off_m,
+                 m.paint == Paint::kWhite ? white : yellow);
   for (const auto& c : world.crossings) {
     const Vec2 a = c.corners[0], b = c.corners[1], d = c.corners[3];
     const Vec2 across = c.corners[2] - c.corners[1];

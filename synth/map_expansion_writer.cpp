@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "synth/rng.hpp"
 
@@ -19,7 +18,8 @@ using Json = nlohmann::ordered_json;
 
 double R6(double v) { return std::round(v * 1e6) / 1e6; }
 
-void DpRecurse(const std::vector<Vec2>& p, size_t a, size_t b, double tol, std::vector<bool>& keep) {
+void DpRecurse(const std::vector<Vec2>& p, size_t a, size_t b, double tol,
+               std::vector<bool>& keep) {
   if (b <= a + 1) return;
   const Vec2 d = p[b] - p[a];
   const double len = d.norm();
@@ -40,9 +40,10 @@ void DpRecurse(const std::vector<Vec2>& p, size_t a, size_t b, double tol, std::
 class ExpansionBuilder {
  public:
   explicit ExpansionBuilder(uint64_t seed) : seed_(seed) {
-    for (const char* layer : {"polygon", "line", "node", "drivable_area", "road_segment", "road_block", "lane",
-                              "ped_crossing", "walkway", "stop_line", "carpark_area", "road_divider",
-                              "lane_divider", "traffic_light", "lane_connector"})
+    for (const char* layer :
+         {"polygon", "line", "node", "drivable_area", "road_segment", "road_block", "lane",
+          "ped_crossing", "walkway", "stop_line", "carpark_area", "road_divider", "lane_divider",
+          "traffic_light", "lane_connector"})
       j_[layer] = Json::array();
     j_["arcline_path_3"] = Json::object();
     j_["connectivity"] = Json::object();
@@ -61,7 +62,8 @@ class ExpansionBuilder {
     if (ring.size() > 2 && (ring.front() - ring.back()).norm() < 1e-9) ring.pop_back();
     for (const auto& p : Simplify(ring, 0.01)) nodes.push_back(Node(p));
     const std::string t = Token("polygon/" + std::to_string(n_polys_++));
-    j_["polygon"].push_back(Json{{"token", t}, {"exterior_node_tokens", nodes}, {"holes", Json::array()}});
+    j_["polygon"].push_back(
+        Json{{"token", t}, {"exterior_node_tokens", nodes}, {"holes", Json::array()}});
     return t;
   }
   std::string Line(const std::vector<Vec2>& line) {
@@ -73,7 +75,8 @@ class ExpansionBuilder {
   }
   Json DividerSegments(const std::vector<Vec2>& boundary, const std::string& type) {
     Json segs = Json::array();
-    for (const auto& p : Simplify(boundary, 0.01)) segs.push_back(Json{{"node_token", Node(p)}, {"segment_type", type}});
+    for (const auto& p : Simplify(boundary, 0.01))
+      segs.push_back(Json{{"node_token", Node(p)}, {"segment_type", type}});
     return segs;
   }
 
@@ -104,13 +107,14 @@ class ExpansionBuilder {
       if (l.connector) {
         j_["lane_connector"].push_back(Json{{"token", lane_tokens[i]}, {"polygon_token", pt}});
       } else {
-        j_["lane"].push_back(Json{{"token", lane_tokens[i]},
-                                  {"polygon_token", pt},
-                                  {"lane_type", "CAR"},
-                                  {"from_edge_line_token", Line({l.left.front(), l.right.front()})},
-                                  {"to_edge_line_token", Line({l.left.back(), l.right.back()})},
-                                  {"left_lane_divider_segments", DividerSegments(l.left, l.left_type)},
-                                  {"right_lane_divider_segments", DividerSegments(l.right, l.right_type)}});
+        j_["lane"].push_back(
+            Json{{"token", lane_tokens[i]},
+                 {"polygon_token", pt},
+                 {"lane_type", "CAR"},
+                 {"from_edge_line_token", Line({l.left.front(), l.right.front()})},
+                 {"to_edge_line_token", Line({l.left.back(), l.right.back()})},
+                 {"left_lane_divider_segments", DividerSegments(l.left, l.left_type)},
+                 {"right_lane_divider_segments", DividerSegments(l.right, l.right_type)}});
       }
       Json arcs = Json::array();
       for (const ArcPiece& a : l.arcs) {
@@ -138,7 +142,9 @@ class ExpansionBuilder {
             Json{{"token", t}, {"line_token", lt}, {"road_segment_token", seg_tokens[d.segment]}});
       } else {
         j_["lane_divider"].push_back(
-            Json{{"token", t}, {"line_token", lt}, {"lane_divider_segments", DividerSegments(d.line, d.segment_type)}});
+            Json{{"token", t},
+                 {"line_token", lt},
+                 {"lane_divider_segments", DividerSegments(d.line, d.segment_type)}});
       }
     }
     std::vector<std::string> crossing_tokens;
@@ -146,20 +152,22 @@ class ExpansionBuilder {
       const Crossing& c = w.crossings[i];
       const std::string t = Token(sp + "ped_crossing/" + std::to_string(i));
       crossing_tokens.push_back(t);
-      j_["ped_crossing"].push_back(Json{{"token", t},
-                                        {"polygon_token", Polygon({c.corners.begin(), c.corners.end()})},
-                                        {"road_segment_token", c.segment >= 0 ? seg_tokens[c.segment] : ""}});
+      j_["ped_crossing"].push_back(
+          Json{{"token", t},
+               {"polygon_token", Polygon({c.corners.begin(), c.corners.end()})},
+               {"road_segment_token", c.segment >= 0 ? seg_tokens[c.segment] : ""}});
     }
     for (size_t i = 0; i < w.stop_lines.size(); ++i) {
       const StopLine& s = w.stop_lines[i];
       Json crossings = Json::array();
       if (s.crossing >= 0) crossings.push_back(crossing_tokens[s.crossing]);
-      j_["stop_line"].push_back(Json{{"token", Token(sp + "stop_line/" + std::to_string(i))},
-                                     {"polygon_token", Polygon({s.corners.begin(), s.corners.end()})},
-                                     {"stop_line_type", s.crossing >= 0 ? "PED_CROSSING" : "STOP_SIGN"},
-                                     {"ped_crossing_tokens", crossings},
-                                     {"traffic_light_tokens", Json::array()},
-                                     {"road_block_token", ""}});
+      j_["stop_line"].push_back(
+          Json{{"token", Token(sp + "stop_line/" + std::to_string(i))},
+               {"polygon_token", Polygon({s.corners.begin(), s.corners.end()})},
+               {"stop_line_type", s.crossing >= 0 ? "PED_CROSSING" : "STOP_SIGN"},
+               {"ped_crossing_tokens", crossings},
+               {"traffic_light_tokens", Json::array()},
+               {"road_block_token", ""}});
     }
     for (size_t i = 0; i < w.walkways.size(); ++i)
       j_["walkway"].push_back(Json{{"token", Token(sp + "walkway/" + std::to_string(i))},

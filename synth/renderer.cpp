@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "synth/ground_texture.hpp"
 
@@ -59,14 +58,33 @@ struct Style {
 Style StyleOf(Condition c) {
   switch (c) {
     case Condition::kNight:
-      return {Vec3(28, 14, 8), Vec3(60, 48, 42), Vec3(30, 26, 24), cv::Scalar(14, 18, 16), 140.0, 0.10, 0.0, 7};
+      return {Vec3(28, 14, 8),
+              Vec3(60, 48, 42),
+              Vec3(30, 26, 24),
+              cv::Scalar(14, 18, 16),
+              140.0,
+              0.10,
+              0.0,
+              7};
     case Condition::kRain:
-      return {Vec3(150, 148, 145), Vec3(185, 183, 180), Vec3(172, 170, 168), cv::Scalar(110, 115, 112), 75.0,
-              0.55, 0.2, 5};
+      return {Vec3(150, 148, 145),
+              Vec3(185, 183, 180),
+              Vec3(172, 170, 168),
+              cv::Scalar(110, 115, 112),
+              75.0,
+              0.55,
+              0.2,
+              5};
     case Condition::kDay:
     default:
-      return {Vec3(225, 165, 105), Vec3(235, 220, 205), Vec3(220, 212, 204), cv::Scalar(120, 150, 140), 500.0,
-              0.5, 0.5, 3};
+      return {Vec3(225, 165, 105),
+              Vec3(235, 220, 205),
+              Vec3(220, 212, 204),
+              cv::Scalar(120, 150, 140),
+              500.0,
+              0.5,
+              0.5,
+              3};
   }
 }
 
@@ -77,17 +95,18 @@ Eigen::Matrix3d RotZ(double yaw) {
   return r;
 }
 
-
-unsigned char Sat(double v) { return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L)); }
+unsigned char Sat(double v) {
+  return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+}
 
 }  // namespace
 
 struct SceneRenderer::Impl {
   struct CamLayer {
-    int r0 = 0, r1 = 0;    // first ground row; rows [0, r1) may hold sky
-    int r_near = 0;        // rows >= r_near sample the full-resolution texture
-    cv::Mat sky, sky_mask;  // r1 rows
-    cv::Mat gain;           // rows [r0, H): 32 = 1.0 (night headlights), may be empty
+    int r0 = 0, r1 = 0;         // first ground row; rows [0, r1) may hold sky
+    int r_near = 0;             // rows >= r_near sample the full-resolution texture
+    cv::Mat sky, sky_mask;      // r1 rows
+    cv::Mat gain;               // rows [r0, H): 32 = 1.0 (night headlights), may be empty
     cv::Mat fog_keep, fog_add;  // rows [r0, H)
   };
 
@@ -99,7 +118,8 @@ struct SceneRenderer::Impl {
     if (opt.weather && cond == Condition::kNight) tex.ApplyNightLighting(world);
     if (opt.weather && cond == Condition::kRain) tex.ApplyWet();
     world_from_texel = tex.WorldFromTexel();
-    cv::resize(tex.Image(), tex_half, cv::Size((tex.Image().cols + 1) / 2, (tex.Image().rows + 1) / 2), 0, 0,
+    cv::resize(tex.Image(), tex_half,
+               cv::Size((tex.Image().cols + 1) / 2, (tex.Image().rows + 1) / 2), 0, 0,
                cv::INTER_AREA);
     Eigen::Matrix3d half = Eigen::Matrix3d::Identity();
     // Texel centre (i, j) of the half texture covers full texels 2i..2i+1: centre 2i + 0.5.
@@ -150,7 +170,8 @@ struct SceneRenderer::Impl {
         const size_t i = static_cast<size_t>(v) * W + u;
         if (dist[i] >= 0.0) continue;
         const Vec3 d = (R * Vec3((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0)).normalized();
-        const double e = std::clamp(std::asin(std::max(-1.0, std::min(1.0, d.z()))) / 0.45, 0.0, 1.0);
+        const double e =
+            std::clamp(std::asin(std::max(-1.0, std::min(1.0, d.z()))) / 0.45, 0.0, 1.0);
         const Vec3 col = style.sky_horizon + (style.sky_zenith - style.sky_horizon) * std::sqrt(e);
         L.sky.at<cv::Vec3b>(v, u) = cv::Vec3b(Sat(col[0]), Sat(col[1]), Sat(col[2]));
         L.sky_mask.at<unsigned char>(v, u) = 255;
@@ -174,9 +195,11 @@ struct SceneRenderer::Impl {
           if (dist[i] >= 0.0) {
             const Vec3& g = gp[i];
             gw += HeadlightOnGround(g.x(), g.y());
-            if (g.x() < -0.5) gr += 1.2 * std::exp(-std::hypot(g.x() + 0.5, g.y()) / 2.0);  // tail lights
+            if (g.x() < -0.5)
+              gr += 1.2 * std::exp(-std::hypot(g.x() + 0.5, g.y()) / 2.0);  // tail lights
           }
-          L.gain.at<cv::Vec3b>(v - L.r0, u) = cv::Vec3b(Sat(32 * gw * 0.92), Sat(32 * gw * 0.97), Sat(32 * gw * gr));
+          L.gain.at<cv::Vec3b>(v - L.r0, u) =
+              cv::Vec3b(Sat(32 * gw * 0.92), Sat(32 * gw * 0.97), Sat(32 * gw * gr));
         }
       }
     return L;
@@ -203,12 +226,14 @@ struct SceneRenderer::Impl {
   std::shared_ptr<const Assets> SharedAssets() const {
     static std::mutex mu;
     static std::map<std::string, std::shared_ptr<const Assets>> cache;
-    std::string key = std::to_string(static_cast<int>(cond)) + (opt.weather ? "w" : "-") + (opt.sensor_noise ? "n" : "-");
+    std::string key = std::to_string(static_cast<int>(cond)) + (opt.weather ? "w" : "-") +
+                      (opt.sensor_noise ? "n" : "-");
     for (const auto& c : rig) {
       char buf[160];
-      std::snprintf(buf, sizeof(buf), "|%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", c.width, c.height,
-                    c.fx, c.fy, c.cx, c.cy, c.sensor_to_ego.translation.x(), c.sensor_to_ego.translation.y(),
-                    c.sensor_to_ego.translation.z(), c.sensor_to_ego.rotation.x(), c.sensor_to_ego.rotation.y(),
+      std::snprintf(buf, sizeof(buf), "|%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f",
+                    c.width, c.height, c.fx, c.fy, c.cx, c.cy, c.sensor_to_ego.translation.x(),
+                    c.sensor_to_ego.translation.y(), c.sensor_to_ego.translation.z(),
+                    c.sensor_to_ego.rotation.x(), c.sensor_to_ego.rotation.y(),
                     c.sensor_to_ego.rotation.z());
       key += buf;
     }
@@ -265,7 +290,8 @@ struct SceneRenderer::Impl {
       s.half_w = b.width_m / 2;
       s.id = id++;
       const Vec3 c = ToVec(b.bgr);
-      s.parts.push_back({-s.half_l, s.half_l, -s.half_w, s.half_w, 0.0, b.height_m, c, c * 0.7, Part::kWindows});
+      s.parts.push_back(
+          {-s.half_l, s.half_l, -s.half_w, s.half_w, 0.0, b.height_m, c, c * 0.7, Part::kWindows});
       statics.push_back(s);
     }
     for (const auto& p : world.street_lights) {
@@ -293,29 +319,35 @@ struct SceneRenderer::Impl {
     switch (b.kind) {
       case AgentKind::kPedestrian: {
         const Vec3 legs(45, 40, 40), skin(120, 150, 195);
-        s.parts.push_back({-0.25 * L, 0.25 * L, -0.6 * W, 0.6 * W, 0.0, 0.47 * H, legs, legs, Part::kNone});
+        s.parts.push_back(
+            {-0.25 * L, 0.25 * L, -0.6 * W, 0.6 * W, 0.0, 0.47 * H, legs, legs, Part::kNone});
         s.parts.push_back({-0.5 * L, 0.5 * L, -W, W, 0.47 * H, 0.84 * H, c, c, Part::kNone});
         s.parts.push_back({-0.12, 0.12, -0.11, 0.11, 0.86 * H, H, skin, skin * 0.6, Part::kNone});
         break;
       }
       case AgentKind::kTruck: {
         const Vec3 cargo(205, 205, 200);
-        s.parts.push_back({-L + 0.4, L - 0.4, -W + 0.1, W - 0.1, 0.0, 0.6, dark, dark, Part::kNone});
+        s.parts.push_back(
+            {-L + 0.4, L - 0.4, -W + 0.1, W - 0.1, 0.0, 0.6, dark, dark, Part::kNone});
         s.parts.push_back({-L, L - 2.2, -W, W, 0.55, H, cargo, cargo * 0.9, Part::kVehicleLights});
         s.parts.push_back({L - 2.1, L, -W, W, 0.55, 0.8 * H, c, c, Part::kVehicleLights});
         break;
       }
       case AgentKind::kBus: {
-        s.parts.push_back({-L + 0.6, L - 0.6, -W + 0.1, W - 0.1, 0.0, 0.5, dark, dark, Part::kNone});
+        s.parts.push_back(
+            {-L + 0.6, L - 0.6, -W + 0.1, W - 0.1, 0.0, 0.5, dark, dark, Part::kNone});
         s.parts.push_back({-L, L, -W, W, 0.35, H, c, c * 0.85, Part::kVehicleLights});
-        s.parts.push_back({-L + 0.4, L - 0.2, -W - 0.02, W + 0.02, 1.3, 2.5, glass, c * 0.85, Part::kNone});
+        s.parts.push_back(
+            {-L + 0.4, L - 0.2, -W - 0.02, W + 0.02, 1.3, 2.5, glass, c * 0.85, Part::kNone});
         break;
       }
       case AgentKind::kCar:
       default: {
-        s.parts.push_back({-L + 0.35, L - 0.35, -W + 0.08, W - 0.08, 0.0, 0.38, dark, dark, Part::kNone});
+        s.parts.push_back(
+            {-L + 0.35, L - 0.35, -W + 0.08, W - 0.08, 0.0, 0.38, dark, dark, Part::kNone});
         s.parts.push_back({-L, L, -W, W, 0.25, 0.55 * H, c, c, Part::kVehicleLights});
-        s.parts.push_back({-0.62 * L, 0.42 * L, -0.9 * W, 0.9 * W, 0.55 * H, H, glass, c, Part::kNone});
+        s.parts.push_back(
+            {-0.62 * L, 0.42 * L, -0.9 * W, 0.9 * W, 0.55 * H, H, glass, c, Part::kNone});
         break;
       }
     }
@@ -338,13 +370,15 @@ struct SceneRenderer::Impl {
       const Vec2 e = f.ego.FromParent(Vec2(p.x(), p.y()));
       l += 0.22 * HeadlightOnGround(e.x(), e.y());
       double best = 1e9;
-      for (const auto& s : world.street_lights) best = std::min(best, (s - Vec2(p.x(), p.y())).squaredNorm());
+      for (const auto& s : world.street_lights)
+        best = std::min(best, (s - Vec2(p.x(), p.y())).squaredNorm());
       l += 0.5 * std::exp(-best / (2.0 * 6.0 * 6.0));
     }
     return l;
   }
 
-  void FillFace(cv::Mat& img, const Frame& f, const std::vector<Vec3>& world_pts, const cv::Scalar& col) const {
+  void FillFace(cv::Mat& img, const Frame& f, const std::vector<Vec3>& world_pts,
+                const cv::Scalar& col) const {
     // Camera frame, clip at the near plane, project.
     std::vector<Vec3> in;
     in.reserve(world_pts.size());
@@ -367,9 +401,11 @@ struct SceneRenderer::Impl {
     double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
     for (const auto& q : clipped) {
       const double u = c.fx * q.x() / q.z() + c.cx, v = c.fy * q.y() / q.z() + c.cy;
-      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v),
+      vmax = std::max(vmax, v);
       const double cu = std::clamp(u, -2e5, 2e5), cvv = std::clamp(v, -2e5, 2e5);
-      px.emplace_back(static_cast<int>(std::lround(cu * 16)), static_cast<int>(std::lround(cvv * 16)));
+      px.emplace_back(static_cast<int>(std::lround(cu * 16)),
+                      static_cast<int>(std::lround(cvv * 16)));
     }
     if (umax < 0 || vmax < 0 || umin > c.width || vmin > c.height) return;
     const cv::Point* data = px.data();
@@ -377,7 +413,8 @@ struct SceneRenderer::Impl {
     cv::fillPoly(img, &data, &n, 1, col, cv::LINE_AA, 4);
   }
 
-  cv::Scalar Shade(const Frame& f, const Vec3& base, const Vec3& p, const Vec3& n, double dist) const {
+  cv::Scalar Shade(const Frame& f, const Vec3& base, const Vec3& p, const Vec3& n,
+                   double dist) const {
     const double l = Lighting(f, p, n);
     const double a = 1.0 - std::exp(-dist / style.fog_m);
     const Vec3 c = base * l * (1.0 - a) + style.haze * a;
@@ -396,11 +433,26 @@ struct SceneRenderer::Impl {
         int which;  // 0 front, 1 rear, 2 left, 3 right, 4 top
       };
       const Face faces[5] = {
-          {Vec3(1, 0, 0), {Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y1, p.z0), Vec3(p.x1, p.y1, p.z1), Vec3(p.x1, p.y0, p.z1)}, 0},
-          {Vec3(-1, 0, 0), {Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y0, p.z0), Vec3(p.x0, p.y0, p.z1), Vec3(p.x0, p.y1, p.z1)}, 1},
-          {Vec3(0, 1, 0), {Vec3(p.x1, p.y1, p.z0), Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y1, p.z1), Vec3(p.x1, p.y1, p.z1)}, 2},
-          {Vec3(0, -1, 0), {Vec3(p.x0, p.y0, p.z0), Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y0, p.z1), Vec3(p.x0, p.y0, p.z1)}, 3},
-          {Vec3(0, 0, 1), {Vec3(p.x0, p.y0, p.z1), Vec3(p.x1, p.y0, p.z1), Vec3(p.x1, p.y1, p.z1), Vec3(p.x0, p.y1, p.z1)}, 4},
+          {Vec3(1, 0, 0),
+           {Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y1, p.z0), Vec3(p.x1, p.y1, p.z1),
+            Vec3(p.x1, p.y0, p.z1)},
+           0},
+          {Vec3(-1, 0, 0),
+           {Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y0, p.z0), Vec3(p.x0, p.y0, p.z1),
+            Vec3(p.x0, p.y1, p.z1)},
+           1},
+          {Vec3(0, 1, 0),
+           {Vec3(p.x1, p.y1, p.z0), Vec3(p.x0, p.y1, p.z0), Vec3(p.x0, p.y1, p.z1),
+            Vec3(p.x1, p.y1, p.z1)},
+           2},
+          {Vec3(0, -1, 0),
+           {Vec3(p.x0, p.y0, p.z0), Vec3(p.x1, p.y0, p.z0), Vec3(p.x1, p.y0, p.z1),
+            Vec3(p.x0, p.y0, p.z1)},
+           3},
+          {Vec3(0, 0, 1),
+           {Vec3(p.x0, p.y0, p.z1), Vec3(p.x1, p.y0, p.z1), Vec3(p.x1, p.y1, p.z1),
+            Vec3(p.x0, p.y1, p.z1)},
+           4},
       };
       for (const Face& fc : faces) {
         std::vector<Vec3> pts;
@@ -428,15 +480,18 @@ struct SceneRenderer::Impl {
   }
 
   template <typename ToWorld>
-  void DrawVehicleLights(cv::Mat& img, const Frame& f, const Part& p, bool front, ToWorld W, const Vec3& n,
-                         double dist) const {
+  void DrawVehicleLights(cv::Mat& img, const Frame& f, const Part& p, bool front, ToWorld W,
+                         const Vec3& n, double dist) const {
     const bool night = cond == Condition::kNight && opt.weather;
     const double x = front ? p.x1 + 0.01 : p.x0 - 0.01;
     const double zb = p.z0 + 0.45 * (p.z1 - p.z0), zt = p.z0 + 0.8 * (p.z1 - p.z0);
     const double w = std::min(0.35, 0.25 * (p.y1 - p.y0));
     cv::Scalar col;
-    if (front) col = night ? cv::Scalar(255, 255, 250) : Shade(f, Vec3(215, 220, 225), Vec3(0, 0, 0), n, dist);
-    else col = night ? cv::Scalar(50, 50, 255) : Shade(f, Vec3(30, 30, 170), Vec3(0, 0, 0), n, dist);
+    if (front)
+      col =
+          night ? cv::Scalar(255, 255, 250) : Shade(f, Vec3(215, 220, 225), Vec3(0, 0, 0), n, dist);
+    else
+      col = night ? cv::Scalar(50, 50, 255) : Shade(f, Vec3(30, 30, 170), Vec3(0, 0, 0), n, dist);
     for (int side : {-1, 1}) {
       const double ya = side > 0 ? p.y1 - 0.08 - w : p.y0 + 0.08;
       const double yb = ya + w;
@@ -445,20 +500,25 @@ struct SceneRenderer::Impl {
   }
 
   template <typename ToWorld>
-  void DrawWindows(cv::Mat& img, const Frame& f, const Solid& s, const Part& p, int which, ToWorld W,
-                   const Vec3& n, double dist) const {
+  void DrawWindows(cv::Mat& img, const Frame& f, const Solid& s, const Part& p, int which,
+                   ToWorld W, const Vec3& n, double dist) const {
     const bool night = cond == Condition::kNight && opt.weather;
     const bool along_x = which >= 2;  // left/right faces span x
     const double a0 = along_x ? p.x0 : p.y0, a1 = along_x ? p.x1 : p.y1;
-    const double fixed = which == 0 ? p.x1 + 0.02 : which == 1 ? p.x0 - 0.02 : which == 2 ? p.y1 + 0.02 : p.y0 - 0.02;
+    const double fixed = which == 0   ? p.x1 + 0.02
+                         : which == 1 ? p.x0 - 0.02
+                         : which == 2 ? p.y1 + 0.02
+                                      : p.y0 - 0.02;
     int k = 0;
     for (double z = 1.2; z + 1.6 < p.z1; z += 3.2) {
       for (double a = a0 + 1.2; a + 1.3 < a1 - 0.8; a += 2.7, ++k) {
         const uint64_t h = Mix64(static_cast<uint64_t>(s.id) * 7919 + which * 131 + k);
         cv::Scalar col;
         if (night) {
-          if ((h & 7) < 3) col = cv::Scalar(90, 190, 240);
-          else col = cv::Scalar(18, 15, 14);
+          if ((h & 7) < 3)
+            col = cv::Scalar(90, 190, 240);
+          else
+            col = cv::Scalar(18, 15, 14);
         } else {
           col = Shade(f, Vec3(95, 80, 70), Vec3(0, 0, 0), n, dist);
         }
@@ -468,7 +528,8 @@ struct SceneRenderer::Impl {
     }
   }
 
-  void Render(int ci, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t key, cv::Mat& out) const {
+  void Render(int ci, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t key,
+              cv::Mat& out) const {
     const CameraCalibration& cam = rig[ci];
     const CamLayer& L = assets->layers[ci];
     const int W = cam.width, H = cam.height;
@@ -520,7 +581,8 @@ struct SceneRenderer::Impl {
     auto consider = [&](const Solid& s) {
       const Vec2 c(f.C.x(), f.C.y());
       const Vec2 local = s.pose.FromParent(c);
-      const Vec2 clamped(std::clamp(local.x(), -s.half_l, s.half_l), std::clamp(local.y(), -s.half_w, s.half_w));
+      const Vec2 clamped(std::clamp(local.x(), -s.half_l, s.half_l),
+                         std::clamp(local.y(), -s.half_w, s.half_w));
       const double d = (local - clamped).norm();
       if (d > 150.0) return;
       // Entirely behind the camera?
@@ -569,8 +631,8 @@ SceneRenderer::SceneRenderer(const World& world, Condition condition, uint64_t s
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t noise_key,
-                           cv::Mat& out) const {
+void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents,
+                           uint64_t noise_key, cv::Mat& out) const {
   impl_->Render(cam, ego, agents, noise_key, out);
 }
 

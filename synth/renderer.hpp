@@ -12,9 +12,8 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "common/camera_model.hpp"
 #include "synth/road_world.hpp"

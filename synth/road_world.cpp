@@ -5,19 +5,19 @@
 // right of the reference line. A junction piece is a box; cross roads ("arms")
 // leave it perpendicular to the left and/or right. Lane connectors join the
 // lanes that meet at a junction.
+#include "synth/road_world.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
 
-#include "synth/road_world.hpp"
-
 namespace mapunc::synth {
 namespace {
 
-constexpr double kSampleStep = 0.5;   // reference sampling (m)
-constexpr double kKerbWidth = 0.25;   // kerb-stone band
-constexpr double kArmWalk = 3.0;      // sidewalk width along arms
+constexpr double kSampleStep = 0.5;  // reference sampling (m)
+constexpr double kKerbWidth = 0.25;  // kerb-stone band
+constexpr double kArmWalk = 3.0;     // sidewalk width along arms
 constexpr double kArmLength = 80.0;
 constexpr double kCrossingDepth = 3.0;
 
@@ -181,8 +181,8 @@ class Builder {
         s += 20.0;
         continue;
       }
-      const bool curve = last.kind != PieceKind::kArc && rng_.Chance(0.55) &&
-                         next_junction - s > 60.0;
+      const bool curve =
+          last.kind != PieceKind::kArc && rng_.Chance(0.55) && next_junction - s > 60.0;
       if (curve) {
         const double radius = rng_.Uniform(45.0, 130.0);
         const double angle = std::min(rng_.Uniform(0.25, 0.8), (next_junction - s - 20.0) / radius);
@@ -190,7 +190,8 @@ class Builder {
         main.pieces.push_back(MakeArc(p, h, radius, angle, turn));
         s += radius * angle;
       } else {
-        const double len = std::min(rng_.Uniform(25.0, 60.0), std::max(15.0, next_junction - s - 5.0));
+        const double len =
+            std::min(rng_.Uniform(25.0, 60.0), std::max(15.0, next_junction - s - 5.0));
         main.pieces.push_back(MakeStraight(p, h, len));
         s += len;
       }
@@ -394,7 +395,8 @@ class Builder {
       s.end = {p1.x(), p1.y(), yaw};
       s.length_m = d.norm();
       const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / kSampleStep)));
-      for (int i = (c.center.empty() ? 0 : 1); i <= n; ++i) c.center.push_back(p0 + d * (double(i) / n));
+      for (int i = (c.center.empty() ? 0 : 1); i <= n; ++i)
+        c.center.push_back(p0 + d * (double(i) / n));
       c.arcs.push_back(s);
     };
     if (std::abs(turn) < 0.3) {
@@ -404,8 +406,10 @@ class Builder {
       const double dx = q.x(), dy = std::abs(q.y());
       const double r = std::max(2.0, std::min(dx, dy));
       const Vec2 p1 = dx - r > 0.05 ? fa.ToParent(Vec2(dx - r, 0.0)) : pa;
-      if (dx - r > 0.05) straight(pa, p1);
-      else c.center.push_back(pa);
+      if (dx - r > 0.05)
+        straight(pa, p1);
+      else
+        c.center.push_back(pa);
       ArcPiece arc;
       arc.kind = sign > 0 ? 'L' : 'R';
       arc.radius_m = r;
@@ -528,7 +532,8 @@ class Builder {
         const auto& in = apps[ai].in;
         const auto& out = apps[bi].out;
         if (std::abs(turn) < 0.3) {
-          for (size_t k = 0; k < in.size(); ++k) AddConnector(in[k], out[std::min(k, out.size() - 1)], width);
+          for (size_t k = 0; k < in.size(); ++k)
+            AddConnector(in[k], out[std::min(k, out.size() - 1)], width);
         } else if (turn < 0) {
           AddConnector(in.back(), out.back(), width);
         } else {
@@ -569,9 +574,12 @@ class Builder {
   }
 
   void PlaceBuildingsAndLights() {
-    static const std::array<std::array<unsigned char, 3>, 6> kFacades = {
-        {{{150, 160, 170}}, {{120, 130, 150}}, {{170, 175, 180}}, {{90, 110, 140}},
-         {{140, 150, 150}}, {{110, 100, 95}}}};
+    static const std::array<std::array<unsigned char, 3>, 6> kFacades = {{{{150, 160, 170}},
+                                                                          {{120, 130, 150}},
+                                                                          {{170, 175, 180}},
+                                                                          {{90, 110, 140}},
+                                                                          {{140, 150, 150}},
+                                                                          {{110, 100, 95}}}};
     for (size_t r = 0; r < roads_.size(); ++r) {
       const Road& road = roads_[r];
       for (int side : {+1, -1}) {
@@ -587,7 +595,8 @@ class Builder {
             b.width_m = rng_.Uniform(8.0, 16.0);
             b.height_m = rng_.Uniform(5.0, 22.0);
             const Pose2 q = PolylinePose(pc.p, s + b.length_m / 2);
-            const double setback = std::abs(curb) + kKerbWidth + walk + rng_.Uniform(3.0, 9.0) + b.width_m / 2;
+            const double setback =
+                std::abs(curb) + kKerbWidth + walk + rng_.Uniform(3.0, 9.0) + b.width_m / 2;
             const Vec2 p = Vec2(q.x, q.y) + side * setback * Normal(q.yaw);
             b.pose = {p.x(), p.y(), q.yaw};
             b.bgr = kFacades[rng_.Int(static_cast<int>(kFacades.size()))];

@@ -47,11 +47,11 @@ struct Lane {
   std::vector<ArcPiece> arcs;
   std::string left_type = "NIL", right_type = "NIL";  // divider segment types
   double width_m = 3.5;
-  int road = -1;          // index of the road this lane belongs to (-1 connector)
-  int piece = -1;         // piece index on that road
-  int direction = +1;     // +1 along the road reference, -1 against it
-  int index = 0;          // 0 = innermost lane of its direction
-  int segment = -1;       // road segment polygon index
+  int road = -1;       // index of the road this lane belongs to (-1 connector)
+  int piece = -1;      // piece index on that road
+  int direction = +1;  // +1 along the road reference, -1 against it
+  int index = 0;       // 0 = innermost lane of its direction
+  int segment = -1;    // road segment polygon index
   int left_neighbor = -1, right_neighbor = -1;  // same-direction lanes of the same piece
   std::vector<int> outgoing, incoming;
   // Lanes that end at a junction: where traffic stops (metres before the
@@ -111,8 +111,8 @@ struct World {
   std::vector<Crossing> crossings;
   std::vector<StopLine> stop_lines;
   std::vector<std::vector<Vec2>> walkways;
-  std::vector<std::vector<Vec2>> kerbs;   // kerb-stone bands (polygons)
-  std::vector<std::vector<Vec2>> grass;   // verge polygons (beyond kerb, no sidewalk)
+  std::vector<std::vector<Vec2>> kerbs;  // kerb-stone bands (polygons)
+  std::vector<std::vector<Vec2>> grass;  // verge polygons (beyond kerb, no sidewalk)
   std::vector<Box> buildings;
   std::vector<Vec2> street_lights;
   std::vector<Junction> junctions;
@@ -123,7 +123,7 @@ struct World {
   std::vector<Vec2> main_reference;
   double walk_offset_left = 0.0, walk_offset_right = 0.0;
   std::vector<double> crossing_s;  // reference arc length of each main-road crossing centre
-  int ego_lane = -1;         // first lane of the ego route
+  int ego_lane = -1;               // first lane of the ego route
   Vec2 min_xy = Vec2::Zero(), max_xy = Vec2::Zero();  // extent of all geometry
   std::string description;  // e.g. "straight and curved road, 4-way intersection"
 };

@@ -67,7 +67,7 @@ struct Stop {
   double wait_s = 1.5;
   double waited_s = 0.0;
   double ready_since = -1.0;  // time the mandatory wait was over (first come, first served)
-  bool priority = false;  // main road at a yield junction: no stop, entry point only
+  bool priority = false;      // main road at a yield junction: no stop, entry point only
   bool done = false;
 };
 
@@ -89,15 +89,15 @@ struct Agent {
 };
 
 const std::array<std::array<unsigned char, 3>, 10> kCarColors = {{{{30, 30, 200}},
-                                                                 {{200, 200, 200}},
-                                                                 {{40, 40, 40}},
-                                                                 {{235, 235, 235}},
-                                                                 {{150, 90, 30}},
-                                                                 {{60, 120, 60}},
-                                                                 {{120, 120, 125}},
-                                                                 {{20, 140, 230}},
-                                                                 {{90, 40, 120}},
-                                                                 {{170, 160, 150}}}};
+                                                                  {{200, 200, 200}},
+                                                                  {{40, 40, 40}},
+                                                                  {{235, 235, 235}},
+                                                                  {{150, 90, 30}},
+                                                                  {{60, 120, 60}},
+                                                                  {{120, 120, 125}},
+                                                                  {{20, 140, 230}},
+                                                                  {{90, 40, 120}},
+                                                                  {{170, 160, 150}}}};
 
 void SetVehicleBody(Agent& a, Rng& rng, bool allow_large) {
   const double u = rng.Uniform();
@@ -327,17 +327,21 @@ class Simulator {
       a.track.length_m = rng_.Uniform(0.6, 0.8);
       a.track.width_m = rng_.Uniform(0.55, 0.7);
       a.track.height_m = rng_.Uniform(1.6, 1.9);
-      static const std::array<std::array<unsigned char, 3>, 6> kClothes = {
-          {{{60, 40, 160}}, {{170, 110, 40}}, {{40, 40, 40}}, {{60, 150, 200}}, {{200, 200, 200}},
-           {{40, 110, 60}}}};
+      static const std::array<std::array<unsigned char, 3>, 6> kClothes = {{{{60, 40, 160}},
+                                                                            {{170, 110, 40}},
+                                                                            {{40, 40, 40}},
+                                                                            {{60, 150, 200}},
+                                                                            {{200, 200, 200}},
+                                                                            {{40, 110, 60}}}};
       a.track.bgr = kClothes[rng_.Int(6)];
       const int si = rng_.Int(static_cast<int>(sides.size()));
       double lat = sides[si];
       const int dir = rng_.Chance(0.5) ? 1 : -1;
       const double speed = rng_.Uniform(1.0, 1.6);
       const double walk = speed * opt_.duration_s + 4.0;
-      double s0 = rng_.Uniform(std::max(2.0, opt_.ego_start_s - 25.0),
-                               std::min(ref_len - 2.0, opt_.ego_start_s + 20.0 + 10.0 * opt_.duration_s));
+      double s0 =
+          rng_.Uniform(std::max(2.0, opt_.ego_start_s - 25.0),
+                       std::min(ref_len - 2.0, opt_.ego_start_s + 20.0 + 10.0 * opt_.duration_s));
       // Some walkers head for a crossing, wait at the kerb and cross.
       double cross_s = -1.0;
       if (sides.size() == 2 && !w_.crossing_s.empty() && rng_.Chance(0.55)) {
@@ -357,7 +361,8 @@ class Simulator {
         const double kerb = a.path.Length() + 1.2;
         const double other = lat == sides[0] ? sides[1] : sides[0];
         const int m = static_cast<int>(std::ceil(std::abs(other - lat) / 0.5));
-        for (int i = 1; i <= m; ++i) a.path.pts.push_back(MainPoint(cross_s, lat + (other - lat) * i / m));
+        for (int i = 1; i <= m; ++i)
+          a.path.pts.push_back(MainPoint(cross_s, lat + (other - lat) * i / m));
         along(cross_s, cross_s + dir * std::max(5.0, walk - std::abs(cross_s - s0)), other);
         a.pauses.push_back({kerb, rng_.Uniform(0.5, 3.5)});
         lat = other;
@@ -422,7 +427,8 @@ class Simulator {
       if (k == self || !o.alive || !o.vehicle) continue;
       for (const auto& st : o.stops) {
         if (st.junction != j || st.done || st.priority || st.ready_since < 0.0) continue;
-        if (st.ready_since < ready_since || (st.ready_since == ready_since && k < self)) return false;
+        if (st.ready_since < ready_since || (st.ready_since == ready_since && k < self))
+          return false;
       }
     }
     return true;
@@ -474,8 +480,14 @@ class Simulator {
     std::vector<Snap> snap(agents_.size());
     for (size_t i = 0; i < agents_.size(); ++i) {
       const Agent& a = agents_[i];
-      snap[i] = {Vec2(a.pose.x, a.pose.y), a.pose.yaw, a.v, a.track.length_m, a.track.width_m,
-                 a.alive, a.track.kind == AgentKind::kPedestrian, static_cast<int>(i)};
+      snap[i] = {Vec2(a.pose.x, a.pose.y),
+                 a.pose.yaw,
+                 a.v,
+                 a.track.length_m,
+                 a.track.width_m,
+                 a.alive,
+                 a.track.kind == AgentKind::kPedestrian,
+                 static_cast<int>(i)};
       if (snap[i].ped && snap[i].alive && !OnRoad(snap[i].p)) snap[i].alive = false;
     }
     std::vector<bool> junction_released(w_.junctions.size(), false);
@@ -522,7 +534,8 @@ class Simulator {
         }
         const double lat_lim = 0.5 * a.track.width_m + 0.5 * snap[j].w + (snap[j].ped ? 0.8 : 0.3);
         if (best > lat_lim) continue;
-        const double ext = 0.5 * (snap[j].l * std::abs(std::cos(dh)) + snap[j].w * std::abs(std::sin(dh)));
+        const double ext =
+            0.5 * (snap[j].l * std::abs(std::cos(dh)) + snap[j].w * std::abs(std::sin(dh)));
         const double g = s_at - 0.5 * a.track.length_m - ext;
         if (g < gap) {
           gap = g;
@@ -539,7 +552,8 @@ class Simulator {
             st.done = true;
             continue;
           }
-          if (g < 25.0 && CrossingVehicleInJunction(st.junction, a) && g < gap) gap = std::max(0.05, g), v_lead = 0.0;
+          if (g < 25.0 && CrossingVehicleInJunction(st.junction, a) && g < gap)
+            gap = std::max(0.05, g), v_lead = 0.0;
           break;
         }
         if (g < -3.0) {
@@ -548,10 +562,10 @@ class Simulator {
         }
         if (g < 2.0 && a.v < 0.5) st.waited_s += kDt;
         if (st.waited_s >= st.wait_s && st.ready_since < 0.0) st.ready_since = t;
-        const bool may_go = st.ready_since >= 0.0 && !junction_released[st.junction] &&
-                            FirstInLine(st.junction, st.ready_since, i) &&
-                            !JunctionOccupied(st.junction, &a) &&
-                            (w_.junctions[st.junction].all_way_stop || !PriorityTrafficNear(st.junction, &a));
+        const bool may_go =
+            st.ready_since >= 0.0 && !junction_released[st.junction] &&
+            FirstInLine(st.junction, st.ready_since, i) && !JunctionOccupied(st.junction, &a) &&
+            (w_.junctions[st.junction].all_way_stop || !PriorityTrafficNear(st.junction, &a));
         if (may_go) {
           st.done = true;
           junction_released[st.junction] = true;
@@ -565,7 +579,8 @@ class Simulator {
       double acc;
       const double free = 1.0 - std::pow(std::max(0.0, a.v) / std::max(0.5, v_des), 4);
       if (gap < 1e8) {
-        const double s_star = s0 + std::max(0.0, a.v * T + a.v * (a.v - v_lead) / (2 * std::sqrt(a_max * b)));
+        const double s_star =
+            s0 + std::max(0.0, a.v * T + a.v * (a.v - v_lead) / (2 * std::sqrt(a_max * b)));
         const double g = std::max(0.1, gap);
         acc = a_max * (free - (s_star / g) * (s_star / g));
       } else {
@@ -641,7 +656,8 @@ Pose2 AgentTrack::PoseAt(double t, double dt) const {
   const double f = k - static_cast<double>(i);
   const Pose2& a = poses[i];
   const Pose2& b = poses[i + 1];
-  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), WrapAngle(a.yaw + f * WrapAngle(b.yaw - a.yaw))};
+  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
+          WrapAngle(a.yaw + f * WrapAngle(b.yaw - a.yaw))};
 }
 
 double AgentTrack::SpeedAt(double t, double dt) const {

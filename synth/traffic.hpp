@@ -17,9 +17,9 @@ namespace mapunc::synth {
 enum class AgentKind { kCar, kTruck, kBus, kPedestrian };
 
 struct AgentTrack {
-  int id = 0;                // 0 = ego; stable within a scene
+  int id = 0;  // 0 = ego; stable within a scene
   AgentKind kind = AgentKind::kCar;
-  std::string category;      // nuScenes category name, e.g. "vehicle.car"
+  std::string category;  // nuScenes category name, e.g. "vehicle.car"
   double length_m = 4.5, width_m = 1.8, height_m = 1.5;
   std::array<unsigned char, 3> bgr{200, 200, 200};
   bool parked = false;

@@ -40,8 +40,10 @@ double VisibleFraction(int target, const std::vector<OccluderBox>& boxes, const 
   const double eps = 0.02;
   for (double z : {0.3, 0.6, 0.9}) {
     for (double u : {-0.6, 0.0, 0.6}) {
-      const Eigen::Vector2d local[4] = {{t.half_l + eps, u * t.half_w}, {-t.half_l - eps, u * t.half_w},
-                                        {u * t.half_l, t.half_w + eps}, {u * t.half_l, -t.half_w - eps}};
+      const Eigen::Vector2d local[4] = {{t.half_l + eps, u * t.half_w},
+                                        {-t.half_l - eps, u * t.half_w},
+                                        {u * t.half_l, t.half_w + eps},
+                                        {u * t.half_l, -t.half_w - eps}};
       const Eigen::Vector2d nl[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (int f = 0; f < 4; ++f) {
         const Eigen::Vector2d g = t.pose.ToParent(local[f]);
@@ -67,7 +69,8 @@ double VisibleFraction(int target, const std::vector<OccluderBox>& boxes, const 
       for (size_t j = 0; j < boxes.size() && !hidden; ++j) {
         if (static_cast<int>(j) == target) continue;
         const Eigen::Vector2d d(boxes[j].pose.x - p.x(), boxes[j].pose.y - p.y());
-        if (d.norm() > (c.head<2>() - p.head<2>()).norm() + boxes[j].half_l + boxes[j].half_w) continue;
+        if (d.norm() > (c.head<2>() - p.head<2>()).norm() + boxes[j].half_l + boxes[j].half_w)
+          continue;
         hidden = SegmentHitsBox(c, p, boxes[j]);
       }
       if (!hidden) ++seen;

@@ -27,12 +27,14 @@ constexpr const char* kHelp =
     "  --preset NAME      'default': the main drive (6 x 15 s, day/night/rain); flags override it\n"
     "  --threads N        rendering threads (default 2; output does not depend on it)\n"
     "  --no-images        tables and map only\n"
-    "  --contact-sheets P write the six cameras of each condition's first scene to P_<condition>.jpg\n";
+    "  --contact-sheets P write the six cameras of each condition's first scene to "
+    "P_<condition>.jpg\n";
 
 int RunSynth(int argc, char** argv) {
-  mapunc::Args args(argc, argv, {"out", "seed", "scenes", "duration-s", "conditions", "preset", "threads",
-                     "contact-sheets"},
-                    {"no-images"});
+  mapunc::Args args(
+      argc, argv,
+      {"out", "seed", "scenes", "duration-s", "conditions", "preset", "threads", "contact-sheets"},
+      {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -45,7 +47,8 @@ int RunSynth(int argc, char** argv) {
   opt.seed = static_cast<uint64_t>(seed);
   opt.scenes = args.Int("scenes", opt.scenes);
   opt.duration_s = args.Double("duration-s", opt.duration_s);
-  if (args.Has("conditions")) opt.conditions = mapunc::synth::ParseConditions(args.Get("conditions"));
+  if (args.Has("conditions"))
+    opt.conditions = mapunc::synth::ParseConditions(args.Get("conditions"));
   opt.threads = args.Int("threads", opt.threads);
   if (opt.threads < 1 || opt.threads > 64) throw mapunc::ArgError("--threads must be in [1, 64]");
   opt.write_images = !args.Has("no-images");
@@ -54,14 +57,17 @@ int RunSynth(int argc, char** argv) {
   std::printf(
       "synth: %s  scenes=%d (day=%d night=%d rain=%d) keyframes=%d sweeps=%d images=%d agents=%d "
       "instances=%d annotations=%d\n",
-      opt.out_dir.c_str(), s.scenes, s.day, s.night, s.rain, s.keyframes, s.sweeps, s.images, s.agents,
-      s.instances, s.annotations);
-  std::printf("synth: time world+traffic=%.2fs tables+map=%.2fs render=%.2fs total=%.2fs (%.1f ms/keyframe)\n",
-              s.world_s, s.tables_s, s.render_s, s.total_s,
-              s.keyframes ? 1000.0 * s.total_s / s.keyframes : 0.0);
+      opt.out_dir.c_str(), s.scenes, s.day, s.night, s.rain, s.keyframes, s.sweeps, s.images,
+      s.agents, s.instances, s.annotations);
+  std::printf(
+      "synth: time world+traffic=%.2fs tables+map=%.2fs render=%.2fs total=%.2fs (%.1f "
+      "ms/keyframe)\n",
+      s.world_s, s.tables_s, s.render_s, s.total_s,
+      s.keyframes ? 1000.0 * s.total_s / s.keyframes : 0.0);
   return 0;
 }
 
-mapunc::tools::RegisterCommand reg("synth", "generate a six-camera drive in the nuScenes layout", RunSynth);
+mapunc::tools::RegisterCommand reg("synth", "generate a six-camera drive in the nuScenes layout",
+                                   RunSynth);
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 std::map<std::string, std::string> AllFiles(const fs::path& root) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = testing::ReadBytes(e.path());
+    if (e.is_regular_file())
+      out[fs::relative(e.path(), root).string()] = testing::ReadBytes(e.path());
   return out;
 }
 
@@ -52,7 +53,8 @@ TEST(SynthDeterminism, OtherSeedOtherDrive) {
   ob.seed = 43;
   GenerateDrive(oa);
   GenerateDrive(ob);
-  EXPECT_NE(testing::ReadBytes(a / "v1.0-synth" / "ego_pose.json"), testing::ReadBytes(b / "v1.0-synth" / "ego_pose.json"));
+  EXPECT_NE(testing::ReadBytes(a / "v1.0-synth" / "ego_pose.json"),
+            testing::ReadBytes(b / "v1.0-synth" / "ego_pose.json"));
   EXPECT_NE(testing::ReadBytes(a / "maps" / "expansion" / "synth-city.json"),
             testing::ReadBytes(b / "maps" / "expansion" / "synth-city.json"));
   fs::remove_all(a);

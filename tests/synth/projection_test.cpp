@@ -22,7 +22,8 @@ TEST(SynthProjection, GroundMarkerLandsOnTheCalibratedPixelInEveryCamera) {
       const Eigen::Vector2d dir = axis.head<2>().normalized();
       // Off the optical axis too, so the test is not only about the centre.
       const Eigen::Vector2d side(-dir.y(), dir.x());
-      const Eigen::Vector2d p_ego = cam.sensor_to_ego.translation.head<2>() + dist * dir + 0.25 * dist * side;
+      const Eigen::Vector2d p_ego =
+          cam.sensor_to_ego.translation.head<2>() + dist * dir + 0.25 * dist * side;
       const Eigen::Vector2d p_world = ego.ToParent(p_ego);
       World w;
       Marking m;
@@ -35,7 +36,8 @@ TEST(SynthProjection, GroundMarkerLandsOnTheCalibratedPixelInEveryCamera) {
       opt.sensor_noise = false;
       opt.weather = false;
       opt.texture_res_m = 0.02;
-      const SceneRenderer r(w, Condition::kDay, 1, rig, Vec2(ego.x - 25, ego.y - 25), Vec2(ego.x + 25, ego.y + 25), opt);
+      const SceneRenderer r(w, Condition::kDay, 1, rig, Vec2(ego.x - 25, ego.y - 25),
+                            Vec2(ego.x + 25, ego.y + 25), opt);
       cv::Mat img;
       r.Render(c, ego, {}, 0, img);
       double su = 0, sv = 0, n = 0;
@@ -51,8 +53,8 @@ TEST(SynthProjection, GroundMarkerLandsOnTheCalibratedPixelInEveryCamera) {
       // projected outline (perspective moves it a little off the projected centre).
       const Eigen::Vector2d side_e(-dir.y(), dir.x());
       std::vector<Eigen::Vector2d> q;
-      for (const auto& c2 : {Eigen::Vector2d(-0.15, -0.15), Eigen::Vector2d(0.15, -0.15), Eigen::Vector2d(0.15, 0.15),
-                             Eigen::Vector2d(-0.15, 0.15)}) {
+      for (const auto& c2 : {Eigen::Vector2d(-0.15, -0.15), Eigen::Vector2d(0.15, -0.15),
+                             Eigen::Vector2d(0.15, 0.15), Eigen::Vector2d(-0.15, 0.15)}) {
         const Eigen::Vector2d g = p_ego + c2.x() * dir + c2.y() * side_e;
         const auto px = cam.Project(Eigen::Vector3d(g.x(), g.y(), 0.0));
         ASSERT_TRUE(px.has_value());

@@ -1,11 +1,11 @@
 // The generated road network is consistent: lane arcline paths (integrated as
 // the devkit does) follow the lane centrelines, lanes connect end to start,
 // and every world has junctions, crossings, dividers and sidewalks.
+#include "synth/road_world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "synth/road_world.hpp"
 
 namespace mapunc::synth {
 namespace {
@@ -19,8 +19,8 @@ Pose2 Advance(const Pose2& p, double k, double l) {
   } else {
     dx = std::sin(k * l) / k, dy = (1.0 - std::cos(k * l)) / k;
   }
-  return {p.x + std::cos(p.yaw) * dx - std::sin(p.yaw) * dy, p.y + std::sin(p.yaw) * dx + std::cos(p.yaw) * dy,
-          WrapAngle(p.yaw + k * l)};
+  return {p.x + std::cos(p.yaw) * dx - std::sin(p.yaw) * dy,
+          p.y + std::sin(p.yaw) * dx + std::cos(p.yaw) * dy, WrapAngle(p.yaw + k * l)};
 }
 
 double DistToPolyline(const std::vector<Vec2>& line, const Vec2& p) {
@@ -43,20 +43,26 @@ TEST(SynthWorld, ArclinePathsFollowLaneCentrelinesAndLanesConnect) {
       Pose2 p = l.arcs.front().start;
       EXPECT_LT((Vec2(p.x, p.y) - l.center.front()).norm(), 0.02) << l.name;
       for (const ArcPiece& a : l.arcs) {
-        EXPECT_LT(std::hypot(a.start.x - p.x, a.start.y - p.y), 0.05) << l.name << ": pieces not chained";
+        EXPECT_LT(std::hypot(a.start.x - p.x, a.start.y - p.y), 0.05)
+            << l.name << ": pieces not chained";
         const double k = a.kind == 'S' ? 0.0 : (a.kind == 'L' ? 1.0 : -1.0) / a.radius_m;
         for (double s = 0.0; s <= a.length_m; s += 1.0)
-          EXPECT_LT(DistToPolyline(l.center, Vec2(Advance(a.start, k, s).x, Advance(a.start, k, s).y)), 0.05)
+          EXPECT_LT(
+              DistToPolyline(l.center, Vec2(Advance(a.start, k, s).x, Advance(a.start, k, s).y)),
+              0.05)
               << l.name << " at " << s;
         p = Advance(a.start, k, a.length_m);
-        EXPECT_LT(std::hypot(a.end.x - p.x, a.end.y - p.y), 0.05) << l.name << ": end_pose off the path";
+        EXPECT_LT(std::hypot(a.end.x - p.x, a.end.y - p.y), 0.05)
+            << l.name << ": end_pose off the path";
         EXPECT_LT(std::abs(WrapAngle(a.end.yaw - p.yaw)), 0.01) << l.name;
       }
       EXPECT_LT((Vec2(p.x, p.y) - l.center.back()).norm(), 0.05) << l.name;
       for (int o : l.outgoing) {
-        EXPECT_LT((w.lanes[o].center.front() - l.center.back()).norm(), 0.05) << l.name << " -> " << w.lanes[o].name;
-        EXPECT_NE(std::find(w.lanes[o].incoming.begin(), w.lanes[o].incoming.end(), &l - &w.lanes[0]),
-                  w.lanes[o].incoming.end());
+        EXPECT_LT((w.lanes[o].center.front() - l.center.back()).norm(), 0.05)
+            << l.name << " -> " << w.lanes[o].name;
+        EXPECT_NE(
+            std::find(w.lanes[o].incoming.begin(), w.lanes[o].incoming.end(), &l - &w.lanes[0]),
+            w.lanes[o].incoming.end());
       }
     }
     EXPECT_FALSE(w.junctions.empty());

@@ -6,9 +6,8 @@
 
 #include <filesystem>
 #include <map>
-#include <set>
-
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 
 #include "tests/synth/test_drive.hpp"
 
@@ -29,12 +28,14 @@ class SynthSchema : public ::testing::Test {
     o.duration_s = 2.0;
     GenerateDrive(o);
     tables_ = new std::map<std::string, std::map<std::string, json>>();
-    for (const char* t : {"attribute", "calibrated_sensor", "category", "ego_pose", "instance", "log", "map", "sample",
-                          "sample_annotation", "sample_data", "scene", "sensor", "visibility"}) {
+    for (const char* t :
+         {"attribute", "calibrated_sensor", "category", "ego_pose", "instance", "log", "map",
+          "sample", "sample_annotation", "sample_data", "scene", "sensor", "visibility"}) {
       const json rows = testing::LoadJson(*root_ / "v1.0-synth" / (std::string(t) + ".json"));
       auto& m = (*tables_)[t];
       for (const auto& r : rows) {
-        EXPECT_TRUE(m.emplace(r.at("token").get<std::string>(), r).second) << "duplicate token in " << t;
+        EXPECT_TRUE(m.emplace(r.at("token").get<std::string>(), r).second)
+            << "duplicate token in " << t;
       }
     }
   }
@@ -56,18 +57,23 @@ std::map<std::string, std::map<std::string, json>>* SynthSchema::tables_ = nullp
 
 TEST_F(SynthSchema, ForeignKeysResolve) {
   const std::vector<std::tuple<std::string, std::string, std::string>> keys = {
-      {"calibrated_sensor", "sensor_token", "sensor"},  {"instance", "category_token", "category"},
+      {"calibrated_sensor", "sensor_token", "sensor"},
+      {"instance", "category_token", "category"},
       {"instance", "first_annotation_token", "sample_annotation"},
       {"instance", "last_annotation_token", "sample_annotation"},
-      {"sample", "scene_token", "scene"},               {"sample_annotation", "sample_token", "sample"},
+      {"sample", "scene_token", "scene"},
+      {"sample_annotation", "sample_token", "sample"},
       {"sample_annotation", "instance_token", "instance"},
       {"sample_annotation", "visibility_token", "visibility"},
-      {"sample_data", "sample_token", "sample"},        {"sample_data", "ego_pose_token", "ego_pose"},
+      {"sample_data", "sample_token", "sample"},
+      {"sample_data", "ego_pose_token", "ego_pose"},
       {"sample_data", "calibrated_sensor_token", "calibrated_sensor"},
-      {"scene", "log_token", "log"},                    {"scene", "first_sample_token", "sample"},
+      {"scene", "log_token", "log"},
+      {"scene", "first_sample_token", "sample"},
       {"scene", "last_sample_token", "sample"}};
   for (const auto& [table, field, target] : keys)
-    for (const auto& [tok, r] : T(table)) EXPECT_TRUE(Has(target, r.at(field))) << table << "." << field << " of " << tok;
+    for (const auto& [tok, r] : T(table))
+      EXPECT_TRUE(Has(target, r.at(field))) << table << "." << field << " of " << tok;
   for (const auto& [tok, r] : T("sample_annotation"))
     for (const auto& a : r.at("attribute_tokens")) EXPECT_TRUE(Has("attribute", a));
   for (const auto& [tok, r] : T("map"))
@@ -89,7 +95,8 @@ TEST_F(SynthSchema, ChainsAreSymmetricAndIncreaseInTime) {
         EXPECT_EQ(T(table).at(prev).at("next"), tok);
       }
       if (!next.empty() && std::string(table) != "sample_annotation") {
-        EXPECT_LT(r.at("timestamp").get<int64_t>(), T(table).at(next).at("timestamp").get<int64_t>());
+        EXPECT_LT(r.at("timestamp").get<int64_t>(),
+                  T(table).at(next).at("timestamp").get<int64_t>());
       }
       if (!next.empty() && std::string(table) == "sample_annotation") {
         const auto& s0 = T("sample").at(r.at("sample_token"));
@@ -136,7 +143,8 @@ TEST_F(SynthSchema, SixKeyframeCamerasPerSampleAndSweepChainsStayOnTheirSensor) 
     const auto& smp = T("sample").at(sd.at("sample_token"));
     const int64_t dt = sd.at("timestamp").get<int64_t>() - smp.at("timestamp").get<int64_t>();
     if (sd.at("is_key_frame").get<bool>()) {
-      EXPECT_TRUE(key_channels[sd.at("sample_token")].insert(ch).second) << "two keyframes of " << ch;
+      EXPECT_TRUE(key_channels[sd.at("sample_token")].insert(ch).second)
+          << "two keyframes of " << ch;
       EXPECT_GE(dt, 0);
       EXPECT_LE(dt, 50000);  // cameras of a keyframe exposed within 50 ms
       EXPECT_EQ(sd.at("filename").get<std::string>().rfind("samples/" + ch + "/", 0), 0u);
@@ -148,9 +156,12 @@ TEST_F(SynthSchema, SixKeyframeCamerasPerSampleAndSweepChainsStayOnTheirSensor) 
     EXPECT_EQ(T("ego_pose").at(sd.at("ego_pose_token")).at("timestamp"), sd.at("timestamp"));
     const std::string next = sd.at("next");
     if (!next.empty()) {
-      EXPECT_EQ(T("calibrated_sensor").at(T("sample_data").at(next).at("calibrated_sensor_token")).at("sensor_token"),
+      EXPECT_EQ(T("calibrated_sensor")
+                    .at(T("sample_data").at(next).at("calibrated_sensor_token"))
+                    .at("sensor_token"),
                 cs.at("sensor_token"));
-      const int64_t gap = T("sample_data").at(next).at("timestamp").get<int64_t>() - sd.at("timestamp").get<int64_t>();
+      const int64_t gap = T("sample_data").at(next).at("timestamp").get<int64_t>() -
+                          sd.at("timestamp").get<int64_t>();
       EXPECT_NEAR(gap, 83333, 2);  // 12 Hz
     }
   }
@@ -176,7 +187,8 @@ TEST_F(SynthSchema, ScenesNameTheirConditionAndTruthFilesCoverAnnotatedAgents) {
   for (const auto& [tok, sc] : T("scene")) {
     const std::string d = sc.at("description");
     conds.insert(d.substr(0, d.find(',')));
-    const json truth = testing::LoadJson(*root_ / "mapunc_truth" / (sc.at("name").get<std::string>() + ".json"));
+    const json truth =
+        testing::LoadJson(*root_ / "mapunc_truth" / (sc.at("name").get<std::string>() + ".json"));
     EXPECT_EQ(truth.at("scene_token"), tok);
     EXPECT_EQ(truth.at("rate_hz"), 10);
     const size_t n = truth.at("timestamps_us").size();
@@ -199,9 +211,10 @@ TEST_F(SynthSchema, ScenesNameTheirConditionAndTruthFilesCoverAnnotatedAgents) {
 TEST_F(SynthSchema, MapExpansionReferencesResolve) {
   const json m = testing::LoadJson(*root_ / "maps" / "expansion" / "synth-city.json");
   std::map<std::string, std::set<std::string>> ix;
-  for (const char* layer : {"polygon", "line", "node", "drivable_area", "road_segment", "road_block", "lane",
-                            "ped_crossing", "walkway", "stop_line", "carpark_area", "road_divider", "lane_divider",
-                            "traffic_light", "lane_connector"}) {
+  for (const char* layer :
+       {"polygon", "line", "node", "drivable_area", "road_segment", "road_block", "lane",
+        "ped_crossing", "walkway", "stop_line", "carpark_area", "road_divider", "lane_divider",
+        "traffic_light", "lane_connector"}) {
     ASSERT_TRUE(m.contains(layer)) << layer;
     for (const auto& r : m.at(layer)) ix[layer].insert(r.at("token").get<std::string>());
   }
@@ -213,8 +226,10 @@ TEST_F(SynthSchema, MapExpansionReferencesResolve) {
     EXPECT_GE(l.at("node_tokens").size(), 2u);
     for (const auto& n : l.at("node_tokens")) EXPECT_TRUE(ix["node"].count(n));
   }
-  for (const char* layer : {"road_segment", "lane", "ped_crossing", "walkway", "stop_line", "lane_connector"})
-    for (const auto& r : m.at(layer)) EXPECT_TRUE(ix["polygon"].count(r.at("polygon_token"))) << layer;
+  for (const char* layer :
+       {"road_segment", "lane", "ped_crossing", "walkway", "stop_line", "lane_connector"})
+    for (const auto& r : m.at(layer))
+      EXPECT_TRUE(ix["polygon"].count(r.at("polygon_token"))) << layer;
   for (const char* layer : {"road_divider", "lane_divider"})
     for (const auto& r : m.at(layer)) EXPECT_TRUE(ix["line"].count(r.at("line_token"))) << layer;
   for (const auto& r : m.at("lane"))

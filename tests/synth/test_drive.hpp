@@ -1,14 +1,13 @@
 // Helpers shared by the synth tests: a scratch directory and small drives.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <string>
-
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "synth/drive_generator.hpp"
 

@@ -1,11 +1,12 @@
 // Simulated traffic is non-trivial and physical: the ego drives, vehicles
 // turn and stop and start again, pedestrians walk, nothing jumps.
+#include "synth/traffic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "synth/road_world.hpp"
-#include "synth/traffic.hpp"
 
 namespace mapunc::synth {
 namespace {
@@ -20,7 +21,8 @@ TEST(SynthTraffic, AgentsTurnStopAndAccelerateWithoutJumps) {
     const Traffic t = SimulateTraffic(w, tr, o);
     ASSERT_EQ(t.ego.poses.size(), static_cast<size_t>(std::llround(20.0 / t.dt_s)) + 1);
     const auto& e = t.ego.poses;
-    EXPECT_GT(std::hypot(e.back().x - e.front().x, e.back().y - e.front().y), 40.0) << "ego hardly moves";
+    EXPECT_GT(std::hypot(e.back().x - e.front().x, e.back().y - e.front().y), 40.0)
+        << "ego hardly moves";
     for (double v : t.ego.speed_mps) ego_stops += v < 0.1;
     std::vector<const AgentTrack*> all = {&t.ego};
     for (const auto& a : t.agents) all.push_back(&a);
@@ -29,9 +31,11 @@ TEST(SynthTraffic, AgentsTurnStopAndAccelerateWithoutJumps) {
       double max_speed = 0.0;
       bool stopped_after_moving = false, moved_after_stop = false;
       for (size_t i = 0; i < a->poses.size(); ++i) {
-        ASSERT_TRUE(std::isfinite(a->poses[i].x) && std::isfinite(a->poses[i].y) && std::isfinite(a->poses[i].yaw));
+        ASSERT_TRUE(std::isfinite(a->poses[i].x) && std::isfinite(a->poses[i].y) &&
+                    std::isfinite(a->poses[i].yaw));
         if (i > 0) {
-          const double step = std::hypot(a->poses[i].x - a->poses[i - 1].x, a->poses[i].y - a->poses[i - 1].y);
+          const double step =
+              std::hypot(a->poses[i].x - a->poses[i - 1].x, a->poses[i].y - a->poses[i - 1].y);
           EXPECT_LT(step, 25.0 * t.dt_s) << "agent " << a->id << " jumps";
         }
         const double v = a->speed_mps[i];

@@ -169,6 +169,26 @@ int main(int argc, char** argv) {
     out["agents"][k]["predict_p50_ms"] = Percentile(predict, 0.5);
     out["agents"][k]["predict_p99_ms"] = Percentile(predict, 0.99);
   }
+  // A map without centerlines: the lanes are derived from dividers and boundaries.
+  VectorMap no_lanes = map;
+  no_lanes.elements.erase(
+      std::remove_if(no_lanes.elements.begin(), no_lanes.elements.end(),
+                     [](const MapElement& e) { return e.Label() == MapClass::kCenterline; }),
+      no_lanes.elements.end());
+  std::vector<double> derived;
+  size_t derived_lanes = 0;
+  for (int it = 0; it < iterations; ++it) {
+    const double c0 = ThreadCpuMs();
+    const MapContext ctx = MapContext::Build(no_lanes, options);
+    derived.push_back(ThreadCpuMs() - c0);
+    derived_lanes = ctx.lanes().size();
+  }
+  std::printf(
+      "map preparation without centerlines (%zu elements, %zu lanes derived): p50 %.3f ms  "
+      "p99 %.3f ms\n",
+      no_lanes.elements.size(), derived_lanes, Percentile(derived, 0.5), Percentile(derived, 0.99));
+  out["map_build_derived_lanes"]["p50_ms"] = Percentile(derived, 0.5);
+  out["map_build_derived_lanes"]["p99_ms"] = Percentile(derived, 0.99);
   out["map_build"]["p50_ms"] = Percentile(builds, 0.5);
   out["map_build"]["p99_ms"] = Percentile(builds, 0.99);
   out["modes"] = options.num_modes;

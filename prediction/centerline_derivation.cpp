@@ -59,8 +59,15 @@ std::vector<Lane> DeriveCenterlines(const std::vector<Lane>& lines, double min_w
         if (run.size() >= 3) {
           Lane c = MakeLane(run, line.element_id, line.confidence * conf, true);
           bool duplicate = false;
-          for (const Lane& o : one_way)
-            if (MeanDistance(c, o) < 1.0) duplicate = true;
+          for (const Lane& o : one_way) {
+            if (c.lo.x() > o.hi.x() + 1.0 || c.hi.x() < o.lo.x() - 1.0 ||
+                c.lo.y() > o.hi.y() + 1.0 || c.hi.y() < o.lo.y() - 1.0)
+              continue;  // boxes apart: cannot be within 1 m on average
+            if (MeanDistance(c, o) < 1.0) {
+              duplicate = true;
+              break;
+            }
+          }
           if (!duplicate && c.Length() > 2.0) one_way.push_back(std::move(c));
         }
         run.clear();
@@ -74,8 +81,13 @@ std::vector<Lane> DeriveCenterlines(const std::vector<Lane>& lines, double min_w
         const Eigen::Vector2d n = side * Eigen::Vector2d(-t.y(), t.x());
         Hit best;
         double best_conf = 0.0;
+        const Eigen::Vector2d& q = line.pts[k].p;
         for (size_t j = 0; j < lines.size(); ++j) {
           if (j == i) continue;
+          const Lane& o = lines[j];  // only lines whose box is within reach of the ray
+          if (q.x() < o.lo.x() - max_width_m || q.x() > o.hi.x() + max_width_m ||
+              q.y() < o.lo.y() - max_width_m || q.y() > o.hi.y() + max_width_m)
+            continue;
           const bool had = best.found;
           const double before = best.lambda;
           CastRay(line.pts[k].p, n, lines[j], min_width_m, max_width_m, &best);

@@ -31,7 +31,8 @@ mapper:
     height_sigma_m: 0.02
     gap_b_per_m: 0.25
     end_b_m: 4.0
-    snr_reference: 8.0
+    snr_reference: 20.0      # SNR of clean daylight paint
+    contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0

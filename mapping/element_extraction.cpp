@@ -225,7 +225,7 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
   std::vector<int> cand;
   for (int i = 0; i < n; ++i) {
     const Piece& p = pieces[i];
-    if (p.width >= 0.5 * o.crossing_stripe_min_m && p.width <= 1.5 * o.crossing_stripe_max_m &&
+    if (p.width >= 0.75 * o.crossing_stripe_min_m && p.width <= 1.5 * o.crossing_stripe_max_m &&
         p.length >= 1.0 && p.length <= 10.0)
       cand.push_back(i);
   }
@@ -246,7 +246,16 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
   std::vector<std::vector<int>> groups(n);
   for (int i : cand) groups[uf.Find(i)].push_back(i);
   std::vector<RawElement> out;
-  for (const auto& g : groups) {
+  for (auto g : groups) {
+    if (static_cast<int>(g.size()) < o.crossing_min_stripes) continue;
+    // Stripes of one crossing have one length; a dash or a stop line that
+    // happens to lie beside them does not.
+    std::vector<double> lens;
+    for (int i : g) lens.push_back(pieces[i].length);
+    const double med = Median(lens);
+    g.erase(std::remove_if(g.begin(), g.end(),
+                           [&](int i) { return std::abs(pieces[i].length - med) > 0.35 * med; }),
+            g.end());
     if (static_cast<int>(g.size()) < o.crossing_min_stripes) continue;
     std::vector<cv::Point2f> pts;
     double csum = 0;

@@ -44,6 +44,7 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.gap_b_per_m = c.Double("gap_b_per_m", 0.0, 10.0);
   o.end_b_m = c.Double("end_b_m", 0.0, 50.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
+  o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);
   o.min_b_m = c.Double("min_b_m", 1e-4, 10.0);
   o.max_b_m = c.Double("max_b_m", 0.01, 100.0);

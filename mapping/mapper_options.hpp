@@ -40,7 +40,8 @@ struct UncertaintyOptions {
   double height_sigma_m = 0.02;
   double gap_b_per_m = 0.25;           // b added per metre of distance to the nearest evidence
   double end_b_m = 4.0;                // along-line b of an end where the evidence stops
-  double snr_reference = 8.0;          // evidence SNR at which pixel noise is pixel_noise_px
+  double snr_reference = 20.0;         // evidence SNR at which pixel noise is pixel_noise_px
+  double contrast_reference = 60.0;    // evidence contrast (grey levels) likewise
   double unobserved_b_m = 2.0;         // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;

@@ -12,6 +12,18 @@ Eigen::Matrix2d Cov(const float c[3]) {
   return m;
 }
 
+// How much worse than in a bright, clean image the evidence localises: the
+// larger of reference SNR over its SNR and reference contrast over its
+// contrast (a dim night image keeps its SNR when the noise dims too, but its
+// edges blur into the quantisation of the 8-bit grey levels), in [1, 6].
+double DimFactor(const RawElement& e, const UncertaintyOptions& o) {
+  // Paint only: a boundary's brightness step is not measured per element.
+  if (e.cls == MapClass::kBoundary) return 1.0;
+  const double snr = e.snr > 0 ? e.snr : o.snr_reference;
+  const double contrast = e.contrast > 0 ? e.contrast : o.contrast_reference;
+  return std::clamp(std::max(o.snr_reference / snr, o.contrast_reference / contrast), 1.0, 6.0);
+}
+
 double EndScale(EndKind kind, const UncertaintyOptions& o) {
   return kind == EndKind::kEvidence ? o.end_b_m : 0.0;
 }
@@ -40,9 +52,7 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * shape;
   } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
-    const double snr = element.snr > 0 ? element.snr : o.snr_reference;
-    const double s_px = o.pixel_noise_px * lookup.reduction() *
-                        std::clamp(o.snr_reference / snr, 1.0, 6.0);
+    const double s_px = o.pixel_noise_px * lookup.reduction() * DimFactor(element, o);
     Eigen::Matrix2d geo = s_px * s_px * Cov(cell.pix_cov) + Cov(cell.pose_cov);
     // Seen only through the second view (best camera missing): coarser.
     if (bev.camera.at<int8_t>(r, c) != cell.best.camera) geo *= 2.0;
@@ -53,8 +63,7 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   // spread suggests: scaled like the pixel noise, by sqrt(snr_reference / snr).
   const double q = grid.cell_m * grid.cell_m / 12.0;
   cov += q * Eigen::Matrix2d::Identity();
-  const double snr = element.snr > 0 ? element.snr : o.snr_reference;
-  const double spread = element.spread_m * std::sqrt(std::clamp(o.snr_reference / snr, 1.0, 6.0));
+  const double spread = element.spread_m * std::sqrt(DimFactor(element, o));
   if (element.closed) {
     cov += 2.0 * spread * spread * Eigen::Matrix2d::Identity();
   } else {

@@ -48,7 +48,12 @@ class EvalCommand : public ::testing::Test {
     dds::AddRegisteredTopic(bag, dds::kMapTopic);
     drive::TrackResampler resampler(scene);
     for (int64_t t : resampler.TickStamps()) {
-      VectorMap map = drive::ExtractGroundTruthMap(expansion, scene.EgoPoseAt(t).Planar(), t);
+      // As many vertices as the evaluation extracts (100), so the maps are the ground truth
+      // itself rather than a 20-vertex approximation of it.
+      drive::GtOptions options;
+      options.num_vertices = 100;
+      VectorMap map =
+          drive::ExtractGroundTruthMap(expansion, scene.EgoPoseAt(t).Planar(), t, options);
       for (auto& e : map.elements) {
         e.score = 0.9;
         for (auto& v : e.vertices) {

@@ -1,11 +1,10 @@
 #include "bridge/bridge_options.hpp"
 
-#include <filesystem>
 #include <stdexcept>
 
-namespace mapunc::bridge {
+#include "drive/nuscenes_drive.hpp"
 
-namespace fs = std::filesystem;
+namespace mapunc::bridge {
 
 BridgeOptions ParseBridgeOptions(ConfigReader& root) {
   BridgeOptions o;
@@ -90,17 +89,7 @@ void ApplyBridgeArgs(BridgeOptions& o, const Args& args) {
 }
 
 std::string ResolveVersion(const std::string& dataroot, const std::string& version) {
-  if (version != "auto") return version;
-  std::vector<std::string> found;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dataroot, ec))
-    if (e.is_directory() && e.path().filename().string().rfind("v1.0-", 0) == 0)
-      found.push_back(e.path().filename().string());
-  if (found.size() != 1)
-    throw std::runtime_error(dataroot +
-                             ": version 'auto' needs exactly one v1.0-* directory, found " +
-                             std::to_string(found.size()) + " (pass --version)");
-  return found[0];
+  return version == "auto" ? drive::FindTableVersion(dataroot) : version;
 }
 
 std::string BridgeUsage() {

@@ -3,7 +3,7 @@
 # Command-line flags (--dataroot, --version, --scene, --rate, --lockstep, --loop) override.
 bridge:
   dataroot: /tmp/drive/default   # holds v1.0-*/, samples/, sweeps/, maps/expansion/
-  version: auto                  # v1.0-mini, v1.0-trainval, ...; auto: the only v1.0-* directory
+  version: auto                  # v1.0-mini, v1.0-trainval, ...; auto: the only directory holding scene.json
   scenes: []                     # names to replay, in order; [] = all, in table order
   rate: 1.0                      # 1 real time, 2 twice as fast, 0 as fast as possible
   loop: false

@@ -72,18 +72,6 @@ const char* ClassName(msg::ObjectClass c) {
   return "unknown";
 }
 
-const char* StateName(msg::HealthState s) {
-  switch (s) {
-    case msg::HEALTH_OK:
-      return "OK";
-    case msg::HEALTH_DEGRADED:
-      return "DEGRADED";
-    case msg::HEALTH_ERROR:
-      return "ERROR";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 std::string ToText(const msg::CameraRig& m) {
@@ -168,7 +156,7 @@ std::string ToText(const msg::PredictedTrajectories& m) {
 std::string ToText(const msg::ServiceHealth& m) {
   std::ostringstream os;
   os << Header(m.header()) << "service: " << m.service().c_str()
-     << "\nstate: " << StateName(m.state()) << "\ninputs:\n";
+     << "\nstate: " << HealthStateName(m.state()) << "\ninputs:\n";
   for (const auto& in : m.inputs())
     os << "  - {topic: " << in.topic().c_str() << ", rate_hz: " << Num(in.rate_hz())
        << ", received: " << in.received() << ", deadline_misses: " << in.deadline_misses()
@@ -178,6 +166,18 @@ std::string ToText(const msg::ServiceHealth& m) {
      << "\nlatency_ms: {p50: " << Num(m.latency_p50_ms()) << ", p99: " << Num(m.latency_p99_ms())
      << "}\nlast_error: \"" << m.last_error().c_str() << "\"\n";
   return os.str();
+}
+
+const char* HealthStateName(msg::HealthState s) {
+  switch (s) {
+    case msg::HEALTH_OK:
+      return "OK";
+    case msg::HEALTH_DEGRADED:
+      return "DEGRADED";
+    case msg::HEALTH_ERROR:
+      return "ERROR";
+  }
+  return "unknown";
 }
 
 }  // namespace mapunc::dds

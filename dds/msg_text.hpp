@@ -9,6 +9,9 @@
 
 namespace mapunc::dds {
 
+/// "OK", "DEGRADED" or "ERROR".
+const char* HealthStateName(msg::HealthState s);
+
 std::string ToText(const msg::CameraRig& m);
 std::string ToText(const msg::CameraImage& m);
 std::string ToText(const msg::EgoState& m);

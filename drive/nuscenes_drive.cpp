@@ -375,4 +375,19 @@ size_t NuScenesDrive::CameraFrameCount() const {
   return n;
 }
 
+std::string FindTableVersion(const std::string& dataroot) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dataroot, ec))
+    if (entry.is_directory() && fs::exists(entry.path() / "scene.json"))
+      found.push_back(entry.path().filename().string());
+  if (ec) throw DriveError(dataroot + ": cannot list the dataroot: " + ec.message());
+  if (found.size() != 1)
+    throw DriveError(dataroot + ": cannot tell the table version (" + std::to_string(found.size()) +
+                     " directories hold scene.json); pass --version");
+  std::sort(found.begin(), found.end());
+  return found.front();
+}
+
 }  // namespace mapunc::drive

@@ -157,4 +157,9 @@ class NuScenesDrive {
   std::vector<SceneInfo> scenes_;
 };
 
+/// The table directory of a dataroot when the caller did not name one: the
+/// only directory under `dataroot` that holds scene.json (e.g. "v1.0-mini").
+/// Throws DriveError naming the dataroot when there is none or several.
+std::string FindTableVersion(const std::string& dataroot);
+
 }  // namespace mapunc::drive

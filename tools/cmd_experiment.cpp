@@ -22,6 +22,7 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "common/file_io.hpp"
 #include "common/log.hpp"
 #include "drive/ground_truth_map.hpp"
 #include "drive/map_expansion.hpp"
@@ -66,30 +67,6 @@ constexpr const char* kHelp =
 const char* const kRows[] = {"gt_map", "online_no_unc", "online_unc", "constant_velocity"};
 constexpr int kNumRows = 4;
 
-std::string DetectVersion(const std::string& root) {
-  std::vector<std::string> found;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(root, ec))
-    if (e.is_directory() && std::filesystem::exists(e.path() / "scene.json"))
-      found.push_back(e.path().filename().string());
-  if (found.size() != 1)
-    throw ArgError("--drive " + root + ": found " + std::to_string(found.size()) +
-                   " table directories; pass --version");
-  return found.front();
-}
-
-bool ReadFile(const std::string& path, std::vector<uint8_t>* out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  f.seekg(0, std::ios::end);
-  const std::streamoff n = f.tellg();
-  if (n <= 0) return false;
-  out->resize(static_cast<size_t>(n));
-  f.seekg(0);
-  f.read(reinterpret_cast<char*>(out->data()), n);
-  return static_cast<bool>(f);
-}
-
 // The online map at one tick, or none when no camera could be used.
 bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface* mapper,
              VectorMap* map, int64_t* unreadable) {
@@ -105,7 +82,7 @@ bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface*
     cf.stamp_ns = f.stamp_ns();
     cf.has_ego_pose = true;
     cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
-    if (!ReadFile(f.image_path, &cf.jpeg)) {
+    if (!ReadFileBytes(f.image_path, &cf.jpeg)) {
       ++*unreadable;
       continue;
     }
@@ -165,7 +142,8 @@ int RunUncertainty(int argc, char** argv) {
     return 0;
   }
   const std::string root = args.Required("drive");
-  const std::string version = args.Has("version") ? args.Get("version") : DetectVersion(root);
+  const std::string version =
+      args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
   const std::vector<std::string> only = args.All("scene");
 
   ConfigReader pcfg = ConfigReader::FromFile(args.Get("config", "configs/predictor.yaml"));

@@ -12,6 +12,7 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "common/file_io.hpp"
 #include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
@@ -44,33 +45,6 @@ constexpr const char* kHelp =
     "  --no-streaming   turn the streaming memory off\n"
     "  --bev-png DIR    also write the BEV image of every 20th map as PNG (diagnostics)\n";
 
-std::string DetectVersion(const std::string& root) {
-  std::vector<std::string> found;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(root, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_directory() && name.rfind("v1.0", 0) == 0 &&
-        std::filesystem::exists(e.path() / "scene.json"))
-      found.push_back(name);
-  }
-  if (found.size() != 1)
-    throw ArgError("--drive " + root + ": found " + std::to_string(found.size()) +
-                   " v1.0-* table directories; pass --version");
-  return found.front();
-}
-
-bool ReadFile(const std::string& path, std::vector<uint8_t>* out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  f.seekg(0, std::ios::end);
-  const std::streamoff n = f.tellg();
-  if (n <= 0) return false;
-  out->resize(static_cast<size_t>(n));
-  f.seekg(0);
-  f.read(reinterpret_cast<char*>(out->data()), n);
-  return static_cast<bool>(f);
-}
-
 int RunMap(int argc, char** argv) {
   Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png"},
             {"no-streaming"});
@@ -80,7 +54,8 @@ int RunMap(int argc, char** argv) {
   }
   const std::string root = args.Required("drive");
   const std::string out_path = args.Required("out");
-  const std::string version = args.Has("version") ? args.Get("version") : DetectVersion(root);
+  const std::string version =
+      args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
   const double rate_hz = args.Double("rate-hz", 10.0);
   if (!(rate_hz > 0.0 && rate_hz <= 100.0)) throw ArgError("--rate-hz must be in (0, 100]");
   const std::vector<std::string> only = args.All("scene");
@@ -121,7 +96,7 @@ int RunMap(int argc, char** argv) {
         cf.stamp_ns = f.stamp_ns();
         cf.has_ego_pose = true;
         cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
-        if (!ReadFile(f.image_path, &cf.jpeg)) {
+        if (!ReadFileBytes(f.image_path, &cf.jpeg)) {
           ++unreadable;
           std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
                        f.image_path.c_str());
@@ -144,7 +119,8 @@ int RunMap(int argc, char** argv) {
       if (args.Has("bev-png") && maps % 20 == 0) {
         if (const auto* g = dynamic_cast<const mapping::GeometricMapper*>(mapper.get())) {
           std::filesystem::create_directories(args.Get("bev-png"));
-          cv::imwrite(args.Get("bev-png") + "/bev_" + std::to_string(t) + ".png", g->last_bev().gray);
+          cv::imwrite(args.Get("bev-png") + "/bev_" + std::to_string(t) + ".png",
+                      g->last_bev().gray);
         }
       }
       map.producer = "mapunc-map";
@@ -162,7 +138,8 @@ int RunMap(int argc, char** argv) {
       ++scene_maps;
       elements += static_cast<int64_t>(map.elements.size());
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
     std::printf("scene %zu/%zu %s (%s): %lld maps in %.1f s\n", scene_no, drv.scenes().size(),
                 scene.name.c_str(), scene.condition.c_str(), static_cast<long long>(scene_maps), s);
     std::fflush(stdout);
@@ -180,8 +157,7 @@ int RunMap(int argc, char** argv) {
   return write_fail == 0 && maps > 0 ? 0 : 1;
 }
 
-RegisterCommand reg("map", "run the mapper offline on a drive, write maps as a recording",
-                    RunMap);
+RegisterCommand reg("map", "run the mapper offline on a drive, write maps as a recording", RunMap);
 
 }  // namespace
 }  // namespace mapunc::tools

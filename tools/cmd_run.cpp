@@ -36,6 +36,7 @@
 #include "common/time.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/dds_options.hpp"
+#include "dds/msg_text.hpp"
 #include "dds/participant.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
@@ -188,18 +189,6 @@ struct LiveHealth {
   std::string last_error;
 };
 
-const char* StateName(msg::HealthState s) {
-  switch (s) {
-    case msg::HEALTH_OK:
-      return "OK";
-    case msg::HEALTH_DEGRADED:
-      return "DEGRADED";
-    case msg::HEALTH_ERROR:
-      return "ERROR";
-  }
-  return "?";
-}
-
 class LiveRun {
  public:
   LiveRun(const RunOptions& o, const std::string& bag_path)
@@ -240,7 +229,7 @@ class LiveRun {
       }
     while (auto h = health_->Take()) {
       LiveHealth& l = health_by_service_[h->service().to_string()];
-      l.state = StateName(h->state());
+      l.state = dds::HealthStateName(h->state());
       l.p50_ms = h->latency_p50_ms();
       l.p99_ms = h->latency_p99_ms();
       l.outputs = h->outputs_published();
@@ -510,7 +499,7 @@ Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraReco
           r.health_p50[svc].push_back(h.latency_p50_ms());
           r.health_p99[svc].push_back(h.latency_p99_ms());
         }
-        ++r.health_states[svc][StateName(h.state())];
+        ++r.health_states[svc][dds::HealthStateName(h.state())];
         if (h.last_error().size() > 0) r.health_last_error[svc] = h.last_error().to_string();
       });
   for (const auto& c : cameras) {

@@ -42,20 +42,9 @@ inline std::string ResolveBagPath(const std::string& path) {
                            "' must hold exactly one .db3 file (or one file)");
 }
 
-/// --version, or the only directory under the dataroot that holds scene.json.
+/// --version, or the only table directory of the dataroot.
 inline std::string ResolveVersion(const std::string& dataroot, const std::string& version) {
-  if (!version.empty()) return version;
-  namespace fs = std::filesystem;
-  std::vector<std::string> found;
-  if (fs::is_directory(dataroot))
-    for (const auto& entry : fs::directory_iterator(dataroot))
-      if (entry.is_directory() && fs::exists(entry.path() / "scene.json"))
-        found.push_back(entry.path().filename().string());
-  if (found.size() != 1)
-    throw std::runtime_error("cannot tell the version of drive '" + dataroot + "' (" +
-                             std::to_string(found.size()) +
-                             " directories with scene.json): pass --version");
-  return found[0];
+  return version.empty() ? drive::FindTableVersion(dataroot) : version;
 }
 
 /// Every map of the recording that decodes and passes the adapter's checks, with its validity

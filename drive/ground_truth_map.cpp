@@ -145,6 +145,38 @@ void ClipRing(const BRing& ring, const BBox& box, std::vector<Piece>& out) {
   for (Piece& p : merged) out.push_back(std::move(p));
 }
 
+// Boost.Geometry's union can silently lose area when edges of its inputs are
+// nearly collinear, as the shared edges of adjoining lanes and road segments
+// are once rotated into the ego frame (one ulp of yaw changed the result). A
+// union is never smaller than its larger input, so when it is, the union is
+// redone on coordinates snapped to a 1 mm grid, which makes near-coincident
+// vertices coincide; if that fails too, the larger input is kept and a warning
+// says so, rather than dropping area silently.
+BMultiPolygon SnappedToGrid(const BMultiPolygon& in, double grid_m) {
+  BMultiPolygon out = in;
+  for (BPolygon& poly : out) {
+    auto snap = [grid_m](BRing& ring) {
+      for (BPoint& p : ring)
+        p = BPoint(std::round(p.x() / grid_m) * grid_m, std::round(p.y() / grid_m) * grid_m);
+    };
+    snap(poly.outer());
+    for (BRing& h : poly.inners()) snap(h);
+  }
+  bg::correct(out);
+  return out;
+}
+
+void UnionChecked(const BMultiPolygon& a, const BMultiPolygon& b, BMultiPolygon& merged) {
+  const double floor_m2 = std::max(bg::area(a), bg::area(b)) - 1e-3;
+  bg::union_(a, b, merged);
+  if (bg::area(merged) >= floor_m2) return;
+  merged.clear();
+  bg::union_(SnappedToGrid(a, 1e-3), SnappedToGrid(b, 1e-3), merged);
+  if (bg::area(merged) >= floor_m2) return;
+  LOG_WARN("gt_map", "polygon union lost area even on a 1 mm grid; keeping the larger part");
+  merged = bg::area(a) >= bg::area(b) ? a : b;
+}
+
 // Union of the valid polygons of some layers, each clipped to the range first.
 // Pairwise (a balanced tree of unions) so each union stays small.
 BMultiPolygon ClippedUnion(const MapExpansion& map,
@@ -174,7 +206,7 @@ BMultiPolygon ClippedUnion(const MapExpansion& map,
     for (size_t i = 0; i + 1 < parts.size(); i += 2) {
       BMultiPolygon merged;
       try {
-        bg::union_(parts[i], parts[i + 1], merged);
+        UnionChecked(parts[i], parts[i + 1], merged);
       } catch (const std::exception& e) {
         LOG_WARN("gt_map", map.path()
                                << ": polygons could not be merged (" << e.what()

@@ -194,6 +194,22 @@ TEST(GroundTruthMap, MovedAndRotatedEgoSeesTheSameWorld) {
     }
 }
 
+// Lanes and road segments share edges; rotated into the ego frame they become
+// nearly collinear, where a polygon union can lose area. Yaws one ulp apart
+// must see the same road.
+TEST(GroundTruthMap, BoundariesStableUnderUlpChangesOfYaw) {
+  const Pose2 base{9.933466539753061, 0.99667110793791869, 0.2};
+  size_t expected = 0;
+  double yaw = base.yaw;
+  for (int k = 0; k < 16; ++k, yaw = std::nextafter(yaw, 1.0)) {
+    const auto els = ExtractGroundTruth(StraightRoad(), Pose2{base.x, base.y, yaw});
+    const size_t n = OfClass(els, MapClass::kBoundary).size();
+    if (k == 0) expected = n;
+    EXPECT_EQ(n, expected) << "yaw " << yaw;
+  }
+  EXPECT_EQ(expected, 2u);
+}
+
 TEST(GroundTruthMap, NothingFarFromTheMap) {
   EXPECT_TRUE(ExtractGroundTruth(StraightRoad(), Pose2{1000, 1000, 0}).empty());
 }

@@ -65,6 +65,27 @@ bool DdsSink::WaitForSubscribers(double seconds) {
       (void)dds::SleepUnlessShutdown(std::chrono::milliseconds(10));
     }
   }
+  // One reader per topic is not every reader: other participants (a recorder
+  // beside the predictor, say) may still be matching, and volatile topics
+  // would lose their first samples for them. Start once no new match has
+  // appeared for a while (or at the deadline).
+  constexpr int64_t kSettleNs = 500'000'000;
+  auto total = [&matched] {
+    size_t n = 0;
+    for (const auto& m : matched) n += m();
+    return n;
+  };
+  size_t last = total();
+  int64_t stable_since = MonoNowNs();
+  while (MonoNowNs() - stable_since < kSettleNs && MonoNowNs() < deadline &&
+         !dds::ShutdownRequested()) {
+    (void)dds::SleepUnlessShutdown(std::chrono::milliseconds(20));
+    const size_t now = total();
+    if (now != last) {
+      last = now;
+      stable_since = MonoNowNs();
+    }
+  }
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -126,26 +127,41 @@ TEST(BridgeLoopback, LockstepReplayDeliversEveryMessageAsTabled) {
     ASSERT_GE(idx, 0);
     EXPECT_NEAR(c["fx"].get<double>(), s.rig[idx].fx, 1e-9);
   }
-  // Ego state and tracks: one per tick, as the resampler gives them from the tables.
-  ASSERT_EQ(rx["ego"].size(), r.TickStamps().size());
-  for (size_t i = 0; i < rx["ego"].size(); ++i) {
-    const Json& e = rx["ego"][i];
-    EXPECT_EQ(e["stamp_ns"].get<int64_t>(), r.TickStamps()[i]);
-    const EgoState want = r.EgoAt(r.TickStamps()[i]);
+  // Ego state and tracks, as the resampler gives them from the tables. The
+  // bridge publishes one of each per tick (its summary says so). Lockstep waits
+  // for the answer to the tracks, so every tracks message must arrive; ego
+  // state and maps are reliable with depth 1, and on a loaded machine the next
+  // tick's sample may overtake the repair of the previous one, so a few may be
+  // superseded, never more, and every one that arrives is exact.
+  const std::vector<int64_t>& ticks = r.TickStamps();
+  auto tick_of = [&ticks](int64_t stamp) {
+    const auto it = std::find(ticks.begin(), ticks.end(), stamp);
+    return it == ticks.end() ? -1 : static_cast<int>(it - ticks.begin());
+  };
+  EXPECT_EQ(sum["messages"]["mapunc/ego_state"].get<size_t>(), ticks.size());
+  EXPECT_LE(rx["ego"].size(), ticks.size());
+  EXPECT_GE(rx["ego"].size() + 3, ticks.size());
+  for (const Json& e : rx["ego"]) {
+    const int k = tick_of(e["stamp_ns"].get<int64_t>());
+    ASSERT_GE(k, 0) << "ego state at an unknown stamp";
+    const EgoState want = r.EgoAt(ticks[k]);
     EXPECT_NEAR(e["x"].get<double>(), want.pose.translation.x(), 1e-9);
     EXPECT_NEAR(e["vy"].get<double>(), want.vy_mps, 1e-9);
   }
-  ASSERT_EQ(rx["tracks"].size(), r.TickStamps().size());
-  for (size_t i = 0; i < rx["tracks"].size(); ++i) {
-    const Json& t = rx["tracks"][i];
-    const TrackedObjects want = r.TracksAt(r.TickStamps()[i]);
+  ASSERT_EQ(rx["tracks"].size(), ticks.size());
+  for (const Json& t : rx["tracks"]) {
+    const int k = tick_of(t["stamp_ns"].get<int64_t>());
+    ASSERT_GE(k, 0) << "tracks at an unknown stamp";
+    const TrackedObjects want = r.TracksAt(ticks[k]);
     ASSERT_EQ(t["agents"].size(), want.agents.size());
-    for (size_t k = 0; k < want.agents.size(); ++k) {
-      EXPECT_EQ(t["agents"][k][0].get<uint32_t>(), want.agents[k].id);
-      EXPECT_NEAR(t["agents"][k][1].get<double>(), want.agents[k].x_m, 1e-9);
+    for (size_t a = 0; a < want.agents.size(); ++a) {
+      EXPECT_EQ(t["agents"][a][0].get<uint32_t>(), want.agents[a].id);
+      EXPECT_NEAR(t["agents"][a][1].get<double>(), want.agents[a].x_m, 1e-9);
     }
   }
-  ASSERT_EQ(rx["maps"].size(), r.TickStamps().size());
+  EXPECT_EQ(sum["messages"]["mapunc/map"].get<size_t>(), r.TickStamps().size());
+  EXPECT_LE(rx["maps"].size(), r.TickStamps().size());
+  EXPECT_GE(rx["maps"].size() + 3, r.TickStamps().size());
   for (const Json& m : rx["maps"]) EXPECT_GT(m["elements"].get<int>(), 0);
 }
 

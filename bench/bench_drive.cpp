@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
       std::printf(
           "usage: bench_drive --dataroot DIR [--version V] [--json OUT]\n"
           "Times NuScenesDrive::Load, the 10 Hz resampler, ground-truth extraction per tick and\n"
-          "image file reads over every camera frame of the drive (run it twice for a warm cache).\n");
+          "image file reads over every camera frame of the drive (run it twice for a warm "
+          "cache).\n");
       return 0;
     }
     const std::string root = args.Required("dataroot");
@@ -81,7 +82,8 @@ int main(int argc, char** argv) {
     t = MonoNowNs();
     for (const drive::SceneInfo& s : d.scenes())
       for (const drive::CameraFrame& f : s.camera_frames) {
-        const bridge::ImageResult res = bridge::ReadImageFile(f.image_path, f.fileformat, 4320000, buf);
+        const bridge::ImageResult res =
+            bridge::ReadImageFile(f.image_path, f.fileformat, 4320000, buf);
         if (!res.ok()) {
           ++failed;
           continue;
@@ -91,18 +93,22 @@ int main(int argc, char** argv) {
       }
     const double read_s = 1e-9 * (MonoNowNs() - t);
 
-    std::printf("drive %s/%s: %zu scenes, %zu camera frames, %zu ticks\n", root.c_str(), version.c_str(),
-                d.scenes().size(), d.CameraFrameCount(), ticks);
+    std::printf("drive %s/%s: %zu scenes, %zu camera frames, %zu ticks\n", root.c_str(),
+                version.c_str(), d.scenes().size(), d.CameraFrameCount(), ticks);
     std::printf("  load tables            %.3f s\n", load_s);
     std::printf("  load map expansion(s)  %.3f s\n", map_load_s);
     std::printf("  resample (ego+tracks)  mean %.1f us, p95 %.1f us per tick\n", Mean(resample_us),
                 Percentile(resample_us, 0.95));
-    std::printf("  ground-truth map       mean %.3f ms, p95 %.3f ms, max %.3f ms per tick (%.1f elements)\n",
-                Mean(gt_ms), Percentile(gt_ms, 0.95), Percentile(gt_ms, 1.0),
-                ticks ? static_cast<double>(elements) / ticks : 0.0);
-    std::printf("  image reads            %zu files, %.1f MB in %.3f s: %.0f images/s, %.0f MB/s (%zu failed)\n",
-                images, bytes / 1e6, read_s, images / std::max(read_s, 1e-9),
-                bytes / 1e6 / std::max(read_s, 1e-9), failed);
+    std::printf(
+        "  ground-truth map       mean %.3f ms, p95 %.3f ms, max %.3f ms per tick (%.1f "
+        "elements)\n",
+        Mean(gt_ms), Percentile(gt_ms, 0.95), Percentile(gt_ms, 1.0),
+        ticks ? static_cast<double>(elements) / ticks : 0.0);
+    std::printf(
+        "  image reads            %zu files, %.1f MB in %.3f s: %.0f images/s, %.0f MB/s (%zu "
+        "failed)\n",
+        images, bytes / 1e6, read_s, images / std::max(read_s, 1e-9),
+        bytes / 1e6 / std::max(read_s, 1e-9), failed);
     if (args.Has("json")) {
       nlohmann::json j = {{"load_tables_s", load_s},
                           {"load_maps_s", map_load_s},

@@ -17,7 +17,7 @@ inline const char* const kAgentClassNames[kNumAgentClasses] = {"vehicle", "pedes
 
 struct EgoState {
   int64_t stamp_ns = 0;
-  Pose3 pose;  // ego in the global frame
+  Pose3 pose;                         // ego in the global frame
   double vx_mps = 0.0, vy_mps = 0.0;  // global-frame velocity
   double yaw_rate_rps = 0.0;
   double ax_mps2 = 0.0, ay_mps2 = 0.0;  // global-frame acceleration
@@ -55,9 +55,9 @@ struct AgentPrediction {
 };
 
 struct PredictionSet {
-  int64_t stamp_ns = 0;        // t0 of every trajectory
-  int64_t map_stamp_ns = 0;    // map used (0: none)
-  int64_t tracks_stamp_ns = 0; // tracks used
+  int64_t stamp_ns = 0;         // t0 of every trajectory
+  int64_t map_stamp_ns = 0;     // map used (0: none)
+  int64_t tracks_stamp_ns = 0;  // tracks used
   double step_s = 0.1;
   std::vector<AgentPrediction> agents;
 };

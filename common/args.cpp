@@ -78,7 +78,8 @@ int Args::Int(const std::string& flag, int fallback) const {
   const std::string s = Get(flag);
   char* end = nullptr;
   const long v = std::strtol(s.c_str(), &end, 10);
-  if (end == s.c_str() || *end != '\0') throw ArgError("--" + flag + ": '" + s + "' is not an integer");
+  if (end == s.c_str() || *end != '\0')
+    throw ArgError("--" + flag + ": '" + s + "' is not an integer");
   return static_cast<int>(v);
 }
 

@@ -35,8 +35,7 @@ struct CameraCalibration {
 };
 
 /// The six nuScenes camera channels, in the order the rig table lists them.
-inline const char* const kCameraChannels[6] = {
-    "CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",
-    "CAM_BACK",  "CAM_BACK_LEFT",   "CAM_BACK_RIGHT"};
+inline const char* const kCameraChannels[6] = {"CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",
+                                               "CAM_BACK",  "CAM_BACK_LEFT",   "CAM_BACK_RIGHT"};
 
 }  // namespace mapunc

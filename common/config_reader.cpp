@@ -95,8 +95,8 @@ double ConfigReader::Double(const std::string& key, double min, double max) {
     if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    throw Error(key, "'" + (n.IsScalar() ? n.Scalar() : std::string("<non-scalar>")) +
-                         "' is not a number");
+    throw Error(
+        key, "'" + (n.IsScalar() ? n.Scalar() : std::string("<non-scalar>")) + "' is not a number");
   }
   if (!std::isfinite(v) || v < min || v > max) {
     std::ostringstream os;

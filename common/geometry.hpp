@@ -60,15 +60,11 @@ struct Pose3 {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 
-  Eigen::Vector3d ToParent(const Eigen::Vector3d& p) const {
-    return rotation * p + translation;
-  }
+  Eigen::Vector3d ToParent(const Eigen::Vector3d& p) const { return rotation * p + translation; }
   Eigen::Vector3d FromParent(const Eigen::Vector3d& p) const {
     return rotation.conjugate() * (p - translation);
   }
-  Pose2 Planar() const {
-    return {translation.x(), translation.y(), YawOf(rotation)};
-  }
+  Pose2 Planar() const { return {translation.x(), translation.y(), YawOf(rotation)}; }
 };
 
 }  // namespace mapunc

@@ -13,11 +13,11 @@ void LogLine(LogLevel level, const std::string& component, const std::string& me
 
 }  // namespace mapunc
 
-#define MAPUNC_LOG(level, component, expr)                           \
-  do {                                                               \
-    std::ostringstream mapunc_log_os_;                               \
-    mapunc_log_os_ << expr;                                          \
-    ::mapunc::LogLine(level, component, mapunc_log_os_.str());       \
+#define MAPUNC_LOG(level, component, expr)                     \
+  do {                                                         \
+    std::ostringstream mapunc_log_os_;                         \
+    mapunc_log_os_ << expr;                                    \
+    ::mapunc::LogLine(level, component, mapunc_log_os_.str()); \
   } while (0)
 #define LOG_INFO(component, expr) MAPUNC_LOG(::mapunc::LogLevel::kInfo, component, expr)
 #define LOG_WARN(component, expr) MAPUNC_LOG(::mapunc::LogLevel::kWarn, component, expr)

@@ -29,8 +29,8 @@ struct MapVertex {
 struct MapElement {
   uint32_t id = 0;
   std::array<double, kNumMapClasses> class_probs{};  // sums to 1
-  double score = 0.0;                               // detection confidence in [0, 1]
-  bool closed = false;                              // closed polygon (crossings)
+  double score = 0.0;                                // detection confidence in [0, 1]
+  bool closed = false;                               // closed polygon (crossings)
   std::vector<MapVertex> vertices;
 
   /// The most probable class.

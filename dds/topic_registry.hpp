@@ -8,10 +8,10 @@
 namespace mapunc::dds {
 
 struct TopicInfo {
-  std::string name;        // DDS topic name
-  std::string type_name;   // registered IDL type (scoped name)
-  double nominal_rate_hz;  // 0: event-driven (published once or on change)
-  std::string qos_profile; // role; XML profiles "<role>_writer" / "<role>_reader"
+  std::string name;         // DDS topic name
+  std::string type_name;    // registered IDL type (scoped name)
+  double nominal_rate_hz;   // 0: event-driven (published once or on change)
+  std::string qos_profile;  // role; XML profiles "<role>_writer" / "<role>_reader"
 };
 
 /// All registered topics (one per camera channel for images).

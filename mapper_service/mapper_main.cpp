@@ -14,7 +14,8 @@
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> flags = {"config"};
-    flags.insert(flags.end(), mapunc::dds::kDdsValueFlags.begin(), mapunc::dds::kDdsValueFlags.end());
+    flags.insert(flags.end(), mapunc::dds::kDdsValueFlags.begin(),
+                 mapunc::dds::kDdsValueFlags.end());
     mapunc::Args args(argc, argv, flags, {});
     if (args.Help()) {
       std::printf(

@@ -30,7 +30,8 @@ MapperNode::MapperNode(const MapperServiceConfig& config)
   ego_ = participant_->CreateReader<msg::EgoState>(dds::kEgoStateTopic, &inbox_, 64);
   map_writer_ = participant_->CreateWriter<msg::ProbVectorMap>(dds::kMapTopic);
   dds::HealthReporterOptions ho;
-  ho.period = std::chrono::milliseconds(static_cast<int64_t>(config_.service.health_period_s * 1e3));
+  ho.period =
+      std::chrono::milliseconds(static_cast<int64_t>(config_.service.health_period_s * 1e3));
   health_ = std::make_unique<dds::HealthReporter>(*participant_, kComponent, ho);
   for (const auto& r : images_) health_->AddInput(*r);
   health_->AddInput(*rig_);
@@ -149,8 +150,8 @@ void MapperNode::Run() {
   using Clock = std::chrono::steady_clock;
   const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / config_.service.rate_hz));
   auto next = Clock::now() + period;
-  LOG_INFO(kComponent, "mapping at " << config_.service.rate_hz << " Hz on domain "
-                                     << config_.dds.domain_id);
+  LOG_INFO(kComponent,
+           "mapping at " << config_.service.rate_hz << " Hz on domain " << config_.dds.domain_id);
   sd::Watchdog watchdog;  // systemd WatchdogSec: fed while this loop turns
   while (!stop_ && !dds::ShutdownRequested()) {
     watchdog.Feed();

@@ -23,8 +23,8 @@ namespace mapunc::mapper_service {
 
 struct NodeCounters {
   uint64_t maps_published = 0;
-  uint64_t images_rejected = 0;   // malformed messages or undecodable images
-  uint64_t sets_degraded = 0;     // published with fewer cameras or without ego pose
+  uint64_t images_rejected = 0;  // malformed messages or undecodable images
+  uint64_t sets_degraded = 0;    // published with fewer cameras or without ego pose
 };
 
 class MapperNode {

@@ -1,15 +1,13 @@
 #include "mapping/bev_image.hpp"
 
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <cmath>
 
 namespace mapunc::mapping {
 
 cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& decoded,
-                             int calib_width, int calib_height, int reduction,
-                             std::string* error) {
+                             int calib_width, int calib_height, int reduction, std::string* error) {
   const int w = (calib_width + reduction - 1) / reduction;
   const int h = (calib_height + reduction - 1) / reduction;
   cv::Mat gray;
@@ -59,9 +57,9 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
         return {};
       }
       if (gray.cols != w || gray.rows != h) {
-        *error = "decoded JPEG is " + std::to_string(gray.cols) + "x" +
-                 std::to_string(gray.rows) + " at 1/" + std::to_string(reduction) +
-                 ", expected " + std::to_string(w) + "x" + std::to_string(h);
+        *error = "decoded JPEG is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                 " at 1/" + std::to_string(reduction) + ", expected " + std::to_string(w) + "x" +
+                 std::to_string(h);
         return {};
       }
     }

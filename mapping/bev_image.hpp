@@ -22,8 +22,7 @@ struct BevImage {
 /// calibrated size (JPEG: decoded directly at the reduced scale). Returns an
 /// empty Mat and sets `error` when the image is corrupt or of the wrong size.
 cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& decoded,
-                             int calib_width, int calib_height, int reduction,
-                             std::string* error);
+                             int calib_width, int calib_height, int reduction, std::string* error);
 
 /// Samples the working-scale gray images (index = rig camera; empty = camera
 /// not available) into the BEV. A cell's view whose camera is missing is

@@ -14,9 +14,9 @@ struct Piece {
   std::vector<Eigen::Vector2d> pts;  // cell centres, ego metres
   std::vector<float> contrast;       // top-hat value per cell
   Eigen::Vector2d centre{0, 0};
-  Eigen::Vector2d u{1, 0};           // major axis (x component >= 0)
-  Eigen::Vector2d v{0, 1};           // minor axis
-  double tmin = 0, tmax = 0;         // extent along u about centre
+  Eigen::Vector2d u{1, 0};    // major axis (x component >= 0)
+  Eigen::Vector2d v{0, 1};    // minor axis
+  double tmin = 0, tmax = 0;  // extent along u about centre
   double length = 0, width = 0;
   double mean_contrast = 0;
   bool in_crossing = false;
@@ -368,8 +368,10 @@ bool DashSplits(const std::vector<const Piece*>& chain, const RawElement& line,
     // Pattern running against +x: the piece boundary is where its first dash
     // ends (a + dash), at a truncated dash's near end, or right after a dash
     // followed by a short gap; running along +x, mirrored.
-    if (len > dash + 0.7) add(d[i].a + dash, d[i].b - dash);
-    else if (len < dash - 0.7) add(d[i].a, d[i].b);
+    if (len > dash + 0.7)
+      add(d[i].a + dash, d[i].b - dash);
+    else if (len < dash - 0.7)
+      add(d[i].a, d[i].b);
     if (i + 1 < d.size() && !d[i + 1].clipped && d[i + 1].a - d[i].b < gap - 0.8)
       add(d[i].b, d[i + 1].a);
   }
@@ -413,7 +415,8 @@ std::vector<RawElement> CutAtSplits(std::vector<RawElement> lines,
     std::vector<RawElement> next;
     for (auto& e : lines) {
       const Eigen::Vector2d dir = (e.line.back() - e.line.front());
-      if (dir.norm() < 1e-6 || std::abs(dir.normalized().dot(cut.u)) < std::cos(20.0 * kPi / 180.0)) {
+      if (dir.norm() < 1e-6 ||
+          std::abs(dir.normalized().dot(cut.u)) < std::cos(20.0 * kPi / 180.0)) {
         next.push_back(std::move(e));
         continue;
       }
@@ -550,8 +553,14 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
         if (i == j || lines[i].closed || lines[j].closed) continue;
         for (int flip = 0; flip < 4 && !merged; ++flip) {
           RawElement a = lines[i], b = lines[j];
-          if (flip & 1) std::reverse(a.line.begin(), a.line.end()), std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end), std::swap(a.extrap_start_m, a.extrap_end_m);
-          if (flip & 2) std::reverse(b.line.begin(), b.line.end()), std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end), std::swap(b.extrap_start_m, b.extrap_end_m);
+          if (flip & 1)
+            std::reverse(a.line.begin(), a.line.end()),
+                std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end),
+                std::swap(a.extrap_start_m, a.extrap_end_m);
+          if (flip & 2)
+            std::reverse(b.line.begin(), b.line.end()),
+                std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end),
+                std::swap(b.extrap_start_m, b.extrap_end_m);
           const Eigen::Vector2d pa = a.line.back(), pb = b.line.front();
           const Eigen::Vector2d ta = EndTangent(a.line, true), tb = -EndTangent(b.line, false);
           const Eigen::Vector2d gap = pb - pa;
@@ -599,12 +608,15 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
   // The road component: the largest one reaching the ego's surroundings.
   const Eigen::Vector2d lo = grid.ToGrid({8.0, 3.0}), hi = grid.ToGrid({-8.0, -3.0});
   std::vector<int> count(n, 0);
-  for (int r = std::max(0, static_cast<int>(lo.x())); r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
-    for (int c = std::max(0, static_cast<int>(lo.y())); c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
+  for (int r = std::max(0, static_cast<int>(lo.x()));
+       r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
+    for (int c = std::max(0, static_cast<int>(lo.y()));
+         c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
       ++count[labels.at<int>(r, c)];
   int best = -1;
   for (int i = 1; i < n; ++i)
-    if (count[i] > 0 && (best < 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)))
+    if (count[i] > 0 &&
+        (best < 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)))
       best = i;
   if (best < 0) return out;
   cv::Mat comp = labels == best;
@@ -669,7 +681,8 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
       for (int k = w; k + w < len; ++k) {
         const Eigen::Vector2d d0 = smooth[k] - smooth[k - w], d1 = smooth[k + w] - smooth[k];
         if (d0.norm() < 1e-6 || d1.norm() < 1e-6) continue;
-        if (d0.normalized().dot(d1.normalized()) < std::cos(35.0 * kPi / 180.0)) breaks.push_back(k);
+        if (d0.normalized().dot(d1.normalized()) < std::cos(35.0 * kPi / 180.0))
+          breaks.push_back(k);
       }
       std::vector<std::pair<int, int>> parts;  // [k0, k1)
       int k0 = 0;
@@ -681,26 +694,26 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
       if (len > k0) parts.push_back({k0, len});
       const int before = (run.front() - 1 + m) % m, after = (run.back() + 1) % m;
       for (const auto& [p0, p1] : parts) {
-      if ((p1 - p0) * grid.cell_m < o.min_boundary_length_m) continue;
-      RawElement e;
-      e.cls = MapClass::kBoundary;
-      double dev = 0;
-      for (int k = p0; k < p1; ++k) dev += (raw[k] - smooth[k]).norm();
-      e.spread_m = dev / (p1 - p0);
-      const int step = std::max(1, h);
-      for (int k = p0; k < p1; k += step) e.line.push_back(smooth[k]), e.gap_m.push_back(0.0);
-      if ((e.line.back() - smooth[p1 - 1]).norm() > 1e-9)
-        e.line.push_back(smooth[p1 - 1]), e.gap_m.push_back(0.0);
-      e.start = p0 == 0 && at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
-      e.end = p1 == len && at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
-      // Boundary contrast: the background step across the edge.
-      e.contrast = threshold;
-      // Kerbs run smooth and long; outlines of parked cars and shadows wiggle.
-      const double chord = (smooth[p1 - 1] - smooth[p0]).norm();
-      const double arc = std::max(1e-6, PolylineLength(e.line, false));
-      const double straight = std::min(1.0, chord / arc);
-      e.quality = std::min(1.0, arc / 15.0) * straight * straight;
-      out.push_back(std::move(e));
+        if ((p1 - p0) * grid.cell_m < o.min_boundary_length_m) continue;
+        RawElement e;
+        e.cls = MapClass::kBoundary;
+        double dev = 0;
+        for (int k = p0; k < p1; ++k) dev += (raw[k] - smooth[k]).norm();
+        e.spread_m = dev / (p1 - p0);
+        const int step = std::max(1, h);
+        for (int k = p0; k < p1; k += step) e.line.push_back(smooth[k]), e.gap_m.push_back(0.0);
+        if ((e.line.back() - smooth[p1 - 1]).norm() > 1e-9)
+          e.line.push_back(smooth[p1 - 1]), e.gap_m.push_back(0.0);
+        e.start = p0 == 0 && at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
+        e.end = p1 == len && at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
+        // Boundary contrast: the background step across the edge.
+        e.contrast = threshold;
+        // Kerbs run smooth and long; outlines of parked cars and shadows wiggle.
+        const double chord = (smooth[p1 - 1] - smooth[p0]).norm();
+        const double arc = std::max(1e-6, PolylineLength(e.line, false));
+        const double straight = std::min(1.0, chord / arc);
+        e.quality = std::min(1.0, arc / 15.0) * straight * straight;
+        out.push_back(std::move(e));
       }
     }
   }
@@ -777,9 +790,9 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   const double noise = std::max(1.0, 1.4826 * Median(th));
   std::vector<double> sorted = th;
   std::sort(sorted.begin(), sorted.end());
-  const double p995 = sorted.empty() ? 0.0 : sorted[static_cast<size_t>(0.995 * (sorted.size() - 1))];
-  const double threshold =
-      std::max(4.0 * noise + 2.0, std::min(o.marking_contrast, 0.4 * p995));
+  const double p995 =
+      sorted.empty() ? 0.0 : sorted[static_cast<size_t>(0.995 * (sorted.size() - 1))];
+  const double threshold = std::max(4.0 * noise + 2.0, std::min(o.marking_contrast, 0.4 * p995));
 
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
@@ -788,8 +801,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Asphalt brightness: the background around the ego (its own lane).
   std::vector<double> near;
   const Eigen::Vector2d lo = grid.ToGrid({10.0, 1.5}), hi = grid.ToGrid({-10.0, -1.5});
-  for (int r = std::max(0, static_cast<int>(lo.x())); r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
-    for (int c = std::max(0, static_cast<int>(lo.y())); c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
+  for (int r = std::max(0, static_cast<int>(lo.x()));
+       r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
+    for (int c = std::max(0, static_cast<int>(lo.y()));
+         c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
       if (bev.observed.at<uint8_t>(r, c)) near.push_back(background.at<uint8_t>(r, c));
   const double asphalt = near.empty() ? fill : Median(near);
   // Darker scenes (night) have proportionally smaller steps at the kerb.
@@ -805,7 +820,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                     int near = 0;
                                     for (const auto& p : d.line) {
                                       double best = 1e9;
-                                      for (const auto& q : b.line) best = std::min(best, (p - q).squaredNorm());
+                                      for (const auto& q : b.line)
+                                        best = std::min(best, (p - q).squaredNorm());
                                       near += best < 0.8 * 0.8;
                                     }
                                     if (near > 0.6 * d.line.size()) return true;

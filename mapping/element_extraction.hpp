@@ -22,9 +22,9 @@ namespace mapunc::mapping {
 
 /// How an end of an open element was determined.
 enum class EndKind {
-  kEvidence,  // the evidence ends here inside the range (position along the line uncertain)
-  kRangeEdge, // clipped at the range edge (as the ground truth is)
-  kExtended,  // extrapolated without evidence to the range edge
+  kEvidence,   // the evidence ends here inside the range (position along the line uncertain)
+  kRangeEdge,  // clipped at the range edge (as the ground truth is)
+  kExtended,   // extrapolated without evidence to the range edge
 };
 
 struct RawElement {

@@ -91,8 +91,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
       continue;
     }
     std::string error;
-    cv::Mat gray = DecodeToWorkingScale(f.jpeg, f.image, f.calibration.width,
-                                        f.calibration.height, opt_.bev.decode_reduction, &error);
+    cv::Mat gray = DecodeToWorkingScale(f.jpeg, f.image, f.calibration.width, f.calibration.height,
+                                        opt_.bev.decode_reduction, &error);
     if (gray.empty()) {
       ++rep.cameras_rejected;
       rep.rejected_reasons.push_back(f.calibration.channel + ": " + error);

@@ -34,7 +34,7 @@ class GeometricMapper : public MapperInterface {
 
   MapperOptions opt_;
   BevGrid grid_;
-  std::vector<CameraCalibration> rig_;          // by rig index
+  std::vector<CameraCalibration> rig_;                         // by rig index
   std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used
   StreamingMemory memory_;
   BevImage last_bev_;

@@ -8,8 +8,8 @@ namespace mapunc::mapping {
 namespace {
 
 // Ground hit of the ray through `px` for a camera at `t` with rotation `q`.
-bool Intersect(const CameraCalibration& cam, const Eigen::Quaterniond& q,
-               const Eigen::Vector3d& t, const Eigen::Vector2d& px, Eigen::Vector2d* g) {
+bool Intersect(const CameraCalibration& cam, const Eigen::Quaterniond& q, const Eigen::Vector3d& t,
+               const Eigen::Vector2d& px, Eigen::Vector2d* g) {
   const Eigen::Vector3d d =
       q * Eigen::Vector3d((px.x() - cam.cx) / cam.fx, (px.y() - cam.cy) / cam.fy, 1.0);
   if (d.z() >= -1e-9) return false;  // ray does not descend to the ground
@@ -67,9 +67,8 @@ GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevG
         const Eigen::Matrix2d jtj = j.transpose() * j;
         if (std::abs(jtj.determinant()) < 1e-18) continue;
         const Eigen::Matrix2d cov = jtj.inverse();
-        const double gsd = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov)
-                                         .eigenvalues()
-                                         .maxCoeff());
+        const double gsd =
+            std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues().maxCoeff());
         if (gsd > bev.max_gsd_m) continue;
         {
           const int wr = Width(i), hr = Height(i);
@@ -118,8 +117,10 @@ GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevG
       Eigen::Matrix2d pose = Eigen::Matrix2d::Zero();
       Eigen::Vector2d g0, g1;
       if (Intersect(cam, q, t, best.px, &g0)) {
-        const Eigen::Quaterniond tilt = q * Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d::UnitX()));
-        const Eigen::Quaterniond yaw = Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d::UnitZ())) * q;
+        const Eigen::Quaterniond tilt =
+            q * Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d::UnitX()));
+        const Eigen::Quaterniond yaw =
+            Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d::UnitZ())) * q;
         if (Intersect(cam, tilt, t, best.px, &g1)) {
           const Eigen::Vector2d jd = (g1 - g0) / d;
           pose += unc.pitch_sigma_rad * unc.pitch_sigma_rad * jd * jd.transpose();

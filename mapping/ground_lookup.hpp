@@ -25,20 +25,20 @@ namespace mapunc::mapping {
 
 /// Per-cell view of one camera.
 struct CellView {
-  int8_t camera = -1;       // index into the rig; -1: none
-  int32_t pixel = 0;        // row-major index into the camera's image at the working scale
-  float weight = 0.0f;      // blending weight (the views of one cell sum to 1)
+  int8_t camera = -1;   // index into the rig; -1: none
+  int32_t pixel = 0;    // row-major index into the camera's image at the working scale
+  float weight = 0.0f;  // blending weight (the views of one cell sum to 1)
 };
 
 struct CellGeometry {
-  CellView best;            // finest view
-  CellView second;          // second-finest view in overlaps (weight 0 when none)
-  float gsd_m = 0.0f;       // metres per full-resolution pixel of the best view, worst axis
+  CellView best;       // finest view
+  CellView second;     // second-finest view in overlaps (weight 0 when none)
+  float gsd_m = 0.0f;  // metres per full-resolution pixel of the best view, worst axis
   // Ground covariance (xx, xy, yy) in m^2 of the best view from a 1-px (full
   // resolution) pixel error, and from the configured pose uncertainty.
   float pix_cov[3] = {0, 0, 0};
   float pose_cov[3] = {0, 0, 0};
-  float range_m = 0.0f;     // ground distance from the best camera
+  float range_m = 0.0f;  // ground distance from the best camera
 };
 
 class GroundLookup {

@@ -5,8 +5,8 @@
 
 namespace mapunc::mapping {
 
-cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene,
-                     const Pose2& ego_pose, double noise_sigma, uint64_t seed) {
+cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene, const Pose2& ego_pose,
+                     double noise_sigma, uint64_t seed) {
   // Paint the ground around the ego once (global frame raster).
   const double res = scene.raster_m, ext = scene.extent_m;
   const int n = static_cast<int>(2.0 * ext / res);
@@ -65,12 +65,12 @@ std::vector<CameraCalibration> NuScenesRig() {
        816.267, 491.507},
       {"CAM_FRONT_RIGHT", 1.5508, -0.4934, 1.4957, 0.206035, -0.202694, 0.682451, -0.671361,
        1260.847, 807.968, 495.334},
-      {"CAM_FRONT_LEFT", 1.5239, 0.4946, 1.5093, 0.675727, -0.673627, 0.212140, -0.211228,
-       1272.598, 826.615, 479.752},
+      {"CAM_FRONT_LEFT", 1.5239, 0.4946, 1.5093, 0.675727, -0.673627, 0.212140, -0.211228, 1272.598,
+       826.615, 479.752},
       {"CAM_BACK", 0.0283, 0.0035, 1.5791, 0.503787, -0.497402, -0.494185, 0.504550, 809.221,
        829.220, 481.778},
-      {"CAM_BACK_LEFT", 1.0357, 0.4848, 1.5910, 0.692419, -0.703162, -0.116483, 0.112033,
-       1256.741, 792.113, 492.776},
+      {"CAM_BACK_LEFT", 1.0357, 0.4848, 1.5910, 0.692419, -0.703162, -0.116483, 0.112033, 1256.741,
+       792.113, 492.776},
       {"CAM_BACK_RIGHT", 1.0149, -0.4806, 1.5624, 0.122810, -0.132401, -0.700431, 0.690496,
        1259.514, 807.253, 501.196},
   };
@@ -109,8 +109,10 @@ GroundScene StraightRoad(double half_width, const std::vector<double>& divider_y
   // Sidewalks beyond the kerbs, grass further out.
   s.polygons.push_back({{{-far, half_width}, {far, half_width}, {far, far}, {-far, far}}, 150});
   s.polygons.push_back({{{-far, -far}, {far, -far}, {far, -half_width}, {-far, -half_width}}, 150});
-  s.polygons.push_back({{{-far, half_width + 4}, {far, half_width + 4}, {far, far}, {-far, far}}, 105});
-  s.polygons.push_back({{{-far, -far}, {far, -far}, {far, -half_width - 4}, {-far, -half_width - 4}}, 105});
+  s.polygons.push_back(
+      {{{-far, half_width + 4}, {far, half_width + 4}, {far, far}, {-far, far}}, 105});
+  s.polygons.push_back(
+      {{{-far, -far}, {far, -far}, {far, -half_width - 4}, {-far, -half_width - 4}}, 105});
   for (double y : divider_y)
     for (double x = -far; x < far; x += 6.0) {
       if (crossing && x + 3.0 > crossing_x - 2.5 && x < crossing_x + 2.5) continue;

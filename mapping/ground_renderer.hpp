@@ -20,17 +20,17 @@ struct GroundPolygon {
 };
 
 struct GroundScene {
-  uint8_t ground_gray = 60;   // outside every polygon
-  uint8_t sky_gray = 170;     // above the horizon
+  uint8_t ground_gray = 60;             // outside every polygon
+  uint8_t sky_gray = 170;               // above the horizon
   std::vector<GroundPolygon> polygons;  // painted in order (later on top)
-  double raster_m = 0.03;     // painting resolution
-  double extent_m = 45.0;     // painted square half-size around the ego
+  double raster_m = 0.03;               // painting resolution
+  double extent_m = 45.0;               // painted square half-size around the ego
 };
 
 /// Renders camera `cam` (BGR, calibration size) from the ego at `ego_pose`;
 /// Gaussian noise of `noise_sigma` grey levels (seeded) when positive.
-cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene,
-                     const Pose2& ego_pose, double noise_sigma = 0.0, uint64_t seed = 1);
+cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene, const Pose2& ego_pose,
+                     double noise_sigma = 0.0, uint64_t seed = 1);
 
 /// The nuScenes rig of reference/nuscenes-rig.md (1600 x 900), kCameraChannels order.
 std::vector<CameraCalibration> NuScenesRig();
@@ -42,7 +42,7 @@ GroundPolygon Stripe(const Eigen::Vector2d& c, const Eigen::Vector2d& dir, doubl
 /// A straight road along the global x axis: asphalt between y = -half_width
 /// and +half_width, kerb/sidewalk beyond, dashed dividers at the given lateral
 /// offsets and optionally a zebra crossing at x = crossing_x.
-GroundScene StraightRoad(double half_width, const std::vector<double>& divider_y,
-                         bool crossing, double crossing_x);
+GroundScene StraightRoad(double half_width, const std::vector<double>& divider_y, bool crossing,
+                         double crossing_x);
 
 }  // namespace mapunc::mapping

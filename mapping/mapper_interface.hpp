@@ -21,10 +21,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "common/camera_model.hpp"
 #include "common/geometry.hpp"
@@ -39,10 +38,10 @@ namespace mapunc::mapping {
 /// (options.decode_scale), which is much faster than a full decode.
 struct CameraFrame {
   CameraCalibration calibration;
-  cv::Mat image;                  // BGR (CV_8UC3) or gray (CV_8UC1), calibration size or an
-                                  // integer reduction of it (1/2, 1/4, 1/8)
-  std::vector<uint8_t> jpeg;      // encoded JPEG, used when `image` is empty
-  int64_t stamp_ns = 0;           // exposure time
+  cv::Mat image;              // BGR (CV_8UC3) or gray (CV_8UC1), calibration size or an
+                              // integer reduction of it (1/2, 1/4, 1/8)
+  std::vector<uint8_t> jpeg;  // encoded JPEG, used when `image` is empty
+  int64_t stamp_ns = 0;       // exposure time
   // Ego pose (global) at this camera's exposure. When set, the mapper
   // compensates the ego motion between the exposure and CameraSet::stamp_ns
   // (the six cameras of a set are exposed up to ~45 ms apart).
@@ -54,17 +53,17 @@ struct CameraFrame {
 /// absent from the set leave their part of the range unobserved (high b).
 struct CameraSet {
   std::vector<CameraFrame> cameras;
-  Pose2 ego_pose;                 // ego in the global frame at stamp_ns
-  int64_t stamp_ns = 0;           // the map's stamp (e.g. the reference camera's)
+  Pose2 ego_pose;        // ego in the global frame at stamp_ns
+  int64_t stamp_ns = 0;  // the map's stamp (e.g. the reference camera's)
 };
 
 /// What one Map() call did, for health reporting and the benchmark.
 struct MapReport {
   int cameras_given = 0;
-  int cameras_used = 0;           // decoded and projected
-  int cameras_rejected = 0;       // corrupt/undecodable image or size mismatch: skipped
+  int cameras_used = 0;                       // decoded and projected
+  int cameras_rejected = 0;                   // corrupt/undecodable image or size mismatch: skipped
   std::vector<std::string> rejected_reasons;  // one line per rejected camera, with its channel
-  double observed_fraction = 0.0; // share of BEV cells seen by at least one camera
+  double observed_fraction = 0.0;             // share of BEV cells seen by at least one camera
   // Per-stage wall time of this call, milliseconds.
   double decode_ms = 0.0;
   double bev_ms = 0.0;

@@ -11,49 +11,49 @@
 namespace mapunc::mapping {
 
 struct BevOptions {
-  double cell_size_m = 0.15;      // BEV grid resolution
-  int decode_reduction = 2;       // JPEGs decoded at 1/N (1, 2, 4 or 8) with IMREAD_REDUCED_*
-  double min_depth_m = 1.0;       // ground points closer to a camera than this are not used
-  double max_gsd_m = 0.6;         // cells a camera sees coarser than this are left to others
+  double cell_size_m = 0.15;  // BEV grid resolution
+  int decode_reduction = 2;   // JPEGs decoded at 1/N (1, 2, 4 or 8) with IMREAD_REDUCED_*
+  double min_depth_m = 1.0;   // ground points closer to a camera than this are not used
+  double max_gsd_m = 0.6;     // cells a camera sees coarser than this are left to others
 };
 
 struct ExtractionOptions {
-  double marking_contrast = 28.0;      // min brightness over local asphalt (0-255) of a marking
-  double marking_max_width_m = 0.45;   // wider bright structures are not painted lines
-  double min_divider_length_m = 3.0;   // shorter line evidence is dropped
-  double dash_join_gap_m = 18.0;       // dashes closer than this along a line join one divider
-  double join_lateral_m = 0.5;         // max lateral offset of joined dash pieces
-  double extend_to_edge_m = 6.0;       // lines ending this close to the range edge are extended
-  double crossing_stripe_min_m = 0.35; // stripe width range of a zebra crossing
+  double marking_contrast = 28.0;       // min brightness over local asphalt (0-255) of a marking
+  double marking_max_width_m = 0.45;    // wider bright structures are not painted lines
+  double min_divider_length_m = 3.0;    // shorter line evidence is dropped
+  double dash_join_gap_m = 18.0;        // dashes closer than this along a line join one divider
+  double join_lateral_m = 0.5;          // max lateral offset of joined dash pieces
+  double extend_to_edge_m = 6.0;        // lines ending this close to the range edge are extended
+  double crossing_stripe_min_m = 0.35;  // stripe width range of a zebra crossing
   double crossing_stripe_max_m = 1.2;
-  int crossing_min_stripes = 3;        // fewer stripes: not a crossing
-  double road_contrast = 25.0;         // min brightness step asphalt -> kerb/sidewalk/grass
+  int crossing_min_stripes = 3;  // fewer stripes: not a crossing
+  double road_contrast = 25.0;   // min brightness step asphalt -> kerb/sidewalk/grass
   double min_boundary_length_m = 4.0;
-  double min_quality = 0.3;            // elements with weaker evidence are not reported
-  bool centerlines = false;            // derive centerlines between neighbouring lines
+  double min_quality = 0.3;  // elements with weaker evidence are not reported
+  bool centerlines = false;  // derive centerlines between neighbouring lines
 };
 
 struct UncertaintyOptions {
-  double pixel_noise_px = 1.0;         // localisation noise of an edge/ridge in full-res pixels
-  double pitch_sigma_rad = 0.004;      // camera pose (extrinsic + ego pitch) uncertainty
+  double pixel_noise_px = 1.0;     // localisation noise of an edge/ridge in full-res pixels
+  double pitch_sigma_rad = 0.004;  // camera pose (extrinsic + ego pitch) uncertainty
   double yaw_sigma_rad = 0.003;
   double height_sigma_m = 0.02;
-  double gap_b_per_m = 0.25;           // b added per metre of distance to the nearest evidence
-  double end_b_m = 4.0;                // along-line b of an end where the evidence stops
-  double snr_reference = 20.0;         // evidence SNR at which pixel noise is pixel_noise_px
-  double contrast_reference = 60.0;    // evidence contrast (grey levels) likewise
-  double unobserved_b_m = 2.0;         // b of a vertex in cells no camera saw
+  double gap_b_per_m = 0.25;         // b added per metre of distance to the nearest evidence
+  double end_b_m = 4.0;              // along-line b of an end where the evidence stops
+  double snr_reference = 20.0;       // evidence SNR at which pixel noise is pixel_noise_px
+  double contrast_reference = 60.0;  // evidence contrast (grey levels) likewise
+  double unobserved_b_m = 2.0;       // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;
-  double calibration_factor = 0.85;     // global scale on b, fitted on a different drive
+  double calibration_factor = 0.85;  // global scale on b, fitted on a different drive
 };
 
 struct StreamingOptions {
   bool enabled = true;
-  double match_distance_m = 1.5;       // Chamfer distance to fuse with a remembered element
-  double process_noise_m = 0.05;       // b added (in quadrature) per frame of memory (ego motion)
-  double correlation = 0.5;            // error correlation between frames (0: independent)
-  int max_unseen_frames = 5;           // a remembered element unseen this long is dropped
+  double match_distance_m = 1.5;  // Chamfer distance to fuse with a remembered element
+  double process_noise_m = 0.05;  // b added (in quadrature) per frame of memory (ego motion)
+  double correlation = 0.5;       // error correlation between frames (0: independent)
+  int max_unseen_frames = 5;      // a remembered element unseen this long is dropped
 };
 
 struct MapperOptions {

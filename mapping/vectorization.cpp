@@ -67,7 +67,8 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
     } else if (!gaps.empty()) {
       v.gap_m = gaps.front();
     }
-    v.extrapolated = !raw.closed && (s < raw.extrap_start_m - 1e-6 || s > total - raw.extrap_end_m + 1e-6);
+    v.extrapolated =
+        !raw.closed && (s < raw.extrap_start_m - 1e-6 || s > total - raw.extrap_end_m + 1e-6);
     const Eigen::Matrix2d cov = k2 * VertexCovariance(lookup, bev, raw, v, o);
     out.cov.push_back(cov);
     MapVertex mv;

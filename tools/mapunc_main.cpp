@@ -16,7 +16,9 @@ std::map<std::string, CommandInfo>& Commands() {
 
 namespace {
 void PrintUsage(FILE* out) {
-  std::fprintf(out, "usage: mapunc <command> [options]   (mapunc <command> --help for details)\n\ncommands:\n");
+  std::fprintf(
+      out,
+      "usage: mapunc <command> [options]   (mapunc <command> --help for details)\n\ncommands:\n");
   for (const auto& [name, info] : mapunc::tools::Commands())
     std::fprintf(out, "  %-12s %s\n", name.c_str(), info.summary.c_str());
 }

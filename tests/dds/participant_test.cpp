@@ -2,10 +2,9 @@
 // checks, header filling, inbox hand-over, queue bound, domain overrides.
 #include "dds/participant.hpp"
 
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
-
-#include <dirent.h>
 
 #include <cstdlib>
 #include <fstream>

@@ -50,7 +50,7 @@ double MeanAbsY(const RawElement& e, double y) {
 
 TEST(ElementExtraction, SolidAndDashedDividersBecomeOneLineEach) {
   Patch p;
-  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);             // solid
+  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);                                          // solid
   for (double x = -30; x < 30; x += 6) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);  // dashed
   const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
   int dividers = 0;

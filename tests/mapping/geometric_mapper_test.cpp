@@ -121,8 +121,8 @@ TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
 TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
   CameraSet set = RenderSet(scene, {0, 0, 0}, true);
-  set.cameras[1].jpeg.resize(set.cameras[1].jpeg.size() / 2);      // truncated
-  set.cameras[2].jpeg.assign(5000, 0x42);                          // not a JPEG
+  set.cameras[1].jpeg.resize(set.cameras[1].jpeg.size() / 2);  // truncated
+  set.cameras[2].jpeg.assign(5000, 0x42);                      // not a JPEG
   auto mapper = CreateMapper(MapperOptions{});
   VectorMap map;
   MapReport rep;

@@ -29,7 +29,8 @@ TEST(MapperOptions, ShippedConfigParsesCompletely) {
 TEST(MapperOptions, MissingOrOutOfRangeKeysNameTheirPath) {
   std::string text = ShippedConfig();
   std::string missing = text;
-  missing.replace(missing.find("    cell_size_m: 0.15"), std::string("    cell_size_m: 0.15").size(), "");
+  missing.replace(missing.find("    cell_size_m: 0.15"),
+                  std::string("    cell_size_m: 0.15").size(), "");
   try {
     ConfigReader cfg = ConfigReader::FromString(missing, "mapper.yaml");
     ParseMapperOptions(cfg.Child("mapper"));

@@ -121,12 +121,19 @@ TEST_F(MapuncRunTest, WholePipelineRunsRecordsScoresAndStopsCleanly) {
       EXPECT_TRUE(s["prediction"][row][k].is_number())
           << row << "." << k << ": " << s["prediction"];
 
-  // The recording holds what went through: every tracks message the bridge
-  // sent, maps and predictions without sequence gaps (reliable topics).
+  // The recording holds what went through: maps and predictions without
+  // sequence gaps (reliable topics), tracks and ego state as the bridge sent them.
+
   BagReader bag(out + "/recording.db3");
   const json bridge = LoadJson(out + "/bridge_summary.json");
-  EXPECT_EQ(bag.Count(dds::kTracksTopic), bridge["messages"]["mapunc/tracks"].get<int64_t>());
-  EXPECT_EQ(bag.Count(dds::kEgoStateTopic), bridge["messages"]["mapunc/ego_state"].get<int64_t>());
+  // Tracks and ego state are reliable with depth 1 (issue contract): on a
+  // loaded machine a new sample can overtake the repair of the previous one
+  // at the recorder, so at most a couple may be superseded, never more.
+  for (const char* topic : {dds::kTracksTopic, dds::kEgoStateTopic}) {
+    const int64_t sent = bridge["messages"][topic].get<int64_t>();
+    EXPECT_LE(bag.Count(topic), sent) << topic;
+    EXPECT_GE(bag.Count(topic) + 2, sent) << topic;
+  }
   EXPECT_GT(bag.Count(dds::kMapTopic), 0);
   EXPECT_GT(bag.Count(dds::kPredictionsTopic), 0);
   EXPECT_GE(bag.Count(dds::kHealthTopic), 3);

@@ -22,7 +22,6 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
-#include "common/file_io.hpp"
 #include "common/log.hpp"
 #include "drive/ground_truth_map.hpp"
 #include "drive/map_expansion.hpp"
@@ -36,6 +35,7 @@
 #include "prediction/map_context.hpp"
 #include "prediction/predictor_options.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/drive_camera_set.hpp"
 #include "tools/eval_inputs.hpp"
 
 namespace mapunc::tools {
@@ -70,24 +70,8 @@ constexpr int kNumRows = 4;
 // The online map at one tick, or none when no camera could be used.
 bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface* mapper,
              VectorMap* map, int64_t* unreadable) {
-  const drive::CameraSet near = scene.NearestCameraSet(t);
-  mapping::CameraSet set;
-  set.stamp_ns = t;
-  set.ego_pose = scene.EgoPoseAt(t).Planar();
-  for (int c = 0; c < 6; ++c) {
-    if (near.frame_index[c] < 0) continue;
-    const drive::CameraFrame& f = scene.camera_frames[near.frame_index[c]];
-    mapping::CameraFrame cf;
-    cf.calibration = f.calibration;
-    cf.stamp_ns = f.stamp_ns();
-    cf.has_ego_pose = true;
-    cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
-    if (!ReadFileBytes(f.image_path, &cf.jpeg)) {
-      ++*unreadable;
-      continue;
-    }
-    set.cameras.push_back(std::move(cf));
-  }
+  const mapping::CameraSet set =
+      tools::CameraSetAt(scene, t, [unreadable](const std::string&) { ++*unreadable; });
   if (set.cameras.empty()) return false;
   mapping::MapReport report;
   return mapper->Map(set, map, &report);

@@ -12,7 +12,6 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
-#include "common/file_io.hpp"
 #include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
@@ -22,6 +21,7 @@
 #include "mapping/mapper_options.hpp"
 #include "recording/bag.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/drive_camera_set.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -84,26 +84,11 @@ int RunMap(int argc, char** argv) {
     int64_t scene_maps = 0;
     const auto t_scene = std::chrono::steady_clock::now();
     for (int64_t t = scene.start_ns(); t <= scene.end_ns(); t += step_ns) {
-      const drive::CameraSet near = scene.NearestCameraSet(t);
-      mapping::CameraSet set;
-      set.stamp_ns = t;
-      set.ego_pose = scene.EgoPoseAt(t).Planar();
-      for (int c = 0; c < 6; ++c) {
-        if (near.frame_index[c] < 0) continue;
-        const drive::CameraFrame& f = scene.camera_frames[near.frame_index[c]];
-        mapping::CameraFrame cf;
-        cf.calibration = f.calibration;
-        cf.stamp_ns = f.stamp_ns();
-        cf.has_ego_pose = true;
-        cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
-        if (!ReadFileBytes(f.image_path, &cf.jpeg)) {
-          ++unreadable;
-          std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
-                       f.image_path.c_str());
-          continue;
-        }
-        set.cameras.push_back(std::move(cf));
-      }
+      const mapping::CameraSet set = tools::CameraSetAt(scene, t, [&](const std::string& path) {
+        ++unreadable;
+        std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
+                     path.c_str());
+      });
       if (set.cameras.empty()) {
         ++empty_ticks;
         continue;

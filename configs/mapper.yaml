@@ -12,16 +12,17 @@ mapper:
     max_gsd_m: 0.6         # cells a camera sees coarser than this are not taken from it
   extraction:
     marking_contrast: 28.0
-    marking_max_width_m: 0.45
+    marking_max_width_m: 0.6    # a double centre line (0.3 m) blurs to ~0.5 m
     min_divider_length_m: 3.0
     dash_join_gap_m: 18.0
     join_lateral_m: 0.5
-    extend_to_edge_m: 6.0
+    extend_to_edge_m: 15.0
     crossing_stripe_min_m: 0.35
     crossing_stripe_max_m: 1.2
     crossing_min_stripes: 3
     road_contrast: 25.0
     min_boundary_length_m: 4.0
+    boundary_extend_m: 60.0  # continue boundaries to the range edge (docs/mapper.md)
     min_quality: 0.3         # elements with weaker evidence (0..1) are not reported
     centerlines: false
   uncertainty:

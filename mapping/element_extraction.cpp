@@ -6,6 +6,9 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/kerb_lines.hpp"
+#include "mapping/line_extension.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
@@ -717,7 +720,7 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
       }
     }
   }
-  return JoinCollinear(std::move(out), 15.0, 1.2);
+  return out;
 }
 
 // Centerlines: midway between neighbouring roughly parallel lines 2.5-5 m apart.
@@ -810,9 +813,21 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Darker scenes (night) have proportionally smaller steps at the kerb.
   const double road_threshold =
       std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
-  std::vector<RawElement> boundaries =
+  std::vector<RawElement> region =
       FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
-  for (auto& b : boundaries) b.snr = road_threshold / std::max(1.0, noise);
+  for (auto& b : region) b.snr = road_threshold / std::max(1.0, noise);
+  // Kerb stones found as bright lines are the boundary where they are seen;
+  // the region outline fills in elsewhere.
+  std::vector<RawElement> boundaries =
+      TakeKerbs(&dividers, background, bev.observed, asphalt, road_threshold, grid, 0.12);
+  region = TrimAlongKerbs(region, boundaries, 1.0, o.min_boundary_length_m);
+  boundaries.insert(boundaries.end(), region.begin(), region.end());
+  boundaries = JoinCollinear(std::move(boundaries), 15.0, 1.2);
+  // A kerb runs on beyond where it was last seen (parked cars, the limit of
+  // the finest camera's range) far more often than it ends: the road the ego
+  // is on crosses the whole range. Short pieces are too unsure of direction.
+  for (auto& b : boundaries)
+    if (PolylineLength(b.line, false) >= 8.0) ExtendEndsToEdge(&b, grid, o.boundary_extend_m);
   // A bright line along a found road edge is the kerb stone, not a divider.
   dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
                                 [&](const RawElement& d) {

@@ -30,6 +30,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.crossing_min_stripes = c.Int("crossing_min_stripes", 1, 100);
   o.road_contrast = c.Double("road_contrast", 1.0, 255.0);
   o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);
+  o.boundary_extend_m = c.Double("boundary_extend_m", 0.0, 100.0);
   o.min_quality = c.Double("min_quality", 0.0, 1.0);
   o.centerlines = c.Bool("centerlines");
   return o;

@@ -29,6 +29,8 @@ struct ExtractionOptions {
   int crossing_min_stripes = 3;  // fewer stripes: not a crossing
   double road_contrast = 25.0;   // min brightness step asphalt -> kerb/sidewalk/grass
   double min_boundary_length_m = 4.0;
+  double boundary_extend_m =
+      60.0;                  // boundaries ending this close to the range edge are continued to it
   double min_quality = 0.3;  // elements with weaker evidence are not reported
   bool centerlines = false;  // derive centerlines between neighbouring lines
 };

@@ -1,0 +1,66 @@
+#include "mapping/line_extension.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::mapping {
+namespace {
+
+// Unit direction out of the line at its end (at_end) or its start.
+Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_end,
+                                 double tangent_m) {
+  const size_t n = l.size();
+  const Eigen::Vector2d& tip = at_end ? l[n - 1] : l[0];
+  Eigen::Vector2d from = tip;
+  for (size_t k = 1; k < n; ++k) {
+    from = at_end ? l[n - 1 - k] : l[k];
+    if ((tip - from).norm() >= tangent_m) break;
+  }
+  const Eigen::Vector2d d = tip - from;
+  return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
+}
+
+double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g) {
+  const double hx = g.range_x_m / 2.0, hy = g.range_y_m / 2.0;
+  double best = 1e9;
+  if (d.x() > 1e-9) best = std::min(best, (hx - p.x()) / d.x());
+  if (d.x() < -1e-9) best = std::min(best, (-hx - p.x()) / d.x());
+  if (d.y() > 1e-9) best = std::min(best, (hy - p.y()) / d.y());
+  if (d.y() < -1e-9) best = std::min(best, (-hy - p.y()) / d.y());
+  return std::max(0.0, best);
+}
+
+}  // namespace
+
+void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m) {
+  if (e->closed || e->line.size() < 2) return;
+  for (bool at_end : {false, true}) {
+    EndKind& kind = at_end ? e->end : e->start;
+    if (kind != EndKind::kEvidence) continue;
+    const Eigen::Vector2d d = OutwardDirection(e->line, at_end, tangent_m);
+    if (d.isZero()) continue;
+    const Eigen::Vector2d tip = at_end ? e->line.back() : e->line.front();
+    const double to_edge = DistanceToEdge(tip, d, grid);
+    if (to_edge > max_m || to_edge < 1e-3) continue;
+    const double base = at_end ? e->gap_m.back() : e->gap_m.front();
+    std::vector<Eigen::Vector2d> pts;
+    std::vector<double> gaps;
+    for (double s = 0.5; s < to_edge; s += 0.5)
+      pts.push_back(tip + s * d), gaps.push_back(base + s);
+    pts.push_back(tip + to_edge * d), gaps.push_back(base + to_edge);
+    if (at_end) {
+      e->line.insert(e->line.end(), pts.begin(), pts.end());
+      e->gap_m.insert(e->gap_m.end(), gaps.begin(), gaps.end());
+      e->extrap_end_m += to_edge;
+    } else {
+      std::reverse(pts.begin(), pts.end());
+      std::reverse(gaps.begin(), gaps.end());
+      e->line.insert(e->line.begin(), pts.begin(), pts.end());
+      e->gap_m.insert(e->gap_m.begin(), gaps.begin(), gaps.end());
+      e->extrap_start_m += to_edge;
+    }
+    kind = EndKind::kExtended;
+  }
+}
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,19 @@
+// Continuing an open line straight to the range edge. The ground truth is
+// clipped at the range edge, so a line whose evidence stops a few metres short
+// of it (beyond the finest camera's useful range, behind a parked car) scores
+// far better continued than cut short; the continued part is marked
+// extrapolated, so the b model gives it the along-line spread of missing
+// evidence.
+#pragma once
+
+#include "mapping/bev_grid.hpp"
+#include "mapping/element_extraction.hpp"
+
+namespace mapunc::mapping {
+
+/// Extends each end of `e` that stopped on evidence (EndKind::kEvidence) along
+/// its end direction (chord over the last `tangent_m`) when the range edge is
+/// at most `max_m` away in that direction. Closed elements are left alone.
+void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m = 4.0);
+
+}  // namespace mapunc::mapping

@@ -46,9 +46,10 @@ mapper:
     max_unseen_frames: 5
 
 service:
-  rate_hz: 10.0              # map publication rate
-  max_skew_ms: 60.0          # cameras of one set lie within this of the newest camera
-  max_input_age_ms: 300.0    # a camera frame older than this (vs the newest) is stale
+  rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as
+                             # it is complete, one per 1/rate slot (12 Hz cameras -> 10 Hz)
+  max_skew_ms: 60.0          # cameras of one set lie within this of its first camera
+  set_wait_ms: 100.0         # an incomplete set is mapped this long (wall) after its first frame
   ego_max_age_ms: 200.0      # ego state older than the set by more than this: DEGRADED
   health_period_s: 1.0
 

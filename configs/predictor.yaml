@@ -8,6 +8,8 @@ dds:
 service:                     # one output per tracks message (10 Hz with the bridge)
   ego_track_id: 4294967295   # reserved track id of the ego vehicle (0xFFFFFFFF)
   predict_ego: true
+  map_wait_ms: 200.0         # a tracks message is predicted when the next map arrives, or after
+                             # this long (0: at once, with the map at hand)
   health_period_s: 1.0
 
 predictor:

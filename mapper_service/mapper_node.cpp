@@ -1,5 +1,6 @@
 #include "mapper_service/mapper_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -9,18 +10,26 @@
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
+#include "mapping/bev_image.hpp"
 
 namespace mapunc::mapper_service {
 namespace {
 
 constexpr const char* kComponent = "mapunc-mapper";
 
+AssemblerOptions AssemblerOptionsOf(const ServiceOptions& s) {
+  AssemblerOptions a;
+  a.max_skew_ms = s.max_skew_ms;
+  a.set_wait_ms = s.set_wait_ms;
+  a.ego_max_age_ms = s.ego_max_age_ms;
+  a.rate_hz = s.rate_hz;
+  return a;
+}
+
 }  // namespace
 
 MapperNode::MapperNode(const MapperServiceConfig& config)
-    : config_(config),
-      assembler_(config.service.max_skew_ms, config.service.max_input_age_ms,
-                 config.service.ego_max_age_ms) {
+    : config_(config), assembler_(AssemblerOptionsOf(config.service)) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, kComponent);
   for (int c = 0; c < 6; ++c)
     // Two queued frames per camera: a slow cycle drops the stale ones.
@@ -67,50 +76,67 @@ void MapperNode::Drain() {
     }
     assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar());
   }
-  for (int c = 0; c < 6; ++c) {
-    const std::string channel = kCameraChannels[c];
-    while (auto m = images_[c]->Take()) {
-      const std::string topic = dds::CameraImageTopic(channel);
-      const std::string id = m->camera_id().c_str();
-      const std::string enc = m->encoding().c_str();
-      std::string why;
-      cv::Mat decoded;
-      std::vector<uint8_t> jpeg;
-      if (id != channel) {
-        why = "camera_id '" + id + "' on the topic of " + channel;
-      } else if (enc == "jpeg") {
-        jpeg = std::move(m->data());
-        if (jpeg.empty()) why = "empty JPEG";
-      } else if (enc == "bgr8") {
-        const size_t need = static_cast<size_t>(m->width_px()) * m->height_px() * 3;
-        if (m->width_px() == 0 || m->data().size() != need)
-          why = "bgr8 payload of " + std::to_string(m->data().size()) + " bytes for " +
-                std::to_string(m->width_px()) + "x" + std::to_string(m->height_px());
-        else
-          decoded = cv::Mat(static_cast<int>(m->height_px()), static_cast<int>(m->width_px()),
-                            CV_8UC3, m->data().data())
-                        .clone();
-      } else {
-        why = "unsupported encoding '" + enc + "'";
-      }
-      if (why.empty() &&
-          !assembler_.AddImage(channel, m->header().stamp_ns(), std::move(jpeg), decoded))
-        why = "channel not in the camera rig";
-      if (!why.empty()) {
-        ++rejected_;
-        health_->CountRejected(topic, why);
-      }
+  // In exposure order across the cameras, so a set is never closed early by
+  // a newer frame of one camera that happened to be taken first.
+  std::vector<std::pair<int, msg::CameraImage>> frames;
+  for (int c = 0; c < 6; ++c)
+    while (auto m = images_[c]->Take()) frames.emplace_back(c, std::move(*m));
+  std::stable_sort(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
+    return a.second.header().stamp_ns() < b.second.header().stamp_ns();
+  });
+  for (auto& [c, m] : frames) {
+    const std::string why = AddCameraImage(kCameraChannels[c], m);
+    if (!why.empty()) {
+      ++rejected_;
+      health_->CountRejected(dds::CameraImageTopic(kCameraChannels[c]), why);
     }
   }
 }
 
-void MapperNode::Tick() {
+std::string MapperNode::AddCameraImage(const std::string& channel, msg::CameraImage& m) {
+  const std::string id = m.camera_id().c_str();
+  const std::string enc = m.encoding().c_str();
+  if (id != channel) return "camera_id '" + id + "' on the topic of " + channel;
+  if (!assembler_.HasRig()) return "";  // nothing can be mapped before the rig: not an error
+  const CameraCalibration* cal = assembler_.Calibration(channel);
+  if (cal == nullptr) return "channel not in the camera rig";
+  std::vector<uint8_t> jpeg;
+  cv::Mat raw;
+  if (enc == "jpeg") {
+    jpeg = std::move(m.data());
+    if (jpeg.empty()) return "empty JPEG";
+  } else if (enc == "bgr8") {
+    const size_t need = static_cast<size_t>(m.width_px()) * m.height_px() * 3;
+    if (m.width_px() == 0 || m.data().size() != need)
+      return "bgr8 payload of " + std::to_string(m.data().size()) + " bytes for " +
+             std::to_string(m.width_px()) + "x" + std::to_string(m.height_px());
+    raw = cv::Mat(static_cast<int>(m.height_px()), static_cast<int>(m.width_px()), CV_8UC3,
+                  m.data().data());
+  } else {
+    return "unsupported encoding '" + enc + "'";
+  }
+  // Decoded now, as it arrives: when the last camera of a set comes in only
+  // its own decode and the mapping are left, which is what keeps latency low.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  mapping::CameraFrame frame;
+  frame.image = mapping::DecodeToWorkingScale(jpeg, raw, cal->width, cal->height,
+                                              config_.mapper.bev.decode_reduction, &error);
+  if (frame.image.empty()) return channel + ": " + error;
+  if (frame.image.data == raw.data) frame.image = frame.image.clone();  // raw aliases the message
+  const double decode_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  assembler_.AddImage(channel, m.header().stamp_ns(), MonoNowNs(), std::move(frame), decode_ms);
+  return "";
+}
+
+void MapperNode::MapReadySet() {
   if (!assembler_.HasRig()) {
     health_->SetState(dds::HealthState::kDegraded, "waiting for the camera rig");
     return;
   }
-  std::optional<AssembledSet> a = assembler_.Assemble();
-  if (!a) return;  // no new camera frame since the last map
+  std::optional<AssembledSet> a = assembler_.TakeReady(MonoNowNs());
+  if (!a) return;  // no set closed since the last map (or its rate slot was taken)
   const auto t0 = std::chrono::steady_clock::now();
   VectorMap map;
   mapping::MapReport report;
@@ -129,7 +155,10 @@ void MapperNode::Tick() {
     return;
   }
   if (map_writer_->Write(out)) ++published_;
-  health_->RecordLatency(std::chrono::steady_clock::now() - t0);
+  // Processing time of the set: its frames' decodes (done as they arrived) and the mapping.
+  health_->RecordLatency(std::chrono::steady_clock::now() - t0 +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double, std::milli>(a->decode_ms)));
   const int used = report.cameras_used;
   const int expected = 6;
   if (!ok) {
@@ -147,25 +176,19 @@ void MapperNode::Tick() {
 }
 
 void MapperNode::Run() {
-  using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::nanoseconds(static_cast<int64_t>(1e9 / config_.service.rate_hz));
-  auto next = Clock::now() + period;
-  LOG_INFO(kComponent,
-           "mapping at " << config_.service.rate_hz << " Hz on domain " << config_.dds.domain_id);
+  LOG_INFO(kComponent, "mapping each camera set as it completes, at most "
+                           << config_.service.rate_hz << " Hz, on domain "
+                           << config_.dds.domain_id);
   sd::Watchdog watchdog;  // systemd WatchdogSec: fed while this loop turns
   while (!stop_ && !dds::ShutdownRequested()) {
     watchdog.Feed();
-    const auto now = Clock::now();
-    if (now < next) {
-      const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next - now);
-      inbox_.WaitFor(std::max(std::chrono::milliseconds(1), wait));
-      Drain();
-      continue;
-    }
+    // Sleep until an input arrives, or until the open set times out.
+    int64_t wait_ns = 50'000'000LL;
+    if (const auto deadline = assembler_.OpenSetDeadline())
+      wait_ns = std::clamp<int64_t>(*deadline - MonoNowNs(), 1'000'000LL, wait_ns);
+    inbox_.WaitFor(std::chrono::milliseconds((wait_ns + 999'999) / 1'000'000));
     Drain();
-    Tick();
-    next += period;
-    if (Clock::now() > next) next = Clock::now() + period;  // behind: skip, never pile up
+    MapReadySet();
   }
 }
 

@@ -1,11 +1,12 @@
 // mapunc-mapper's DDS side: readers for the six camera image topics, the
 // camera rig and the ego state; a writer for mapunc/map; health at 1 Hz.
-// The loop runs on the caller's thread: it drains what the readers queued
-// (never waiting for a particular input), and at each tick of the configured
-// rate assembles a synchronised set, maps it and publishes the map with the
-// stamps of every camera used. A missing or late camera is left out (health
-// DEGRADED, its ground unobserved and so high b); a corrupt image is counted
-// on its topic and skipped.
+// The loop runs on the caller's thread: it drains what the readers queued,
+// decoding every image as it arrives, and maps a synchronised set the moment
+// it is complete (CameraSetAssembler: at most one set per 1/rate slot), then
+// publishes the map with the stamps of every camera used. It never waits for
+// a particular input: a missing or late camera is left out after set_wait
+// (health DEGRADED, its ground unobserved and so high b); a corrupt image is
+// counted on its topic and skipped.
 #pragma once
 
 #include <array>
@@ -40,7 +41,9 @@ class MapperNode {
 
  private:
   void Drain();
-  void Tick();
+  /// Validates and decodes one image into the assembler; the reason when rejected.
+  std::string AddCameraImage(const std::string& channel, msg::CameraImage& m);
+  void MapReadySet();
 
   MapperServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;

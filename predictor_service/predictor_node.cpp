@@ -1,12 +1,15 @@
 #include "predictor_service/predictor_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "common/log.hpp"
 #include "common/sd_notify.hpp"
+#include "common/time.hpp"
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
+#include "predictor_service/tracks_gate.hpp"
 
 namespace mapunc::predictor_service {
 namespace {
@@ -37,7 +40,7 @@ NodeCounters PredictorNode::counters() const {
   return {published_.load(), rejected_.load(), fallback_.load()};
 }
 
-void PredictorNode::DrainMapsAndEgo() {
+void PredictorNode::DrainEgo() {
   while (auto m = ego_reader_->Take()) {
     EgoState ego;
     const dds::Status st = dds::FromMsg(*m, &ego);
@@ -48,6 +51,10 @@ void PredictorNode::DrainMapsAndEgo() {
     }
     engine_.OnEgo(ego);
   }
+}
+
+bool PredictorNode::DrainMaps() {
+  bool any = false;
   while (auto m = map_reader_->Take()) {
     VectorMap map;
     bool valid = false;
@@ -58,7 +65,9 @@ void PredictorNode::DrainMapsAndEgo() {
       continue;
     }
     engine_.OnMap(map, valid);
+    any = true;
   }
+  return any;
 }
 
 void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
@@ -93,19 +102,26 @@ void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
 }
 
 void PredictorNode::Run() {
-  LOG_INFO(kComponent, "predicting on every tracks message, domain "
+  const int64_t map_wait_ns = static_cast<int64_t>(config_.service.map_wait_ms * 1e6);
+  LOG_INFO(kComponent, "predicting every tracks message with the next map (waiting at most "
+                           << config_.service.map_wait_ms << " ms), domain "
                            << config_.dds.domain_id << ", map uncertainty "
                            << (config_.predictor.use_map_uncertainty ? "on" : "off"));
+  TracksGate<msg::TrackedObjects> gate(map_wait_ns, /*max_held=*/3);
   sd::Watchdog watchdog;  // systemd WatchdogSec: fed while this loop turns
   while (!stop_ && !dds::ShutdownRequested()) {
     watchdog.Feed();
-    inbox_.WaitFor(std::chrono::milliseconds(50));
-    DrainMapsAndEgo();
-    while (auto m = tracks_reader_->Take()) {
-      DrainMapsAndEgo();  // the freshest map and ego state for each tracks message
-      HandleTracks(*m);
-    }
+    int64_t wait_ns = 50'000'000LL;
+    if (const auto due = gate.Deadline())
+      wait_ns = std::clamp<int64_t>(*due - MonoNowNs(), 0, wait_ns);
+    if (wait_ns > 0) inbox_.WaitFor(std::chrono::milliseconds((wait_ns + 999'999) / 1'000'000));
+    DrainEgo();
+    while (auto m = tracks_reader_->Take())
+      if (auto superseded = gate.OnTracks(std::move(*m), MonoNowNs())) HandleTracks(*superseded);
+    const bool new_map = DrainMaps();
+    for (const auto& due : gate.Release(new_map, MonoNowNs())) HandleTracks(due);
   }
+  for (const auto& held : gate.Flush()) HandleTracks(held);  // nothing received is left unanswered
 }
 
 }  // namespace mapunc::predictor_service

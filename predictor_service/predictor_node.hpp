@@ -1,8 +1,9 @@
 // mapunc-predictor's DDS side: readers for mapunc/map, mapunc/tracks and
 // mapunc/ego_state; a writer for mapunc/predictions; health at 1 Hz. The loop
 // runs on the caller's thread: maps and ego states are taken as they come
-// (newest wins), and every tracks message is predicted at once — one output
-// per tracks message (10 Hz), stamped [map stamp, tracks stamp].
+// (newest wins); each tracks message is predicted once, as soon as the next
+// map arrives (or after service.map_wait_ms) — one output per tracks message
+// (10 Hz), stamped [map stamp, tracks stamp].
 #pragma once
 
 #include <atomic>
@@ -33,7 +34,8 @@ class PredictorNode {
   NodeCounters counters() const;
 
  private:
-  void DrainMapsAndEgo();
+  void DrainEgo();
+  bool DrainMaps();  // true when a map was taken
   void HandleTracks(const msg::TrackedObjects& m);
 
   PredictorServiceConfig config_;

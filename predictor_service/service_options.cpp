@@ -13,6 +13,7 @@ PredictorServiceConfig LoadPredictorServiceConfig(const std::string& path) {
     throw s.Error("ego_track_id", "must be 4294967295 (0xFFFFFFFF), the id the contract reserves");
   c.service.ego_track_id = prediction::kEgoTrackId;
   c.service.predict_ego = s.Bool("predict_ego");
+  c.service.map_wait_ms = s.Double("map_wait_ms", 0.0, 1000.0);
   c.service.health_period_s = s.Double("health_period_s", 0.1, 60.0);
   c.predictor = prediction::ParsePredictorOptions(root.Child("predictor"));
   c.dds = dds::ParseDdsOptions(root.Child("dds"));

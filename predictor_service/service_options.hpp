@@ -14,6 +14,7 @@ namespace mapunc::predictor_service {
 struct ServiceOptions {
   double rate_hz = 10.0;                // nominal; one output per tracks message
   double max_tracks_age_s = 0.5;        // (informative) tracks are predicted at their own stamp
+  double map_wait_ms = 200.0;           // a tracks message waits this long for a newer map
   uint32_t ego_track_id = 0xFFFFFFFFu;  // reserved id of the ego's own prediction
   bool predict_ego = true;
   double health_period_s = 1.0;

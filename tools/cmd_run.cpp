@@ -299,9 +299,22 @@ std::string WriteBridgeConfig(const RunOptions& o) {
   return path;
 }
 
+// In lockstep the bridge holds the next cycle until the prediction of this
+// one is out, so no newer map can come: a tracks message must not wait for one.
+std::string WriteLockstepPredictorConfig(const RunOptions& o) {
+  YAML::Node root = YAML::LoadFile(o.config_dir + "/predictor.yaml");
+  root["service"]["map_wait_ms"] = 0.0;
+  const std::string path = o.out + "/predictor.yaml";
+  std::ofstream out(path);
+  out << "# configs/predictor.yaml as mapunc run --lockstep uses it (map_wait_ms: 0)\n"
+      << YAML::Dump(root) << "\n";
+  return path;
+}
+
 std::vector<std::string> ServiceArgs(const RunOptions& o, const std::string& svc) {
-  const std::string config =
-      svc == "bridge" ? WriteBridgeConfig(o) : o.config_dir + "/" + svc + ".yaml";
+  std::string config = o.config_dir + "/" + svc + ".yaml";
+  if (svc == "bridge") config = WriteBridgeConfig(o);
+  if (svc == "predictor" && o.lockstep) config = WriteLockstepPredictorConfig(o);
   return {o.bin_dir + "/mapunc-" + svc, "--config", config, "--domain-id",
           std::to_string(o.domain_id)};
 }

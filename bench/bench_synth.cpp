@@ -66,22 +66,25 @@ int main(int argc, char** argv) {
     t = Clock::now();
     SceneRenderer renderer(world, cond, 7, rig, lo - Vec2(95, 95), hi + Vec2(95, 95));
     const double tex_ms = Ms(t);
-    std::vector<RenderBox> boxes;
-    const double ts = 5.0;
-    for (const auto& a : traffic.agents) {
-      if (!a.ExistsAt(ts, traffic.dt_s)) continue;
-      RenderBox b;
-      b.pose = a.PoseAt(ts, traffic.dt_s);
-      b.length_m = a.length_m, b.width_m = a.width_m, b.height_m = a.height_m;
-      b.bgr = a.bgr, b.kind = a.kind, b.id = a.id;
-      boxes.push_back(b);
-    }
-    const auto ego = traffic.ego.PoseAt(ts, traffic.dt_s);
+    // Images along the ego's path (as a drive renders them: six cameras per
+    // instant, instants 1/12 s apart), so caches see what they see in a drive.
     cv::Mat img;
     std::vector<uchar> buf;
     double render_ms = 0.0, jpeg_ms = 0.0;
-    const int reps = 3;
-    for (int r = 0; r < reps; ++r)
+    const int instants = 24;
+    std::vector<RenderBox> boxes;
+    for (int r = 0; r < instants; ++r) {
+      const double ts = 4.0 + r / 12.0;
+      boxes.clear();
+      for (const auto& a : traffic.agents) {
+        if (!a.ExistsAt(ts, traffic.dt_s)) continue;
+        RenderBox b;
+        b.pose = a.PoseAt(ts, traffic.dt_s);
+        b.length_m = a.length_m, b.width_m = a.width_m, b.height_m = a.height_m;
+        b.bgr = a.bgr, b.kind = a.kind, b.id = a.id;
+        boxes.push_back(b);
+      }
+      const auto ego = traffic.ego.PoseAt(ts, traffic.dt_s);
       for (int c = 0; c < 6; ++c) {
         t = Clock::now();
         renderer.Render(c, ego, boxes, 1234 + c + 10 * r, img);
@@ -90,6 +93,8 @@ int main(int argc, char** argv) {
         cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 85});
         jpeg_ms += Ms(t);
       }
+    }
+    const int reps = instants;
     std::printf(
         "  %-5s world+traffic(10 s)=%.0f ms  texture=%.0f ms  render=%.2f ms/image  jpeg=%.2f "
         "ms/image\n",

@@ -189,7 +189,23 @@ void MapperNode::Run() {
     inbox_.WaitFor(std::chrono::milliseconds((wait_ns + 999'999) / 1'000'000));
     Drain();
     MapReadySet();
+    LogSynchronisationIfChanged();
   }
+}
+
+void MapperNode::LogSynchronisationIfChanged() {
+  // Late frames and superseded sets mean inputs arrive out of step or the
+  // mapper falls behind; worth a line, at most every 10 s.
+  const AssemblerCounters& c = assembler_.counters();
+  const int64_t now = MonoNowNs();
+  if (c.frames_late == logged_.frames_late && c.sets_superseded == logged_.sets_superseded) return;
+  if (now < next_sync_log_ns_) return;
+  next_sync_log_ns_ = now + 10'000'000'000LL;
+  logged_ = c;
+  LOG_WARN(kComponent, "camera sets: " << c.sets_closed << " closed, " << c.sets_skipped_for_rate
+                                       << " skipped to hold " << config_.service.rate_hz << " Hz, "
+                                       << c.sets_superseded << " superseded (mapper behind), "
+                                       << c.frames_late << " frames too late for their set");
 }
 
 }  // namespace mapunc::mapper_service

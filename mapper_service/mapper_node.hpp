@@ -44,6 +44,7 @@ class MapperNode {
   /// Validates and decodes one image into the assembler; the reason when rejected.
   std::string AddCameraImage(const std::string& channel, msg::CameraImage& m);
   void MapReadySet();
+  void LogSynchronisationIfChanged();
 
   MapperServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;
@@ -55,6 +56,8 @@ class MapperNode {
   std::unique_ptr<dds::HealthReporter> health_;
   std::unique_ptr<mapping::MapperInterface> mapper_;
   CameraSetAssembler assembler_;
+  AssemblerCounters logged_;
+  int64_t next_sync_log_ns_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> published_{0}, rejected_{0}, degraded_{0};
 };

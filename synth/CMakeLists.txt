@@ -11,3 +11,9 @@ if(SRCS)
 else()
   target_link_libraries(mapunc_synth INTERFACE mapunc_common)
 endif()
+if(SRCS)
+  # The renderer's per-pixel integer loops want the vectoriser (-O3); no FP
+  # contraction anywhere, so a target with FMA computes the same bits.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/renderer.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+  target_compile_options(mapunc_synth PRIVATE -ffp-contract=off)
+endif()

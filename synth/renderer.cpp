@@ -4,10 +4,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <ctime>
+static double TNow(){timespec ts;clock_gettime(CLOCK_THREAD_CPUTIME_ID,&ts);return ts.tv_sec*1e3+ts.tv_nsec*1e-6;}
+static double g_t[8];static int g_n;
+struct PrintT{~PrintT(){if(g_n)for(int i=0;i<8;++i)fprintf(stderr,"stage%d %.3f ms\n",i,g_t[i]/g_n);}} g_print;
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "synth/ground_texture.hpp"
 
@@ -101,6 +115,21 @@ unsigned char Sat(double v) {
 
 }  // namespace
 
+/// A rows x cols matrix in memory aligned (and, on Linux, advised) for huge
+/// pages; `mem` owns it. Only speed depends on this.
+cv::Mat HugeMat(int rows, int cols, int type, std::unique_ptr<void, void (*)(void*)>& mem) {
+  constexpr size_t kHuge = size_t{2} << 20;
+  const size_t step = static_cast<size_t>(cols) * CV_ELEM_SIZE(type);
+  const size_t bytes = (step * rows + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, bytes);
+  if (p == nullptr) throw std::bad_alloc();
+#if defined(__linux__)
+  madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+  mem.reset(p);
+  return cv::Mat(rows, cols, type, p, step);
+}
+
 struct SceneRenderer::Impl {
   struct CamLayer {
     int r0 = 0, r1 = 0;         // first ground row; rows [0, r1) may hold sky
@@ -125,6 +154,11 @@ struct SceneRenderer::Impl {
     // Texel centre (i, j) of the half texture covers full texels 2i..2i+1: centre 2i + 0.5.
     half << 2, 0, 0.5, 0, 2, 0.5, 0, 0, 1;
     world_from_half = world_from_texel * half;
+    tex4 = HugeMat(tex.Image().rows, tex.Image().cols, CV_8UC4, tex4_mem);
+    half4 = HugeMat(tex_half.rows, tex_half.cols, CV_8UC4, half4_mem);
+    cv::cvtColor(tex.Image(), tex4, cv::COLOR_BGR2BGRA);
+    cv::cvtColor(tex_half, half4, cv::COLOR_BGR2BGRA);
+    tex_half.release();
     if (!opt.weather) style = StyleOf(Condition::kDay), style.fog_m = 1e9;
     assets = SharedAssets();
     MakeStatics(seed);
@@ -548,31 +582,27 @@ struct SceneRenderer::Impl {
     P.col(0) = f.Rcw.col(0);
     P.col(1) = f.Rcw.col(1);
     P.col(2) = -f.Rcw * f.C;
-    auto warp = [&](const cv::Mat& src, const Eigen::Matrix3d& world_from_src, int row0, int row1) {
-      if (row1 <= row0) return;
-      const Eigen::Matrix3d img_from_src = K * P * world_from_src;
-      Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-      shift(1, 2) = row0;
-      const Eigen::Matrix3d src_from_roi = img_from_src.inverse() * shift;
-      cv::Mat M(3, 3, CV_64F);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) M.at<double>(r, c) = src_from_roi(r, c);
-      cv::Mat band = out(cv::Rect(0, row0, W, row1 - row0));
-      cv::warpPerspective(src, band, M, band.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                          cv::BORDER_CONSTANT, style.far_ground);
-    };
-    warp(tex_half, world_from_half, L.r0, L.r_near);
-    warp(tex.Image(), world_from_texel, L.r_near, H);
-    cv::Mat ground = out(cv::Rect(0, L.r0, W, H - L.r0));
-    if (!L.gain.empty()) cv::multiply(ground, L.gain, ground, 1.0 / 32.0);
-    if (opt.weather) {
-      cv::multiply(ground, L.fog_keep, ground, 1.0 / 255.0);
-      cv::add(ground, L.fog_add, ground);
+    const Eigen::Matrix3d img_from_world = K * P;
+    double t0=TNow(); ++g_n;
+    WarpGround(half4, (img_from_world * world_from_half).inverse(), L.r0, L.r_near, out);
+    double tm=TNow(); g_t[5]+=tm-t0; 
+    if (getenv("HOT")) { for(int i=0;i<5;++i) WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L.r_near, H, out); g_t[6]+=(TNow()-tm)/5; tm=TNow(); }
+    WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L.r_near, H, out);
+    double t1=TNow(); g_t[0]+=t1-t0;
+    LightGround(L, out);
+    double t1b=TNow(); g_t[4]+=t1b-t1;
+    for (int v = 0; v < L.r1; ++v) {
+      unsigned char* o = out.ptr<unsigned char>(v);
+      const unsigned char* sky = L.sky.ptr<unsigned char>(v);
+      if (v < L.r0) {
+        std::memcpy(o, sky, static_cast<size_t>(W) * 3);
+        continue;
+      }
+      const unsigned char* m = L.sky_mask.ptr<unsigned char>(v);
+      for (int u = 0; u < W; ++u)
+        if (m[u]) o[3 * u] = sky[3 * u], o[3 * u + 1] = sky[3 * u + 1], o[3 * u + 2] = sky[3 * u + 2];
     }
-    if (L.r1 > 0) {
-      cv::Mat top = out(cv::Rect(0, 0, W, L.r1));
-      L.sky.copyTo(top, L.sky_mask);
-    }
+    double t2=TNow(); g_t[1]+=t2-t1;
     // Solids far to near.
     std::vector<std::pair<double, const Solid*>> order;
     std::vector<Solid> dyn;
@@ -597,18 +627,162 @@ struct SceneRenderer::Impl {
       return a.second->id < b.second->id;
     });
     for (const auto& [d, s] : order) DrawSolid(out, f, *s);
-    // Weather and sensor.
-    if (opt.weather && cond == Condition::kRain) {
-      out.convertTo(out, -1, 0.84, 20.0);
-      const int ox = static_cast<int>(Mix64(key ^ 0xA5A5) % kNoiseMargin);
-      const int oy = static_cast<int>(Mix64(key ^ 0x5A5A) % kNoiseMargin);
-      cv::add(out, assets->streaks(cv::Rect(ox, oy, W, H)), out);
+    double t3=TNow(); g_t[2]+=t3-t2;
+    struct Acc{double t; ~Acc(){g_t[3]+=TNow()-t;}} acc{t3};
+    // Weather and sensor, one pass: rain contrast and streaks, then noise.
+    const bool rain = opt.weather && cond == Condition::kRain;
+    if (!rain && !opt.sensor_noise) return;
+    int sx = 0, sy = 0, nx = 0, ny = 0;
+    if (rain) {
+      sx = static_cast<int>(Mix64(key ^ 0xA5A5) % kNoiseMargin);
+      sy = static_cast<int>(Mix64(key ^ 0x5A5A) % kNoiseMargin);
     }
     if (opt.sensor_noise) {
-      const int ox = static_cast<int>(Mix64(key) % kNoiseMargin);
-      const int oy = static_cast<int>(Mix64(key + 1) % kNoiseMargin);
-      cv::add(out, assets->noise_pos(cv::Rect(ox, oy, W, H)), out);
-      cv::subtract(out, assets->noise_neg(cv::Rect(ox, oy, W, H)), out);
+      nx = static_cast<int>(Mix64(key) % kNoiseMargin);
+      ny = static_cast<int>(Mix64(key + 1) % kNoiseMargin);
+    }
+    for (int v = 0; v < H; ++v) {
+      unsigned char* o = out.ptr<unsigned char>(v);
+      const int n = W * 3;
+      if (rain) RainRow(o, assets->streaks.ptr<unsigned char>(v + sy) + 3 * sx, n);
+      if (opt.sensor_noise)
+        NoiseRow(o, assets->noise_pos.ptr<unsigned char>(v + ny) + 3 * nx,
+                 assets->noise_neg.ptr<unsigned char>(v + ny) + 3 * nx, n);
+    }
+  }
+
+  /// Rain: lower contrast (0.84 x + 20) and add the streak layer.
+  static void RainRow(unsigned char* __restrict o, const unsigned char* __restrict streak, int n) {
+    for (int i = 0; i < n; ++i) {
+      const unsigned c = ((o[i] * 215u + 5248u) >> 8) + streak[i];
+      o[i] = static_cast<unsigned char>(c > 255u ? 255u : c);
+    }
+  }
+
+  static void NoiseRow(unsigned char* __restrict o, const unsigned char* __restrict pos,
+                       const unsigned char* __restrict neg, int n) {
+    for (int i = 0; i < n; ++i) {
+      int c = o[i] + pos[i];
+      c = (c > 255 ? 255 : c) - neg[i];
+      o[i] = static_cast<unsigned char>(c < 0 ? 0 : c);
+    }
+  }
+
+  /// Night headlight gain and distance haze on the ground rows [r0, H).
+  void LightGround(const CamLayer& L, cv::Mat& out) const {
+    if (!opt.weather) return;
+    const int n = out.cols * 3;
+    for (int v = L.r0; v < out.rows; ++v) {
+      unsigned char* __restrict o = out.ptr<unsigned char>(v);
+      const unsigned char* __restrict keep = L.fog_keep.ptr<unsigned char>(v - L.r0);
+      const unsigned char* __restrict add = L.fog_add.ptr<unsigned char>(v - L.r0);
+      if (!L.gain.empty()) {
+        const unsigned char* __restrict g = L.gain.ptr<unsigned char>(v - L.r0);
+        for (int i = 0; i < n; ++i) {
+          unsigned c = (o[i] * static_cast<unsigned>(g[i]) + 16u) >> 5;  // gain 32 = 1
+          c = c > 255u ? 255u : c;
+          o[i] = static_cast<unsigned char>(c);
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        unsigned c = o[i] * static_cast<unsigned>(keep[i]) + 128u;  // keep 255 = 1
+        c = ((c + (c >> 8)) >> 8) + add[i];
+        o[i] = static_cast<unsigned char>(c > 255u ? 255u : c);
+      }
+    }
+  }
+
+  /// Bilinear BGR of the 2x2 BGRX texels at p (row step `step`), weights in
+  /// 1/256: rows first, then columns, each rounded (integer only, so the SSE2
+  /// and the portable path give the same bytes).
+  static void Bilinear(const unsigned char* p, size_t step, unsigned fx, unsigned fy,
+                       unsigned char* o) {
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128(), half = _mm_set1_epi16(128);
+    uint64_t a, b;
+    std::memcpy(&a, p, 8);
+    std::memcpy(&b, p + step, 8);
+    const __m128i top = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(a)), zero);
+    const __m128i bot = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(b)), zero);
+    const __m128i col =
+        _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(top, _mm_set1_epi16(
+                                                                           static_cast<short>(256 - fy))),
+                                                   _mm_mullo_epi16(bot, _mm_set1_epi16(
+                                                                           static_cast<short>(fy)))),
+                                     half),
+                       8);
+    const short wl = static_cast<short>(256 - fx), wr = static_cast<short>(fx);
+    __m128i h = _mm_mullo_epi16(col, _mm_set_epi16(wr, wr, wr, wr, wl, wl, wl, wl));
+    h = _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(h, _mm_srli_si128(h, 8)), half), 8);
+    const uint32_t c = static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(h, h)));
+    o[0] = static_cast<unsigned char>(c);
+    o[1] = static_cast<unsigned char>(c >> 8);
+    o[2] = static_cast<unsigned char>(c >> 16);
+#else
+    for (int ch = 0; ch < 3; ++ch) {
+      const unsigned l = (p[ch] * (256 - fy) + p[step + ch] * fy + 128) >> 8;
+      const unsigned r = (p[4 + ch] * (256 - fy) + p[step + 4 + ch] * fy + 128) >> 8;
+      o[ch] = static_cast<unsigned char>((l * (256 - fx) + r * fx + 128) >> 8);
+    }
+#endif
+  }
+
+  /// Rows [row0, row1) of `out` sample `src` (BGRX) bilinearly at
+  /// src_from_img * (u, v, 1). The map is evaluated exactly every kSpan pixels
+  /// and linearly (16.16 fixed point) in between: ground depth changes little
+  /// along an image row, so the error stays far below a texel. Samples outside
+  /// the texture get the far-ground colour.
+  void WarpGround(const cv::Mat& src, const Eigen::Matrix3d& m, int row0, int row1,
+                  cv::Mat& out) const {
+    constexpr int kSpan = 16;
+    constexpr double kOne = 65536.0;
+    constexpr double kLimit = 1e6;  // texels; keeps the fixed-point values far from overflow
+    const int W = out.cols;
+    const int64_t wmax = src.cols - 1, hmax = src.rows - 1;
+    const size_t step = src.step[0];
+    const unsigned char* base = src.data;
+    const unsigned char far[3] = {static_cast<unsigned char>(style.far_ground[0]),
+                                  static_cast<unsigned char>(style.far_ground[1]),
+                                  static_cast<unsigned char>(style.far_ground[2])};
+    auto fixed = [&](double u, double v, int64_t& x, int64_t& y) {
+      const double w = m(2, 0) * u + m(2, 1) * v + m(2, 2);
+      if (!(w > 1e-12)) return false;
+      const double sx = (m(0, 0) * u + m(0, 1) * v + m(0, 2)) / w;
+      const double sy = (m(1, 0) * u + m(1, 1) * v + m(1, 2)) / w;
+      if (!(std::abs(sx) < kLimit && std::abs(sy) < kLimit)) return false;
+      x = static_cast<int64_t>(std::floor(sx * kOne + 0.5));
+      y = static_cast<int64_t>(std::floor(sy * kOne + 0.5));
+      return true;
+    };
+    auto sample = [&](int64_t x, int64_t y, unsigned char* o) {
+      const int64_t ix = x >> 16, iy = y >> 16;
+      if (static_cast<uint64_t>(ix) >= static_cast<uint64_t>(wmax) ||
+          static_cast<uint64_t>(iy) >= static_cast<uint64_t>(hmax)) {
+        o[0] = far[0], o[1] = far[1], o[2] = far[2];
+        return;
+      }
+      const unsigned char* p = base + static_cast<size_t>(iy) * step + static_cast<size_t>(ix) * 4;
+      Bilinear(p, step, static_cast<unsigned>(x >> 8) & 255u, static_cast<unsigned>(y >> 8) & 255u,
+               o);
+    };
+    for (int v = row0; v < row1; ++v) {
+      unsigned char* o = out.ptr<unsigned char>(v);
+      for (int u0 = 0; u0 < W; u0 += kSpan) {
+        const int n = std::min(kSpan, W - u0);
+        int64_t x0, y0, x1, y1;
+        if (fixed(u0, v, x0, y0) && fixed(u0 + kSpan, v, x1, y1)) {
+          const int64_t dx = (x1 - x0) / kSpan, dy = (y1 - y0) / kSpan;
+          for (int k = 0; k < n; ++k, x0 += dx, y0 += dy) sample(x0, y0, o + 3 * (u0 + k));
+        } else {
+          for (int k = 0; k < n; ++k) {
+            unsigned char* q = o + 3 * (u0 + k);
+            if (fixed(u0 + k, v, x0, y0))
+              sample(x0, y0, q);
+            else
+              q[0] = far[0], q[1] = far[1], q[2] = far[2];
+          }
+        }
+      }
     }
   }
 
@@ -620,6 +794,11 @@ struct SceneRenderer::Impl {
   synth::GroundTexture tex;
   Eigen::Matrix3d world_from_texel, world_from_half;
   cv::Mat tex_half;
+  // BGRX copies the warp samples (one 8-byte load per texel pair), on huge
+  // pages where the system has them: the warp walks them in every direction.
+  std::unique_ptr<void, void (*)(void*)> tex4_mem{nullptr, std::free},
+      half4_mem{nullptr, std::free};
+  cv::Mat tex4, half4;
   std::shared_ptr<const Assets> assets;
   std::vector<Solid> statics;
 };

@@ -759,23 +759,6 @@ std::vector<RawElement> FindCenterlines(const std::vector<RawElement>& lines) {
   return out;
 }
 
-// The road's direction: the length-weighted mean axis of the long lane lines
-// (axes, so angles are doubled), or the ego's heading without any.
-constexpr double kAlongRoadRad = 15.0 * kPi / 180.0;
-Eigen::Vector2d RoadDirection(const std::vector<RawElement>& dividers) {
-  double c2 = 0.0, s2 = 0.0;
-  for (const auto& d : dividers) {
-    const Eigen::Vector2d chord = d.line.back() - d.line.front();
-    const double len = chord.norm();
-    if (len < 10.0) continue;
-    const double a = std::atan2(chord.y(), chord.x());
-    c2 += len * std::cos(2.0 * a), s2 += len * std::sin(2.0 * a);
-  }
-  if (std::hypot(c2, s2) < 1e-6) return {1.0, 0.0};
-  const double a = 0.5 * std::atan2(s2, c2);
-  return {std::cos(a), std::sin(a)};
-}
-
 }  // namespace
 
 std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
@@ -843,15 +826,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // A kerb runs on beyond where it was last seen (parked cars, the limit of
   // the finest camera's range) far more often than it ends: the road the ego
   // is on crosses the whole range. Short pieces are too unsure of direction.
-  // Only along the road (the direction of its lane lines): an outline running
-  // across it is a smear, a shadow or a junction mouth, and goes no further.
-  const Eigen::Vector2d road_dir = RoadDirection(dividers);
-  for (auto& b : boundaries) {
-    if (PolylineLength(b.line, false) < 8.0) continue;
-    const Eigen::Vector2d chord = (b.line.back() - b.line.front()).normalized();
-    if (std::abs(chord.dot(road_dir)) < std::cos(kAlongRoadRad)) continue;
-    ExtendEndsToEdge(&b, grid, o.boundary_extend_m);
-  }
+  for (auto& b : boundaries)
+    if (PolylineLength(b.line, false) >= 8.0) ExtendEndsToEdge(&b, grid, o.boundary_extend_m);
   // A bright line along a found road edge is the kerb stone, not a divider.
   dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
                                 [&](const RawElement& d) {

@@ -16,9 +16,4 @@ namespace mapunc::mapping {
 /// at most `max_m` away in that direction. Closed elements are left alone.
 void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m = 4.0);
 
-/// A road edge never crosses a lane divider: drops `e` (returns false) when its
-/// evidence crosses one of `lines`; cuts a continued end back to 1 m before
-/// the first line it would cross (the end is then of unknown position again).
-bool ClipAtCrossings(RawElement* e, const std::vector<RawElement>& lines);
-
 }  // namespace mapunc::mapping

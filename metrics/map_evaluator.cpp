@@ -7,8 +7,6 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <cstdlib>
-#include <fstream>
 
 namespace mapunc::metrics {
 namespace {
@@ -169,13 +167,7 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
       const MapElement& p = *preds[i];
       const Points2 truth =
           CorrespondingGroundTruth(MeansOf(p), p.closed, MeansOf(*gts[m.matched_gt[i]]));
-      static std::ofstream* diag = std::getenv("MAPUNC_DIAG") ? new std::ofstream(std::getenv("MAPUNC_DIAG")) : nullptr;
       for (size_t k = 0; k < truth.size(); ++k) {
-        if (diag) {
-          const auto& a = p.vertices[k == 0 ? 0 : k - 1];
-          const auto& bq = p.vertices[k + 1 < truth.size() ? k + 1 : k];
-          *diag << c << ' ' << k << ' ' << p.vertices[k].x << ' ' << p.vertices[k].y << ' ' << p.vertices[k].b_x << ' ' << p.vertices[k].b_y << ' ' << truth[k].x() - p.vertices[k].x << ' ' << truth[k].y() - p.vertices[k].y << ' ' << (bq.x - a.x) << ' ' << (bq.y - a.y) << ' ' << condition << ' ' << p.score << '\n';
-        }
         report_.calibration.AddVertex(truth[k], p.vertices[k]);
         report_.calibration_by_class[c].AddVertex(truth[k], p.vertices[k]);
         cond_calibration.AddVertex(truth[k], p.vertices[k]);

@@ -136,8 +136,8 @@ std::optional<AssembledSet> CameraSetAssembler::TakeReady(int64_t wall_now_ns) {
   if (open_ && wall_now_ns >= open_->opened_wall_ns + set_wait_ns_) CloseOpenRound();
   // Closed rounds not yet taken: all but the newest are superseded (the
   // mapper fell behind; mapping stale sets would only pile up latency).
-  Round* newest = nullptr;
-  for (Round& r : closed_) {
+  CameraRound* newest = nullptr;
+  for (CameraRound& r : closed_) {
     if (r.taken) continue;
     if (newest != nullptr) {
       ++counters_.sets_superseded;

@@ -51,6 +51,15 @@ struct AssemblerCounters {
   uint64_t frames_late = 0;            // older than what its camera already delivered
 };
 
+/// The frames of one sweep, collected until the set closes (internal).
+struct CameraRound {
+  std::map<std::string, mapping::CameraFrame> frames;  // emptied when taken
+  bool taken = false;
+  int64_t first_stamp_ns = 0;
+  int64_t opened_wall_ns = 0;
+  double decode_ms = 0.0;
+};
+
 class CameraSetAssembler {
  public:
   explicit CameraSetAssembler(const AssemblerOptions& options);
@@ -76,21 +85,14 @@ class CameraSetAssembler {
   const AssemblerCounters& counters() const { return counters_; }
 
  private:
-  struct Round {
-    std::map<std::string, mapping::CameraFrame> frames;  // emptied when taken
-    bool taken = false;
-    int64_t first_stamp_ns = 0;
-    int64_t opened_wall_ns = 0;
-    double decode_ms = 0.0;
-  };
   void CloseOpenRound();
   void Reset();
 
   AssemblerOptions options_;
   int64_t max_skew_ns_, set_wait_ns_, ego_max_age_ns_, slot_ns_;
   std::vector<CameraCalibration> rig_;
-  std::optional<Round> open_;
-  std::deque<Round> closed_;
+  std::optional<CameraRound> open_;
+  std::deque<CameraRound> closed_;
   std::map<std::string, int64_t> last_used_stamp_;  // per channel, of closed rounds
   int64_t last_slot_ = INT64_MIN;
   std::deque<std::pair<int64_t, Pose2>> ego_;  // ascending stamps

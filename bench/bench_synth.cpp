@@ -13,6 +13,7 @@
 #include "common/args.hpp"
 #include "synth/camera_rig.hpp"
 #include "synth/drive_generator.hpp"
+#include "synth/jpeg_encoder.hpp"
 #include "synth/renderer.hpp"
 #include "synth/road_world.hpp"
 #include "synth/traffic.hpp"
@@ -70,7 +71,9 @@ int main(int argc, char** argv) {
     // instant, instants 1/12 s apart), so caches see what they see in a drive.
     cv::Mat img;
     std::vector<uchar> buf;
-    double render_ms = 0.0, jpeg_ms = 0.0;
+    JpegEncoder jpeg(85);
+    double render_ms = 0.0, jpeg_ms = 0.0, imencode_ms = 0.0;
+    bool same_bytes = true;
     const int instants = 24;
     std::vector<RenderBox> boxes;
     for (int r = 0; r < instants; ++r) {
@@ -90,15 +93,20 @@ int main(int argc, char** argv) {
         renderer.Render(c, ego, boxes, 1234 + c + 10 * r, img);
         render_ms += Ms(t);
         t = Clock::now();
-        cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 85});
+        const auto& bytes = jpeg.Encode(img);
         jpeg_ms += Ms(t);
+        t = Clock::now();
+        cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 85});
+        imencode_ms += Ms(t);
+        same_bytes = same_bytes && bytes == std::vector<uint8_t>(buf.begin(), buf.end());
       }
     }
     const int reps = instants;
     std::printf(
         "  %-5s world+traffic(10 s)=%.0f ms  texture=%.0f ms  render=%.2f ms/image  jpeg=%.2f "
-        "ms/image\n",
-        ConditionName(cond), world_ms, tex_ms, render_ms / (6 * reps), jpeg_ms / (6 * reps));
+        "ms/image (cv::imencode %.2f ms, %s bytes)\n",
+        ConditionName(cond), world_ms, tex_ms, render_ms / (6 * reps), jpeg_ms / (6 * reps),
+        imencode_ms / (6 * reps), same_bytes ? "same" : "DIFFERENT");
   }
   if (args.Has("stages-only")) return 0;
   SynthOptions opt;

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "synth/camera_rig.hpp"
+#include "synth/jpeg_encoder.hpp"
 #include "synth/map_expansion_writer.hpp"
 #include "synth/road_world.hpp"
 #include "synth/traffic.hpp"
@@ -528,9 +529,9 @@ class Generator {
     std::vector<std::string> errors(n_threads);
     auto worker = [&](int w) {
       cv::Mat img;
-      std::vector<uchar> buf;
       std::vector<RenderBox> boxes;
       try {
+        JpegEncoder jpeg(opt_.jpeg_quality);
         for (size_t i = w; i < work.size(); i += n_threads) {
           const Frame& f = *work[i];
           const double t = SceneTime(s, f.ts);
@@ -553,8 +554,7 @@ class Generator {
           }
           renderer.Render(f.cam, ego, boxes,
                           Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img);
-          if (!cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, opt_.jpeg_quality}))
-            throw std::runtime_error("JPEG encoding failed for " + f.filename);
+          const std::vector<uint8_t>& buf = jpeg.Encode(img);
           std::ofstream out(root_ / f.filename, std::ios::binary);
           out.write(reinterpret_cast<const char*>(buf.data()),
                     static_cast<std::streamsize>(buf.size()));

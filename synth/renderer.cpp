@@ -10,10 +10,6 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <string>
-#include <ctime>
-static double TNow(){timespec ts;clock_gettime(CLOCK_THREAD_CPUTIME_ID,&ts);return ts.tv_sec*1e3+ts.tv_nsec*1e-6;}
-static double g_t[8];static int g_n;
-struct PrintT{~PrintT(){if(g_n)for(int i=0;i<8;++i)fprintf(stderr,"stage%d %.3f ms\n",i,g_t[i]/g_n);}} g_print;
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -21,6 +17,9 @@ struct PrintT{~PrintT(){if(g_n)for(int i=0;i<8;++i)fprintf(stderr,"stage%d %.3f 
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
 #endif
 
 #include "synth/ground_texture.hpp"
@@ -129,6 +128,98 @@ cv::Mat HugeMat(int rows, int cols, int type, std::unique_ptr<void, void (*)(voi
   mem.reset(p);
   return cv::Mat(rows, cols, type, p, step);
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MAPUNC_SYNTH_AVX2 1
+bool HaveAvx2() {
+  static const bool have = __builtin_cpu_supports("avx2");
+  return have;
+}
+
+/// Bilinear samples of a BGRX texture for n (a multiple of 4) pixels at the
+/// 16.16 positions (x0 + k dx, y0 + k dy), all inside the texture, written as
+/// BGR to o. Integer arithmetic identical to SceneRenderer::Impl::Bilinear
+/// (rows first, each step rounded), so the bytes do not depend on the path.
+__attribute__((target("avx2"))) void WarpSpanAvx2(const unsigned char* base, int32_t step,
+                                                  int64_t x0, int64_t y0, int64_t dx, int64_t dy,
+                                                  int n, unsigned char* o) {
+  const int32_t xi = static_cast<int32_t>(x0 >> 16), yi = static_cast<int32_t>(y0 >> 16);
+  const int32_t xf = static_cast<int32_t>(x0 & 0xFFFF), yf = static_cast<int32_t>(y0 & 0xFFFF);
+  const __m128i k4 = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i ddx = _mm_set1_epi32(static_cast<int32_t>(dx)),
+                ddy = _mm_set1_epi32(static_cast<int32_t>(dy));
+  const __m256i zero = _mm256_setzero_si256(), half = _mm256_set1_epi16(128);
+  // Replicate a pixel's 16-bit weight (low or high half of a 64-bit lane).
+  const __m256i rep_lo = _mm256_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0,
+                                          1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1);
+  const __m256i rep_hi = _mm256_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8,
+                                          9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9, 8, 9);
+  // Left weight for the first texel's four channels, right weight for the second's.
+  const __m256i lr_lo = _mm256_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 2, 3, 2, 3, 2, 3, 2, 3, 0, 1, 0, 1,
+                                         0, 1, 0, 1, 2, 3, 2, 3, 2, 3, 2, 3);
+  const __m256i lr_hi = _mm256_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 10, 11, 10, 11, 10, 11, 10, 11, 8,
+                                         9, 8, 9, 8, 9, 8, 9, 10, 11, 10, 11, 10, 11, 10, 11);
+  const __m128i bgr = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  for (int g = 0; g < n; g += 4) {
+    const __m128i kk = _mm_add_epi32(k4, _mm_set1_epi32(g));
+    const __m128i xs = _mm_add_epi32(_mm_set1_epi32(xf), _mm_mullo_epi32(kk, ddx));
+    const __m128i ys = _mm_add_epi32(_mm_set1_epi32(yf), _mm_mullo_epi32(kk, ddy));
+    const __m128i ix = _mm_add_epi32(_mm_srai_epi32(xs, 16), _mm_set1_epi32(xi));
+    const __m128i iy = _mm_add_epi32(_mm_srai_epi32(ys, 16), _mm_set1_epi32(yi));
+    // Four texel pairs per row by plain loads: gathers are slower here.
+    alignas(16) int32_t offs[4];
+    _mm_store_si128(
+        reinterpret_cast<__m128i*>(offs),
+        _mm_add_epi32(_mm_mullo_epi32(iy, _mm_set1_epi32(step)), _mm_slli_epi32(ix, 2)));
+    auto pair = [&](const unsigned char* q) {
+      long long v;
+      std::memcpy(&v, q, 8);
+      return v;
+    };
+    const __m256i top = _mm256_setr_epi64x(pair(base + offs[0]), pair(base + offs[1]),
+                                           pair(base + offs[2]), pair(base + offs[3]));
+    const __m256i bot =
+        _mm256_setr_epi64x(pair(base + step + offs[0]), pair(base + step + offs[1]),
+                           pair(base + step + offs[2]), pair(base + step + offs[3]));
+    const __m128i fx = _mm_and_si128(_mm_srli_epi32(xs, 8), _mm_set1_epi32(255));
+    const __m128i fy = _mm_and_si128(_mm_srli_epi32(ys, 8), _mm_set1_epi32(255));
+    // Per pixel (64-bit lane): [256 - fy, fy] and [256 - fx, fx] as 16-bit pairs.
+    const __m256i wy = _mm256_cvtepu32_epi64(
+        _mm_or_si128(_mm_sub_epi32(_mm_set1_epi32(256), fy), _mm_slli_epi32(fy, 16)));
+    const __m256i wx = _mm256_cvtepu32_epi64(
+        _mm_or_si128(_mm_sub_epi32(_mm_set1_epi32(256), fx), _mm_slli_epi32(fx, 16)));
+    // Pixels 0 and 2 (unpacklo), 1 and 3 (unpackhi): two texels x four channels each.
+    const __m256i t_lo = _mm256_unpacklo_epi8(top, zero), t_hi = _mm256_unpackhi_epi8(top, zero);
+    const __m256i b_lo = _mm256_unpacklo_epi8(bot, zero), b_hi = _mm256_unpackhi_epi8(bot, zero);
+    const __m256i wy0 = _mm256_shuffle_epi8(wy, rep_lo);  // 256 - fy of pixels 0 | 2
+    const __m256i wy1 = _mm256_shuffle_epi8(_mm256_srli_epi64(wy, 16), rep_lo);
+    const __m256i wy0h = _mm256_shuffle_epi8(wy, rep_hi);  // pixels 1 | 3
+    const __m256i wy1h = _mm256_shuffle_epi8(_mm256_srli_epi64(wy, 16), rep_hi);
+    const __m256i c_lo = _mm256_srli_epi16(
+        _mm256_add_epi16(
+            _mm256_add_epi16(_mm256_mullo_epi16(t_lo, wy0), _mm256_mullo_epi16(b_lo, wy1)), half),
+        8);
+    const __m256i c_hi = _mm256_srli_epi16(
+        _mm256_add_epi16(
+            _mm256_add_epi16(_mm256_mullo_epi16(t_hi, wy0h), _mm256_mullo_epi16(b_hi, wy1h)), half),
+        8);
+    __m256i h_lo = _mm256_mullo_epi16(c_lo, _mm256_shuffle_epi8(wx, lr_lo));
+    __m256i h_hi = _mm256_mullo_epi16(c_hi, _mm256_shuffle_epi8(wx, lr_hi));
+    h_lo = _mm256_add_epi16(h_lo, _mm256_bsrli_epi128(h_lo, 8));  // pixel 0 | 2 in lanes 0-3
+    h_hi = _mm256_add_epi16(h_hi, _mm256_bsrli_epi128(h_hi, 8));  // pixel 1 | 3
+    const __m256i sum =
+        _mm256_srli_epi16(_mm256_add_epi16(_mm256_unpacklo_epi64(h_lo, h_hi), half), 8);
+    const __m256i px = _mm256_packus_epi16(sum, sum);  // per 128-bit lane: BGRX BGRX (twice)
+    const __m128i four = _mm_unpacklo_epi64(_mm256_castsi256_si128(px),
+                                            _mm256_extracti128_si256(px, 1));  // pixels 0..3
+    alignas(16) unsigned char tmp[16];
+    _mm_store_si128(reinterpret_cast<__m128i*>(tmp), _mm_shuffle_epi8(four, bgr));
+    std::memcpy(o + 3 * g, tmp, 12);
+  }
+}
+#else
+#define MAPUNC_SYNTH_AVX2 0
+#endif
 
 struct SceneRenderer::Impl {
   struct CamLayer {
@@ -583,14 +674,9 @@ struct SceneRenderer::Impl {
     P.col(1) = f.Rcw.col(1);
     P.col(2) = -f.Rcw * f.C;
     const Eigen::Matrix3d img_from_world = K * P;
-    double t0=TNow(); ++g_n;
     WarpGround(half4, (img_from_world * world_from_half).inverse(), L.r0, L.r_near, out);
-    double tm=TNow(); g_t[5]+=tm-t0; 
-    if (getenv("HOT")) { for(int i=0;i<5;++i) WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L.r_near, H, out); g_t[6]+=(TNow()-tm)/5; tm=TNow(); }
     WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L.r_near, H, out);
-    double t1=TNow(); g_t[0]+=t1-t0;
     LightGround(L, out);
-    double t1b=TNow(); g_t[4]+=t1b-t1;
     for (int v = 0; v < L.r1; ++v) {
       unsigned char* o = out.ptr<unsigned char>(v);
       const unsigned char* sky = L.sky.ptr<unsigned char>(v);
@@ -600,9 +686,9 @@ struct SceneRenderer::Impl {
       }
       const unsigned char* m = L.sky_mask.ptr<unsigned char>(v);
       for (int u = 0; u < W; ++u)
-        if (m[u]) o[3 * u] = sky[3 * u], o[3 * u + 1] = sky[3 * u + 1], o[3 * u + 2] = sky[3 * u + 2];
+        if (m[u])
+          o[3 * u] = sky[3 * u], o[3 * u + 1] = sky[3 * u + 1], o[3 * u + 2] = sky[3 * u + 2];
     }
-    double t2=TNow(); g_t[1]+=t2-t1;
     // Solids far to near.
     std::vector<std::pair<double, const Solid*>> order;
     std::vector<Solid> dyn;
@@ -627,8 +713,6 @@ struct SceneRenderer::Impl {
       return a.second->id < b.second->id;
     });
     for (const auto& [d, s] : order) DrawSolid(out, f, *s);
-    double t3=TNow(); g_t[2]+=t3-t2;
-    struct Acc{double t; ~Acc(){g_t[3]+=TNow()-t;}} acc{t3};
     // Weather and sensor, one pass: rain contrast and streaks, then noise.
     const bool rain = opt.weather && cond == Condition::kRain;
     if (!rain && !opt.sensor_noise) return;
@@ -704,13 +788,12 @@ struct SceneRenderer::Impl {
     std::memcpy(&b, p + step, 8);
     const __m128i top = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(a)), zero);
     const __m128i bot = _mm_unpacklo_epi8(_mm_cvtsi64_si128(static_cast<long long>(b)), zero);
-    const __m128i col =
-        _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(top, _mm_set1_epi16(
-                                                                           static_cast<short>(256 - fy))),
-                                                   _mm_mullo_epi16(bot, _mm_set1_epi16(
-                                                                           static_cast<short>(fy)))),
-                                     half),
-                       8);
+    const __m128i col = _mm_srli_epi16(
+        _mm_add_epi16(
+            _mm_add_epi16(_mm_mullo_epi16(top, _mm_set1_epi16(static_cast<short>(256 - fy))),
+                          _mm_mullo_epi16(bot, _mm_set1_epi16(static_cast<short>(fy)))),
+            half),
+        8);
     const short wl = static_cast<short>(256 - fx), wr = static_cast<short>(fx);
     __m128i h = _mm_mullo_epi16(col, _mm_set_epi16(wr, wr, wr, wr, wl, wl, wl, wl));
     h = _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(h, _mm_srli_si128(h, 8)), half), 8);
@@ -741,6 +824,11 @@ struct SceneRenderer::Impl {
     const int64_t wmax = src.cols - 1, hmax = src.rows - 1;
     const size_t step = src.step[0];
     const unsigned char* base = src.data;
+#if MAPUNC_SYNTH_AVX2
+    // 32-bit lane arithmetic: offsets and 16.16 coordinates must fit.
+    const bool use_avx2 = opt.simd && HaveAvx2() && src.total() * 4 < (size_t{1} << 30) &&
+                          src.cols < 16384 && src.rows < 16384;
+#endif
     const unsigned char far[3] = {static_cast<unsigned char>(style.far_ground[0]),
                                   static_cast<unsigned char>(style.far_ground[1]),
                                   static_cast<unsigned char>(style.far_ground[2])};
@@ -772,7 +860,22 @@ struct SceneRenderer::Impl {
         int64_t x0, y0, x1, y1;
         if (fixed(u0, v, x0, y0) && fixed(u0 + kSpan, v, x1, y1)) {
           const int64_t dx = (x1 - x0) / kSpan, dy = (y1 - y0) / kSpan;
-          for (int k = 0; k < n; ++k, x0 += dx, y0 += dy) sample(x0, y0, o + 3 * (u0 + k));
+          int k = 0;
+#if MAPUNC_SYNTH_AVX2
+          // The texture is a rectangle and the samples lie on a line: when
+          // the first and the last are inside, all are.
+          auto inside = [&](int64_t x, int64_t y) {
+            return static_cast<uint64_t>(x >> 16) < static_cast<uint64_t>(wmax) &&
+                   static_cast<uint64_t>(y >> 16) < static_cast<uint64_t>(hmax);
+          };
+          if (use_avx2 && n >= 4 && inside(x0, y0) &&
+              inside(x0 + (n - 1) * dx, y0 + (n - 1) * dy)) {
+            k = n & ~3;
+            WarpSpanAvx2(base, static_cast<int32_t>(step), x0, y0, dx, dy, k, o + 3 * u0);
+            x0 += k * dx, y0 += k * dy;
+          }
+#endif
+          for (; k < n; ++k, x0 += dx, y0 += dy) sample(x0, y0, o + 3 * (u0 + k));
         } else {
           for (int k = 0; k < n; ++k) {
             unsigned char* q = o + 3 * (u0 + k);

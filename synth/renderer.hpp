@@ -37,6 +37,7 @@ struct RenderOptions {
   double texture_res_m = 0.06;  // ground texture resolution
   bool sensor_noise = true;     // off only for geometric tests
   bool weather = true;          // haze, streaks, lighting
+  bool simd = true;  // AVX2 ground sampling where the CPU has it (same bytes; tests compare)
 };
 
 class SceneRenderer {

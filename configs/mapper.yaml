@@ -32,12 +32,17 @@ mapper:
     height_sigma_m: 0.02
     gap_b_per_m: 0.25
     end_b_m: 4.0
+    extended_end_b_m: 0.3
+    piece_b_per_m: 0.05      # dividers: the map splits them per road piece, unseen on solid lines
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0
-    calibration_factor: 0.85 # fitted on a drive other than the one scored (docs/mapper.md)
+    # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
+    calibration_factor: 0.25        # across open lines (dividers, boundaries)
+    along_calibration_factor: 0.8  # along them
+    closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

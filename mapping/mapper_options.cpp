@@ -44,6 +44,8 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.height_sigma_m = c.Double("height_sigma_m", 0.0, 1.0);
   o.gap_b_per_m = c.Double("gap_b_per_m", 0.0, 10.0);
   o.end_b_m = c.Double("end_b_m", 0.0, 50.0);
+  o.extended_end_b_m = c.Double("extended_end_b_m", 0.0, 50.0);
+  o.piece_b_per_m = c.Double("piece_b_per_m", 0.0, 10.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
   o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);
@@ -51,6 +53,8 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.max_b_m = c.Double("max_b_m", 0.01, 100.0);
   if (o.max_b_m < o.min_b_m) throw c.Error("max_b_m", "must not be below min_b_m");
   o.calibration_factor = c.Double("calibration_factor", 0.01, 100.0);
+  o.along_calibration_factor = c.Double("along_calibration_factor", 0.01, 100.0);
+  o.closed_calibration_factor = c.Double("closed_calibration_factor", 0.01, 100.0);
   return o;
 }
 

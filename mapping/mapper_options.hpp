@@ -40,14 +40,20 @@ struct UncertaintyOptions {
   double pitch_sigma_rad = 0.004;  // camera pose (extrinsic + ego pitch) uncertainty
   double yaw_sigma_rad = 0.003;
   double height_sigma_m = 0.02;
-  double gap_b_per_m = 0.25;         // b added per metre of distance to the nearest evidence
-  double end_b_m = 4.0;              // along-line b of an end where the evidence stops
-  double snr_reference = 20.0;       // evidence SNR at which pixel noise is pixel_noise_px
+  double gap_b_per_m = 0.25;      // b added per metre of distance to the nearest evidence
+  double end_b_m = 4.0;           // along-line b of an end where the evidence stops
+  double extended_end_b_m = 1.0;  // along-line b of an end continued to the range edge
+  double piece_b_per_m = 0.05;    // dividers: along-line b per metre of length (unseen piece ends)
+  double snr_reference = 20.0;    // evidence SNR at which pixel noise is pixel_noise_px
   double contrast_reference = 60.0;  // evidence contrast (grey levels) likewise
   double unobserved_b_m = 2.0;       // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;
-  double calibration_factor = 0.85;  // global scale on b, fitted on a different drive
+  // Scale factors on b, fitted on a different drive than the scored ones
+  // (docs/mapper.md): across open lines, along them, and for closed polygons.
+  double calibration_factor = 0.85;
+  double along_calibration_factor = 0.85;
+  double closed_calibration_factor = 0.85;
 };
 
 struct StreamingOptions {

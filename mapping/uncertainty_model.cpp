@@ -24,8 +24,19 @@ double DimFactor(const RawElement& e, const UncertaintyOptions& o) {
   return std::clamp(std::max(o.snr_reference / snr, o.contrast_reference / contrast), 1.0, 6.0);
 }
 
+// Along-line b of an end: where the evidence stops the element may end anywhere
+// near; continued to the range edge it usually does reach it (the ground truth
+// is clipped there too) unless the road ends first; clipped by the edge, exact.
 double EndScale(EndKind kind, const UncertaintyOptions& o) {
-  return kind == EndKind::kEvidence ? o.end_b_m : 0.0;
+  switch (kind) {
+    case EndKind::kEvidence:
+      return o.end_b_m;
+    case EndKind::kExtended:
+      return o.extended_end_b_m;
+    case EndKind::kRangeEdge:
+      return 0.0;
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -42,13 +53,13 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   const Eigen::Vector2d n(-v.tangent.y(), v.tangent.x());
 
   const bool seen = bev.observed.at<uint8_t>(r, c) != 0;
-  const Eigen::Matrix2d along = v.tangent * v.tangent.transpose();
   const Eigen::Matrix2d across = n * n.transpose();
   if (!seen && v.extrapolated) {
-    // Where an unseen line goes on (or ends) is unknown; that it runs on
-    // straight is the likelier part: the lateral share is a quarter.
+    // Where an unseen line goes on is unknown; that it runs on straight is
+    // the likelier part: across it a quarter. (Where it ends is the end's
+    // along-line term, 3.)
     const Eigen::Matrix2d shape =
-        element.closed ? Eigen::Matrix2d::Identity() : Eigen::Matrix2d(along + 0.0625 * across);
+        element.closed ? Eigen::Matrix2d::Identity() : Eigen::Matrix2d(0.0625 * across);
     cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * shape;
   } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
@@ -71,14 +82,23 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     // 3. Along the line, from the ends.
     const double b_al = (1.0 - v.t) * EndScale(element.start, o) + v.t * EndScale(element.end, o);
     cov += 2.0 * b_al * b_al * v.tangent * v.tangent.transpose();
+    // Dividers are one map element per road piece and a piece end on a solid
+    // line is invisible: the longer the line, the likelier it holds one, and
+    // the matched element is then shorter than the line by metres.
+    if (element.cls == MapClass::kDivider) {
+      const double b_piece = o.piece_b_per_m * PolylineLength(element.line, false);
+      cov += 2.0 * b_piece * b_piece * v.tangent * v.tangent.transpose();
+    }
   }
-  // 4. Missing evidence: along the line the full rate; across it a quarter
-  // (a line's heading is known better than where it ends).
+  // 4. Missing evidence: a line continued without evidence drifts sideways
+  // (curvature, heading error) in proportion to how far it went; between
+  // evidence on both sides a quarter of that. Along an open line the ends
+  // (3.) already say where its vertices fall.
   const double b_gap = (v.extrapolated ? 1.0 : 0.25) * o.gap_b_per_m * v.gap_m;
   if (element.closed)
     cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
   else
-    cov += 2.0 * b_gap * b_gap * (along + 0.0625 * across);
+    cov += 2.0 * b_gap * b_gap * across;
   return cov;
 }
 

@@ -47,7 +47,6 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
   const double step = raw.closed ? total / std::max(1, n) : total / std::max(1, n - 1);
   std::vector<double> gaps = raw.gap_m;
   if (raw.closed && !gaps.empty()) gaps.push_back(gaps.front());
-  const double k2 = o.calibration_factor * o.calibration_factor;
   for (int i = 0; i < n; ++i) {
     VertexContext v;
     v.position = pts[i];
@@ -69,7 +68,15 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
     }
     v.extrapolated =
         !raw.closed && (s < raw.extrap_start_m - 1e-6 || s > total - raw.extrap_end_m + 1e-6);
-    const Eigen::Matrix2d cov = k2 * VertexCovariance(lookup, bev, raw, v, o);
+    // Calibration: the along-line part of the error (where ends fall) and the
+    // across-line part (where the line lies) have their own factors.
+    const Eigen::Vector2d nrm(-v.tangent.y(), v.tangent.x());
+    const Eigen::Matrix2d scale =
+        raw.closed
+            ? Eigen::Matrix2d(o.closed_calibration_factor * Eigen::Matrix2d::Identity())
+            : Eigen::Matrix2d(o.along_calibration_factor * v.tangent * v.tangent.transpose() +
+                              o.calibration_factor * nrm * nrm.transpose());
+    const Eigen::Matrix2d cov = scale * VertexCovariance(lookup, bev, raw, v, o) * scale;
     out.cov.push_back(cov);
     MapVertex mv;
     mv.x = v.position.x();

@@ -78,6 +78,7 @@ TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {
   ASSERT_NE(r, nullptr);
   RawElement line = *r;
   line.start = line.end = EndKind::kRangeEdge;  // isolate the geometric part
+  f.opt.uncertainty.piece_b_per_m = 0.0;
   VertexContext near, far;
   near.position = {9.0, 1.75};  // nearer than ~6.5 m ahead the front camera sees no ground
   far.position = {24.0, 1.75};
@@ -86,6 +87,31 @@ TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {
   // Along the viewing ray (x here) the ground error grows ~ d^2.
   EXPECT_GT(cf(0, 0), 4.0 * cn(0, 0));
   EXPECT_GT(cf(1, 1), cn(1, 1));
+}
+
+TEST(UncertaintyModel, LongerDividersGetMoreAlongLineBForUnseenPieceEnds) {
+  Fixture f;
+  auto line = [](double x0, double x1, MapClass cls) {
+    RawElement e;
+    e.cls = cls;
+    for (double x = x0; x <= x1 + 1e-9; x += 0.5)
+      e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+    e.start = e.end = EndKind::kRangeEdge;
+    return e;
+  };
+  VertexContext v;
+  v.position = {12.0, 1.75};
+  v.t = 0.5;
+  const auto& o = f.opt.uncertainty;
+  const double short_x =
+      VertexCovariance(f.lookup, f.bev, line(7, 17, MapClass::kDivider), v, o)(0, 0);
+  const double long_x =
+      VertexCovariance(f.lookup, f.bev, line(-28, 28, MapClass::kDivider), v, o)(0, 0);
+  const double kerb_x =
+      VertexCovariance(f.lookup, f.bev, line(-28, 28, MapClass::kBoundary), v, o)(0, 0);
+  EXPECT_GT(long_x,
+            short_x + 2.0 * std::pow(o.piece_b_per_m * 40.0, 2));  // along x = along the line
+  EXPECT_LT(kerb_x, 0.5 * long_x);  // boundaries are not split per piece
 }
 
 TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {

@@ -222,6 +222,7 @@ std::vector<Piece> FindPieces(const cv::Mat& tophat, const cv::Mat& observed, do
 }
 
 // Zebra crossings: three or more parallel stripes side by side.
+constexpr double kHiddenStripesM = 8.0;  // at most this much of a crossing hidden between stripes
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());
@@ -241,8 +242,14 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
       if (AngleBetweenAxes(pa.u, pb.u) > 15.0 * kPi / 180.0) continue;
       const Eigen::Vector2d d = pb.centre - pa.centre;
       const double lat = std::abs(d.dot(pa.v)), lon = std::abs(d.dot(pa.u));
-      if (lat < 0.2 || lat > max_step) continue;
+      if (lat < 0.2) continue;
       if (lon > 0.5 * std::min(pa.length, pb.length)) continue;
+      // Farther apart side by side: the same crossing with stripes hidden
+      // between them (a car, a pedestrian, their smear) if the two line up
+      // closely and are of one length.
+      const bool aligned = lon < 0.25 * std::min(pa.length, pb.length) &&
+                           std::abs(pa.length - pb.length) < 0.25 * std::max(pa.length, pb.length);
+      if (lat > max_step && !(aligned && lat <= max_step + kHiddenStripesM)) continue;
       uf.Unite(cand[a], cand[b]);
     }
   }

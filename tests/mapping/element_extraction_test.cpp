@@ -105,6 +105,26 @@ TEST(ElementExtraction, ZebraStripesBecomeOneClosedPolygon) {
   EXPECT_EQ(crossings, 1);
 }
 
+TEST(ElementExtraction, ZebraWithStripesHiddenInTheMiddleStaysOnePolygon) {
+  Patch p;
+  // Stripes at y = -6.5..-1.5 and 3.5..6.5: 4 m (four stripes) hidden by a car between them.
+  for (double y = -6.5; y <= 6.5; y += 1.0)
+    if (y < -1.0 || y > 3.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
+  // A second zebra far along the road is another crossing.
+  for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({-22.0, y}, {-19.0, y}, 0.5, 225);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  std::vector<const RawElement*> crossings;
+  for (const auto& e : els)
+    if (e.cls == MapClass::kPedCrossing) crossings.push_back(&e);
+  ASSERT_EQ(crossings.size(), 2u);
+  for (const RawElement* e : crossings) {
+    double miny = 1e9, maxy = -1e9;
+    for (const auto& q : e->line) miny = std::min(miny, q.y()), maxy = std::max(maxy, q.y());
+    EXPECT_NEAR(miny, -6.75, 0.2);
+    EXPECT_NEAR(maxy, 6.75, 0.2);
+  }
+}
+
 TEST(ElementExtraction, NothingOnPlainAsphalt) {
   Patch p;
   p.FillRect({30, 15}, {-30, -15}, 60);

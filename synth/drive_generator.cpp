@@ -520,8 +520,10 @@ class Generator {
     }
     lo = (lo - Vec2(95, 95)).cwiseMax(s.world.min_xy);
     hi = (hi + Vec2(95, 95)).cwiseMin(s.world.max_xy);
+    RenderOptions ro;
+    ro.threads = std::max(1, opt_.threads);
     const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo,
-                                 hi);
+                                 hi, ro);
     std::vector<const Frame*> work;
     for (const auto& f : frames_)
       if (f.scene == s.index) work.push_back(&f);

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <thread>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -109,7 +111,9 @@ Eigen::Matrix3d RotZ(double yaw) {
 }
 
 unsigned char Sat(double v) {
-  return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+  if (!(v > 0.0)) return 0;  // NaN too
+  if (v >= 254.5) return 255;
+  return static_cast<unsigned char>(static_cast<int>(v + 0.5));
 }
 
 }  // namespace
@@ -261,7 +265,10 @@ struct SceneRenderer::Impl {
     const Eigen::Matrix3d R = cam.sensor_to_ego.rotation.toRotationMatrix();
     const Vec3 t = cam.sensor_to_ego.translation;
     std::vector<double> dist(static_cast<size_t>(W) * H, -1.0);
-    std::vector<Vec3> gp(static_cast<size_t>(W) * H);
+    auto ground_point = [&](int u, int v) {
+      const Vec3 d = R * Vec3((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+      return Vec3(t + (t.z() / -d.z()) * d);
+    };
     int r0 = H, r1 = 0;
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
@@ -273,7 +280,6 @@ struct SceneRenderer::Impl {
           const double dd = std::hypot(g.x() - t.x(), g.y() - t.y());
           if (dd < 400.0) {
             dist[i] = dd;
-            gp[i] = g;
             r0 = std::min(r0, v);
             continue;
           }
@@ -318,7 +324,7 @@ struct SceneRenderer::Impl {
         if (night) {
           double gw = 1.0, gr = 1.0;
           if (dist[i] >= 0.0) {
-            const Vec3& g = gp[i];
+            const Vec3 g = ground_point(u, v);
             gw += HeadlightOnGround(g.x(), g.y());
             if (g.x() < -0.5)
               gr += 1.2 * std::exp(-std::hypot(g.x() + 0.5, g.y()) / 2.0);  // tail lights
@@ -343,7 +349,7 @@ struct SceneRenderer::Impl {
 
   struct Assets {
     std::vector<CamLayer> layers;
-    cv::Mat noise_pos, noise_neg, streaks;
+    cv::Mat noise, streaks;  // noise: signed (CV_8SC3)
   };
 
   /// Per-camera layers and noise tiles depend only on the rig and the
@@ -366,30 +372,46 @@ struct SceneRenderer::Impl {
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
     auto a = std::make_shared<Assets>();
-    for (const auto& cam : rig) a->layers.push_back(MakeLayer(cam));
+    // Each layer depends only on its camera: built on opt.threads threads
+    // (fixed partition), the noise tiles beside them.
+    a->layers.resize(rig.size());
+    const int n = std::max(1, std::min(opt.threads, static_cast<int>(rig.size())));
+    std::vector<std::exception_ptr> errors(n);
+    auto build = [&](int w) {
+      try {
+        for (size_t c = w; c < rig.size(); c += n) a->layers[c] = MakeLayer(rig[c]);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < n; ++w) pool.emplace_back(build, w);
     MakeTiles(*a);
+    build(0);
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
     cache[key] = a;
     return a;
   }
 
   void MakeTiles(Assets& A) const {
     Rng rng(0x5EEDULL, "noise/" + std::string(ConditionName(cond)));
-    cv::Mat& noise_pos = A.noise_pos;
-    cv::Mat& noise_neg = A.noise_neg;
+    // One signed tile (the old positive and negative tiles, one of which was
+    // zero at every sample): |noise| <= 1.5 * 3.47 sigma fits easily.
+    cv::Mat& noise = A.noise;
     cv::Mat& streaks = A.streaks;
     const int W = rig[0].width + kNoiseMargin, H = rig[0].height + kNoiseMargin;
-    noise_pos = cv::Mat(H, W, CV_8UC3);
-    noise_neg = cv::Mat(H, W, CV_8UC3);
+    noise = cv::Mat(H, W, CV_8SC3);
     const double sigma = opt.sensor_noise ? style.noise_sigma : 0.0;
     for (int y = 0; y < H; ++y) {
-      cv::Vec3b* p = noise_pos.ptr<cv::Vec3b>(y);
-      cv::Vec3b* n = noise_neg.ptr<cv::Vec3b>(y);
+      signed char* p = noise.ptr<signed char>(y);
       for (int x = 0; x < W; ++x) {
         const double luma = rng.Normalish() * sigma;
         for (int c = 0; c < 3; ++c) {
           const double v = luma + 0.5 * sigma * rng.Normalish();
-          p[x][c] = v > 0 ? Sat(v) : 0;
-          n[x][c] = v < 0 ? Sat(-v) : 0;
+          const int q = v > 0 ? Sat(v) : -static_cast<int>(Sat(-v));
+          p[3 * x + c] = static_cast<signed char>(std::clamp(q, -127, 127));
         }
       }
     }
@@ -502,40 +524,39 @@ struct SceneRenderer::Impl {
     return l;
   }
 
-  void FillFace(cv::Mat& img, const Frame& f, const std::vector<Vec3>& world_pts,
+  void FillFace(cv::Mat& img, const Frame& f, const std::array<Vec3, 4>& world_pts,
                 const cv::Scalar& col) const {
-    // Camera frame, clip at the near plane, project.
-    std::vector<Vec3> in;
-    in.reserve(world_pts.size());
-    for (const auto& p : world_pts) in.push_back(f.Rcw * (p - f.C));
-    std::vector<Vec3> clipped;
-    for (size_t i = 0; i < in.size(); ++i) {
+    // Camera frame, clip at the near plane (a quad stays convex, at most 5
+    // corners), project.
+    Vec3 in[4];
+    for (int i = 0; i < 4; ++i) in[i] = f.Rcw * (world_pts[i] - f.C);
+    Vec3 clipped[5];
+    int m = 0;
+    for (int i = 0; i < 4; ++i) {
       const Vec3& a = in[i];
-      const Vec3& b = in[(i + 1) % in.size()];
+      const Vec3& b = in[(i + 1) % 4];
       const bool ia = a.z() >= kNear, ib = b.z() >= kNear;
-      if (ia) clipped.push_back(a);
+      if (ia) clipped[m++] = a;
       if (ia != ib) {
         const double t = (kNear - a.z()) / (b.z() - a.z());
-        clipped.push_back(a + t * (b - a));
+        clipped[m++] = a + t * (b - a);
       }
     }
-    if (clipped.size() < 3) return;
+    if (m < 3) return;
     const CameraCalibration& c = *f.cam;
-    std::vector<cv::Point> px;
-    px.reserve(clipped.size());
+    cv::Point px[5];
     double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
-    for (const auto& q : clipped) {
+    for (int i = 0; i < m; ++i) {
+      const Vec3& q = clipped[i];
       const double u = c.fx * q.x() / q.z() + c.cx, v = c.fy * q.y() / q.z() + c.cy;
       umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v),
       vmax = std::max(vmax, v);
       const double cu = std::clamp(u, -2e5, 2e5), cvv = std::clamp(v, -2e5, 2e5);
-      px.emplace_back(static_cast<int>(std::lround(cu * 16)),
-                      static_cast<int>(std::lround(cvv * 16)));
+      px[i] = cv::Point(static_cast<int>(std::lround(cu * 16)),
+                        static_cast<int>(std::lround(cvv * 16)));
     }
     if (umax < 0 || vmax < 0 || umin > c.width || vmin > c.height) return;
-    const cv::Point* data = px.data();
-    const int n = static_cast<int>(px.size());
-    cv::fillPoly(img, &data, &n, 1, col, cv::LINE_AA, 4);
+    cv::fillConvexPoly(img, px, m, col, cv::LINE_AA, 4);
   }
 
   cv::Scalar Shade(const Frame& f, const Vec3& base, const Vec3& p, const Vec3& n,
@@ -580,11 +601,11 @@ struct SceneRenderer::Impl {
            4},
       };
       for (const Face& fc : faces) {
-        std::vector<Vec3> pts;
+        std::array<Vec3, 4> pts;
         Vec3 centre = Vec3::Zero();
-        for (const auto& c : fc.c) {
-          pts.push_back(W(c.x(), c.y(), c.z()));
-          centre += pts.back();
+        for (int k = 0; k < 4; ++k) {
+          pts[k] = W(fc.c[k].x(), fc.c[k].y(), fc.c[k].z());
+          centre += pts[k];
         }
         centre /= 4.0;
         const Vec3 n = R * fc.n_local;
@@ -674,9 +695,8 @@ struct SceneRenderer::Impl {
     P.col(1) = f.Rcw.col(1);
     P.col(2) = -f.Rcw * f.C;
     const Eigen::Matrix3d img_from_world = K * P;
-    WarpGround(half4, (img_from_world * world_from_half).inverse(), L.r0, L.r_near, out);
-    WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L.r_near, H, out);
-    LightGround(L, out);
+    WarpGround(half4, (img_from_world * world_from_half).inverse(), L, L.r0, L.r_near, out);
+    WarpGround(tex4, (img_from_world * world_from_texel).inverse(), L, L.r_near, H, out);
     for (int v = 0; v < L.r1; ++v) {
       unsigned char* o = out.ptr<unsigned char>(v);
       const unsigned char* sky = L.sky.ptr<unsigned char>(v);
@@ -729,9 +749,7 @@ struct SceneRenderer::Impl {
       unsigned char* o = out.ptr<unsigned char>(v);
       const int n = W * 3;
       if (rain) RainRow(o, assets->streaks.ptr<unsigned char>(v + sy) + 3 * sx, n);
-      if (opt.sensor_noise)
-        NoiseRow(o, assets->noise_pos.ptr<unsigned char>(v + ny) + 3 * nx,
-                 assets->noise_neg.ptr<unsigned char>(v + ny) + 3 * nx, n);
+      if (opt.sensor_noise) NoiseRow(o, assets->noise.ptr<signed char>(v + ny) + 3 * nx, n);
     }
   }
 
@@ -743,21 +761,18 @@ struct SceneRenderer::Impl {
     }
   }
 
-  static void NoiseRow(unsigned char* __restrict o, const unsigned char* __restrict pos,
-                       const unsigned char* __restrict neg, int n) {
+  static void NoiseRow(unsigned char* __restrict o, const signed char* __restrict noise, int n) {
     for (int i = 0; i < n; ++i) {
-      int c = o[i] + pos[i];
-      c = (c > 255 ? 255 : c) - neg[i];
-      o[i] = static_cast<unsigned char>(c < 0 ? 0 : c);
+      const int c = o[i] + noise[i];
+      o[i] = static_cast<unsigned char>(c < 0 ? 0 : (c > 255 ? 255 : c));
     }
   }
 
-  /// Night headlight gain and distance haze on the ground rows [r0, H).
-  void LightGround(const CamLayer& L, cv::Mat& out) const {
+  /// Night headlight gain and distance haze on ground row v.
+  void LightRow(const CamLayer& L, int v, unsigned char* __restrict o) const {
     if (!opt.weather) return;
-    const int n = out.cols * 3;
-    for (int v = L.r0; v < out.rows; ++v) {
-      unsigned char* __restrict o = out.ptr<unsigned char>(v);
+    const int n = L.fog_keep.cols * 3;
+    {
       const unsigned char* __restrict keep = L.fog_keep.ptr<unsigned char>(v - L.r0);
       const unsigned char* __restrict add = L.fog_add.ptr<unsigned char>(v - L.r0);
       if (!L.gain.empty()) {
@@ -815,8 +830,8 @@ struct SceneRenderer::Impl {
   /// and linearly (16.16 fixed point) in between: ground depth changes little
   /// along an image row, so the error stays far below a texel. Samples outside
   /// the texture get the far-ground colour.
-  void WarpGround(const cv::Mat& src, const Eigen::Matrix3d& m, int row0, int row1,
-                  cv::Mat& out) const {
+  void WarpGround(const cv::Mat& src, const Eigen::Matrix3d& m, const CamLayer& L, int row0,
+                  int row1, cv::Mat& out) const {
     constexpr int kSpan = 16;
     constexpr double kOne = 65536.0;
     constexpr double kLimit = 1e6;  // texels; keeps the fixed-point values far from overflow
@@ -838,8 +853,10 @@ struct SceneRenderer::Impl {
       const double sx = (m(0, 0) * u + m(0, 1) * v + m(0, 2)) / w;
       const double sy = (m(1, 0) * u + m(1, 1) * v + m(1, 2)) / w;
       if (!(std::abs(sx) < kLimit && std::abs(sy) < kLimit)) return false;
-      x = static_cast<int64_t>(std::floor(sx * kOne + 0.5));
-      y = static_cast<int64_t>(std::floor(sy * kOne + 0.5));
+      // floor(s * kOne + 0.5) by truncation of a positive value (|s| < kLimit).
+      constexpr double kBias = 1099511627776.0;  // 2^40
+      x = static_cast<int64_t>(sx * kOne + (0.5 + kBias)) - int64_t{1099511627776};
+      y = static_cast<int64_t>(sy * kOne + (0.5 + kBias)) - int64_t{1099511627776};
       return true;
     };
     auto sample = [&](int64_t x, int64_t y, unsigned char* o) {
@@ -855,10 +872,15 @@ struct SceneRenderer::Impl {
     };
     for (int v = row0; v < row1; ++v) {
       unsigned char* o = out.ptr<unsigned char>(v);
+      int64_t xe = 0, ye = 0;  // the previous span's end is this span's start
+      bool ok_e = fixed(0, v, xe, ye);
       for (int u0 = 0; u0 < W; u0 += kSpan) {
         const int n = std::min(kSpan, W - u0);
-        int64_t x0, y0, x1, y1;
-        if (fixed(u0, v, x0, y0) && fixed(u0 + kSpan, v, x1, y1)) {
+        int64_t x0 = xe, y0 = ye, x1 = 0, y1 = 0;
+        const bool ok0 = ok_e;
+        ok_e = fixed(u0 + kSpan, v, x1, y1);
+        xe = x1, ye = y1;
+        if (ok0 && ok_e) {
           const int64_t dx = (x1 - x0) / kSpan, dy = (y1 - y0) / kSpan;
           int k = 0;
 #if MAPUNC_SYNTH_AVX2
@@ -879,13 +901,15 @@ struct SceneRenderer::Impl {
         } else {
           for (int k = 0; k < n; ++k) {
             unsigned char* q = o + 3 * (u0 + k);
-            if (fixed(u0 + k, v, x0, y0))
-              sample(x0, y0, q);
+            int64_t x, y;
+            if (fixed(u0 + k, v, x, y))
+              sample(x, y, q);
             else
               q[0] = far[0], q[1] = far[1], q[2] = far[2];
           }
         }
       }
+      LightRow(L, v, o);  // while the row is in cache
     }
   }
 

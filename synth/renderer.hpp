@@ -34,6 +34,7 @@ struct RenderBox {
 };
 
 struct RenderOptions {
+  int threads = 1;              // threads that build the per-camera layers (speed only)
   double texture_res_m = 0.06;  // ground texture resolution
   bool sensor_noise = true;     // off only for geometric tests
   bool weather = true;          // haze, streaks, lighting

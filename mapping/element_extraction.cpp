@@ -6,6 +6,7 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/curvature_breaks.hpp"
 #include "mapping/kerb_lines.hpp"
 #include "mapping/line_extension.hpp"
 
@@ -532,7 +533,16 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
     out.push_back(std::move(e));
   }
-  const auto chosen = ChooseSplits(dashed, centre_lateral);
+  std::vector<SplitCandidate> chosen = ChooseSplits(dashed, centre_lateral);
+  // Straight/bend transitions end a piece on every line of the road.
+  for (const auto& e : out) {
+    if (PolylineLength(e.line, false) < 20.0) continue;
+    for (const CurvatureBreak& br : FindCurvatureBreaks(e)) {
+      bool known = false;
+      for (const auto& c : chosen) known |= std::abs((c.h1 - br.point).dot(c.u)) < 5.0;
+      if (!known) chosen.push_back({br.point, br.point, br.tangent, br.point.y()});
+    }
+  }
   return CutAtSplits(std::move(out), chosen);
 }
 

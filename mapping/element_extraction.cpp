@@ -9,6 +9,7 @@
 #include "mapping/curvature_breaks.hpp"
 #include "mapping/kerb_lines.hpp"
 #include "mapping/line_extension.hpp"
+#include "mapping/line_suppression.hpp"
 
 namespace mapunc::mapping {
 namespace {
@@ -776,6 +777,8 @@ std::vector<RawElement> FindCenterlines(const std::vector<RawElement>& lines) {
   return out;
 }
 
+constexpr double kMinBoundaryFinalM = 10.0;
+
 }  // namespace
 
 std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
@@ -861,6 +864,16 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   return false;
                                 }),
                  dividers.end());
+
+  // Boundaries shorter than this after continuing to the range edge are
+  // fragments (of smears, cars, shadows), not the road edge.
+  boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(),
+                                  [](const RawElement& b) {
+                                    return PolylineLength(b.line, false) < kMinBoundaryFinalM;
+                                  }),
+                   boundaries.end());
+  boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
+  dividers = SuppressDuplicateLines(std::move(dividers), MapClass::kDivider, 0.5, 0.5);
 
   if (debug) {
     debug->marking_threshold = threshold;

@@ -749,8 +749,16 @@ struct SceneRenderer::Impl {
     for (int v = 0; v < H; ++v) {
       unsigned char* o = out.ptr<unsigned char>(v);
       const int n = W * 3;
-      if (rain) RainRow(o, assets->streaks.ptr<unsigned char>(v + sy) + 3 * sx, n);
-      if (opt.sensor_noise) NoiseRow(o, assets->noise.ptr<signed char>(v + ny) + 3 * nx, n);
+      const unsigned char* streak =
+          rain ? assets->streaks.ptr<unsigned char>(v + sy) + 3 * sx : nullptr;
+      const signed char* noise =
+          opt.sensor_noise ? assets->noise.ptr<signed char>(v + ny) + 3 * nx : nullptr;
+      if (rain && noise)
+        RainNoiseRow(o, streak, noise, n);
+      else if (rain)
+        RainRow(o, streak, n);
+      else
+        NoiseRow(o, noise, n);
     }
   }
 
@@ -759,6 +767,17 @@ struct SceneRenderer::Impl {
     for (int i = 0; i < n; ++i) {
       const unsigned c = ((o[i] * 215u + 5248u) >> 8) + streak[i];
       o[i] = static_cast<unsigned char>(c > 255u ? 255u : c);
+    }
+  }
+
+  /// RainRow then NoiseRow in one pass.
+  static void RainNoiseRow(unsigned char* __restrict o, const unsigned char* __restrict streak,
+                           const signed char* __restrict noise, int n) {
+    for (int i = 0; i < n; ++i) {
+      unsigned c = ((o[i] * 215u + 5248u) >> 8) + streak[i];
+      c = c > 255u ? 255u : c;
+      const int d = static_cast<int>(c) + noise[i];
+      o[i] = static_cast<unsigned char>(d < 0 ? 0 : (d > 255 ? 255 : d));
     }
   }
 
@@ -776,13 +795,15 @@ struct SceneRenderer::Impl {
     {
       const unsigned char* __restrict keep = L.fog_keep.ptr<unsigned char>(v - L.r0);
       const unsigned char* __restrict add = L.fog_add.ptr<unsigned char>(v - L.r0);
-      if (!L.gain.empty()) {
+      if (!L.gain.empty()) {  // night: headlight gain (32 = 1), then haze
         const unsigned char* __restrict g = L.gain.ptr<unsigned char>(v - L.r0);
         for (int i = 0; i < n; ++i) {
-          unsigned c = (o[i] * static_cast<unsigned>(g[i]) + 16u) >> 5;  // gain 32 = 1
-          c = c > 255u ? 255u : c;
-          o[i] = static_cast<unsigned char>(c);
+          unsigned c = (o[i] * static_cast<unsigned>(g[i]) + 16u) >> 5;
+          c = (c > 255u ? 255u : c) * static_cast<unsigned>(keep[i]) + 128u;
+          c = ((c + (c >> 8)) >> 8) + add[i];
+          o[i] = static_cast<unsigned char>(c > 255u ? 255u : c);
         }
+        return;
       }
       for (int i = 0; i < n; ++i) {
         unsigned c = o[i] * static_cast<unsigned>(keep[i]) + 128u;  // keep 255 = 1

@@ -59,6 +59,7 @@ struct JpegEncoder::Impl {
   ErrorManager err{};
   Destination dest{};
   std::vector<uint8_t> out;
+  std::vector<JSAMPROW> rows;
 };
 
 JpegEncoder::JpegEncoder(int quality) : impl_(std::make_unique<Impl>()) {
@@ -94,10 +95,10 @@ const std::vector<uint8_t>& JpegEncoder::Encode(const cv::Mat& bgr) {
   jpeg_set_defaults(&c);
   jpeg_set_quality(&c, m.quality, TRUE);
   jpeg_start_compress(&c, TRUE);
-  while (c.next_scanline < c.image_height) {
-    JSAMPROW row = const_cast<JSAMPROW>(bgr.ptr<uint8_t>(static_cast<int>(c.next_scanline)));
-    jpeg_write_scanlines(&c, &row, 1);
-  }
+  m.rows.resize(static_cast<size_t>(bgr.rows));
+  for (int y = 0; y < bgr.rows; ++y) m.rows[y] = const_cast<JSAMPROW>(bgr.ptr<uint8_t>(y));
+  while (c.next_scanline < c.image_height)
+    jpeg_write_scanlines(&c, m.rows.data() + c.next_scanline, c.image_height - c.next_scanline);
   jpeg_finish_compress(&c);
   return m.out;
 }

@@ -524,7 +524,8 @@ struct SceneRenderer::Impl {
     return l;
   }
 
-  void FillFace(cv::Mat& img, const Frame& f, const std::array<Vec3, 4>& world_pts,
+  /// Returns false when the face is entirely off the image (nothing drawn).
+  bool FillFace(cv::Mat& img, const Frame& f, const std::array<Vec3, 4>& world_pts,
                 const cv::Scalar& col) const {
     // Camera frame, clip at the near plane (a quad stays convex, at most 5
     // corners), project.
@@ -542,7 +543,7 @@ struct SceneRenderer::Impl {
         clipped[m++] = a + t * (b - a);
       }
     }
-    if (m < 3) return;
+    if (m < 3) return false;
     const CameraCalibration& c = *f.cam;
     cv::Point px[5];
     double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
@@ -555,8 +556,9 @@ struct SceneRenderer::Impl {
       px[i] = cv::Point(static_cast<int>(std::lround(cu * 16)),
                         static_cast<int>(std::lround(cvv * 16)));
     }
-    if (umax < 0 || vmax < 0 || umin > c.width || vmin > c.height) return;
+    if (umax < 0 || vmax < 0 || umin > c.width || vmin > c.height) return false;
     cv::fillConvexPoly(img, px, m, col, cv::LINE_AA, 4);
+    return true;
   }
 
   cv::Scalar Shade(const Frame& f, const Vec3& base, const Vec3& p, const Vec3& n,
@@ -616,7 +618,8 @@ struct SceneRenderer::Impl {
           FillFace(img, f, pts, cv::Scalar(200, 240, 255));
           continue;
         }
-        FillFace(img, f, pts, Shade(f, base, centre, n, dist));
+        // Lights and windows lie on the face: none of them shows when it does not.
+        if (!FillFace(img, f, pts, Shade(f, base, centre, n, dist))) continue;
         if (p.extra == Part::kVehicleLights && (fc.which == 0 || fc.which == 1) && dist < 90.0)
           DrawVehicleLights(img, f, p, fc.which == 0, W, n, dist);
         if (p.extra == Part::kWindows && fc.which < 4 && dist < 90.0)
@@ -655,6 +658,8 @@ struct SceneRenderer::Impl {
                          : which == 1 ? p.x0 - 0.02
                          : which == 2 ? p.y1 + 0.02
                                       : p.y0 - 0.02;
+    const cv::Scalar day_col =
+        night ? cv::Scalar() : Shade(f, Vec3(95, 80, 70), Vec3(0, 0, 0), n, dist);
     int k = 0;
     for (double z = 1.2; z + 1.6 < p.z1; z += 3.2) {
       for (double a = a0 + 1.2; a + 1.3 < a1 - 0.8; a += 2.7, ++k) {
@@ -666,7 +671,7 @@ struct SceneRenderer::Impl {
           else
             col = cv::Scalar(18, 15, 14);
         } else {
-          col = Shade(f, Vec3(95, 80, 70), Vec3(0, 0, 0), n, dist);
+          col = day_col;
         }
         auto P = [&](double u, double zz) { return along_x ? W(u, fixed, zz) : W(fixed, u, zz); };
         FillFace(img, f, {P(a, z), P(a + 1.3, z), P(a + 1.3, z + 1.5), P(a, z + 1.5)}, col);

@@ -778,6 +778,7 @@ std::vector<RawElement> FindCenterlines(const std::vector<RawElement>& lines) {
 }
 
 constexpr double kMinBoundaryFinalM = 10.0;
+constexpr double kWellSeenBoundaryM = 30.0;
 
 }  // namespace
 
@@ -846,8 +847,14 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // A kerb runs on beyond where it was last seen (parked cars, the limit of
   // the finest camera's range) far more often than it ends: the road the ego
   // is on crosses the whole range. Short pieces are too unsure of direction.
-  for (auto& b : boundaries)
-    if (PolylineLength(b.line, false) >= 8.0) ExtendEndsToEdge(&b, grid, o.boundary_extend_m);
+  for (auto& b : boundaries) {
+    const double seen = PolylineLength(b.line, false);
+    if (seen < 8.0) continue;
+    ExtendEndsToEdge(&b, grid, o.boundary_extend_m);
+    // A line continued from a short piece of evidence is the likelier wrong:
+    // ranked by how much of it was seen.
+    b.quality *= std::min(1.0, seen / kWellSeenBoundaryM);
+  }
   // A bright line along a found road edge is the kerb stone, not a divider.
   dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
                                 [&](const RawElement& d) {

@@ -41,8 +41,8 @@ mapper:
     max_b_m: 10.0
     # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
     calibration_factor: 0.2        # across open lines (dividers, boundaries)
-    along_calibration_factor: 0.9  # along them
-    closed_calibration_factor: 0.8 # crossings (isotropic)
+    along_calibration_factor: 1.0  # along them
+    closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

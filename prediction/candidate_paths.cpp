@@ -287,13 +287,42 @@ void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOp
                CandidatePath* path) {
   if (map.segments().empty() || path->st.empty()) return;
   const auto& segs = map.segments();
-  bool inside = true;  // the agent starts on the road
-  double p_min = 1.0;
-  double log_min = 0.0;
-  const double p_floor = o.road_probability_floor;
-  Eigen::Vector2d prev = frame.ToGlobal(path->st[0].p);
-  const MapContext::Cell* prev_cell = map.CellAt(prev);
-  path->st[0].log_road = 0.0;
+  // Every boundary element the path comes near, on its own: the true line lies
+  // at a Laplace-distributed distance from its mean (scale b along the normal,
+  // plus the floor), and exists with probability c. The path is blocked by it
+  // once it has gone past the true line, so
+  //   P(not blocked up to station k) = 1 - c + c F(d_min; b),
+  // d_min = the smallest signed distance to the mean line so far (negative once
+  // crossed, by crossing parity). The agent is on the road now, so each term is
+  // conditioned on the start: divided by the same expression at the start
+  // position (an element not near the start has 1 there). A boundary the mapper
+  // put under the agent therefore blocks the paths that go further out by
+  // exp(-excess / b) rather than outright, and an unsure one (large b) less.
+  struct Tracked {
+    int element;
+    bool crossed;       // odd number of crossings so far
+    int cross_seg;      // the segment crossed last (distance once out of reach)
+    double d_min;       // running minimum of the signed distance (m)
+    double b;           // Laplace scale at that point
+    double confidence;  // c
+    double keep_start;  // 1 - c + c F(d0; b0) at the start, 1 if not near it
+    double ratio;       // min(1, (1 - c + c F(d_min; b)) / keep_start)
+  };
+  Tracked tracked[16];
+  int n_tracked = 0;
+  auto find = [&](int element) -> Tracked* {
+    for (int t = 0; t < n_tracked; ++t)
+      if (tracked[t].element == element) return &tracked[t];
+    if (n_tracked == 16) return nullptr;  // more than 16 boundaries along one path: ignore the rest
+    tracked[n_tracked] = {element, false, -1, 1e18, 1.0, 1.0, 1.0, 1.0};
+    return &tracked[n_tracked++];
+  };
+  auto keep = [](double d, double b, double c) { return 1.0 - c + c * LaplaceCdf(d, b); };
+  auto scale_at = [&](int i, double w) {
+    const BoundarySegment& sg = segs[i];
+    const double var = (1.0 - w) * sg.var_n_a + w * sg.var_n_b;
+    return LaplaceScaleOfSigma(std::sqrt(std::max(0.0, var))) + o.boundary_floor_b_m;
+  };
   auto distance2 = [&](int i, const Eigen::Vector2d& g, double* w) {
     const BoundarySegment& sg = segs[i];
     const Eigen::Vector2d ag = g - sg.a;
@@ -301,6 +330,55 @@ void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOp
     *w = sg.length > 0.0 ? along / sg.length : 0.0;
     return (ag - along * sg.unit).squaredNorm();
   };
+  // The nearest boundary segment in this cell (among the close ones, and the cell's nearest).
+  struct Near {
+    int seg = -1;
+    double d2 = 1e18, w = 0.0;
+  };
+  auto nearest = [&](const MapContext::Cell* cell, const Eigen::Vector2d& g) {
+    Near best;
+    if (!cell) return best;
+    double w = 0.0;
+    for (int i : cell->close) {
+      const double d2 = distance2(i, g, &w);
+      if (d2 < best.d2) best = {i, d2, w};
+    }
+    if (best.seg < 0 && cell->nearest >= 0) {
+      best.d2 = distance2(cell->nearest, g, &best.w);
+      best.seg = cell->nearest;
+    }
+    return best;
+  };
+  auto update = [&](Tracked* t, double d, int seg, double w) {
+    if (d >= t->d_min) return;
+    t->d_min = d;
+    t->b = scale_at(seg, w);
+    t->confidence = segs[seg].confidence;
+    // Far on the agent's side (F > 1 - 1e-4): nothing to pay, no need to evaluate.
+    t->ratio = d > 9.0 * t->b ? 1.0 : std::min(1.0, keep(d, t->b, t->confidence) / t->keep_start);
+  };
+
+  Eigen::Vector2d prev = frame.ToGlobal(path->st[0].p);
+  const MapContext::Cell* prev_cell = map.CellAt(prev);
+  {
+    // At the start, every element near the agent (the evidence that it is on the road).
+    if (prev_cell) {
+      auto start = [&](int i) {
+        double w = 0.0;
+        Tracked* t = find(segs[i].element);
+        if (t) update(t, std::sqrt(distance2(i, prev, &w)), i, w);
+      };
+      for (int i : prev_cell->close) start(i);
+      if (prev_cell->nearest >= 0) start(prev_cell->nearest);
+    }
+    for (int t = 0; t < n_tracked; ++t) {
+      tracked[t].keep_start =
+          std::max(1e-300, keep(tracked[t].d_min, tracked[t].b, tracked[t].confidence));
+      tracked[t].ratio = 1.0;
+    }
+  }
+  path->st[0].log_road = 0.0;
+  double log_min = 0.0;
   for (size_t k = 1; k < path->st.size(); ++k) {
     const Eigen::Vector2d g = frame.ToGlobal(path->st[k].p);
     const MapContext::Cell* cell = map.CellAt(g);
@@ -311,7 +389,12 @@ void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOp
       const Eigen::Vector2d ag = g - sg.a, ap = prev - sg.a;
       const double side_g = sg.unit.x() * ag.y() - sg.unit.y() * ag.x();
       const double side_p = sg.unit.x() * ap.y() - sg.unit.y() * ap.x();
-      if ((side_g > 0.0) != (side_p > 0.0) && SegmentsCross(prev, g, sg.a, sg.b)) inside = !inside;
+      if ((side_g > 0.0) != (side_p > 0.0) && SegmentsCross(prev, g, sg.a, sg.b)) {
+        Tracked* t = find(sg.element);
+        if (!t) return;
+        t->crossed = !t->crossed;
+        t->cross_seg = i;
+      }
     };
     if (cell)
       for (int i : cell->close) test_crossing(i);
@@ -319,39 +402,37 @@ void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOp
       for (int i : prev_cell->close)
         if (!cell || std::find(cell->close.begin(), cell->close.end(), i) == cell->close.end())
           test_crossing(i);
-    // The nearest boundary: exact among the close ones, else the cell's nearest.
-    double best2 = 1e18, best_w = 0.0, w = 0.0;
-    int best_i = -1;
-    if (cell) {
-      for (int i : cell->close) {
-        const double d2 = distance2(i, g, &w);
-        if (d2 < best2) best2 = d2, best_w = w, best_i = i;
-      }
-      if (best_i < 0 && cell->nearest >= 0) {
-        best2 = distance2(cell->nearest, g, &best_w);
-        best_i = cell->nearest;
+    // The nearest boundary is followed exactly; elements crossed before, by
+    // their distance to the segment crossed (a farther, uncrossed one matters
+    // less than the nearest and is picked up when it becomes the nearest).
+    const Near nb = nearest(cell, g);
+    int nearest_element = -1;
+    if (nb.seg >= 0) {
+      Tracked* t = find(segs[nb.seg].element);
+      if (t) {
+        nearest_element = t->element;
+        if (t->crossed || t->d_min < 0.0 || nb.d2 < t->d_min * t->d_min) {
+          const double dist = std::sqrt(nb.d2);
+          update(t, t->crossed ? -dist : dist, nb.seg, nb.w);
+        }
       }
     }
-    double p_in = 1.0;
-    if (best_i >= 0) {
-      // P(the true boundary lies beyond this point), integrating its Laplace
-      // spread along the boundary normal.
-      const BoundarySegment& sg = segs[best_i];
-      const double var = (1.0 - best_w) * sg.var_n_a + best_w * sg.var_n_b;
-      const double b = LaplaceScaleOfSigma(std::sqrt(std::max(0.0, var))) + o.boundary_floor_b_m;
-      const double dist = std::sqrt(best2);
-      if (!inside || dist < 30.0 * b) {
-        const double f = LaplaceCdf(inside ? dist : -dist, b);
-        p_in = 1.0 - sg.confidence * (1.0 - f);
+    double p = 1.0;
+    for (int t = 0; t < n_tracked; ++t) {
+      Tracked& tr = tracked[t];
+      if (tr.crossed && tr.cross_seg >= 0 && tr.element != nearest_element) {
+        double w = 0.0;
+        update(&tr, -std::sqrt(distance2(tr.cross_seg, g, &w)), tr.cross_seg, w);
       }
-    } else if (!inside) {
-      p_in = 0.0;  // crossed and left every boundary behind: off the road
+      p *= tr.ratio;
     }
-    if (p_in < p_min) {
-      p_min = std::max(p_in, p_floor);
-      log_min = std::log(p_min);
-    }
+    if (p < 1.0) log_min = std::min(log_min, std::log(std::max(p, o.road_probability_floor)));
     path->st[k].log_road = log_min;
+    if (p <= o.road_probability_floor) {
+      // At the floor: the running minimum cannot change any more.
+      for (size_t j = k + 1; j < path->st.size(); ++j) path->st[j].log_road = log_min;
+      return;
+    }
     prev = g;
     prev_cell = cell;
   }
@@ -368,14 +449,22 @@ Station SampleAt(const CandidatePath& path, double s) {
     e.s = s;
     return e;
   }
-  const auto it =
-      std::upper_bound(st.begin(), st.end(), s, [](double v, const Station& x) { return v < x.s; });
+  // Stations are evenly spaced from s = 0: start at the index that spacing gives.
+  const size_t n = st.size();
+  const double ds = st[1].s - st[0].s;
+  size_t i = ds > 1e-9 ? std::min(n - 2, static_cast<size_t>(std::max(0.0, s - st[0].s) / ds)) : 0;
+  while (i + 2 < n && st[i + 1].s < s) ++i;
+  while (i > 0 && st[i].s > s) --i;
+  const auto it = st.begin() + static_cast<long>(i + 1);
   const Station& b = *it;
   const Station& a = *(it - 1);
   const double w = (s - a.s) / std::max(1e-9, b.s - a.s);
   Station r = a;
   r.p = a.p + w * (b.p - a.p);
-  r.heading = a.heading + w * WrapAngle(b.heading - a.heading);
+  double dh = b.heading - a.heading;  // neighbouring stations: at most one turn apart
+  if (dh > kPi) dh -= 2.0 * kPi;
+  if (dh < -kPi) dh += 2.0 * kPi;
+  r.heading = a.heading + w * dh;
   r.s = s;
   r.map_var_lat = a.map_var_lat + w * (b.map_var_lat - a.map_var_lat);
   return r;

@@ -71,7 +71,8 @@ bool FinitePrediction(const AgentPrediction& p) {
 
 }  // namespace
 
-AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext& map) const {
+AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext& map,
+                                       PredictionDebug* debug) const {
   const PredictorOptions& o = options_;
   AgentPrediction pred;
   pred.agent_id = track.id;
@@ -150,6 +151,20 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
     }
   }
   while (static_cast<int>(chosen.size()) < o.num_modes) chosen.push_back(chosen.back());
+  if (debug) {
+    debug->kinds.clear();
+    debug->base_scores.clear();
+    debug->chosen.clear();
+    for (const auto& p : paths) {
+      debug->kinds.push_back(static_cast<int>(p.kind));
+      debug->base_scores.push_back(p.base_score);
+    }
+    for (int c : chosen) {
+      const Goal& g = goals[c];
+      const Station& st = paths[g.path].st[g.station];
+      debug->chosen.push_back({g.path, st.s, g.score, st.log_road, g.off_road});
+    }
+  }
 
   // Probabilities: softmax of the chosen goals' scores.
   double top = -1e300;

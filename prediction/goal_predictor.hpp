@@ -24,12 +24,28 @@ namespace mapunc::prediction {
 /// Track id the service uses for the ego vehicle's own prediction.
 constexpr uint32_t kEgoTrackId = 0xFFFFFFFFu;
 
+/// What a prediction was made of (diagnostics and tests): the candidate paths and,
+/// per output mode, the goal it came from.
+struct PredictionDebug {
+  struct ChosenGoal {
+    int path = 0;  // index into kinds / base_scores
+    double s = 0.0;
+    double score = 0.0;
+    double log_road = 0.0;
+    bool off_road = false;
+  };
+  std::vector<int> kinds;  // PathKind of every candidate path, as int
+  std::vector<double> base_scores;
+  std::vector<ChosenGoal> chosen;
+};
+
 class GoalPredictor {
  public:
   explicit GoalPredictor(const PredictorOptions& options) : options_(options) {}
 
   /// Predicts one agent; `map` may be empty (no map: kinematic candidates only).
-  AgentPrediction Predict(const AgentTrack& track, const MapContext& map) const;
+  AgentPrediction Predict(const AgentTrack& track, const MapContext& map,
+                          PredictionDebug* debug = nullptr) const;
 
   /// Predicts every track at `stamp_ns`; a null map means the kinematic fallback.
   PredictionSet PredictAll(const std::vector<AgentTrack>& tracks, const MapContext* map,

@@ -58,6 +58,7 @@ MapContext MapContext::Build(const VectorMap& map, const PredictorOptions& optio
   // Mapper (ego) frame -> global frame is a rotation by the map's ego yaw.
   const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
   std::vector<Lane> centerlines, markings;
+  int boundary_elements = 0;
   for (const MapElement& e : map.elements) {
     ++ctx.counters_.elements;
     if (!std::all_of(e.vertices.begin(), e.vertices.end(), FiniteVertex) ||
@@ -87,6 +88,7 @@ MapContext MapContext::Build(const VectorMap& map, const PredictorOptions& optio
         centerlines.push_back(std::move(line));
         break;
       case MapClass::kBoundary:
+        ++boundary_elements;
         for (size_t k = 0; k + 1 < line.pts.size(); ++k) {
           BoundarySegment sg;
           sg.a = line.pts[k].p;
@@ -94,6 +96,7 @@ MapContext MapContext::Build(const VectorMap& map, const PredictorOptions& optio
           sg.ca = line.pts[k].cov;
           sg.cb = line.pts[k + 1].cov;
           sg.confidence = conf;
+          sg.element = boundary_elements - 1;
           PrepareSegment(&sg);
           ctx.segments_.push_back(sg);
         }

@@ -41,6 +41,7 @@ struct BoundarySegment {
   Eigen::Vector2d a, b;
   Cov2 ca, cb;
   double confidence = 1.0;  // probability that this really is a road boundary
+  int element = 0;          // which boundary element (segments of one element are consecutive)
   // Precomputed once per map for the per-station queries.
   Eigen::Vector2d unit = Eigen::Vector2d(1.0, 0.0);  // (b - a) / |b - a|
   double length = 0.0;

@@ -33,6 +33,7 @@
 #include "prediction/agent_history.hpp"
 #include "prediction/goal_predictor.hpp"
 #include "prediction/map_context.hpp"
+#include "prediction/motion_state.hpp"
 #include "prediction/predictor_options.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/drive_camera_set.hpp"
@@ -62,7 +63,11 @@ constexpr const char* kHelp =
     "  --scene NAME         only this scene (repeatable)\n"
     "  --maps FILE          use maps recorded by `mapunc map` instead of mapping here (the\n"
     "                       newest map at or before each tick, within 100 ms): for quick\n"
-    "                       iterations; the reported figures come from the default path\n";
+    "                       iterations; the reported figures come from the default path\n"
+    "  --samples FILE       diagnostics: one JSON line per scored vehicle sample (errors of\n"
+    "                       every row, the map near its true future) and per tick the online\n"
+    "                       map's divider/boundary vertices with b and their error to the\n"
+    "                       ground truth\n";
 
 const char* const kRows[] = {"gt_map", "online_no_unc", "online_unc", "constant_velocity"};
 constexpr int kNumRows = 4;
@@ -92,6 +97,64 @@ AgentState EgoAsAgent(const EgoState& e) {
   return a;
 }
 
+// Diagnostics (--samples): the map near a point, brute force.
+struct NearLane {
+  double dist = 1e9, sigma = 0.0, conf = 0.0;
+};
+NearLane NearestLane(const prediction::MapContext& ctx, const Eigen::Vector2d& g, double heading) {
+  NearLane best;
+  const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
+  for (const auto& lane : ctx.lanes())
+    for (size_t k = 0; k + 1 < lane.pts.size(); ++k) {
+      const Eigen::Vector2d a = lane.pts[k].p, d = lane.pts[k + 1].p - a;
+      const double l2 = d.squaredNorm();
+      if (l2 < 1e-9 || d.dot(h) < std::cos(0.9) * std::sqrt(l2)) continue;
+      const double w = std::clamp((g - a).dot(d) / l2, 0.0, 1.0);
+      const double dist = (a + w * d - g).norm();
+      if (dist < best.dist) {
+        const Eigen::Vector2d u = d / std::sqrt(l2);
+        const prediction::Cov2 c = lane.pts[k].cov.Scaled(1.0 - w) + lane.pts[k + 1].cov.Scaled(w);
+        best = {dist, std::sqrt(std::max(0.0, c.Along(-u.y(), u.x()))), lane.confidence};
+      }
+    }
+  return best;
+}
+NearLane NearestBoundary(const prediction::MapContext& ctx, const Eigen::Vector2d& g) {
+  NearLane best;
+  for (const auto& sg : ctx.segments()) {
+    const double along = std::clamp((g - sg.a).dot(sg.unit), 0.0, sg.length);
+    const double dist = (sg.a + along * sg.unit - g).norm();
+    if (dist < best.dist) {
+      const double w = sg.length > 0.0 ? along / sg.length : 0.0;
+      best = {dist, std::sqrt(std::max(0.0, (1.0 - w) * sg.var_n_a + w * sg.var_n_b)),
+              sg.confidence};
+    }
+  }
+  return best;
+}
+// Error vector from global point g to the nearest point of any element of class c in `gt`
+// (global frame); false without such an element.
+bool ErrorToTruth(const VectorMap& gt, MapClass c, const Eigen::Vector2d& g, Eigen::Vector2d* err) {
+  const Pose2& e = gt.ego_pose;
+  const double cs = std::cos(e.yaw), sn = std::sin(e.yaw);
+  double best = 1e18;
+  for (const MapElement& el : gt.elements) {
+    if (el.Label() != c) continue;
+    for (size_t k = 0; k + 1 < el.vertices.size(); ++k) {
+      const auto& va = el.vertices[k];
+      const auto& vb = el.vertices[k + 1];
+      const Eigen::Vector2d a(e.x + cs * va.x - sn * va.y, e.y + sn * va.x + cs * va.y);
+      const Eigen::Vector2d b(e.x + cs * vb.x - sn * vb.y, e.y + sn * vb.x + cs * vb.y);
+      const Eigen::Vector2d d = b - a;
+      const double l2 = d.squaredNorm();
+      const double w = l2 > 0.0 ? std::clamp((g - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector2d q = a + w * d;
+      if ((q - g).squaredNorm() < best) best = (q - g).squaredNorm(), *err = g - q;
+    }
+  }
+  return best < 1e17;
+}
+
 double Change(double v, double ref) { return ref > 0.0 ? 100.0 * (v - ref) / ref : 0.0; }
 
 void PrintTable(const char* title, const metrics::DisplacementSummary (&rows)[kNumRows]) {
@@ -119,7 +182,8 @@ nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
 }
 
 int RunUncertainty(int argc, char** argv) {
-  Args args(argc, argv, {"drive", "version", "json", "config", "mapper-config", "scene", "maps"},
+  Args args(argc, argv,
+            {"drive", "version", "json", "config", "mapper-config", "scene", "maps", "samples"},
             {});
   if (args.Help()) {
     std::printf("%s", kHelp);
@@ -167,9 +231,13 @@ int RunUncertainty(int argc, char** argv) {
   const auto t_all = std::chrono::steady_clock::now();
   double map_s = 0.0, predict_s = 0.0;
   const int H = with.history_steps, F = with.future_steps;
+  std::ofstream samples;
+  if (args.Has("samples")) samples.open(args.Get("samples"));
+  int scene_index = -1;
 
   for (const drive::SceneInfo& scene : drv.scenes()) {
     if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
+    ++scene_index;
     auto& exp = expansions[scene.location];
     if (!exp)
       exp = std::make_unique<drive::MapExpansion>(
@@ -229,6 +297,25 @@ int RunUncertainty(int argc, char** argv) {
         ctx_with = prediction::MapContext::Build(online[i], with);
         ctx_without = prediction::MapContext::Build(online[i], without);
         ++maps_seen;
+        if (samples.is_open()) {
+          // The online map's lines against the ground truth, in the online map's ego axes.
+          nlohmann::json verts = nlohmann::json::array();
+          const Pose2& me = online[i].ego_pose;
+          const double cs = std::cos(me.yaw), sn = std::sin(me.yaw);
+          for (const MapElement& e : online[i].elements) {
+            const MapClass c = e.Label();
+            if (c != MapClass::kDivider && c != MapClass::kBoundary) continue;
+            for (const MapVertex& v : e.vertices) {
+              const Eigen::Vector2d g(me.x + cs * v.x - sn * v.y, me.y + sn * v.x + cs * v.y);
+              Eigen::Vector2d err;
+              if (!ErrorToTruth(gt, c, g, &err)) continue;
+              verts.push_back({static_cast<int>(c), v.x, v.y, v.b_x, v.b_y,
+                               cs * err.x() + sn * err.y(), -sn * err.x() + cs * err.y(), e.score});
+            }
+          }
+          samples << nlohmann::json{{"tick", i}, {"scene", scene_index}, {"verts", verts}}.dump()
+                  << "\n";
+        }
         derived_lanes += ctx_with.counters().derived_centerlines;
         for (const MapElement& e : online[i].elements) {
           const int c = static_cast<int>(e.Label());
@@ -256,13 +343,70 @@ int RunUncertainty(int argc, char** argv) {
         if (!history.TrackAt(id, ticks[i], &track) || static_cast<int>(track.history.size()) < H)
           continue;
         const bool is_ego = id == prediction::kEgoTrackId;
+        prediction::PredictionDebug dbg[3];
+        prediction::PredictionDebug* want = samples.is_open() ? dbg : nullptr;
         const AgentPrediction p[kNumRows] = {
-            pred_with.Predict(track, ctx_gt), pred_without.Predict(track, ctx_without),
-            pred_with.Predict(track, ctx_with), prediction::PredictConstantVelocity(track, with)};
+            pred_with.Predict(track, ctx_gt, want ? &dbg[0] : nullptr),
+            pred_without.Predict(track, ctx_without, want ? &dbg[1] : nullptr),
+            pred_with.Predict(track, ctx_with, want ? &dbg[2] : nullptr),
+            prediction::PredictConstantVelocity(track, with)};
         for (int r = 0; r < kNumRows; ++r)
           (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(p[r], truth, is_ego);
         const auto s_without = metrics::ScoreTrajectory(p[1].modes, truth);
         const auto s_with = metrics::ScoreTrajectory(p[2].modes, truth);
+        if (samples.is_open() && track.cls != AgentClass::kPedestrian) {
+          const prediction::MotionState ms = prediction::EstimateMotion(track, with);
+          nlohmann::json j{{"scene", scene_index},
+                           {"i", i},
+                           {"id", id},
+                           {"ego", is_ego},
+                           {"v", ms.speed_mps},
+                           {"w", ms.yaw_rate_rps},
+                           {"a", ms.accel_mps2},
+                           {"pose", {ms.pose.x, ms.pose.y, ms.pose.yaw}},
+                           {"map", online_ok[i] != 0}};
+          j["truth"] = nlohmann::json::array();
+          for (int k : {9, 19, 29}) j["truth"].push_back({truth[k].x(), truth[k].y()});
+          for (int r = 0; r < kNumRows; ++r) {
+            const auto sc = metrics::ScoreTrajectory(p[r].modes, truth);
+            nlohmann::json row{{"fde", sc ? sc->min_fde : -1.0},
+                               {"ade", sc ? sc->min_ade : -1.0},
+                               {"miss", sc ? sc->miss : true}};
+            row["ends"] = nlohmann::json::array();
+            row["p"] = nlohmann::json::array();
+            for (const auto& md : p[r].modes) {
+              row["ends"].push_back({md.steps.back().x, md.steps.back().y});
+              row["p"].push_back(md.probability);
+            }
+            if (r < 3) {
+              row["goals"] = nlohmann::json::array();
+              for (const auto& g : dbg[r].chosen)
+                row["goals"].push_back({dbg[r].kinds[g.path], g.path, g.s, g.score,
+                                        dbg[r].base_scores[g.path], g.log_road, g.off_road});
+              int lanes = 0;
+              for (int kd : dbg[r].kinds) lanes += kd == 0;
+              row["lane_paths"] = lanes;
+            }
+            j["rows"].push_back(row);
+          }
+          // The map along the true future (every 0.5 s): nearest lane in the direction of
+          // travel and nearest boundary, online (with b) and ground truth.
+          j["on"] = nlohmann::json::array();
+          j["gt"] = nlohmann::json::array();
+          Eigen::Vector2d prev(ms.pose.x, ms.pose.y);
+          for (int k = 4; k < F; k += 5) {
+            const Eigen::Vector2d d = truth[k] - prev;
+            const double hd = d.norm() > 0.2 ? std::atan2(d.y(), d.x()) : ms.pose.yaw;
+            prev = truth[k];
+            const NearLane lo = NearestLane(ctx_with, truth[k], hd);
+            const NearLane bo = NearestBoundary(ctx_with, truth[k]);
+            const NearLane lg = NearestLane(ctx_gt, truth[k], hd);
+            const NearLane bg = NearestBoundary(ctx_gt, truth[k]);
+            j["on"].push_back({lo.dist, lo.sigma, lo.conf, bo.dist, bo.sigma, bo.conf});
+            j["gt"].push_back({lg.dist, bg.dist});
+          }
+          samples << j.dump() << "\n";
+        }
         if (s_without && s_with) {
           fixed[is_ego ? 0 : 1] += s_without->miss && !s_with->miss;
           broken[is_ego ? 0 : 1] += !s_without->miss && s_with->miss;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "prediction/candidate_paths.hpp"
 #include "prediction/map_context.hpp"
 #include "tests/prediction/test_maps.hpp"
 
@@ -122,10 +123,60 @@ int ModesPastWall(double wall_b, bool use_uncertainty) {
 
 TEST(GoalPredictor, UncertainBoundaryIsCrossedByModesCertainOneIsNot) {
   EXPECT_EQ(ModesPastWall(0.02, true), 0);
-  EXPECT_GT(ModesPastWall(5.0, true), 0);
-  EXPECT_LT(ModesPastWall(5.0, true), 6);  // the wall still holds some modes back
+  EXPECT_GT(ModesPastWall(2.0, true), 0);
+  EXPECT_LT(ModesPastWall(2.0, true), 6);  // the wall still holds some modes back
+  EXPECT_GE(ModesPastWall(5.0, true), ModesPastWall(2.0, true));  // the less sure, the less
   // Without uncertainty the same unsure wall blocks like a certain one.
   EXPECT_EQ(ModesPastWall(5.0, false), 0);
+}
+
+// Road probability along a straight kinematic path of an agent at the origin
+// heading +x, with one boundary element across or along it.
+std::vector<double> LogRoadAlong(const VectorMap& map, double speed = 10.0, int arc = 2) {
+  PredictorOptions o;
+  const MapContext ctx = MapContext::Build(map, o);
+  MotionState m;
+  m.speed_mps = speed;
+  const Reach reach = ComputeReach(m, false, o);
+  std::vector<CandidatePath> paths;
+  AddKinematicPaths(m, reach, o, &paths);
+  CandidatePath& straight = paths[arc];  // 2: yaw-rate change 0, 0: -0.2 rad/s
+  ScoreRoad(AgentFrame(m.pose), ctx, o, &straight);
+  std::vector<double> out;
+  for (const Station& st : straight.st) out.push_back(st.log_road);
+  return out;
+}
+
+TEST(ScoreRoad, EachBoundaryCountsOnItsOwnNotThroughTheOthersSide) {
+  // An unsure, low-confidence line across the road at x = 8 and a sure road
+  // edge parallel to the path 6 m to the right. Crossing the first must not
+  // make the second count as crossed: the path stays 6 m inside the sure edge.
+  MapElement across = Line(1, MapClass::kBoundary, {{8, -10}, {8, 10}}, 0.2, 0.2);
+  across.score = 0.3;
+  const VectorMap map =
+      MakeMap({across, Line(2, MapClass::kBoundary, {{-10, -6}, {60, -6}}, 0.2, 0.2)});
+  const std::vector<double> lr = LogRoadAlong(map);
+  // Far past the weak line: log(1 - c) with c = 0.3 x its class probability, no lower.
+  const double c = 0.3 * across.class_probs[static_cast<int>(MapClass::kBoundary)];
+  EXPECT_NEAR(lr.back(), std::log(1.0 - c), 0.02);
+}
+
+TEST(ScoreRoad, BoundaryUnderTheAgentIsConditionedOnItBeingOnTheRoad) {
+  // The map puts a sure-looking boundary right under the agent, along its path.
+  // The agent is on the road, so the path along that line is not blocked; one
+  // turning across it would be.
+  const VectorMap map =
+      MakeMap({Line(1, MapClass::kBoundary, {{-10, -0.1}, {60, -0.1}}, 0.3, 0.3)});
+  EXPECT_NEAR(LogRoadAlong(map).back(), 0.0, 1e-9);  // unconditioned: P = F(0.1 m; 0.45 m) = 0.6
+  EXPECT_LT(LogRoadAlong(map, 10.0, 0).back(), std::log(0.05));  // turning right across it
+}
+
+TEST(ScoreRoad, CrossedBoundaryKeepsBlockingFarBeyondTheRaster) {
+  // A sure wall at x = 5: a path 30 m past it is blocked as much as one 4 m past.
+  const VectorMap map = MakeMap({Line(1, MapClass::kBoundary, {{5, -30}, {5, 30}}, 0.3, 0.3)});
+  const std::vector<double> lr = LogRoadAlong(map, 12.0);
+  PredictorOptions o;
+  EXPECT_NEAR(lr.back(), std::log(o.road_probability_floor), 1e-9);
 }
 
 TEST(GoalPredictor, AblationIsTheSamePredictorWithZeroScales) {

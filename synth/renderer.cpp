@@ -819,7 +819,7 @@ struct SceneRenderer::Impl {
   }
 
   /// Bilinear BGR of the 2x2 BGRX texels at p (row step `step`), weights in
-  /// 1/256: rows first, then columns, each rounded (integer only, so the SSE2
+  /// 1/256: vertical first, then horizontal, each rounded (integer only, so the SSE2
   /// and the portable path give the same bytes).
   static void Bilinear(const unsigned char* p, size_t step, unsigned fx, unsigned fy,
                        unsigned char* o) {

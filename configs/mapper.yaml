@@ -33,6 +33,7 @@ mapper:
     gap_b_per_m: 0.25
     end_b_m: 4.0
     extended_end_b_m: 0.3
+    visible_end_b_m: 2.0     # a solid line's paint stops in seen ground
     piece_b_per_m: 0.05      # dividers: the map splits them per road piece, unseen on solid lines
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
@@ -41,7 +42,7 @@ mapper:
     max_b_m: 10.0
     # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
     calibration_factor: 0.2        # across open lines (dividers, boundaries)
-    along_calibration_factor: 1.0  # along them
+    along_calibration_factor: 1.1  # along them
     closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true

@@ -519,7 +519,8 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     for (const Piece* p : ch) evidence += p->length;
     RawElement e = FitLine(ch, observed, grid, o);
     DashedLine dl;
-    if (DashSplits(ch, e, observed, grid, &dl)) {
+    const bool is_dashed = DashSplits(ch, e, observed, grid, &dl);
+    if (is_dashed) {
       dashed.push_back(dl);
     } else if (ch.size() <= 3 && evidence > 15.0) {
       const Eigen::Vector2d a = e.line.front(), b = e.line.back();
@@ -532,6 +533,12 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
     e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
+    // A solid line whose paint stops in seen ground ends there (a dashed
+    // line's last dash says less: the next may be hidden or too fine to see).
+    if (!is_dashed && ch.size() <= 2) {
+      if (e.start == EndKind::kEvidence) e.start = EndKind::kVisible;
+      if (e.end == EndKind::kEvidence) e.end = EndKind::kVisible;
+    }
     out.push_back(std::move(e));
   }
   std::vector<SplitCandidate> chosen = ChooseSplits(dashed, centre_lateral);

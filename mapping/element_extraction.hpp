@@ -25,6 +25,7 @@ enum class EndKind {
   kEvidence,   // the evidence ends here inside the range (position along the line uncertain)
   kRangeEdge,  // clipped at the range edge (as the ground truth is)
   kExtended,   // extrapolated without evidence to the range edge
+  kVisible,    // a solid line's paint stops here with seen ground beyond (the line ends)
 };
 
 struct RawElement {

@@ -76,6 +76,9 @@ std::vector<RawElement> TakeKerbs(std::vector<RawElement>* dividers, const cv::M
       shifted[i] = k.line[i] + road_side * half_width_m * Eigen::Vector2d(-t.y(), t.x());
     }
     k.line = std::move(shifted);
+    // A kerb stone fading out of sight is no end of the road edge.
+    if (k.start == EndKind::kVisible) k.start = EndKind::kEvidence;
+    if (k.end == EndKind::kVisible) k.end = EndKind::kEvidence;
     kerbs.push_back(std::move(k));
   }
   *dividers = std::move(keep);

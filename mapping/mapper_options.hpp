@@ -43,6 +43,7 @@ struct UncertaintyOptions {
   double gap_b_per_m = 0.25;      // b added per metre of distance to the nearest evidence
   double end_b_m = 4.0;           // along-line b of an end where the evidence stops
   double extended_end_b_m = 1.0;  // along-line b of an end continued to the range edge
+  double visible_end_b_m = 1.0;   // along-line b where a solid line's paint visibly stops
   double piece_b_per_m = 0.05;    // dividers: along-line b per metre of length (unseen piece ends)
   double snr_reference = 20.0;    // evidence SNR at which pixel noise is pixel_noise_px
   double contrast_reference = 60.0;  // evidence contrast (grey levels) likewise

@@ -33,6 +33,8 @@ double EndScale(EndKind kind, const UncertaintyOptions& o) {
       return o.end_b_m;
     case EndKind::kExtended:
       return o.extended_end_b_m;
+    case EndKind::kVisible:
+      return o.visible_end_b_m;
     case EndKind::kRangeEdge:
       return 0.0;
   }

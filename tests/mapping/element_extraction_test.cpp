@@ -148,8 +148,22 @@ TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
   EXPECT_EQ(div->end, EndKind::kExtended);
   EXPECT_NEAR(div->line.back().x(), 30.0, 1e-6);
   EXPECT_GT(div->gap_m.back(), 3.0);
-  EXPECT_EQ(div->start, EndKind::kEvidence);  // 10 m from the back edge: not extended
+  // 10 m from the back edge: not extended; a solid line whose paint stops in
+  // seen ground ends there.
+  EXPECT_EQ(div->start, EndKind::kVisible);
   EXPECT_NEAR(div->line.front().x(), -20.0, 0.3);
+}
+
+TEST(ElementExtraction, TheLastDashOfADashedLineIsNoVisibleEnd) {
+  Patch p;
+  for (double x = -20; x < 10; x += 9) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const RawElement* div = nullptr;
+  for (const auto& e : els)
+    if (e.cls == MapClass::kDivider) div = &e;
+  ASSERT_NE(div, nullptr);
+  EXPECT_EQ(div->start, EndKind::kEvidence);  // the next dash may be hidden or too fine
+  EXPECT_EQ(div->end, EndKind::kEvidence);
 }
 
 TEST(ElementExtraction, DividersAreCutWhereTheDashPatternRestarts) {

@@ -28,8 +28,8 @@ struct PredictorOptions {
   double max_speed_mps = 25.0;
 
   // Scoring (log-likelihood terms).
-  double accel_scale_mps2 = 1.0;     // Laplace scale of the required acceleration
-  double yaw_rate_scale_rps = 0.15;  // Laplace scale of a yaw-rate change (kinematic goals)
+  double accel_scale_mps2 = 1.5;     // Laplace scale of the required acceleration
+  double yaw_rate_scale_rps = 0.1;   // Laplace scale of a yaw-rate change (kinematic goals)
   double heading_scale_rad = 0.3;    // Laplace scale of the lane/agent heading mismatch
   double driver_lateral_b_m = 0.3;   // Laplace scale of a driver's offset from the lane centre
   double kinematic_prior = 0.3;      // prior weight of a kinematic (map-free) goal

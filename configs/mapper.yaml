@@ -41,8 +41,8 @@ mapper:
     min_b_m: 0.03
     max_b_m: 10.0
     # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.2        # across open lines (dividers, boundaries)
-    along_calibration_factor: 1.1  # along them
+    calibration_factor: 0.15       # across open lines (dividers, boundaries)
+    along_calibration_factor: 1.0  # along them
     closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true

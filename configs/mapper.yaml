@@ -31,7 +31,7 @@ mapper:
     yaw_sigma_rad: 0.003
     height_sigma_m: 0.02
     gap_b_per_m: 0.25
-    end_b_m: 4.0
+    end_b_m: 1.0
     extended_end_b_m: 0.3
     visible_end_b_m: 2.0     # a solid line's paint stops in seen ground
     piece_b_per_m: 0.05      # dividers: the map splits them per road piece, unseen on solid lines
@@ -41,8 +41,8 @@ mapper:
     min_b_m: 0.03
     max_b_m: 10.0
     # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.15       # across open lines (dividers, boundaries)
-    along_calibration_factor: 1.0  # along them
+    calibration_factor: 0.1        # across open lines (dividers, boundaries)
+    along_calibration_factor: 1.4  # along them
     closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true

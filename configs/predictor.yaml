@@ -32,7 +32,8 @@ predictor:
     max_speed_mps: 25.0
     pedestrian_max_speed_mps: 3.0
   scoring:
-    accel_scale_mps2: 1.5          # fitted on the seed-11/12 dev drives (docs/predictor.md)
+    accel_scale_mps2: 1.0          # fitted on the seed-11/12 dev drives (docs/predictor.md)
+    brake_scale_mps2: 2.5          # below it (braking for junctions is common); dev drives
     yaw_rate_scale_rps: 0.1        # fitted on the seed-11/12 dev drives
     heading_scale_rad: 0.3
     driver_lateral_b_m: 0.3

@@ -114,7 +114,10 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
         const double a_req = 2.0 * (st.s - v * T) / (T * T);
         const double a_need = st.s < 0.5 * v * T && st.s > 1e-6 ? -v * v / (2.0 * st.s) : a_req;
         if (a_need < -o.max_decel_mps2 - 1e-9 || a_need > o.max_accel_mps2 + 1e-9) continue;
-        score -= std::abs(a_req - a_pref) / o.accel_scale_mps2;
+        // Asymmetric Laplace: braking harder than observed is more common (stop
+        // lines, junctions, leaders) than accelerating harder.
+        const double da = a_req - a_pref;
+        score -= da < 0.0 ? -da / o.brake_scale_mps2 : da / o.accel_scale_mps2;
         const double v_avg = st.s / T;
         const double excess = st.kappa_max * v_avg * v_avg - o.max_lateral_accel_mps2;
         if (excess > 0.0) score -= excess / o.accel_scale_mps2;

@@ -26,6 +26,7 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
 
   ConfigReader score = cfg.Child("scoring");
   o.accel_scale_mps2 = score.Double("accel_scale_mps2", 0.01, 20.0);
+  o.brake_scale_mps2 = score.Double("brake_scale_mps2", 0.01, 20.0);
   o.yaw_rate_scale_rps = score.Double("yaw_rate_scale_rps", 0.001, 5.0);
   o.heading_scale_rad = score.Double("heading_scale_rad", 0.001, 5.0);
   o.driver_lateral_b_m = score.Double("driver_lateral_b_m", 0.01, 5.0);

@@ -28,7 +28,8 @@ struct PredictorOptions {
   double max_speed_mps = 25.0;
 
   // Scoring (log-likelihood terms).
-  double accel_scale_mps2 = 1.5;     // Laplace scale of the required acceleration
+  double accel_scale_mps2 = 1.0;     // Laplace scale of the required acceleration (above a_obs/2)
+  double brake_scale_mps2 = 2.5;     // ... and of the required deceleration (below it)
   double yaw_rate_scale_rps = 0.1;   // Laplace scale of a yaw-rate change (kinematic goals)
   double heading_scale_rad = 0.3;    // Laplace scale of the lane/agent heading mismatch
   double driver_lateral_b_m = 0.3;   // Laplace scale of a driver's offset from the lane centre

@@ -227,6 +227,27 @@ TEST(GoalPredictor, UncertainLanePullsLess) {
   EXPECT_GT(unsure, 0.4);  // keeps much of its own line
 }
 
+TEST(GoalPredictor, BrakingIsCheaperThanAcceleratingWhenItsScaleIsWider) {
+  // Straight lane, 10 m/s, no acceleration: the modes spread around 30 m; with a
+  // wider braking scale they reach shorter, with a wider acceleration scale longer.
+  auto ends = [](double accel_scale, double brake_scale) {
+    PredictorOptions o;
+    o.accel_scale_mps2 = accel_scale;
+    o.brake_scale_mps2 = brake_scale;
+    const auto p = GoalPredictor(o).Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10),
+                                            MapContext::Build(StraightRoad(0.1), o));
+    double lo = 1e9, hi = -1e9;
+    for (const auto& m : p.modes) {
+      lo = std::min(lo, m.steps.back().x);
+      hi = std::max(hi, m.steps.back().x);
+    }
+    return std::make_pair(lo, hi);
+  };
+  const auto sym = ends(1.0, 1.0), brake = ends(1.0, 3.0), accel = ends(3.0, 1.0);
+  EXPECT_LT(brake.first, sym.first - 1.0);
+  EXPECT_GT(accel.second, sym.second + 1.0);
+}
+
 TEST(GoalPredictor, OutputScaleGrowsWithTimeAndMapUncertainty) {
   auto end_b = [](double lane_b, int step) {
     PredictorOptions o;

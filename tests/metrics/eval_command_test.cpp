@@ -182,15 +182,24 @@ TEST_F(EvalCommand, PredictionsNeedFullHistoryAndFuture) {
   EXPECT_TRUE(j.contains("by_class"));
 }
 
-// On a longer drive (MAPUNC_EVAL_DRIVE=<dataroot>, e.g. a generated one; skipped without):
-// predictions that are the truth itself score 0 for every eligible agent and the ego, and a
-// constant-velocity guess scores worse.
+// On a generated drive with real motion (or MAPUNC_EVAL_DRIVE=<dataroot>): predictions that
+// are the truth itself score 0 for every eligible agent and the ego, and a constant-velocity
+// guess scores worse.
 TEST(EvalCommandOnDrive, TruthScoresZeroAndConstantVelocityDoesNot) {
-  const char* root = std::getenv("MAPUNC_EVAL_DRIVE");
-  if (!root) GTEST_SKIP() << "set MAPUNC_EVAL_DRIVE to a dataroot";
   const fs::path dir =
       fs::temp_directory_path() / ("mapunc-eval-drive-" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  std::string root_dir;
+  if (const char* env = std::getenv("MAPUNC_EVAL_DRIVE")) {
+    root_dir = env;
+  } else {  // 8 s: agents with 2 s of history and 3 s of future; no images needed
+    root_dir = (dir / "drive").string();
+    const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc synth --out " + root_dir +
+                            " --seed 4 --scenes 1 --duration-s 8 --no-images > " +
+                            (dir / "synth.log").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (dir / "synth.log").string();
+  }
+  const char* root = root_dir.c_str();
   std::string version;
   for (const auto& e : fs::directory_iterator(root))
     if (fs::exists(e.path() / "scene.json")) version = e.path().filename().string();

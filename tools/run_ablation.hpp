@@ -1,8 +1,8 @@
 // The ablation of `mapunc run`: the predictor service's own engine
 // (predictor_service/prediction_engine.hpp, the service without DDS) replayed
-// on a recording, with the map each live prediction named fed just before the
-// tracks it named ([map stamp, tracks stamp] in header.input_stamps_ns), ego
-// states and tracks in their recorded order. Changing only
+// on a recording, with the map each live prediction named ([map stamp, tracks
+// stamp] in header.input_stamps_ns) fed just before the tracks it named,
+// whenever that map was recorded; ego states and tracks in their recorded order. Changing only
 // use_map_uncertainty then gives the "without" row on exactly the same maps.
 // Header-only so each command stays one file (tools/CMakeLists.txt globs cmd_*.cpp).
 #pragma once
@@ -44,14 +44,17 @@ inline ReplayResult Replay(const BagReader& bag,
   msg::ProbVectorMap map_msg;
   msg::EgoState ego_msg;
   msg::TrackedObjects tracks_msg;
+  // Every map first: the live predictor holds a tracks message until the next
+  // map arrives, so the map a prediction names is recorded after its tracks.
+  bag.ForEach(dds::kMapTopic, [&](const BagMessage& m) {
+    StoredMap s;
+    if (dds::DeserializeSample(m.data, &map_msg) && dds::FromMsg(map_msg, &s.map, &s.valid).ok())
+      maps[s.map.stamp_ns] = std::move(s);
+    else
+      ++r.rejected;
+  });
   bag.ForEach("", [&](const BagMessage& m) {
-    if (m.topic == dds::kMapTopic) {
-      StoredMap s;
-      if (dds::DeserializeSample(m.data, &map_msg) && dds::FromMsg(map_msg, &s.map, &s.valid).ok())
-        maps[s.map.stamp_ns] = std::move(s);
-      else
-        ++r.rejected;
-    } else if (m.topic == dds::kEgoStateTopic) {
+    if (m.topic == dds::kEgoStateTopic) {
       EgoState e;
       if (dds::DeserializeSample(m.data, &ego_msg) && dds::FromMsg(ego_msg, &e).ok())
         engine.OnEgo(e);

@@ -22,9 +22,9 @@ CameraSetAssembler::CameraSetAssembler(const AssemblerOptions& options)
 void CameraSetAssembler::SetRig(const std::vector<CameraCalibration>& rig) { rig_ = rig; }
 
 const CameraCalibration* CameraSetAssembler::Calibration(const std::string& channel) const {
-  for (const auto& c : rig_)
-    if (c.channel == channel) return &c;
-  return nullptr;
+  const auto it = std::find_if(rig_.begin(), rig_.end(),
+                               [&](const CameraCalibration& c) { return c.channel == channel; });
+  return it == rig_.end() ? nullptr : &*it;
 }
 
 void CameraSetAssembler::Reset() {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -78,16 +79,8 @@ int main(int argc, char** argv) {
     std::vector<RenderBox> boxes;
     for (int r = 0; r < instants; ++r) {
       const double ts = 4.0 + r / 12.0;
-      boxes.clear();
-      for (const auto& a : traffic.agents) {
-        if (!a.ExistsAt(ts, traffic.dt_s)) continue;
-        RenderBox b;
-        b.pose = a.PoseAt(ts, traffic.dt_s);
-        b.length_m = a.length_m, b.width_m = a.width_m, b.height_m = a.height_m;
-        b.bgr = a.bgr, b.kind = a.kind, b.id = a.id;
-        boxes.push_back(b);
-      }
       const auto ego = traffic.ego.PoseAt(ts, traffic.dt_s);
+      BoxesAt(traffic, ts, ego, std::numeric_limits<double>::infinity(), &boxes);
       for (int c = 0; c < 6; ++c) {
         t = Clock::now();
         renderer.Render(c, ego, boxes, 1234 + c + 10 * r, img);

@@ -72,7 +72,8 @@ class Inbox {
     cv_.notify_all();
   }
   /// True if notified since the last call (clears the notification); false on timeout.
-  bool WaitFor(std::chrono::milliseconds timeout) {
+  template <class Rep, class Period>
+  bool WaitFor(std::chrono::duration<Rep, Period> timeout) {
     std::unique_lock<std::mutex> lock(mu_);
     const bool notified = cv_.wait_for(lock, timeout, [this] { return pending_ > 0; });
     pending_ = 0;

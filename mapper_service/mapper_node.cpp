@@ -186,7 +186,7 @@ void MapperNode::Run() {
     int64_t wait_ns = 50'000'000LL;
     if (const auto deadline = assembler_.OpenSetDeadline())
       wait_ns = std::clamp<int64_t>(*deadline - MonoNowNs(), 1'000'000LL, wait_ns);
-    inbox_.WaitFor(std::chrono::milliseconds((wait_ns + 999'999) / 1'000'000));
+    inbox_.WaitFor(std::chrono::nanoseconds(wait_ns));
     Drain();
     MapReadySet();
     LogSynchronisationIfChanged();

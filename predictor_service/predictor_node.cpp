@@ -114,7 +114,7 @@ void PredictorNode::Run() {
     int64_t wait_ns = 50'000'000LL;
     if (const auto due = gate.Deadline())
       wait_ns = std::clamp<int64_t>(*due - MonoNowNs(), 0, wait_ns);
-    if (wait_ns > 0) inbox_.WaitFor(std::chrono::milliseconds((wait_ns + 999'999) / 1'000'000));
+    if (wait_ns > 0) inbox_.WaitFor(std::chrono::nanoseconds(wait_ns));
     DrainEgo();
     while (auto m = tracks_reader_->Take())
       if (auto superseded = gate.OnTracks(std::move(*m), MonoNowNs())) HandleTracks(*superseded);

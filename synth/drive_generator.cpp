@@ -537,23 +537,8 @@ class Generator {
         for (size_t i = w; i < work.size(); i += n_threads) {
           const Frame& f = *work[i];
           const double t = SceneTime(s, f.ts);
-          const double dt = s.traffic.dt_s;
-          const Pose2 ego = s.traffic.ego.PoseAt(t, dt);
-          boxes.clear();
-          for (const auto& a : s.traffic.agents) {
-            if (!a.ExistsAt(t, dt)) continue;
-            const Pose2 p = a.PoseAt(t, dt);
-            if (std::hypot(p.x - ego.x, p.y - ego.y) > kRenderRange) continue;
-            RenderBox b;
-            b.pose = p;
-            b.length_m = a.length_m;
-            b.width_m = a.width_m;
-            b.height_m = a.height_m;
-            b.bgr = a.bgr;
-            b.kind = a.kind;
-            b.id = a.id;
-            boxes.push_back(b);
-          }
+          const Pose2 ego = s.traffic.ego.PoseAt(t, s.traffic.dt_s);
+          BoxesAt(s.traffic, t, ego, kRenderRange, &boxes);
           renderer.Render(f.cam, ego, boxes,
                           Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img);
           const std::vector<uint8_t>& buf = jpeg.Encode(img);

@@ -973,4 +973,23 @@ void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBo
 
 const cv::Mat& SceneRenderer::GroundImage() const { return impl_->tex.Image(); }
 
+void BoxesAt(const Traffic& traffic, double t_s, const Pose2& ego, double max_range_m,
+             std::vector<RenderBox>* out) {
+  out->clear();
+  for (const auto& a : traffic.agents) {
+    if (!a.ExistsAt(t_s, traffic.dt_s)) continue;
+    const Pose2 p = a.PoseAt(t_s, traffic.dt_s);
+    if (std::hypot(p.x - ego.x, p.y - ego.y) > max_range_m) continue;
+    RenderBox b;
+    b.pose = p;
+    b.length_m = a.length_m;
+    b.width_m = a.width_m;
+    b.height_m = a.height_m;
+    b.bgr = a.bgr;
+    b.kind = a.kind;
+    b.id = a.id;
+    out->push_back(b);
+  }
+}
+
 }  // namespace mapunc::synth

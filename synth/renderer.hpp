@@ -33,6 +33,11 @@ struct RenderBox {
   int id = 0;
 };
 
+/// The agents of `traffic` that exist at scene time `t_s` and lie within
+/// `max_range_m` of `ego`, as boxes to draw (replaces `out`'s contents).
+void BoxesAt(const Traffic& traffic, double t_s, const Pose2& ego, double max_range_m,
+             std::vector<RenderBox>* out);
+
 struct RenderOptions {
   int threads = 1;              // threads that build the per-camera layers (speed only)
   double texture_res_m = 0.06;  // ground texture resolution

@@ -284,31 +284,33 @@ struct ProcessReport {
   }
 };
 
+// configs/<svc>.yaml with one value changed, written into the run directory
+// (the shipped file stays as it is); returns its path.
+std::string WriteConfigOverride(const RunOptions& o, const std::string& svc,
+                                const std::string& section, const std::string& key, double value) {
+  YAML::Node root = YAML::LoadFile(o.config_dir + "/" + svc + ".yaml");
+  root[section][key] = value;
+  const std::string path = o.out + "/" + svc + ".yaml";
+  std::ofstream out(path);
+  out << "# configs/" << svc << ".yaml as mapunc run uses it (" << section << "." << key << ": "
+      << value << ")\n"
+      << YAML::Dump(root) << "\n";
+  return path;
+}
+
 // The bridge's config for a run: configs/bridge.yaml with one change, it waits
 // (up to 10 s) until every camera topic has a reader before it publishes, so
 // the first images and tracks are not sent before discovery has matched the
 // mapper, the predictor and the recorder (a vehicle's sensor stand-in does not
 // wait: the shipped config says 0).
 std::string WriteBridgeConfig(const RunOptions& o) {
-  YAML::Node root = YAML::LoadFile(o.config_dir + "/bridge.yaml");
-  root["bridge"]["wait_for_subscribers_s"] = 10.0;
-  const std::string path = o.out + "/bridge.yaml";
-  std::ofstream out(path);
-  out << "# configs/bridge.yaml as mapunc run uses it (wait_for_subscribers_s: 10)\n"
-      << YAML::Dump(root) << "\n";
-  return path;
+  return WriteConfigOverride(o, "bridge", "bridge", "wait_for_subscribers_s", 10.0);
 }
 
 // In lockstep the bridge holds the next cycle until the prediction of this
 // one is out, so no newer map can come: a tracks message must not wait for one.
 std::string WriteLockstepPredictorConfig(const RunOptions& o) {
-  YAML::Node root = YAML::LoadFile(o.config_dir + "/predictor.yaml");
-  root["service"]["map_wait_ms"] = 0.0;
-  const std::string path = o.out + "/predictor.yaml";
-  std::ofstream out(path);
-  out << "# configs/predictor.yaml as mapunc run --lockstep uses it (map_wait_ms: 0)\n"
-      << YAML::Dump(root) << "\n";
-  return path;
+  return WriteConfigOverride(o, "predictor", "service", "map_wait_ms", 0.0);
 }
 
 std::vector<std::string> ServiceArgs(const RunOptions& o, const std::string& svc) {

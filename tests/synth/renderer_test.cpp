@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
@@ -38,15 +39,8 @@ TEST(SynthRenderer, SimdAndPortablePathsGiveTheSameBytesAndJpegMatchesOpenCv) {
     const SceneRenderer b(world, cond, 5, rig, lo - Vec2(95, 95), hi + Vec2(95, 95), portable);
     std::vector<RenderBox> boxes;
     const double ts = 2.0;
-    for (const auto& ag : traffic.agents) {
-      if (!ag.ExistsAt(ts, traffic.dt_s)) continue;
-      RenderBox box;
-      box.pose = ag.PoseAt(ts, traffic.dt_s);
-      box.length_m = ag.length_m, box.width_m = ag.width_m, box.height_m = ag.height_m;
-      box.bgr = ag.bgr, box.kind = ag.kind, box.id = ag.id;
-      boxes.push_back(box);
-    }
     const Pose2 ego = traffic.ego.PoseAt(ts, traffic.dt_s);
+    BoxesAt(traffic, ts, ego, std::numeric_limits<double>::infinity(), &boxes);
     for (int c = 0; c < 6; ++c) {
       cv::Mat ia, ib;
       a.Render(c, ego, boxes, 77 + c, ia);

@@ -24,6 +24,8 @@ mapper:
     min_boundary_length_m: 4.0
     boundary_extend_m: 60.0  # continue boundaries to the range edge (docs/mapper.md)
     min_quality: 0.3         # elements with weaker evidence (0..1) are not reported
+    radial_reject_m: 1.5     # straight lines pointing at the camera rig are smear edges (0: keep)
+    join_corners: true       # boundary legs meeting at a junction corner become one line
     centerlines: false
   uncertainty:
     pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels
@@ -50,6 +52,7 @@ mapper:
     process_noise_m: 0.05
     correlation: 0.5
     max_unseen_frames: 5
+    confirm_frames: 3        # score x min(1, (k + 0.5) / 3.5) for an element seen k frames in a row
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as

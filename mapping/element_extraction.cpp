@@ -6,10 +6,12 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/corner_joining.hpp"
 #include "mapping/curvature_breaks.hpp"
 #include "mapping/kerb_lines.hpp"
 #include "mapping/line_extension.hpp"
 #include "mapping/line_suppression.hpp"
+#include "mapping/radial_lines.hpp"
 
 namespace mapunc::mapping {
 namespace {
@@ -581,14 +583,8 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
         if (i == j || lines[i].closed || lines[j].closed) continue;
         for (int flip = 0; flip < 4 && !merged; ++flip) {
           RawElement a = lines[i], b = lines[j];
-          if (flip & 1)
-            std::reverse(a.line.begin(), a.line.end()),
-                std::reverse(a.gap_m.begin(), a.gap_m.end()), std::swap(a.start, a.end),
-                std::swap(a.extrap_start_m, a.extrap_end_m);
-          if (flip & 2)
-            std::reverse(b.line.begin(), b.line.end()),
-                std::reverse(b.gap_m.begin(), b.gap_m.end()), std::swap(b.start, b.end),
-                std::swap(b.extrap_start_m, b.extrap_end_m);
+          if (flip & 1) ReverseElement(&a);
+          if (flip & 2) ReverseElement(&b);
           const Eigen::Vector2d pa = a.line.back(), pb = b.line.front();
           const Eigen::Vector2d ta = EndTangent(a.line, true), tb = -EndTangent(b.line, false);
           const Eigen::Vector2d gap = pb - pa;
@@ -850,7 +846,20 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
       TakeKerbs(&dividers, background, bev.observed, asphalt, road_threshold, grid, 0.12);
   region = TrimAlongKerbs(region, boundaries, 1.0, o.min_boundary_length_m);
   boundaries.insert(boundaries.end(), region.begin(), region.end());
+  if (o.radial_reject_m > 0.0) {
+    // A painted line along the heading may pass under the rig (the ego changing lanes).
+    constexpr double kAlongHeadingRad = 10.0 * kPi / 180.0;
+    auto radial = [&](const RawElement& e) { return PointsAtRig(e.line, o.radial_reject_m); };
+    boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(), radial),
+                     boundaries.end());
+    dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
+                                  [&](const RawElement& e) {
+                                    return AngleToHeading(e.line) > kAlongHeadingRad && radial(e);
+                                  }),
+                   dividers.end());
+  }
   boundaries = JoinCollinear(std::move(boundaries), 15.0, 1.2);
+  if (o.join_corners) boundaries = JoinCorners(std::move(boundaries));
   // A kerb runs on beyond where it was last seen (parked cars, the limit of
   // the finest camera's range) far more often than it ends: the road the ego
   // is on crosses the whole range. Short pieces are too unsure of direction.

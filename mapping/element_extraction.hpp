@@ -59,6 +59,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
 /// Polyline helpers (shared with vectorization and tests).
 double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed);
+/// Reverses an open element: points, gaps, end kinds and extrapolated lengths.
+void ReverseElement(RawElement* e);
 /// `n` points evenly spaced along the polyline by arc length; for a closed
 /// ring the last point equals the first (as MapTR samples polygons).
 std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,

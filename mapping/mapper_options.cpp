@@ -32,6 +32,8 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);
   o.boundary_extend_m = c.Double("boundary_extend_m", 0.0, 100.0);
   o.min_quality = c.Double("min_quality", 0.0, 1.0);
+  o.radial_reject_m = c.Double("radial_reject_m", 0.0, 10.0);
+  o.join_corners = c.Bool("join_corners");
   o.centerlines = c.Bool("centerlines");
   return o;
 }
@@ -66,6 +68,7 @@ StreamingOptions ParseStreaming(ConfigReader c) {
   o.process_noise_m = c.Double("process_noise_m", 0.0, 10.0);
   o.correlation = c.Double("correlation", 0.0, 1.0);
   o.max_unseen_frames = c.Int("max_unseen_frames", 0, 1000);
+  o.confirm_frames = c.Int("confirm_frames", 1, 100);
   return o;
 }
 

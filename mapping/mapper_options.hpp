@@ -32,6 +32,11 @@ struct ExtractionOptions {
   double boundary_extend_m =
       60.0;                  // boundaries ending this close to the range edge are continued to it
   double min_quality = 0.3;  // elements with weaker evidence are not reported
+  // Lines whose straight fit passes this close to the camera rig are smear
+  // edges (radial_lines.hpp): boundaries always, dividers when at an angle to
+  // the heading. 0 keeps them.
+  double radial_reject_m = 1.5;
+  bool join_corners = true;  // join boundary legs meeting at a junction corner
   bool centerlines = false;  // derive centerlines between neighbouring lines
 };
 
@@ -63,6 +68,10 @@ struct StreamingOptions {
   double process_noise_m = 0.05;  // b added (in quadrature) per frame of memory (ego motion)
   double correlation = 0.5;       // error correlation between frames (0: independent)
   int max_unseen_frames = 5;      // a remembered element unseen this long is dropped
+  // The score of an element seen k frames in a row is scaled by
+  // min(1, (k + 0.5) / (confirm_frames + 0.5)): the ground stays, while the
+  // edges of smears turn with the camera and are seen once (1: no scaling).
+  int confirm_frames = 3;
 };
 
 struct MapperOptions {

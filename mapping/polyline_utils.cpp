@@ -13,6 +13,13 @@ double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed) {
   return len;
 }
 
+void ReverseElement(RawElement* e) {
+  std::reverse(e->line.begin(), e->line.end());
+  std::reverse(e->gap_m.begin(), e->gap_m.end());
+  std::swap(e->start, e->end);
+  std::swap(e->extrap_start_m, e->extrap_end_m);
+}
+
 std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,
                                             int n, std::vector<double>* arc_of_point) {
   std::vector<Eigen::Vector2d> pts = line;

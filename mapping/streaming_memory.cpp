@@ -153,6 +153,11 @@ std::vector<VectorElement> StreamingMemory::Fuse(std::vector<VectorElement> curr
   }
   // Carry remembered elements not seen now, while they are young and in range.
   std::vector<VectorElement> out = current;
+  // Confirmation by repetition ranks what stays in place above what was seen once (the
+  // remembered score is left as it was measured).
+  const double confirm = opt_.confirm_frames + 0.5;
+  for (size_t i = 0; i < current.size(); ++i)
+    out[i].element.score *= std::min(1.0, (next[i].observations + 0.5) / confirm);
   for (size_t k = 0; k < warped.size(); ++k) {
     if (used[k]) continue;
     Remembered m = memory_[k];

@@ -39,6 +39,8 @@ constexpr const char* kHelp =
     "  --maps FILE          recording with mapunc/map (a bag file or a directory holding one)\n"
     "  --predictions FILE   recording with mapunc/predictions\n"
     "  --json OUT           also write the figures as JSON to OUT\n"
+    "  --frames-jsonl OUT   map: also write every scored frame (ground truth and predicted\n"
+    "                       elements, ego frame) as one JSON line each, for diagnosis\n"
     "See docs/evaluation.md for the protocols and the JSON keys.\n";
 
 void WriteJson(const std::string& path, const nlohmann::json& j) {
@@ -46,6 +48,29 @@ void WriteJson(const std::string& path, const nlohmann::json& j) {
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error("failed writing '" + path + "'");
+}
+
+nlohmann::json ElementsJson(const std::vector<MapElement>& elements) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const MapElement& e : elements) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& v : e.vertices) pts.push_back({v.x, v.y, v.b_x, v.b_y});
+    list.push_back({{"class", kMapClassNames[static_cast<int>(e.Label())]},
+                    {"confidence", metrics::ElementConfidence(e)},
+                    {"closed", e.closed},
+                    {"points", pts}});
+  }
+  return list;
+}
+
+// One scored frame for offline diagnosis (--frames-jsonl): what was predicted next to what
+// the ground truth holds, both in the map's ego frame.
+nlohmann::json FrameJson(const VectorMap& map, const std::vector<MapElement>& gt,
+                         const std::string& condition) {
+  return {{"stamp_ns", map.stamp_ns},
+          {"condition", condition},
+          {"gt", ElementsJson(gt)},
+          {"pred", ElementsJson(map.elements)}};
 }
 
 int EvalMap(const Args& args) {
@@ -60,6 +85,11 @@ int EvalMap(const Args& args) {
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
   metrics::MapEvaluator evaluator;
+  std::ofstream frames_out;
+  if (args.Has("frames-jsonl")) {
+    frames_out.open(args.Get("frames-jsonl"));
+    if (!frames_out) throw std::runtime_error("cannot write '" + args.Get("frames-jsonl") + "'");
+  }
   int64_t frames = 0, outside = 0, invalid_flag = 0, gt_failed = 0, pose_mismatch = 0;
   std::map<std::string, int64_t> frames_by_condition;
   for (const auto& [map, valid] : recorded) {
@@ -94,6 +124,7 @@ int EvalMap(const Args& args) {
       continue;
     }
     evaluator.AddFrame(map, gt, scene->condition);
+    if (frames_out.is_open()) frames_out << FrameJson(map, gt, scene->condition).dump() << "\n";
     ++frames;
     ++frames_by_condition[scene->condition];
   }
@@ -272,7 +303,7 @@ int RunEval(int argc, char** argv) {
   }
   const std::string what = argv[1];
   if (what == "map") {
-    Args args(argc - 1, argv + 1, {"drive", "version", "maps", "json"}, {});
+    Args args(argc - 1, argv + 1, {"drive", "version", "maps", "json", "frames-jsonl"}, {});
     if (args.Help()) return std::printf("%s", kHelp), 0;
     return EvalMap(args);
   }

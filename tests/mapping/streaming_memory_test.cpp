@@ -95,3 +95,34 @@ TEST(StreamingMemory, DifferentClassesAreNotFused) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(StreamingMemory, ScoreRisesWithConfirmingFramesWhileOneOffsStayLow) {
+  StreamingOptions so;
+  so.confirm_frames = 3;
+  StreamingMemory mem(so, UncertaintyOptions{}, 60, 30);
+  std::vector<double> kept, one_off;
+  for (int k = 0; k < 4; ++k) {
+    // A divider that stays at global y = 2, and one that appears somewhere new each frame
+    // (a smear's edge turning with the camera).
+    const auto out = mem.Fuse({Line(2.0, 0.3), Line(-4.0 - 3.0 * k, 0.3, -5, 5)}, {1.0 * k, 0, 0});
+    for (const auto& e : out) {
+      if (std::abs(e.element.vertices[10].y - 2.0) < 0.1) kept.push_back(e.element.score);
+      if (std::abs(e.element.vertices[10].y - (-4.0 - 3.0 * k)) < 0.1)
+        one_off.push_back(e.element.score);
+    }
+  }
+  ASSERT_EQ(kept.size(), 4u);
+  ASSERT_EQ(one_off.size(), 4u);
+  EXPECT_NEAR(kept[0], 0.8 * 1.5 / 3.5, 1e-9);
+  EXPECT_LT(kept[0], kept[1]);
+  EXPECT_LT(kept[1], kept[2]);
+  EXPECT_NEAR(kept[2], 0.8, 1e-9);  // the measured score once confirmed three times
+  EXPECT_NEAR(kept[3], 0.8, 1e-9);
+  for (double s : one_off) EXPECT_NEAR(s, 0.8 * 1.5 / 3.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -858,8 +858,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    dividers.end());
   }
-  boundaries = JoinCollinear(std::move(boundaries), 15.0, 1.2);
+  // Corners first: the two legs' ends at a junction are then taken, so the kerbs
+  // before and after a side road's mouth are not joined straight across it.
   if (o.join_corners) boundaries = JoinCorners(std::move(boundaries));
+  boundaries = JoinCollinear(std::move(boundaries), 15.0, 1.2);
   // A kerb runs on beyond where it was last seen (parked cars, the limit of
   // the finest camera's range) far more often than it ends: the road the ego
   // is on crosses the whole range. Short pieces are too unsure of direction.

@@ -227,6 +227,10 @@ std::vector<Piece> FindPieces(const cv::Mat& tophat, const cv::Mat& observed, do
 
 // Zebra crossings: three or more parallel stripes side by side.
 constexpr double kHiddenStripesM = 8.0;  // at most this much of a crossing hidden between stripes
+// Zebra stripes are painted about 1 m apart (centre to centre); 2 m still
+// allows one stripe lost in between. Lanes are 3 m and more apart.
+constexpr double kMaxStripePitchM = 2.0;
+constexpr double kCrossingCutMarginM = 0.3;  // dividers end this far outside a crossing
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());
@@ -271,6 +275,22 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
                            [&](int i) { return std::abs(pieces[i].length - med) > 0.35 * med; }),
             g.end());
     if (static_cast<int>(g.size()) < o.crossing_min_stripes) continue;
+    // Hidden stripes join parts of one zebra; they do not make one out of the
+    // dashes of neighbouring lanes, which line up too (the dash pattern starts
+    // afresh on every road piece) but lie a lane apart: enough stripes must sit
+    // at a zebra's pitch beside another.
+    int pitched = 0;
+    for (int i : g) {
+      for (int j : g) {
+        if (i == j) continue;
+        const double lat = std::abs((pieces[j].centre - pieces[i].centre).dot(pieces[i].v));
+        if (lat >= 0.2 && lat <= kMaxStripePitchM) {
+          ++pitched;
+          break;
+        }
+      }
+    }
+    if (pitched < o.crossing_min_stripes) continue;
     std::vector<cv::Point2f> pts;
     double csum = 0;
     size_t cn = 0;
@@ -615,6 +635,68 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
   return lines;
 }
 
+bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+// Lane paint stops at a zebra crossing and starts again after it: a divider
+// running through a crossing (continued through a car's smear, or joined across
+// it) is two lines, cut `margin_m` outside the crossing.
+std::vector<RawElement> CutAtCrossings(std::vector<RawElement> dividers,
+                                       const std::vector<RawElement>& crossings, double margin_m,
+                                       double min_length_m) {
+  if (crossings.empty()) return dividers;
+  std::vector<std::vector<Eigen::Vector2d>> grown;
+  for (const auto& c : crossings) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& p : c.line) centre += p;
+    centre /= static_cast<double>(c.line.size());
+    std::vector<Eigen::Vector2d> g;
+    for (const auto& p : c.line) {
+      const Eigen::Vector2d d = p - centre;
+      g.push_back(p + margin_m * 1.4142 * d / std::max(1e-9, d.norm()));
+    }
+    grown.push_back(std::move(g));
+  }
+  std::vector<RawElement> out;
+  for (auto& e : dividers) {
+    std::vector<char> inside(e.line.size(), 0);
+    bool any = false;
+    for (size_t i = 0; i < e.line.size(); ++i)
+      for (const auto& g : grown)
+        if (InsidePolygon(e.line[i], g)) inside[i] = 1, any = true;
+    if (!any) {
+      out.push_back(std::move(e));
+      continue;
+    }
+    for (size_t i = 0; i < e.line.size();) {
+      if (inside[i]) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < e.line.size() && !inside[j]) ++j;
+      RawElement part = e;
+      part.line.assign(e.line.begin() + i, e.line.begin() + j);
+      part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
+      if (i > 0) part.start = EndKind::kVisible, part.extrap_start_m = 0.0;
+      if (j < e.line.size()) part.end = EndKind::kVisible, part.extrap_end_m = 0.0;
+      if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
+        out.push_back(std::move(part));
+      i = j;
+    }
+  }
+  return out;
+}
+
 // Road boundaries: the outline of the asphalt region around the ego.
 std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat& observed,
                                        double asphalt, double threshold, const BevGrid& grid,
@@ -823,7 +905,6 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
-  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
 
   // Asphalt brightness: the background around the ego (its own lane).
   std::vector<double> near;
@@ -837,6 +918,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Darker scenes (night) have proportionally smaller steps at the kerb.
   const double road_threshold =
       std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
+
+  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
   std::vector<RawElement> region =
       FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
   for (auto& b : region) b.snr = road_threshold / std::max(1.0, noise);
@@ -898,6 +981,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    boundaries.end());
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
+  dividers = CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM,
+                            o.min_divider_length_m);
   dividers = SuppressDuplicateLines(std::move(dividers), MapClass::kDivider, 0.5, 0.5);
 
   if (debug) {

@@ -210,3 +210,40 @@ TEST(Resample, EvenlySpacedOrderedVertices) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(ElementExtraction, DashesOfNeighbouringLanesAreNoCrossing) {
+  Patch p;
+  // Four dashed lane lines 3.3 m apart whose dashes line up across the lanes (the
+  // pattern starts afresh on every road piece), widened to 0.4 m as by blur.
+  for (double y : {-4.95, -1.65, 1.65, 4.95})
+    for (double x = -28; x < 28; x += 9) p.Line({x, y}, {x + 3, y}, 0.4, 220);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  int dividers = 0;
+  for (const auto& e : els) {
+    EXPECT_NE(e.cls, MapClass::kPedCrossing) << "lane dashes taken for a zebra";
+    dividers += e.cls == MapClass::kDivider;
+  }
+  EXPECT_EQ(dividers, 4);
+}
+
+TEST(ElementExtraction, ADividerEndsAtAZebraAndStartsAgainAfterIt) {
+  Patch p;
+  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);  // a solid line painted through the zebra
+  for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
+  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  std::vector<const RawElement*> dividers;
+  for (const auto& e : els)
+    if (e.cls == MapClass::kDivider) dividers.push_back(&e);
+  ASSERT_EQ(dividers.size(), 2u);
+  for (const RawElement* d : dividers) {
+    for (const auto& q : d->line)  // nothing of it inside the crossing (x 9..12)
+      EXPECT_TRUE(q.x() < 9.0 - 0.1 || q.x() > 12.0 + 0.1) << q.x();
+    EXPECT_LT(MeanAbsY(*d, 1.75), 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

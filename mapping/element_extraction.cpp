@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mapping/corner_joining.hpp"
+#include "mapping/crossing_cuts.hpp"
 #include "mapping/curvature_breaks.hpp"
 #include "mapping/kerb_lines.hpp"
 #include "mapping/line_extension.hpp"
@@ -231,6 +232,11 @@ constexpr double kHiddenStripesM = 8.0;  // at most this much of a crossing hidd
 // allows one stripe lost in between. Lanes are 3 m and more apart.
 constexpr double kMaxStripePitchM = 2.0;
 constexpr double kCrossingCutMarginM = 0.3;  // dividers end this far outside a crossing
+// Boundaries are cut where they run along a crossing's long axis within this of it
+// (fitted on the dev drives: 0 / 1.0 / 1.5 / 2.5 m gave boundary AP 0.487 / 0.496 /
+// 0.481 / 0.445); a boundary passing a crossing's short end (a kerb beside a zebra
+// across the ego's road) is left whole.
+constexpr double kBoundaryCrossingCutM = 1.0;
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());
@@ -635,68 +641,6 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
   return lines;
 }
 
-bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
-  bool in = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
-// Lane paint stops at a zebra crossing and starts again after it: a divider
-// running through a crossing (continued through a car's smear, or joined across
-// it) is two lines, cut `margin_m` outside the crossing.
-std::vector<RawElement> CutAtCrossings(std::vector<RawElement> dividers,
-                                       const std::vector<RawElement>& crossings, double margin_m,
-                                       double min_length_m) {
-  if (crossings.empty()) return dividers;
-  std::vector<std::vector<Eigen::Vector2d>> grown;
-  for (const auto& c : crossings) {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (const auto& p : c.line) centre += p;
-    centre /= static_cast<double>(c.line.size());
-    std::vector<Eigen::Vector2d> g;
-    for (const auto& p : c.line) {
-      const Eigen::Vector2d d = p - centre;
-      g.push_back(p + margin_m * 1.4142 * d / std::max(1e-9, d.norm()));
-    }
-    grown.push_back(std::move(g));
-  }
-  std::vector<RawElement> out;
-  for (auto& e : dividers) {
-    std::vector<char> inside(e.line.size(), 0);
-    bool any = false;
-    for (size_t i = 0; i < e.line.size(); ++i)
-      for (const auto& g : grown)
-        if (InsidePolygon(e.line[i], g)) inside[i] = 1, any = true;
-    if (!any) {
-      out.push_back(std::move(e));
-      continue;
-    }
-    for (size_t i = 0; i < e.line.size();) {
-      if (inside[i]) {
-        ++i;
-        continue;
-      }
-      size_t j = i;
-      while (j < e.line.size() && !inside[j]) ++j;
-      RawElement part = e;
-      part.line.assign(e.line.begin() + i, e.line.begin() + j);
-      part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
-      if (i > 0) part.start = EndKind::kVisible, part.extrap_start_m = 0.0;
-      if (j < e.line.size()) part.end = EndKind::kVisible, part.extrap_end_m = 0.0;
-      if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
-        out.push_back(std::move(part));
-      i = j;
-    }
-  }
-  return out;
-}
-
 // Road boundaries: the outline of the asphalt region around the ego.
 std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat& observed,
                                        double asphalt, double threshold, const BevGrid& grid,
@@ -973,6 +917,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                 }),
                  dividers.end());
 
+  // A kerb never runs along a zebra: where a boundary does (continued or joined
+  // straight across the mouth of a side road, whose crossing lies there) it is cut.
+  boundaries = CutAtCrossings(std::move(boundaries), crossings, kBoundaryCrossingCutM, 0.0,
+                              /*along_only=*/true);
   // Boundaries shorter than this after continuing to the range edge are
   // fragments (of smears, cars, shadows), not the road edge.
   boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(),

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,30 @@
 namespace mapunc::tools {
 namespace {
 
+// The BEV (row 0 = front edge, column 0 = left edge) at 3x, the map's element means drawn on it.
+cv::Mat DrawMapOnBev(const cv::Mat& gray, const VectorMap& map, double range_x_m,
+                     double range_y_m) {
+  constexpr int kScale = 3;
+  cv::Mat img;
+  cv::cvtColor(gray, img, cv::COLOR_GRAY2BGR);
+  cv::resize(img, img, cv::Size(), kScale, kScale, cv::INTER_NEAREST);
+  const double px_x = img.rows / range_x_m, px_y = img.cols / range_y_m;
+  auto to_px = [&](const MapVertex& v) {
+    return cv::Point(static_cast<int>((range_y_m / 2 - v.y) * px_y),
+                     static_cast<int>((range_x_m / 2 - v.x) * px_x));
+  };
+  static const cv::Scalar kColour[kNumMapClasses] = {
+      {0, 210, 255}, {255, 120, 0}, {0, 230, 0}, {160, 160, 160}};
+  for (const MapElement& e : map.elements) {
+    const auto& v = e.vertices;
+    const size_t n = v.size();
+    for (size_t i = 0; i + 1 < n + (e.closed ? 1 : 0); ++i)
+      cv::line(img, to_px(v[i]), to_px(v[(i + 1) % n]), kColour[static_cast<int>(e.Label())], 2);
+  }
+  return img;
+}
+
+
 constexpr const char* kHelp =
     "usage: mapunc map --drive DIR [--version V] --out FILE [--config FILE] [--scene NAME]\n"
     "                  [--rate-hz R] [--no-streaming]\n"
@@ -43,7 +68,8 @@ constexpr const char* kHelp =
     "  --scene NAME     only this scene (repeatable)\n"
     "  --rate-hz R      tick rate (default 10)\n"
     "  --no-streaming   turn the streaming memory off\n"
-    "  --bev-png DIR    also write the BEV image of every 20th map as PNG (diagnostics)\n";
+    "  --bev-png DIR    also write the BEV image of every 20th map as PNG, the map drawn on\n"
+    "                   it (x forward is up; divider yellow, crossing blue, boundary green)\n";
 
 int RunMap(int argc, char** argv) {
   Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png"},
@@ -105,7 +131,8 @@ int RunMap(int argc, char** argv) {
         if (const auto* g = dynamic_cast<const mapping::GeometricMapper*>(mapper.get())) {
           std::filesystem::create_directories(args.Get("bev-png"));
           cv::imwrite(args.Get("bev-png") + "/bev_" + std::to_string(t) + ".png",
-                      g->last_bev().gray);
+                      DrawMapOnBev(g->last_bev().gray, map, options.range_x_m,
+                                   options.range_y_m));
         }
       }
       map.producer = "mapunc-map";

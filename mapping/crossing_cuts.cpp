@@ -1,0 +1,86 @@
+#include "mapping/crossing_cuts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::mapping {
+namespace {
+
+bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
+                                       const std::vector<RawElement>& crossings, double margin_m,
+                                       double min_length_m, bool along_only) {
+  if (crossings.empty()) return lines;
+  std::vector<std::vector<Eigen::Vector2d>> grown;
+  std::vector<Eigen::Vector2d> long_axis;
+  for (const auto& c : crossings) {
+    Eigen::Vector2d best = Eigen::Vector2d::UnitX();
+    double best_len = -1.0;
+    for (size_t k = 0; k < c.line.size(); ++k) {
+      const Eigen::Vector2d e = c.line[(k + 1) % c.line.size()] - c.line[k];
+      if (e.norm() > best_len) best_len = e.norm(), best = e.normalized();
+    }
+    long_axis.push_back(best);
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& p : c.line) centre += p;
+    centre /= static_cast<double>(c.line.size());
+    // Crossings are rectangles: each corner moves out by the margin along both axes.
+    const Eigen::Vector2d across(-best.y(), best.x());
+    std::vector<Eigen::Vector2d> g;
+    for (const auto& p : c.line) {
+      const Eigen::Vector2d d = p - centre;
+      g.push_back(p + margin_m * ((d.dot(best) >= 0 ? 1.0 : -1.0) * best +
+                                  (d.dot(across) >= 0 ? 1.0 : -1.0) * across));
+    }
+    grown.push_back(std::move(g));
+  }
+  std::vector<RawElement> out;
+  for (auto& e : lines) {
+    std::vector<char> inside(e.line.size(), 0);
+    bool any = false;
+    for (size_t i = 0; i < e.line.size(); ++i) {
+      const Eigen::Vector2d t =
+          e.line[std::min(i + 1, e.line.size() - 1)] - e.line[i > 0 ? i - 1 : 0];
+      for (size_t k = 0; k < grown.size(); ++k) {
+        if (along_only && std::abs(t.normalized().dot(long_axis[k])) < std::cos(0.5)) continue;
+        if (InsidePolygon(e.line[i], grown[k])) inside[i] = 1, any = true;
+      }
+    }
+    if (!any) {
+      out.push_back(std::move(e));
+      continue;
+    }
+    for (size_t i = 0; i < e.line.size();) {
+      if (inside[i]) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < e.line.size() && !inside[j]) ++j;
+      RawElement part = e;
+      part.line.assign(e.line.begin() + i, e.line.begin() + j);
+      part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
+      if (i > 0) part.start = EndKind::kVisible, part.extrap_start_m = 0.0;
+      if (j < e.line.size()) part.end = EndKind::kVisible, part.extrap_end_m = 0.0;
+      if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
+        out.push_back(std::move(part));
+      i = j;
+    }
+  }
+  return out;
+}
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,22 @@
+// Lines against zebra crossings. Lane paint stops at a zebra and starts again
+// after it, and a kerb never runs along one; the extraction's dividers and
+// boundaries are cut where they do anyway (continued through a car's smear,
+// joined straight across the mouth of a side road, whose crossing lies there).
+#pragma once
+
+#include <vector>
+
+#include "mapping/element_extraction.hpp"
+
+namespace mapunc::mapping {
+
+/// Cuts every open line where it lies inside a crossing polygon grown by
+/// `margin_m`; with `along_only`, only where the line runs along the
+/// crossing's long axis (within 0.5 rad), so a kerb passing a zebra's short
+/// end (a crossing across the ego's road) stays whole. The cut ends become
+/// EndKind::kVisible; pieces shorter than `min_length_m` are dropped.
+std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
+                                       const std::vector<RawElement>& crossings, double margin_m,
+                                       double min_length_m, bool along_only = false);
+
+}  // namespace mapunc::mapping

@@ -1,0 +1,51 @@
+#include "mapping/crossing_cuts.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mapunc::mapping {
+namespace {
+
+RawElement Straight(Eigen::Vector2d a, Eigen::Vector2d b, MapClass cls) {
+  RawElement e;
+  e.cls = cls;
+  for (int i = 0; i <= 100; ++i) e.line.push_back(a + (b - a) * (i / 100.0));
+  e.gap_m.assign(e.line.size(), 0.0);
+  return e;
+}
+
+RawElement Crossing(double x0, double x1, double y0, double y1) {
+  RawElement c;
+  c.cls = MapClass::kPedCrossing;
+  c.closed = true;
+  c.line = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  c.gap_m.assign(4, 0.0);
+  return c;
+}
+
+TEST(CrossingCuts, ADividerThroughAZebraBecomesTwoEndingAtIt) {
+  // A zebra across the road at x = 10..13, the divider along the road through it.
+  const auto out = CutAtCrossings({Straight({-30, 1.75}, {30, 1.75}, MapClass::kDivider)},
+                                  {Crossing(10, 13, -7, 7)}, 0.3, 3.0);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].line.back().x(), 9.7, 0.7);
+  EXPECT_EQ(out[0].end, EndKind::kVisible);
+  EXPECT_NEAR(out[1].line.front().x(), 13.3, 0.7);
+  EXPECT_EQ(out[1].start, EndKind::kVisible);
+  for (const auto& piece : out)
+    for (const auto& p : piece.line) EXPECT_FALSE(p.x() > 9.7 && p.x() < 13.3) << p.x();
+}
+
+TEST(CrossingCuts, AlongOnlyCutsAKerbAlongAZebraButNotOneBesideItsEnd) {
+  const RawElement kerb = Straight({-30, -7}, {30, -7}, MapClass::kBoundary);
+  // A zebra across the ego's road (long axis across it) ends at the kerb: kept whole.
+  EXPECT_EQ(CutAtCrossings({kerb}, {Crossing(10, 13, -7.1, 7.1)}, 1.0, 0.0, true).size(), 1u);
+  // A side road's zebra in its mouth (long axis along the ego's road), the kerb line
+  // joined across the mouth runs along it: cut there.
+  const auto out = CutAtCrossings({kerb}, {Crossing(5, 15, -10, -7.2)}, 1.0, 0.0, true);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_LT(out[0].line.back().x(), 5.0);
+  EXPECT_GT(out[1].line.front().x(), 15.0);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

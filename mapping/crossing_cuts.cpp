@@ -22,7 +22,7 @@ bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>&
 
 std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
                                        const std::vector<RawElement>& crossings, double margin_m,
-                                       double min_length_m, bool along_only) {
+                                       double min_length_m, bool along_only, EndKind cut_end) {
   if (crossings.empty()) return lines;
   std::vector<std::vector<Eigen::Vector2d>> grown;
   std::vector<Eigen::Vector2d> long_axis;
@@ -73,8 +73,8 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
       RawElement part = e;
       part.line.assign(e.line.begin() + i, e.line.begin() + j);
       part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
-      if (i > 0) part.start = EndKind::kVisible, part.extrap_start_m = 0.0;
-      if (j < e.line.size()) part.end = EndKind::kVisible, part.extrap_end_m = 0.0;
+      if (i > 0) part.start = cut_end, part.extrap_start_m = 0.0;
+      if (j < e.line.size()) part.end = cut_end, part.extrap_end_m = 0.0;
       if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
         out.push_back(std::move(part));
       i = j;

@@ -14,9 +14,11 @@ namespace mapunc::mapping {
 /// `margin_m`; with `along_only`, only where the line runs along the
 /// crossing's long axis (within 0.5 rad), so a kerb passing a zebra's short
 /// end (a crossing across the ego's road) stays whole. The cut ends become
-/// EndKind::kVisible; pieces shorter than `min_length_m` are dropped.
+/// `cut_end` (for the b model: paint visibly stopping there, or just the
+/// evidence); pieces shorter than `min_length_m` are dropped.
 std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
                                        const std::vector<RawElement>& crossings, double margin_m,
-                                       double min_length_m, bool along_only = false);
+                                       double min_length_m, bool along_only = false,
+                                       EndKind cut_end = EndKind::kVisible);
 
 }  // namespace mapunc::mapping

@@ -919,8 +919,9 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
   // A kerb never runs along a zebra: where a boundary does (continued or joined
   // straight across the mouth of a side road, whose crossing lies there) it is cut.
+  // Where the kerb goes on from there (round the corner) is unseen: an evidence end.
   boundaries = CutAtCrossings(std::move(boundaries), crossings, kBoundaryCrossingCutM, 0.0,
-                              /*along_only=*/true);
+                              /*along_only=*/true, EndKind::kEvidence);
   // Boundaries shorter than this after continuing to the range edge are
   // fragments (of smears, cars, shadows), not the road edge.
   boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(),

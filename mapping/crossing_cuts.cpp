@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mapunc::mapping {
 namespace {
@@ -18,7 +19,52 @@ bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>&
   return in;
 }
 
+// Distance along the ray from p in direction u to the nearest crossing of the polyline
+// (infinity if none).
+double RayHit(const Eigen::Vector2d& p, const Eigen::Vector2d& u,
+              const std::vector<Eigen::Vector2d>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k + 1 < line.size(); ++k) {
+    const Eigen::Vector2d a = line[k], s = line[k + 1] - a;
+    const double den = u.x() * s.y() - u.y() * s.x();
+    if (std::abs(den) < 1e-12) continue;
+    const Eigen::Vector2d ap = a - p;
+    const double t = (ap.x() * s.y() - ap.y() * s.x()) / den;
+    const double w = (ap.x() * u.y() - ap.y() * u.x()) / den;
+    if (t > 0.0 && w >= 0.0 && w <= 1.0) best = std::min(best, t);
+  }
+  return best;
+}
+
 }  // namespace
+
+void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
+                               const std::vector<RawElement>& boundaries, double max_m) {
+  for (RawElement& c : *crossings) {
+    if (c.line.size() != 4) continue;
+    // Axes and extents of the rectangle.
+    const Eigen::Vector2d e0 = c.line[1] - c.line[0], e1 = c.line[2] - c.line[1];
+    const Eigen::Vector2d u = (e0.norm() >= e1.norm() ? e0 : e1).normalized();
+    const Eigen::Vector2d v(-u.y(), u.x());
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& p : c.line) centre += 0.25 * p;
+    double lo = 0.0, hi = 0.0, half_w = 0.0;
+    for (const auto& p : c.line) {
+      lo = std::min(lo, (p - centre).dot(u));
+      hi = std::max(hi, (p - centre).dot(u));
+      half_w = std::max(half_w, std::abs((p - centre).dot(v)));
+    }
+    for (int side : {-1, +1}) {
+      double hit = std::numeric_limits<double>::infinity();
+      for (const RawElement& b : boundaries) hit = std::min(hit, RayHit(centre, side * u, b.line));
+      double& end = side > 0 ? hi : lo;
+      const double have = std::abs(end);
+      if (hit > have && hit <= have + max_m) end = side * hit;
+    }
+    c.line = {centre + lo * u - half_w * v, centre + hi * u - half_w * v,
+              centre + hi * u + half_w * v, centre + lo * u + half_w * v};
+  }
+}
 
 std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
                                        const std::vector<RawElement>& crossings, double margin_m,

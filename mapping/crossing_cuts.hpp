@@ -21,4 +21,11 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
                                        double min_length_m, bool along_only = false,
                                        EndKind cut_end = EndKind::kVisible);
 
+/// A zebra spans the road from kerb to kerb. A crossing (a 4-corner
+/// rectangle) whose long-axis end stops short of a boundary, at most
+/// `max_m` away along that axis, is grown to it: the stripes there were
+/// hidden (a car, a pedestrian, their smear) or too faint to be found.
+void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
+                               const std::vector<RawElement>& boundaries, double max_m);
+
 }  // namespace mapunc::mapping

@@ -237,6 +237,10 @@ constexpr double kCrossingCutMarginM = 0.3;  // dividers end this far outside a 
 // 0.481 / 0.445); a boundary passing a crossing's short end (a kerb beside a zebra
 // across the ego's road) is left whole.
 constexpr double kBoundaryCrossingCutM = 1.0;
+// Crossings are grown along their long axis to a boundary at most this far
+// beyond their found stripes (dev drives: 6 / 10 / 15 / 22 m gave crossing AP
+// 0.526 / 0.574 / 0.609 / 0.609, 0.471 without).
+constexpr double kCrossingGrowM = 15.0;
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());
@@ -930,6 +934,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    boundaries.end());
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
+  GrowCrossingsToBoundaries(&crossings, boundaries, kCrossingGrowM);
   dividers = CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM,
                             o.min_divider_length_m);
   dividers = SuppressDuplicateLines(std::move(dividers), MapClass::kDivider, 0.5, 0.5);

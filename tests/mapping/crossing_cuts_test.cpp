@@ -49,3 +49,30 @@ TEST(CrossingCuts, AlongOnlyCutsAKerbAlongAZebraButNotOneBesideItsEnd) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(CrossingCuts, ACrossingIsGrownToTheKerbsWithinReachOnly) {
+  // Stripes found from y = -2 to 3 of a road with kerbs at y = -7 and 7.
+  std::vector<RawElement> crossings = {Crossing(10, 13, -2, 3)};
+  const std::vector<RawElement> kerbs = {Straight({-30, -7}, {30, -7}, MapClass::kBoundary),
+                                         Straight({-30, 7}, {30, 7}, MapClass::kBoundary)};
+  GrowCrossingsToBoundaries(&crossings, kerbs, 15.0);
+  double miny = 1e9, maxy = -1e9, minx = 1e9, maxx = -1e9;
+  for (const auto& p : crossings[0].line) {
+    miny = std::min(miny, p.y()), maxy = std::max(maxy, p.y());
+    minx = std::min(minx, p.x()), maxx = std::max(maxx, p.x());
+  }
+  EXPECT_NEAR(miny, -7.0, 1e-6);
+  EXPECT_NEAR(maxy, 7.0, 1e-6);
+  EXPECT_NEAR(minx, 10.0, 1e-6);  // its depth along the road is kept
+  EXPECT_NEAR(maxx, 13.0, 1e-6);
+  // A kerb farther than the reach leaves that end alone.
+  std::vector<RawElement> far = {Crossing(10, 13, -2, 3)};
+  GrowCrossingsToBoundaries(&far, kerbs, 3.0);
+  for (const auto& p : far[0].line) EXPECT_TRUE(std::abs(p.y() + 2) < 1e-6 || std::abs(p.y() - 3) < 1e-6);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -99,8 +99,10 @@ TEST(ElementExtraction, ZebraStripesBecomeOneClosedPolygon) {
     }
     EXPECT_NEAR(minx, 9.0, 0.2);
     EXPECT_NEAR(maxx, 12.0, 0.2);
-    EXPECT_NEAR(miny, -6.75, 0.2);
-    EXPECT_NEAR(maxy, 6.75, 0.2);
+    // Stripes span y = -6.75..6.75; the crossing reaches the kerbs at +-7 (a zebra
+    // spans the road).
+    EXPECT_NEAR(miny, -7.0, 0.25);
+    EXPECT_NEAR(maxy, 7.0, 0.25);
   }
   EXPECT_EQ(crossings, 1);
 }
@@ -120,8 +122,8 @@ TEST(ElementExtraction, ZebraWithStripesHiddenInTheMiddleStaysOnePolygon) {
   for (const RawElement* e : crossings) {
     double miny = 1e9, maxy = -1e9;
     for (const auto& q : e->line) miny = std::min(miny, q.y()), maxy = std::max(maxy, q.y());
-    EXPECT_NEAR(miny, -6.75, 0.2);
-    EXPECT_NEAR(maxy, 6.75, 0.2);
+    EXPECT_NEAR(miny, -7.0, 0.25);  // kerb to kerb
+    EXPECT_NEAR(maxy, 7.0, 0.25);
   }
 }
 

@@ -926,6 +926,14 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Where the kerb goes on from there (round the corner) is unseen: an evidence end.
   boundaries = CutAtCrossings(std::move(boundaries), crossings, kBoundaryCrossingCutM, 0.0,
                               /*along_only=*/true, EndKind::kEvidence);
+  // The kerb now ends at the side road's crossing, the side road's kerb a
+  // crossing's depth away: join the corner again, with a wider gap (dev drives:
+  // 3 / 5 / 8 m gave boundary AP 0.522 / 0.536 / 0.537, 0.504 without).
+  if (o.join_corners) {
+    CornerOptions at_mouth;
+    at_mouth.max_gap_m = 5.0;
+    boundaries = JoinCorners(std::move(boundaries), at_mouth);
+  }
   // Boundaries shorter than this after continuing to the range edge are
   // fragments (of smears, cars, shadows), not the road edge.
   boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(),

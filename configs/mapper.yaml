@@ -52,7 +52,7 @@ mapper:
     process_noise_m: 0.05
     correlation: 0.5
     max_unseen_frames: 5
-    confirm_frames: 3        # score x min(1, (k + 0.5) / 3.5) for an element seen k frames in a row
+    confirm_frames: 5        # score x min(1, (k + 0.5) / 5.5) for an element seen k frames in a row
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as

@@ -71,7 +71,7 @@ struct StreamingOptions {
   // The score of an element seen k frames in a row is scaled by
   // min(1, (k + 0.5) / (confirm_frames + 0.5)): the ground stays, while the
   // edges of smears turn with the camera and are seen once (1: no scaling).
-  int confirm_frames = 3;
+  int confirm_frames = 5;
 };
 
 struct MapperOptions {

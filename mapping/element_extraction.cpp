@@ -853,6 +853,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
+  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
 
   // Asphalt brightness: the background around the ego (its own lane).
   std::vector<double> near;
@@ -866,8 +867,6 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Darker scenes (night) have proportionally smaller steps at the kerb.
   const double road_threshold =
       std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
-
-  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
   std::vector<RawElement> region =
       FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
   for (auto& b : region) b.snr = road_threshold / std::max(1.0, noise);
@@ -943,8 +942,8 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                    boundaries.end());
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
   GrowCrossingsToBoundaries(&crossings, boundaries, kCrossingGrowM);
-  dividers = CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM,
-                            o.min_divider_length_m);
+  dividers =
+      CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM, o.min_divider_length_m);
   dividers = SuppressDuplicateLines(std::move(dividers), MapClass::kDivider, 0.5, 0.5);
 
   if (debug) {

@@ -151,13 +151,13 @@ std::vector<VectorElement> StreamingMemory::Fuse(std::vector<VectorElement> curr
     }
     next.push_back({TransformElement(cur, ego_pose), 0, observations});
   }
-  // Carry remembered elements not seen now, while they are young and in range.
-  std::vector<VectorElement> out = current;
   // Confirmation by repetition ranks what stays in place above what was seen once (the
   // remembered score is left as it was measured).
+  std::vector<VectorElement> out = current;
   const double confirm = opt_.confirm_frames + 0.5;
   for (size_t i = 0; i < current.size(); ++i)
     out[i].element.score *= std::min(1.0, (next[i].observations + 0.5) / confirm);
+  // Carry remembered elements not seen now, while they are young and in range.
   for (size_t k = 0; k < warped.size(); ++k) {
     if (used[k]) continue;
     Remembered m = memory_[k];

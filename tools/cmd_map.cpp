@@ -50,7 +50,6 @@ cv::Mat DrawMapOnBev(const cv::Mat& gray, const VectorMap& map, double range_x_m
   return img;
 }
 
-
 constexpr const char* kHelp =
     "usage: mapunc map --drive DIR [--version V] --out FILE [--config FILE] [--scene NAME]\n"
     "                  [--rate-hz R] [--no-streaming]\n"
@@ -131,8 +130,7 @@ int RunMap(int argc, char** argv) {
         if (const auto* g = dynamic_cast<const mapping::GeometricMapper*>(mapper.get())) {
           std::filesystem::create_directories(args.Get("bev-png"));
           cv::imwrite(args.Get("bev-png") + "/bev_" + std::to_string(t) + ".png",
-                      DrawMapOnBev(g->last_bev().gray, map, options.range_x_m,
-                                   options.range_y_m));
+                      DrawMapOnBev(g->last_bev().gray, map, options.range_x_m, options.range_y_m));
         }
       }
       map.producer = "mapunc-map";

@@ -71,7 +71,8 @@ TEST(CrossingCuts, ACrossingIsGrownToTheKerbsWithinReachOnly) {
   // A kerb farther than the reach leaves that end alone.
   std::vector<RawElement> far = {Crossing(10, 13, -2, 3)};
   GrowCrossingsToBoundaries(&far, kerbs, 3.0);
-  for (const auto& p : far[0].line) EXPECT_TRUE(std::abs(p.y() + 2) < 1e-6 || std::abs(p.y() - 3) < 1e-6);
+  for (const auto& p : far[0].line)
+    EXPECT_TRUE(std::abs(p.y() + 2) < 1e-6 || std::abs(p.y() - 3) < 1e-6);
 }
 
 }  // namespace

@@ -16,11 +16,11 @@ std::vector<Eigen::Vector2d> Segment(Eigen::Vector2d a, Eigen::Vector2d b) {
 TEST(RadialLines, ASmearEdgePointingAtTheRigIsFound) {
   // From a side camera out at 40 degrees, 5 to 12 m away: its line runs through the rig.
   const Eigen::Vector2d dir(std::cos(0.7), std::sin(0.7));
-  EXPECT_TRUE(PointsAtRig(Segment(Eigen::Vector2d(1, 0) + 5 * dir, Eigen::Vector2d(1, 0) + 12 * dir),
-                          1.5));
+  EXPECT_TRUE(
+      PointsAtRig(Segment(Eigen::Vector2d(1, 0) + 5 * dir, Eigen::Vector2d(1, 0) + 12 * dir), 1.5));
   // The same edge seen from behind the rear axle (x = -1) still passes within 1.5 m.
-  EXPECT_TRUE(PointsAtRig(Segment(Eigen::Vector2d(-1, 0) + 5 * dir, Eigen::Vector2d(-1, 0) + 12 * dir),
-                          1.5));
+  EXPECT_TRUE(PointsAtRig(
+      Segment(Eigen::Vector2d(-1, 0) + 5 * dir, Eigen::Vector2d(-1, 0) + 12 * dir), 1.5));
 }
 
 TEST(RadialLines, AKerbBesideTheEgoIsNot) {

@@ -23,6 +23,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: mapunc eval map --drive DIR [--version V] --maps FILE [--json OUT]\n"
+    "                       [--frames-jsonl OUT]\n"
     "       mapunc eval prediction --drive DIR [--version V] --predictions FILE [--json OUT]\n"
     "\n"
     "map: every map recorded on mapunc/map in FILE is compared with the drive's ground-truth\n"

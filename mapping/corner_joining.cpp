@@ -2,20 +2,12 @@
 
 #include <cmath>
 
+#include "mapping/line_extension.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
-// Outward unit direction at the end of `l` (chord over its last ~4 m).
-Eigen::Vector2d OutwardAtEnd(const std::vector<Eigen::Vector2d>& l) {
-  const Eigen::Vector2d& tip = l.back();
-  Eigen::Vector2d from = tip;
-  for (size_t k = 2; k <= l.size(); ++k) {
-    from = l[l.size() - k];
-    if ((tip - from).norm() >= 4.0) break;
-  }
-  const Eigen::Vector2d d = tip - from;
-  return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
-}
+constexpr double kTangentM = 4.0;  // end directions: the chord over the last 4 m
 
 struct Candidate {
   size_t i = 0, j = 0;
@@ -30,8 +22,8 @@ bool CornerOf(const RawElement& a, const RawElement& b, const CornerOptions& o,
   if (a.end != EndKind::kEvidence || b.start != EndKind::kEvidence) return false;
   if (PolylineLength(a.line, false) < o.min_leg_m || PolylineLength(b.line, false) < o.min_leg_m)
     return false;
-  std::vector<Eigen::Vector2d> rb(b.line.rbegin(), b.line.rend());
-  const Eigen::Vector2d da = OutwardAtEnd(a.line), db = OutwardAtEnd(rb);
+  const Eigen::Vector2d da = OutwardDirection(a.line, true, kTangentM);
+  const Eigen::Vector2d db = OutwardDirection(b.line, false, kTangentM);
   if (da.isZero() || db.isZero()) return false;
   // Turn from a's direction of travel into b's (b travels away from the corner: -db).
   const double turn = std::acos(std::clamp(da.dot(-db), -1.0, 1.0));
@@ -76,10 +68,9 @@ std::vector<RawElement> JoinCorners(std::vector<RawElement> lines, const CornerO
     auto past = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& out_dir) {
       return (p - best.corner).dot(out_dir) > 0.0;
     };
-    const Eigen::Vector2d da = OutwardAtEnd(a.line);
+    const Eigen::Vector2d da = OutwardDirection(a.line, true, kTangentM);
     while (a.line.size() > 2 && past(a.line.back(), da)) a.line.pop_back(), a.gap_m.pop_back();
-    std::vector<Eigen::Vector2d> rb(b.line.rbegin(), b.line.rend());
-    const Eigen::Vector2d db = OutwardAtEnd(rb);
+    const Eigen::Vector2d db = OutwardDirection(b.line, false, kTangentM);
     size_t drop = 0;
     while (b.line.size() - drop > 2 && past(b.line[drop], db)) ++drop;
     RawElement m = a;

@@ -7,6 +7,8 @@
 namespace mapunc::mapping {
 namespace {
 
+const double kAlongCos = std::cos(0.5);  // "along the long axis": within 0.5 rad
+
 bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
   bool in = false;
   for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -101,30 +103,14 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
       const Eigen::Vector2d t =
           e.line[std::min(i + 1, e.line.size() - 1)] - e.line[i > 0 ? i - 1 : 0];
       for (size_t k = 0; k < grown.size(); ++k) {
-        if (along_only && std::abs(t.normalized().dot(long_axis[k])) < std::cos(0.5)) continue;
+        if (along_only && std::abs(t.dot(long_axis[k])) <= kAlongCos * t.norm()) continue;
         if (InsidePolygon(e.line[i], grown[k])) inside[i] = 1, any = true;
       }
     }
-    if (!any) {
+    if (any)
+      SplitWhereMarked(e, inside, cut_end, min_length_m, &out);
+    else
       out.push_back(std::move(e));
-      continue;
-    }
-    for (size_t i = 0; i < e.line.size();) {
-      if (inside[i]) {
-        ++i;
-        continue;
-      }
-      size_t j = i;
-      while (j < e.line.size() && !inside[j]) ++j;
-      RawElement part = e;
-      part.line.assign(e.line.begin() + i, e.line.begin() + j);
-      part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
-      if (i > 0) part.start = cut_end, part.extrap_start_m = 0.0;
-      if (j < e.line.size()) part.end = cut_end, part.extrap_end_m = 0.0;
-      if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
-        out.push_back(std::move(part));
-      i = j;
-    }
   }
   return out;
 }

@@ -61,6 +61,11 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed);
 /// Reverses an open element: points, gaps, end kinds and extrapolated lengths.
 void ReverseElement(RawElement* e);
+/// Appends to `out` the runs of `e`'s points not marked in `drop` (one flag per
+/// point) that are at least `min_length_m` long; ends made by the split become
+/// `cut_end` with nothing extrapolated.
+void SplitWhereMarked(const RawElement& e, const std::vector<char>& drop, EndKind cut_end,
+                      double min_length_m, std::vector<RawElement>* out);
 /// `n` points evenly spaced along the polyline by arc length; for a closed
 /// ring the last point equals the first (as MapTR samples polygons).
 std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,

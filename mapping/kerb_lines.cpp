@@ -99,23 +99,7 @@ std::vector<RawElement> TrimAlongKerbs(const std::vector<RawElement>& region,
     for (size_t i = 0; i < e.line.size(); ++i)
       for (const auto& k : kerbs)
         if (MinSquaredDistance(e.line[i], k.line) < d2) along[i] = 1;
-    size_t i = 0;
-    while (i < e.line.size()) {
-      if (along[i]) {
-        ++i;
-        continue;
-      }
-      size_t j = i;
-      while (j < e.line.size() && !along[j]) ++j;
-      RawElement part = e;
-      part.line.assign(e.line.begin() + i, e.line.begin() + j);
-      part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
-      if (i > 0) part.start = EndKind::kEvidence, part.extrap_start_m = 0.0;
-      if (j < e.line.size()) part.end = EndKind::kEvidence, part.extrap_end_m = 0.0;
-      if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
-        out.push_back(std::move(part));
-      i = j;
-    }
+    SplitWhereMarked(e, along, EndKind::kEvidence, min_length_m, &out);
   }
   return out;
 }

@@ -6,7 +6,18 @@
 namespace mapunc::mapping {
 namespace {
 
-// Unit direction out of the line at its end (at_end) or its start.
+double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g) {
+  const double hx = g.range_x_m / 2.0, hy = g.range_y_m / 2.0;
+  double best = 1e9;
+  if (d.x() > 1e-9) best = std::min(best, (hx - p.x()) / d.x());
+  if (d.x() < -1e-9) best = std::min(best, (-hx - p.x()) / d.x());
+  if (d.y() > 1e-9) best = std::min(best, (hy - p.y()) / d.y());
+  if (d.y() < -1e-9) best = std::min(best, (-hy - p.y()) / d.y());
+  return std::max(0.0, best);
+}
+
+}  // namespace
+
 Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_end,
                                  double tangent_m) {
   const size_t n = l.size();
@@ -19,18 +30,6 @@ Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_
   const Eigen::Vector2d d = tip - from;
   return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
 }
-
-double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g) {
-  const double hx = g.range_x_m / 2.0, hy = g.range_y_m / 2.0;
-  double best = 1e9;
-  if (d.x() > 1e-9) best = std::min(best, (hx - p.x()) / d.x());
-  if (d.x() < -1e-9) best = std::min(best, (-hx - p.x()) / d.x());
-  if (d.y() > 1e-9) best = std::min(best, (hy - p.y()) / d.y());
-  if (d.y() < -1e-9) best = std::min(best, (-hy - p.y()) / d.y());
-  return std::max(0.0, best);
-}
-
-}  // namespace
 
 void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m) {
   if (e->closed || e->line.size() < 2) return;

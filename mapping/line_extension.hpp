@@ -11,6 +11,11 @@
 
 namespace mapunc::mapping {
 
+/// Unit direction out of the line at its end (at_end) or its start: the chord
+/// over its last `tangent_m` (zero for a degenerate line).
+Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_end,
+                                 double tangent_m);
+
 /// Extends each end of `e` that stopped on evidence (EndKind::kEvidence) along
 /// its end direction (chord over the last `tangent_m`) when the range edge is
 /// at most `max_m` away in that direction. Closed elements are left alone.

@@ -20,6 +20,27 @@ void ReverseElement(RawElement* e) {
   std::swap(e->extrap_start_m, e->extrap_end_m);
 }
 
+void SplitWhereMarked(const RawElement& e, const std::vector<char>& drop, EndKind cut_end,
+                      double min_length_m, std::vector<RawElement>* out) {
+  const size_t n = e.line.size();
+  for (size_t i = 0; i < n;) {
+    if (drop[i]) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < n && !drop[j]) ++j;
+    RawElement part = e;
+    part.line.assign(e.line.begin() + i, e.line.begin() + j);
+    part.gap_m.assign(e.gap_m.begin() + i, e.gap_m.begin() + j);
+    if (i > 0) part.start = cut_end, part.extrap_start_m = 0.0;
+    if (j < n) part.end = cut_end, part.extrap_end_m = 0.0;
+    if (part.line.size() >= 2 && PolylineLength(part.line, false) >= min_length_m)
+      out->push_back(std::move(part));
+    i = j;
+  }
+}
+
 std::vector<Eigen::Vector2d> ResampleEvenly(const std::vector<Eigen::Vector2d>& line, bool closed,
                                             int n, std::vector<double>* arc_of_point) {
   std::vector<Eigen::Vector2d> pts = line;

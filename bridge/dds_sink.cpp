@@ -177,6 +177,10 @@ bool DdsSink::Answers(const msg::MessageHeader& h, int64_t tick_ns, int64_t last
 bool DdsSink::WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
                             std::chrono::nanoseconds timeout) {
   const int64_t deadline = MonoNowNs() + timeout.count();
+  // Lockstep means nothing of this cycle is lost: ego state and the map are
+  // depth 1, so the next cycle's sample would replace one still being repaired.
+  (void)ego_writer_->WaitForAcknowledgments(timeout);
+  if (map_writer_) (void)map_writer_->WaitForAcknowledgments(timeout);
   for (;;) {
     bool answered = false;
     if (prediction_reader_)

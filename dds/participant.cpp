@@ -1,5 +1,6 @@
 #include "dds/participant.hpp"
 
+#include <algorithm>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -243,6 +244,13 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
 }
 
 bool WriteSample(Endpoint& writer, void* sample) { return writer.writer->write(sample); }
+
+bool WaitForAcknowledgments(Endpoint& writer, std::chrono::nanoseconds timeout) {
+  const int64_t ns = std::max<int64_t>(0, timeout.count());
+  const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(ns / 1000000000),
+                                         static_cast<uint32_t>(ns % 1000000000));
+  return writer.writer->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
+}
 
 TakeResult TakeNextSample(NativeReader* reader, void* sample, int64_t* source_timestamp_ns) {
   fdds::SampleInfo info;

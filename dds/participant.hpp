@@ -138,6 +138,7 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
                                  eprosima::fastdds::dds::TopicDataType* type, Counters* counters,
                                  MatchWaiter* match, std::function<void(NativeReader*)> on_data);
 bool WriteSample(Endpoint& writer, void* sample);
+bool WaitForAcknowledgments(Endpoint& writer, std::chrono::nanoseconds timeout);
 enum class TakeResult { kNone, kValid, kNoData };
 /// Takes the next sample into *sample (a T); kNoData for dispose/unregister notices.
 TakeResult TakeNextSample(NativeReader* reader, void* sample, int64_t* source_timestamp_ns);
@@ -177,6 +178,12 @@ class Writer {
     return match_.WaitFor(n, timeout);
   }
   const TopicInfo& topic() const { return topic_; }
+  /// Waits until every matched reliable reader has acknowledged every sample
+  /// written so far (a depth-1 writer's sample can then no longer be replaced
+  /// before it was delivered); false on timeout.
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) {
+    return detail::WaitForAcknowledgments(*endpoint_, timeout);
+  }
 
  private:
   friend class Participant;

@@ -4,7 +4,6 @@
 //     message arrives and matches the tables;
 //   * a broken image is reported, counted in --summary-json and skipped.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +15,7 @@
 
 #include "drive/nuscenes_drive.hpp"
 #include "drive/track_resampler.hpp"
+#include "tests/common/scratch_dir.hpp"
 #include "tests/dds/subprocess.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
@@ -27,11 +27,7 @@ using Json = nlohmann::json;
 using mapunc::dds::testing::Subprocess;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("mapunc-bridge-loop-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return mapunc::testing::FreshScratchDir(name).string();
 }
 
 // The repo's bridge config with some keys changed.

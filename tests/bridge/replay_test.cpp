@@ -1,7 +1,6 @@
 // The replay library without DDS: plan order, pacing, options, summary JSON,
 // image checks, and the runner on the fixture drive through a recording sink.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "bridge/replay_summary.hpp"
 #include "common/time.hpp"
 #include "drive/track_resampler.hpp"
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::bridge {
@@ -24,11 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("mapunc-bridge-test-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return mapunc::testing::FreshScratchDir(name).string();
 }
 
 BridgeOptions RepoOptions() {

@@ -3,7 +3,6 @@
 // 10 Hz motion is in TMP/mapunc_truth/<scene>.json. Skipped when build/bin/mapunc
 // is not built. Prints the measured errors (docs/drive.md quotes them).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +15,7 @@
 
 #include "drive/nuscenes_drive.hpp"
 #include "drive/track_resampler.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 namespace mapunc::drive {
 namespace {
@@ -29,7 +29,7 @@ const std::string& GeneratedDrive() {
     if (const char* env = std::getenv("MAPUNC_RESAMPLE_DRIVE")) return std::string(env);
     const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc";
     if (!fs::exists(bin)) return std::string();
-    const fs::path p = fs::temp_directory_path() / ("mapunc-drive-gen-" + std::to_string(getpid()));
+    const fs::path p = mapunc::testing::ScratchRoot() / "generated";
     fs::remove_all(p);
     const std::string cmd = bin + " synth --out " + p.string() +
                             " --seed 3 --scenes 1 --duration-s 4 > " + p.string() + ".log 2>&1";

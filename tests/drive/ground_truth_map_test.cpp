@@ -1,13 +1,13 @@
 #include "drive/ground_truth_map.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::drive {
@@ -17,8 +17,7 @@ namespace fs = std::filesystem;
 
 const MapExpansion& StraightRoad() {
   static const MapExpansion m = [] {
-    const fs::path d = fs::temp_directory_path() / ("mapunc-gt-test-" + std::to_string(getpid()));
-    fs::create_directories(d);
+    const fs::path d = mapunc::testing::FreshScratchDir("straight");
     const std::string path = (d / "straight.json").string();
     testing::WriteStraightRoadExpansion(path);
     return MapExpansion::Load(path);
@@ -281,8 +280,7 @@ const MapExpansion& IslandAndTurn() {
               {"connectivity",
                {{"lane-in", {{"incoming", Json::array()}, {"outgoing", {"conn"}}}},
                 {"conn", {{"incoming", {"lane-in"}}, {"outgoing", Json::array()}}}}}};
-    const fs::path d = fs::temp_directory_path() / ("mapunc-gt-test-" + std::to_string(getpid()));
-    fs::create_directories(d);
+    const fs::path d = mapunc::testing::FreshScratchDir("island");
     const std::string path = (d / "island.json").string();
     std::ofstream(path) << j.dump();
     return MapExpansion::Load(path);

@@ -1,7 +1,6 @@
 #include "drive/map_expansion.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "drive/nuscenes_drive.hpp"
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::drive {
@@ -17,9 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string TempFile(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mapunc-mapexp-test-" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return (d / name).string();
+  return (mapunc::testing::ScratchRoot() / name).string();
 }
 
 ArclinePath Path(Pose2 start, const std::string& shape, double radius, double a, double b,

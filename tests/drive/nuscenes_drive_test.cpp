@@ -1,7 +1,6 @@
 #include "drive/nuscenes_drive.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::drive {
@@ -18,11 +18,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 std::string FreshDir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("mapunc-drive-test-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return mapunc::testing::FreshScratchDir(name).string();
 }
 
 Json ReadTable(const std::string& root, const std::string& name) {

@@ -1,11 +1,11 @@
 #include "drive/track_resampler.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::drive {
@@ -15,9 +15,7 @@ namespace fs = std::filesystem;
 
 const NuScenesDrive& Fixture() {
   static const NuScenesDrive d = [] {
-    const fs::path p =
-        fs::temp_directory_path() / ("mapunc-resampler-test-" + std::to_string(getpid()));
-    fs::remove_all(p);
+    const fs::path p = mapunc::testing::FreshScratchDir("fixture");
     testing::WriteNuScenesFixture(p.string());
     return NuScenesDrive::Load(p.string(), "v1.0-fixture");
   }();

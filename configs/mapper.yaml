@@ -26,6 +26,7 @@ mapper:
     min_quality: 0.3         # elements with weaker evidence (0..1) are not reported
     radial_reject_m: 1.5     # straight lines pointing at the camera rig are smear edges (0: keep)
     join_corners: true       # boundary legs meeting at a junction corner become one line
+    side_road_kerbs: true    # a kerb stopping at a side road's zebra turns into the side road
     centerlines: false
   uncertainty:
     pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels

@@ -6,9 +6,20 @@
 
 #include <vector>
 
+#include "mapping/bev_grid.hpp"
 #include "mapping/element_extraction.hpp"
 
 namespace mapunc::mapping {
+
+/// A crossing polygon's frame: its long axis u (the longest edge's direction),
+/// the axis v across it, and its extent along both about the vertices' mean.
+struct CrossingAxes {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX(), v = Eigen::Vector2d::UnitY();
+  double lo = 0.0, hi = 0.0;  // along u, relative to the centre
+  double half_width = 0.0;    // along v
+};
+CrossingAxes AxesOf(const RawElement& crossing);
 
 /// Cuts every open line where it lies inside a crossing polygon grown by
 /// `margin_m`; with `along_only`, only where the line runs along the
@@ -27,5 +38,19 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
 /// hidden (a car, a pedestrian, their smear) or too faint to be found.
 void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
                                const std::vector<RawElement>& boundaries, double max_m);
+
+/// A side road's zebra lies across its mouth, kerb to kerb, and the side road's
+/// kerbs leave the ego's road at the zebra's two ends. Seen from the ego's road
+/// they are mostly hidden (the corner buildings, parked cars), while the kerb
+/// of the ego's road stops at the mouth. A boundary whose free end
+/// (EndKind::kEvidence, at least `min_length_m` long) runs along a crossing's
+/// long axis, on its line, and stops at most a few metres before the zebra's
+/// end, is continued round the corner: on to the zebra's end, then along the
+/// crossing's short axis, away from the ego's road, to the range edge. The
+/// added part is unseen (its gap grows along it) and the end becomes
+/// EndKind::kExtended, so the b model gives it the spread of missing evidence.
+void TurnKerbsIntoSideRoads(std::vector<RawElement>* boundaries,
+                            const std::vector<RawElement>& crossings, const BevGrid& grid,
+                            double min_length_m);
 
 }  // namespace mapunc::mapping

@@ -933,6 +933,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
     at_mouth.max_gap_m = 5.0;
     boundaries = JoinCorners(std::move(boundaries), at_mouth);
   }
+  // What is left free at a side road's mouth turns into the side road, whose
+  // kerbs are mostly hidden from the ego's road (corner buildings, parked cars).
+  if (o.side_road_kerbs)
+    TurnKerbsIntoSideRoads(&boundaries, crossings, grid, o.min_boundary_length_m);
   // Boundaries shorter than this after continuing to the range edge are
   // fragments (of smears, cars, shadows), not the road edge.
   boundaries.erase(std::remove_if(boundaries.begin(), boundaries.end(),

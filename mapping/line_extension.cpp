@@ -4,8 +4,6 @@
 #include <cmath>
 
 namespace mapunc::mapping {
-namespace {
-
 double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g) {
   const double hx = g.range_x_m / 2.0, hy = g.range_y_m / 2.0;
   double best = 1e9;
@@ -15,8 +13,6 @@ double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const 
   if (d.y() < -1e-9) best = std::min(best, (-hy - p.y()) / d.y());
   return std::max(0.0, best);
 }
-
-}  // namespace
 
 Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_end,
                                  double tangent_m) {

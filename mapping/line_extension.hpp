@@ -16,6 +16,10 @@ namespace mapunc::mapping {
 Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_end,
                                  double tangent_m);
 
+/// Distance from p along the unit direction d to the edge of the grid's range
+/// (0 if p lies outside it).
+double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g);
+
 /// Extends each end of `e` that stopped on evidence (EndKind::kEvidence) along
 /// its end direction (chord over the last `tangent_m`) when the range edge is
 /// at most `max_m` away in that direction. Closed elements are left alone.

@@ -34,6 +34,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.min_quality = c.Double("min_quality", 0.0, 1.0);
   o.radial_reject_m = c.Double("radial_reject_m", 0.0, 10.0);
   o.join_corners = c.Bool("join_corners");
+  o.side_road_kerbs = c.Bool("side_road_kerbs");
   o.centerlines = c.Bool("centerlines");
   return o;
 }

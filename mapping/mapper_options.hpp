@@ -36,8 +36,9 @@ struct ExtractionOptions {
   // edges (radial_lines.hpp): boundaries always, dividers when at an angle to
   // the heading. 0 keeps them.
   double radial_reject_m = 1.5;
-  bool join_corners = true;  // join boundary legs meeting at a junction corner
-  bool centerlines = false;  // derive centerlines between neighbouring lines
+  bool join_corners = true;     // join boundary legs meeting at a junction corner
+  bool side_road_kerbs = true;  // continue a kerb stopping at a side road's zebra into it
+  bool centerlines = false;     // derive centerlines between neighbouring lines
 };
 
 struct UncertaintyOptions {

@@ -77,3 +77,76 @@ TEST(CrossingCuts, ACrossingIsGrownToTheKerbsWithinReachOnly) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+const BevGrid kGrid = BevGrid::Make(60.0, 30.0, 0.15);
+
+// The ego's right kerb at y = -6 stops at x = 8, 1 m before a side road's zebra
+// (x = 9..17, y = -6.2..-9.2) in the side road's mouth.
+RawElement KerbToMouth() {
+  RawElement kerb = Straight({-30, -6}, {8, -6}, MapClass::kBoundary);
+  kerb.start = EndKind::kRangeEdge;
+  return kerb;
+}
+
+TEST(SideRoadKerbs, AKerbStoppingAtASideRoadsZebraTurnsIntoTheSideRoad) {
+  std::vector<RawElement> b = {KerbToMouth()};
+  TurnKerbsIntoSideRoads(&b, {Crossing(9, 17, -9.2, -6.2)}, kGrid, 4.0);
+  ASSERT_EQ(b.size(), 1u);
+  const RawElement& k = b[0];
+  ASSERT_EQ(k.line.size(), k.gap_m.size());
+  // On to the zebra's near end, then away from the ego's road to the range edge.
+  EXPECT_NEAR(k.line.back().x(), 9.0, 1e-9);
+  EXPECT_NEAR(k.line.back().y(), -15.0, 1e-9);
+  EXPECT_EQ(k.end, EndKind::kExtended);
+  EXPECT_EQ(k.start, EndKind::kRangeEdge);
+  EXPECT_NEAR(k.extrap_end_m, 1.0 + 9.0, 1e-9);
+  // The added part is unseen: its gap grows along it.
+  EXPECT_NEAR(k.gap_m.back(), 10.0, 1e-9);
+  for (size_t i = 1; i < k.line.size(); ++i) {
+    if (k.line[i].x() > 8.0 + 1e-9) {
+      EXPECT_GT(k.gap_m[i], k.gap_m[i - 1]);
+    }
+  }
+  // Nothing of the old line moved.
+  EXPECT_NEAR(k.line[100].x(), 8.0, 1e-9);
+}
+
+TEST(SideRoadKerbs, TheStartOfALineTurnsToo) {
+  // The kerb beyond the mouth, drawn from the mouth away: its start turns at x = 17.
+  RawElement kerb = Straight({18, -6}, {30, -6}, MapClass::kBoundary);
+  kerb.end = EndKind::kRangeEdge;
+  std::vector<RawElement> b = {kerb};
+  TurnKerbsIntoSideRoads(&b, {Crossing(9, 17, -9.2, -6.2)}, kGrid, 4.0);
+  EXPECT_EQ(b[0].start, EndKind::kExtended);
+  EXPECT_NEAR(b[0].line.front().x(), 17.0, 1e-9);
+  EXPECT_NEAR(b[0].line.front().y(), -15.0, 1e-9);
+  EXPECT_NEAR(b[0].line.back().x(), 30.0, 1e-9);
+}
+
+TEST(SideRoadKerbs, OnlyFreeKerbEndsAlongAZebraInTheMouthTurn) {
+  const RawElement zebra = Crossing(9, 17, -9.2, -6.2);
+  auto unchanged = [&](RawElement kerb, const RawElement& crossing) {
+    std::vector<RawElement> b = {kerb};
+    TurnKerbsIntoSideRoads(&b, {crossing}, kGrid, 4.0);
+    return b[0].line.size() == kerb.line.size() && b[0].end == kerb.end;
+  };
+  EXPECT_FALSE(unchanged(KerbToMouth(), zebra));  // the case above
+  // The end was continued to the range edge already, or is where the paint visibly stops.
+  RawElement extended = KerbToMouth();
+  extended.end = EndKind::kExtended;
+  EXPECT_TRUE(unchanged(extended, zebra));
+  // Stops too far before the zebra.
+  EXPECT_TRUE(unchanged(Straight({-30, -6}, {2, -6}, MapClass::kBoundary), zebra));
+  // A zebra across the ego's road (its long axis across the kerb).
+  EXPECT_TRUE(unchanged(KerbToMouth(), Crossing(9, 12, -6, 6)));
+  // A zebra on the ego's side of the kerb is not in a side road's mouth.
+  EXPECT_TRUE(unchanged(KerbToMouth(), Crossing(9, 17, -5.8, -2.8)));
+  // Too short a line to know its direction.
+  EXPECT_TRUE(unchanged(Straight({5, -6}, {8, -6}, MapClass::kBoundary), zebra));
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -158,8 +158,11 @@ TEST(ClassProbabilities, SumToOneAndFavourTheDetectedClass) {
       double s = 0;
       for (double x : p) s += x;
       EXPECT_NEAR(s, 1.0, 1e-12);
-      for (int k = 0; k < kNumMapClasses; ++k)
-        if (k != c) EXPECT_GT(p[c], p[k]);
+      for (int k = 0; k < kNumMapClasses; ++k) {
+        if (k != c) {
+          EXPECT_GT(p[c], p[k]);
+        }
+      }
     }
   }
 }

@@ -301,39 +301,48 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
       }
     }
     if (pitched < o.crossing_min_stripes) continue;
-    std::vector<cv::Point2f> pts;
+    std::vector<Eigen::Vector2d> pts;
     double csum = 0;
     size_t cn = 0;
-    std::vector<double> ends;
     for (int i : g) {
       pieces[i].in_crossing = true;
-      for (const auto& p : pieces[i].pts) pts.emplace_back(p.x(), p.y());
+      pts.insert(pts.end(), pieces[i].pts.begin(), pieces[i].pts.end());
       for (float k : pieces[i].contrast) csum += k, ++cn;
     }
-    const cv::RotatedRect rect = cv::minAreaRect(pts);
-    cv::Point2f corners[4];
-    rect.points(corners);
-    RawElement e;
-    e.cls = MapClass::kPedCrossing;
-    e.closed = true;
-    // Grow by half a cell: cell centres lie half a cell inside the paint.
-    const Eigen::Vector2d c(rect.center.x, rect.center.y);
-    for (const auto& k : corners) {
-      Eigen::Vector2d p(k.x, k.y);
-      const Eigen::Vector2d d = p - c;
-      p += 0.5 * grid.cell_m * Eigen::Vector2d(d.x() > 0 ? 1 : -1, d.y() > 0 ? 1 : -1);
-      e.line.push_back(p);
-      e.gap_m.push_back(0.0);
-    }
-    // Spread: how unevenly the stripe ends line up with the polygon's edges.
+    // The zebra's frame: u along the stripes, w across them. Along w the
+    // outermost stripes bound it; along u the stripes' median ends do, as the
+    // ends blur along the camera rays (coarse ground sampling far away) and
+    // the longest-looking stripe overstates the zebra's width.
     const Piece& first = pieces[g.front()];
+    const Eigen::Vector2d u = first.u, w(-u.y(), u.x());
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& p : pts) c += p;
+    c /= static_cast<double>(pts.size());
+    double wlo = 1e9, whi = -1e9;
+    for (const auto& p : pts) {
+      const double t = (p - c).dot(w);
+      wlo = std::min(wlo, t), whi = std::max(whi, t);
+    }
     std::vector<double> lo, hi;
     for (int i : g) {
       const Piece& p = pieces[i];
-      lo.push_back((p.centre - c).dot(first.u) + p.tmin);
-      hi.push_back((p.centre - c).dot(first.u) + p.tmax);
+      lo.push_back((p.centre - c).dot(u) + p.tmin);
+      hi.push_back((p.centre - c).dot(u) + p.tmax);
     }
     const double mlo = Median(lo), mhi = Median(hi);
+    RawElement e;
+    e.cls = MapClass::kPedCrossing;
+    e.closed = true;
+    // Cell centres lie half a cell inside the paint across the stripes; along
+    // them the ends' blur already reaches past it (found stripes are ~0.3 m
+    // longer than painted on the dev drives, so no margin is added there).
+    const double h = 0.5 * grid.cell_m;
+    for (const auto& [a, b] : {std::pair{wlo - h, mlo}, std::pair{whi + h, mlo},
+                               std::pair{whi + h, mhi}, std::pair{wlo - h, mhi}}) {
+      e.line.push_back(c + a * w + b * u);
+      e.gap_m.push_back(0.0);
+    }
+    // Spread: how unevenly the stripe ends line up with the polygon's edges.
     double dev = 0;
     for (size_t k = 0; k < lo.size(); ++k) dev += std::abs(lo[k] - mlo) + std::abs(hi[k] - mhi);
     e.spread_m = dev / (2.0 * lo.size());

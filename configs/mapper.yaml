@@ -45,7 +45,7 @@ mapper:
     max_b_m: 10.0
     # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
     calibration_factor: 0.1        # across open lines (dividers, boundaries)
-    along_calibration_factor: 1.4  # along them
+    along_calibration_factor: 1.2  # along them
     closed_calibration_factor: 1.0 # crossings (isotropic)
   streaming:
     enabled: true

@@ -159,7 +159,8 @@ bool TurnAtEnd(RawElement* e, const std::vector<CrossingAxes>& crossings, const 
     double walked = 0.0;
     auto walk_to = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
       const double len = (to - from).norm();
-      for (double t = 0.5; t < len; t += 0.5) {
+      for (int k = 1; 0.5 * k < len; ++k) {
+        const double t = 0.5 * k;
         e->line.push_back(from + (to - from) * (t / len));
         e->gap_m.push_back(base + walked + t);
       }

@@ -13,13 +13,11 @@
 #include <unordered_map>
 
 #include "common/log.hpp"
+#include "drive/polygon_union.hpp"
 
 namespace mapunc::drive {
 
 namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint>;  // clockwise exterior, closed rings
-using BMultiPolygon = bg::model::multi_polygon<BPolygon>;
 using BLine = bg::model::linestring<BPoint>;
 using BMultiLine = bg::model::multi_linestring<BLine>;
 using BBox = bg::model::box<BPoint>;
@@ -145,68 +143,6 @@ void ClipRing(const BRing& ring, const BBox& box, std::vector<Piece>& out) {
   for (Piece& p : merged) out.push_back(std::move(p));
 }
 
-// Boost.Geometry's union can silently lose area, or return self-intersecting
-// rings, when edges of its inputs are nearly collinear, as the shared edges of
-// adjoining lanes and road segments are once rotated into the ego frame (one
-// ulp of yaw changed the result). A union is never smaller than its larger
-// input and must be valid; when it is not, it is redone with both inputs grown
-// by a millimetre (then shrunk back), then on coordinates snapped to a 1 mm
-// grid; if both fail, the larger input is kept and a warning says so, rather
-// than dropping area silently.
-BMultiPolygon SnappedToGrid(const BMultiPolygon& in, double grid_m) {
-  BMultiPolygon out = in;
-  for (BPolygon& poly : out) {
-    auto snap = [grid_m](BRing& ring) {
-      for (BPoint& p : ring)
-        p = BPoint(std::round(p.x() / grid_m) * grid_m, std::round(p.y() / grid_m) * grid_m);
-    };
-    snap(poly.outer());
-    for (BRing& h : poly.inners()) snap(h);
-  }
-  bg::correct(out);
-  return out;
-}
-
-// Grown (or, negative, shrunk) by d with mitred corners: straight edges move by
-// d, corners stay corners.
-BMultiPolygon Offset(const BMultiPolygon& in, double d) {
-  BMultiPolygon out;
-  bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(d),
-             bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(),
-             bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
-  return out;
-}
-
-void UnionChecked(const BMultiPolygon& a, const BMultiPolygon& b, BMultiPolygon& merged) {
-  const double floor_m2 = std::max(bg::area(a), bg::area(b)) - 1e-3;
-  // An invalid result (self-intersecting rings) makes every later union with
-  // it lose area, so validity is checked as well as the area.
-  auto good = [&](double tolerance_m2) {
-    return bg::area(merged) >= floor_m2 - tolerance_m2 && bg::is_valid(merged);
-  };
-  bg::union_(a, b, merged);
-  if (good(0.0)) return;
-  // Grown by a millimetre, the two overlap instead of meeting along nearly
-  // collinear edges; the union is shrunk back by as much (vertices move by
-  // micrometres). This repairs every union that failed on the default drive
-  // (58 of 876 frames had one, which snapping alone did not fix).
-  constexpr double kOverlapM = 1e-3;
-  const double perimeter = bg::perimeter(a) + bg::perimeter(b);
-  {
-    BMultiPolygon grown;
-    bg::union_(Offset(a, kOverlapM), Offset(b, kOverlapM), grown);
-    merged = Offset(grown, -kOverlapM);
-    if (good(kOverlapM * perimeter)) return;
-  }
-  merged.clear();
-  bg::union_(SnappedToGrid(a, 1e-3), SnappedToGrid(b, 1e-3), merged);
-  if (good(0.5e-3 * perimeter)) return;
-  LOG_WARN("gt_map",
-           "polygon union lost area or was invalid, also with the inputs grown by "
-           "1 mm or snapped to a 1 mm grid; keeping the larger part");
-  merged = bg::area(a) >= bg::area(b) ? a : b;
-}
-
 // Union of the valid polygons of some layers, each clipped to the range first.
 // Pairwise (a balanced tree of unions) so each union stays small.
 BMultiPolygon ClippedUnion(const MapExpansion& map,
@@ -236,7 +172,7 @@ BMultiPolygon ClippedUnion(const MapExpansion& map,
     for (size_t i = 0; i + 1 < parts.size(); i += 2) {
       BMultiPolygon merged;
       try {
-        UnionChecked(parts[i], parts[i + 1], merged);
+        merged = UniteChecked(parts[i], parts[i + 1]);
       } catch (const std::exception& e) {
         LOG_WARN("gt_map", map.path()
                                << ": polygons could not be merged (" << e.what()

@@ -1,14 +1,4 @@
-// bg::buffer makes GCC 12 report -Wmaybe-uninitialized in Boost 1.74's
-// envelope code (boost/geometry/algorithms/detail/expand/indexed.hpp), not in
-// this file; it is reported at the header's lines, so it is silenced there.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "drive/polygon_union.hpp"
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <algorithm>
 #include <cmath>

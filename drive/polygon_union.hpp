@@ -5,10 +5,20 @@
 // once rotated into the ego frame (one ulp of yaw changed the result).
 #pragma once
 
+// With bg::buffer, GCC 12 reports -Wmaybe-uninitialized inside Boost 1.74's
+// envelope code (boost/geometry/algorithms/detail/expand/indexed.hpp); it is
+// reported at those header lines, so it is silenced for them here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace mapunc::drive {
 

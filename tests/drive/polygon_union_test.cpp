@@ -1,14 +1,5 @@
 // The union that does not lose area (drive/polygon_union.*).
-// Boost 1.74's envelope code trips GCC 12's -Wmaybe-uninitialized (see
-// drive/polygon_union.cpp).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "drive/polygon_union.hpp"
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <gtest/gtest.h>
 

@@ -54,6 +54,10 @@ mapper:
     correlation: 0.5
     max_unseen_frames: 5
     confirm_frames: 5        # score x min(1, (k + 0.5) / 5.5) for an element seen k frames in a row
+    piece_cuts: true         # road-piece cuts remembered over frames (docs/mapper.md)
+    piece_cut_decay: 0.9     # a remembered cut's evidence x this per frame, +1 when found again
+    piece_cut_min_evidence: 3.0  # a cut is made while its evidence is at least this
+    piece_cut_match_m: 2.0   # findings this close along the road are the same cut
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as

@@ -433,17 +433,18 @@ bool DashSplits(const std::vector<const Piece*>& chain, const RawElement& line,
 
 // Chooses the cuts. Right-hand traffic: the ego drives along the road's
 // reference direction, so lines beyond the solid centre line on its left
-// have their pattern running against +x, the others along it. A cut must be
-// seen on two lines unless only one dashed line covers that place.
-std::vector<SplitCandidate> ChooseSplits(const std::vector<DashedLine>& lines,
-                                         double centre_lateral) {
+// have their pattern running against +x, the others along it. A cut is
+// corroborated when it is seen on two lines or only one dashed line covers
+// that place; the corroborated ones are taken first, so a lone finding nearby
+// is merged into them.
+std::vector<RoadCut> ChooseSplits(const std::vector<DashedLine>& lines, double centre_lateral) {
   std::vector<SplitCandidate> picks;
   for (const auto& l : lines)
     for (auto c : l.candidates) {
       c.h1 = c.lateral > centre_lateral ? c.h1 : c.h2;
       picks.push_back(c);
     }
-  std::vector<SplitCandidate> cuts;
+  std::vector<RoadCut> found;
   for (size_t i = 0; i < picks.size(); ++i) {
     const SplitCandidate& k = picks[i];
     int agree = 0, covering = 0;
@@ -452,9 +453,14 @@ std::vector<SplitCandidate> ChooseSplits(const std::vector<DashedLine>& lines,
           std::abs((picks[j].h1 - k.h1).dot(k.u)) < 1.0)
         ++agree;
     for (const auto& l : lines) covering += k.h1.x() > l.lo + 1.0 && k.h1.x() < l.hi - 1.0;
-    if (agree == 0 && covering > 1) continue;
+    found.push_back({k.h1, k.u, agree > 0 || covering <= 1});
+  }
+  std::stable_partition(found.begin(), found.end(),
+                        [](const RoadCut& c) { return c.corroborated; });
+  std::vector<RoadCut> cuts;
+  for (const RoadCut& k : found) {
     bool merged = false;
-    for (const auto& m : cuts) merged |= std::abs((m.h1 - k.h1).dot(m.u)) < 2.5;
+    for (const auto& m : cuts) merged |= std::abs((m.point - k.point).dot(m.dir)) < 2.5;
     if (!merged) cuts.push_back(k);
   }
   return cuts;
@@ -463,31 +469,33 @@ std::vector<SplitCandidate> ChooseSplits(const std::vector<DashedLine>& lines,
 // Cuts every divider roughly along a split's direction where it crosses the
 // split's cross-section.
 std::vector<RawElement> CutAtSplits(std::vector<RawElement> lines,
-                                    const std::vector<SplitCandidate>& cuts) {
+                                    const std::vector<RoadCut>& cuts) {
   for (const auto& cut : cuts) {
     std::vector<RawElement> next;
     for (auto& e : lines) {
       const Eigen::Vector2d dir = (e.line.back() - e.line.front());
       if (dir.norm() < 1e-6 ||
-          std::abs(dir.normalized().dot(cut.u)) < std::cos(20.0 * kPi / 180.0)) {
+          std::abs(dir.normalized().dot(cut.dir)) < std::cos(20.0 * kPi / 180.0)) {
         next.push_back(std::move(e));
         continue;
       }
       size_t k = 1;
       bool found = false;
       for (; k < e.line.size(); ++k) {
-        const double s0 = (e.line[k - 1] - cut.h1).dot(cut.u), s1 = (e.line[k] - cut.h1).dot(cut.u);
+        const double s0 = (e.line[k - 1] - cut.point).dot(cut.dir),
+                     s1 = (e.line[k] - cut.point).dot(cut.dir);
         if ((s0 < 0) != (s1 < 0)) {
           found = true;
           break;
         }
       }
-      const Eigen::Vector2d n(-cut.u.y(), cut.u.x());
-      if (!found || std::abs((e.line[k - 1] - cut.h1).dot(n)) > 25.0) {
+      const Eigen::Vector2d n(-cut.dir.y(), cut.dir.x());
+      if (!found || std::abs((e.line[k - 1] - cut.point).dot(n)) > 25.0) {
         next.push_back(std::move(e));
         continue;
       }
-      const double s0 = (e.line[k - 1] - cut.h1).dot(cut.u), s1 = (e.line[k] - cut.h1).dot(cut.u);
+      const double s0 = (e.line[k - 1] - cut.point).dot(cut.dir),
+                   s1 = (e.line[k] - cut.point).dot(cut.dir);
       const double f = s0 / (s0 - s1);
       const Eigen::Vector2d p = e.line[k - 1] + f * (e.line[k] - e.line[k - 1]);
       const double g = e.gap_m[k - 1] + f * (e.gap_m[k] - e.gap_m[k - 1]);
@@ -512,8 +520,8 @@ std::vector<RawElement> CutAtSplits(std::vector<RawElement> lines,
 
 // Lane dividers: thin pieces joined along their direction (dashes).
 std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
-                                     const BevGrid& grid, const ExtractionOptions& o,
-                                     double noise) {
+                                     const BevGrid& grid, const ExtractionOptions& o, double noise,
+                                     std::vector<RoadCut>* piece_cuts) {
   std::vector<int> cand;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
     const Piece& p = pieces[i];
@@ -582,17 +590,23 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     }
     out.push_back(std::move(e));
   }
-  std::vector<SplitCandidate> chosen = ChooseSplits(dashed, centre_lateral);
+  std::vector<RoadCut> chosen = ChooseSplits(dashed, centre_lateral);
   // Straight/bend transitions end a piece on every line of the road.
   for (const auto& e : out) {
     if (PolylineLength(e.line, false) < 20.0) continue;
     for (const CurvatureBreak& br : FindCurvatureBreaks(e)) {
+      // A bend near a lone dash finding is the better evidence of the two.
       bool known = false;
-      for (const auto& c : chosen) known |= std::abs((c.h1 - br.point).dot(c.u)) < 5.0;
-      if (!known) chosen.push_back({br.point, br.point, br.tangent, br.point.y()});
+      for (auto& c : chosen)
+        if (std::abs((c.point - br.point).dot(c.dir)) < 5.0) {
+          if (!c.corroborated) c = {br.point, br.tangent, true};
+          known = true;
+        }
+      if (!known) chosen.push_back({br.point, br.tangent, true});
     }
   }
-  return CutAtSplits(std::move(out), chosen);
+  *piece_cuts = std::move(chosen);
+  return out;
 }
 
 // Joins open lines of one class whose ends face each other across a gap
@@ -825,7 +839,8 @@ constexpr double kWellSeenBoundaryM = 30.0;
 }  // namespace
 
 std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
-                                        const ExtractionOptions& o, ExtractionDebug* debug) {
+                                        const ExtractionOptions& o,
+                                        const RoadCutChooser& choose_cuts, ExtractionDebug* debug) {
   std::vector<RawElement> out;
   if (bev.gray.empty() || cv::countNonZero(bev.observed) == 0) return out;
   // Unobserved cells take the median observed brightness so morphology sees no edge there.
@@ -862,7 +877,16 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
 
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
-  std::vector<RawElement> dividers = FindDividers(pieces, bev.observed, grid, o, noise);
+  std::vector<RoadCut> piece_cuts;
+  std::vector<RawElement> dividers =
+      FindDividers(pieces, bev.observed, grid, o, noise, &piece_cuts);
+  if (choose_cuts) {
+    piece_cuts = choose_cuts(std::move(piece_cuts));
+  } else {
+    piece_cuts.erase(std::remove_if(piece_cuts.begin(), piece_cuts.end(),
+                                    [](const RoadCut& c) { return !c.corroborated; }),
+                     piece_cuts.end());
+  }
 
   // Asphalt brightness: the background around the ego (its own lane).
   std::vector<double> near;
@@ -897,6 +921,9 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    dividers.end());
   }
+  // Lines are cut into road pieces once the kerbs are taken from them (a kerb
+  // is judged on the whole line; dev drives: mAP 0.475 -> 0.476).
+  dividers = CutAtSplits(std::move(dividers), piece_cuts);
   // Corners first: the two legs' ends at a junction are then taken, so the kerbs
   // before and after a side road's mouth are not joined straight across it.
   if (o.join_corners) boundaries = JoinCorners(std::move(boundaries));

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "common/map_types.hpp"
@@ -52,9 +53,24 @@ struct ExtractionDebug {
   int pieces = 0;
 };
 
+/// Where one road piece ends and the next begins (ego frame): every divider
+/// crossing the road's cross-section at `point` is cut there.
+struct RoadCut {
+  Eigen::Vector2d point;  // on the line where the cut was found
+  Eigen::Vector2d dir;    // the road's direction there (unit)
+  // Seen on two lines, or on the only dashed line there, or a bend: a frame
+  // alone makes only these.
+  bool corroborated = true;
+};
+
+/// Decides which road-piece cuts are made, given those this frame's evidence
+/// found (e.g. a memory over frames); without one, the frame's own are made.
+using RoadCutChooser = std::function<std::vector<RoadCut>(std::vector<RoadCut> found)>;
+
 /// Extracts the elements of one BEV image.
 std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
                                         const ExtractionOptions& options,
+                                        const RoadCutChooser& choose_cuts = nullptr,
                                         ExtractionDebug* debug = nullptr);
 
 /// Polyline helpers (shared with vectorization and tests).

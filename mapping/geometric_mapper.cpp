@@ -23,9 +23,13 @@ bool SameCalibration(const CameraCalibration& a, const CameraCalibration& b) {
 GeometricMapper::GeometricMapper(const MapperOptions& options)
     : opt_(options),
       grid_(BevGrid::Make(options.range_x_m, options.range_y_m, options.bev.cell_size_m)),
-      memory_(options.streaming, options.uncertainty, options.range_x_m, options.range_y_m) {}
+      memory_(options.streaming, options.uncertainty, options.range_x_m, options.range_y_m),
+      cut_memory_(options.streaming, options.range_x_m, options.range_y_m) {}
 
-void GeometricMapper::Reset() { memory_.Reset(); }
+void GeometricMapper::Reset() {
+  memory_.Reset();
+  cut_memory_.Reset();
+}
 
 int GeometricMapper::RigIndex(const CameraCalibration& calib) {
   for (size_t i = 0; i < rig_.size(); ++i) {
@@ -123,7 +127,13 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   rep.bev_ms = MsSince(t0);
 
   t0 = Clock::now();
-  const std::vector<RawElement> raw = ExtractElements(last_bev_, grid_, opt_.extraction);
+  RoadCutChooser remembered_cuts;
+  if (opt_.streaming.enabled && opt_.streaming.piece_cuts)
+    remembered_cuts = [&](std::vector<RoadCut> found) {
+      return cut_memory_.Update(found, set.ego_pose);
+    };
+  const std::vector<RawElement> raw =
+      ExtractElements(last_bev_, grid_, opt_.extraction, remembered_cuts);
   rep.extract_ms = MsSince(t0);
 
   t0 = Clock::now();

@@ -11,6 +11,7 @@
 #include "mapping/bev_image.hpp"
 #include "mapping/ground_lookup.hpp"
 #include "mapping/mapper_interface.hpp"
+#include "mapping/road_cut_memory.hpp"
 #include "mapping/streaming_memory.hpp"
 
 namespace mapunc::mapping {
@@ -37,6 +38,7 @@ class GeometricMapper : public MapperInterface {
   std::vector<CameraCalibration> rig_;                         // by rig index
   std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used
   StreamingMemory memory_;
+  RoadCutMemory cut_memory_;
   BevImage last_bev_;
   const GroundLookup* last_lookup_ = nullptr;
 };

@@ -73,6 +73,13 @@ struct StreamingOptions {
   // min(1, (k + 0.5) / (confirm_frames + 0.5)): the ground stays, while the
   // edges of smears turn with the camera and are seen once (1: no scaling).
   int confirm_frames = 5;
+  // Road-piece cuts remembered over frames (road_cut_memory.hpp): a cut is
+  // made while its evidence (x decay per frame, +1 per frame that finds it)
+  // is at least min_evidence; findings within match_m along the road are one.
+  bool piece_cuts = true;
+  double piece_cut_decay = 0.9;
+  double piece_cut_min_evidence = 3.0;
+  double piece_cut_match_m = 2.0;
 };
 
 struct MapperOptions {

@@ -190,6 +190,38 @@ TEST(ElementExtraction, DividersAreCutWhereTheDashPatternRestarts) {
   EXPECT_EQ(starting, 3);
 }
 
+TEST(ElementExtraction, AChooserOfRoadCutsDecidesWhichAreMade) {
+  Patch p;
+  p.Line({-30, 3.5}, {30, 3.5}, 0.15, 220);
+  for (double y : {-1.75, -5.25}) {
+    for (double x = -30; x < 0; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);
+    for (double x = 5; x < 30; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);
+  }
+  auto dividers = [](const std::vector<RawElement>& els) {
+    int n = 0;
+    for (const auto& e : els) n += e.cls == MapClass::kDivider;
+    return n;
+  };
+  std::vector<RoadCut> seen;
+  // A memory that has not confirmed the cut yet: no line is cut.
+  const auto uncut =
+      ExtractElements(p.bev, p.grid, ExtractionOptions{}, [&](std::vector<RoadCut> found) {
+        seen = found;
+        return std::vector<RoadCut>{};
+      });
+  EXPECT_EQ(dividers(uncut), 3);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_NEAR(seen.front().point.x(), 5.0, 0.5);
+  EXPECT_TRUE(seen.front().corroborated);  // found on both dashed lines
+  // A remembered cut the frame did not find is made as well.
+  const auto extra =
+      ExtractElements(p.bev, p.grid, ExtractionOptions{}, [](std::vector<RoadCut> found) {
+        found.push_back({{-20.0, 0.0}, {1.0, 0.0}, true});
+        return found;
+      });
+  EXPECT_EQ(dividers(extra), 9);
+}
+
 TEST(Resample, EvenlySpacedOrderedVertices) {
   const std::vector<Eigen::Vector2d> l = {{0, 0}, {10, 0}, {10, 9}};
   const auto v = ResampleEvenly(l, false, 20);

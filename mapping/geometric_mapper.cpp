@@ -24,11 +24,13 @@ GeometricMapper::GeometricMapper(const MapperOptions& options)
     : opt_(options),
       grid_(BevGrid::Make(options.range_x_m, options.range_y_m, options.bev.cell_size_m)),
       memory_(options.streaming, options.uncertainty, options.range_x_m, options.range_y_m),
-      cut_memory_(options.streaming, options.range_x_m, options.range_y_m) {}
+      cut_memory_(options.streaming, options.range_x_m, options.range_y_m),
+      bev_memory_(options.streaming.bev_decay, options.bev.max_gsd_m) {}
 
 void GeometricMapper::Reset() {
   memory_.Reset();
   cut_memory_.Reset();
+  bev_memory_.Reset();
 }
 
 int GeometricMapper::RigIndex(const CameraCalibration& calib) {
@@ -123,6 +125,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   const GroundLookup& lookup = LookupFor(mask);
   last_lookup_ = &lookup;
   last_bev_ = SampleBev(lookup, images, motion);
+  if (opt_.streaming.enabled && opt_.streaming.bev_fusion)
+    last_bev_ = bev_memory_.Fuse(last_bev_, lookup, set.ego_pose, set.stamp_ns);
   rep.observed_fraction = last_bev_.observed_fraction;
   rep.bev_ms = MsSince(t0);
 

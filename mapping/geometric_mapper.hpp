@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/bev_image.hpp"
+#include "mapping/bev_memory.hpp"
 #include "mapping/ground_lookup.hpp"
 #include "mapping/mapper_interface.hpp"
 #include "mapping/road_cut_memory.hpp"
@@ -39,6 +40,7 @@ class GeometricMapper : public MapperInterface {
   std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used
   StreamingMemory memory_;
   RoadCutMemory cut_memory_;
+  BevMemory bev_memory_;
   BevImage last_bev_;
   const GroundLookup* last_lookup_ = nullptr;
 };

@@ -76,6 +76,10 @@ struct StreamingOptions {
   // Road-piece cuts remembered over frames (road_cut_memory.hpp): a cut is
   // made while its evidence (x decay per frame, +1 per frame that finds it)
   // is at least min_evidence; findings within match_m along the road are one.
+  // The BEV remembered over frames (bev_memory.hpp): the remembered views'
+  // weight is multiplied by bev_decay per 0.1 s.
+  bool bev_fusion = true;
+  double bev_decay = 0.8;
   bool piece_cuts = true;
   double piece_cut_decay = 0.9;
   double piece_cut_min_evidence = 3.0;

@@ -55,7 +55,8 @@ mapper:
     max_unseen_frames: 5
     confirm_frames: 5        # score x min(1, (k + 0.5) / 5.5) for an element seen k frames in a row
     bev_fusion: true         # the BEV remembered over frames, warped by the ego motion
-    bev_decay: 0.8           # a remembered view's weight x this per 0.1 s
+    bev_decay: 0.9           # a remembered view's weight x this per 0.1 s
+    bev_seen_weight: 0.3     # ... and x this where a camera sees the cell now
     piece_cuts: true         # road-piece cuts remembered over frames (docs/mapper.md)
     piece_cut_decay: 0.9     # a remembered cut's evidence x this per frame, +1 when found again
     piece_cut_min_evidence: 3.0  # a cut is made while its evidence is at least this

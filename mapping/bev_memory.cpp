@@ -6,28 +6,61 @@
 namespace mapunc::mapping {
 namespace {
 
-// The affine map from a cell's (col, row) in the current grid to the same
-// ground point's (col, row) in the previous frame's grid (pixel centres at
-// integers, as cv::warpAffine samples).
-cv::Mat CurrentToPrevious(const BevGrid& grid, const Pose2& current, const Pose2& previous) {
-  const Pose2 rel = previous.Inverse().Compose(current);  // current ego -> previous ego
-  cv::Point2f from[3], to[3];
-  const int rc[3][2] = {{0, 0}, {0, grid.cols - 1}, {grid.rows - 1, 0}};
-  for (int k = 0; k < 3; ++k) {
-    const int r = rc[k][0], c = rc[k][1];
-    const Eigen::Vector2d g = grid.ToGrid(rel.ToParent(grid.CellCentre(r, c)));
-    from[k] = cv::Point2f(static_cast<float>(c), static_cast<float>(r));
-    to[k] = cv::Point2f(static_cast<float>(g.y() - 0.5), static_cast<float>(g.x() - 0.5));
-  }
-  return cv::getAffineTransform(from, to);
-}
-
 // Beyond these the remembered BEV is not trusted to line up with the ground:
 // a replay that jumped, or the ego pose re-initialised.
 constexpr double kMaxGapS = 1.0;
 constexpr double kMaxSpeedMps = 40.0;
+// The ground grid reaches this far beyond the range's corners around the
+// ego; it is moved when the ego has gone this far from its centre.
+constexpr double kMarginM = 5.0;
+
+// The affine map from an ego-grid cell's (col, row) to the ground-grid
+// (col, row) of the same point (pixel centres at integers, as cv::warpAffine
+// samples).
+cv::Mat EgoToGround(const BevGrid& grid, const Pose2& ego, double cell_m, int64_t origin_col,
+                    int64_t origin_row) {
+  cv::Point2f from[3], to[3];
+  const int rc[3][2] = {{0, 0}, {0, grid.cols - 1}, {grid.rows - 1, 0}};
+  for (int k = 0; k < 3; ++k) {
+    const int r = rc[k][0], c = rc[k][1];
+    const Eigen::Vector2d g = ego.ToParent(grid.CellCentre(r, c));
+    from[k] = cv::Point2f(static_cast<float>(c), static_cast<float>(r));
+    to[k] = cv::Point2f(static_cast<float>(g.x() / cell_m - 0.5 - origin_col),
+                        static_cast<float>(g.y() / cell_m - 0.5 - origin_row));
+  }
+  return cv::getAffineTransform(from, to);
+}
 
 }  // namespace
+
+void BevMemory::Follow(const BevGrid& grid, const Pose2& ego, bool keep) {
+  cell_m_ = grid.cell_m;
+  const double half = 0.5 * std::hypot(grid.range_x_m, grid.range_y_m) + 2.0 * kMarginM;
+  const int n = static_cast<int>(std::ceil(2.0 * half / cell_m_));
+  const int64_t want_col = static_cast<int64_t>(std::floor(ego.x / cell_m_)) - n / 2;
+  const int64_t want_row = static_cast<int64_t>(std::floor(ego.y / cell_m_)) - n / 2;
+  const int64_t reach = static_cast<int64_t>(kMarginM / cell_m_);
+  if (keep && mean_.rows == n && std::abs(want_col - origin_col_) <= reach &&
+      std::abs(want_row - origin_row_) <= reach)
+    return;
+  cv::Mat mean(n, n, CV_32F, cv::Scalar(0)), weight(n, n, CV_32F, cv::Scalar(0));
+  if (keep && mean_.rows == n) {
+    // Whole cells: the remembered values move without being resampled.
+    const int dc = static_cast<int>(want_col - origin_col_),
+              dr = static_cast<int>(want_row - origin_row_);
+    const int c0 = std::max(0, dc), r0 = std::max(0, dr);
+    const int c1 = std::min(n, n + dc), r1 = std::min(n, n + dr);
+    if (c1 > c0 && r1 > r0) {
+      const cv::Rect src(c0, r0, c1 - c0, r1 - r0), dst(c0 - dc, r0 - dr, c1 - c0, r1 - r0);
+      mean_(src).copyTo(mean(dst));
+      weight_(src).copyTo(weight(dst));
+    }
+  }
+  mean_ = mean;
+  weight_ = weight;
+  origin_col_ = want_col;
+  origin_row_ = want_row;
+}
 
 BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, const Pose2& ego_pose,
                          int64_t stamp_ns) {
@@ -35,47 +68,66 @@ BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, co
   const cv::Size size(grid.cols, grid.rows);
   const double dt_s = 1e-9 * static_cast<double>(stamp_ns - stamp_ns_);
   const bool usable =
-      has_memory_ && gray_.size() == size && dt_s > 0.0 && dt_s <= kMaxGapS &&
+      has_memory_ && cell_m_ == grid.cell_m && dt_s > 0.0 && dt_s <= kMaxGapS &&
       std::hypot(ego_pose.x - pose_.x, ego_pose.y - pose_.y) <= 1.0 + kMaxSpeedMps * dt_s;
-  cv::Mat gray, weight;
-  if (usable) {
-    const cv::Mat m = CurrentToPrevious(grid, ego_pose, pose_);
-    cv::warpAffine(gray_, gray, m, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_CONSTANT, 0.0);
-    cv::warpAffine(weight_, weight, m, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_CONSTANT, 0.0);
-    weight *= std::pow(decay_, dt_s / 0.1);
-  } else {
-    gray = cv::Mat(size, CV_32F, cv::Scalar(0));
-    weight = cv::Mat(size, CV_32F, cv::Scalar(0));
-  }
+  Follow(grid, ego_pose, usable);
+  if (usable) weight_ *= std::pow(decay_, dt_s / 0.1);
   const float forget = static_cast<float>(1.0 / (max_gsd_m_ * max_gsd_m_));
+  cv::threshold(weight_, weight_, forget, 0.0, cv::THRESH_TOZERO);
+
+  // The memory, as seen from the ego now (each past view resampled once more).
+  const cv::Mat to_ground = EgoToGround(grid, ego_pose, cell_m_, origin_col_, origin_row_);
+  cv::Mat mem_mean, mem_weight;
+  cv::warpAffine(mean_, mem_mean, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+  cv::warpAffine(weight_, mem_weight, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+
   BevImage out;
   out.gray = cv::Mat(size, CV_8UC1, cv::Scalar(0));
   out.observed = cv::Mat(size, CV_8UC1, cv::Scalar(0));
   out.camera = cv::Mat(size, CV_8SC1, cv::Scalar(-1));
+  cv::Mat now_weight(size, CV_32F, cv::Scalar(0)), now_weighted(size, CV_32F, cv::Scalar(0));
   const auto& cells = lookup.cells();
-  float* mg = gray.ptr<float>();
-  float* mw = weight.ptr<float>();
+  const float* mm = mem_mean.ptr<float>();
+  const float* mw = mem_weight.ptr<float>();
+  float* nw = now_weight.ptr<float>();
+  float* nv = now_weighted.ptr<float>();
   int seen = 0;
   for (int i = 0; i < grid.size(); ++i) {
-    if (mw[i] < forget) mw[i] = 0.0f;
+    float w_mem = mw[i] > 0.5f * forget ? mw[i] : 0.0f;
+    float value = mm[i];
     if (current.observed.data[i]) {
       const float gsd = std::max(cells[i].gsd_m, 1e-3f);
-      const float w = 1.0f / (gsd * gsd);
-      mg[i] = (mw[i] * mg[i] + w * current.gray.data[i]) / (mw[i] + w);
-      mw[i] += w;
+      nw[i] = 1.0f / (gsd * gsd);
+      nv[i] = nw[i] * current.gray.data[i];
+      w_mem *= seen_weight_;
+      value = (w_mem * value + nv[i]) / (w_mem + nw[i]);
       out.camera.ptr<int8_t>()[i] = current.camera.ptr<int8_t>()[i];
-    } else if (mw[i] <= 0.0f) {
+    } else if (w_mem <= 0.0f) {
       continue;
     }
-    out.gray.data[i] = cv::saturate_cast<uint8_t>(mg[i]);
+    out.gray.data[i] = cv::saturate_cast<uint8_t>(value);
     out.observed.data[i] = 255;
     ++seen;
   }
   out.observed_fraction = grid.size() > 0 ? static_cast<double>(seen) / grid.size() : 0.0;
-  gray_ = gray;
-  weight_ = weight;
+
+  // The current view joins the memory (resampled once, into the ground grid).
+  const cv::Size ground(mean_.cols, mean_.rows);
+  cv::Mat add_weight, add_weighted;
+  cv::Mat to_ego;
+  cv::invertAffineTransform(to_ground, to_ego);
+  cv::warpAffine(now_weight, add_weight, to_ego, ground, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+  cv::warpAffine(now_weighted, add_weighted, to_ego, ground,
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0.0);
+  cv::Mat total = weight_ + add_weight;
+  cv::Mat sum = weight_.mul(mean_) + add_weighted;
+  cv::divide(sum, total, mean_, 1.0, CV_32F);
+  mean_.setTo(0.0f, total <= 0.0f);
+  weight_ = total;
+
   pose_ = ego_pose;
   stamp_ns_ = stamp_ns;
   has_memory_ = true;

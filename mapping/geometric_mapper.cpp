@@ -25,7 +25,8 @@ GeometricMapper::GeometricMapper(const MapperOptions& options)
       grid_(BevGrid::Make(options.range_x_m, options.range_y_m, options.bev.cell_size_m)),
       memory_(options.streaming, options.uncertainty, options.range_x_m, options.range_y_m),
       cut_memory_(options.streaming, options.range_x_m, options.range_y_m),
-      bev_memory_(options.streaming.bev_decay, options.bev.max_gsd_m) {}
+      bev_memory_(options.streaming.bev_decay, options.streaming.bev_seen_weight,
+                  options.bev.max_gsd_m) {}
 
 void GeometricMapper::Reset() {
   memory_.Reset();

@@ -72,6 +72,7 @@ StreamingOptions ParseStreaming(ConfigReader c) {
   o.confirm_frames = c.Int("confirm_frames", 1, 100);
   o.bev_fusion = c.Bool("bev_fusion");
   o.bev_decay = c.Double("bev_decay", 0.0, 0.99);
+  o.bev_seen_weight = c.Double("bev_seen_weight", 0.0, 1.0);
   o.piece_cuts = c.Bool("piece_cuts");
   o.piece_cut_decay = c.Double("piece_cut_decay", 0.0, 0.99);
   o.piece_cut_min_evidence = c.Double("piece_cut_min_evidence", 0.0, 100.0);

@@ -77,9 +77,11 @@ struct StreamingOptions {
   // made while its evidence (x decay per frame, +1 per frame that finds it)
   // is at least min_evidence; findings within match_m along the road are one.
   // The BEV remembered over frames (bev_memory.hpp): the remembered views'
-  // weight is multiplied by bev_decay per 0.1 s.
+  // weight is multiplied by bev_decay per 0.1 s, and by bev_seen_weight where
+  // a camera sees the cell now.
   bool bev_fusion = true;
-  double bev_decay = 0.8;
+  double bev_decay = 0.9;
+  double bev_seen_weight = 0.3;
   bool piece_cuts = true;
   double piece_cut_decay = 0.9;
   double piece_cut_min_evidence = 3.0;

@@ -173,6 +173,9 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
         cond_calibration.AddVertex(truth[k], p.vertices[k]);
         if (const std::string* band = BandOf(p.vertices[k].x, p.vertices[k].y))
           report_.calibration_by_distance[*band].AddVertex(truth[k], p.vertices[k]);
+        if (options_.on_calibrated_vertex)
+          options_.on_calibrated_vertex(CalibratedVertex{static_cast<MapClass>(c), &condition, k,
+                                                         truth.size(), truth[k], &p.vertices[k]});
       }
       const Points2 gt_points = MeansOf(*gts[m.matched_gt[i]]);
       for (const auto& v : p.vertices) {

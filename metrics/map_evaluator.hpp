@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,10 +17,23 @@
 
 namespace mapunc::metrics {
 
+/// One vertex that entered the calibration: the predicted vertex and its ground-truth point.
+/// The pointers are valid during the callback only.
+struct CalibratedVertex {
+  MapClass cls = MapClass::kDivider;
+  const std::string* condition = nullptr;
+  size_t index = 0;      // vertex k of the element
+  size_t count = 0;      // vertices of the element
+  Eigen::Vector2d truth{0, 0};
+  const MapVertex* predicted = nullptr;
+};
+
 struct MapEvalOptions {
   ChamferApOptions ap;
   double calibration_threshold_m = 1.0;  // elements matched at this threshold are calibrated
   std::vector<double> distance_band_edges_m{0.0, 10.0, 20.0, 30.0};
+  // Called for every calibrated vertex (diagnosis of the b model); may be empty.
+  std::function<void(const CalibratedVertex&)> on_calibrated_vertex;
 };
 
 /// The classes mAP averages over (MapTR): divider, ped_crossing, boundary.

@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: mapunc eval map --drive DIR [--version V] --maps FILE [--json OUT]\n"
-    "                       [--frames-jsonl OUT]\n"
+    "                       [--frames-jsonl OUT] [--vertices-csv OUT]\n"
     "       mapunc eval prediction --drive DIR [--version V] --predictions FILE [--json OUT]\n"
     "\n"
     "map: every map recorded on mapunc/map in FILE is compared with the drive's ground-truth\n"
@@ -42,6 +42,8 @@ constexpr const char* kHelp =
     "  --json OUT           also write the figures as JSON to OUT\n"
     "  --frames-jsonl OUT   map: also write every scored frame (ground truth and predicted\n"
     "                       elements, ego frame) as one JSON line each, for diagnosis\n"
+    "  --vertices-csv OUT   map: also write every calibrated vertex (class, condition, vertex\n"
+    "                       index, truth, mu, b) as one CSV row, to diagnose the b model\n"
     "See docs/evaluation.md for the protocols and the JSON keys.\n";
 
 void WriteJson(const std::string& path, const nlohmann::json& j) {
@@ -85,7 +87,21 @@ int EvalMap(const Args& args) {
   dds::ReadCounts counts;
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
-  metrics::MapEvaluator evaluator;
+  metrics::MapEvalOptions eval_options;
+  std::ofstream vertices_out;
+  if (args.Has("vertices-csv")) {
+    vertices_out.open(args.Get("vertices-csv"));
+    if (!vertices_out)
+      throw std::runtime_error("cannot write '" + args.Get("vertices-csv") + "'");
+    vertices_out << "class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y\n";
+    eval_options.on_calibrated_vertex = [&vertices_out](const metrics::CalibratedVertex& v) {
+      vertices_out << kMapClassNames[static_cast<int>(v.cls)] << ',' << *v.condition << ','
+                   << v.index << ',' << v.count << ',' << v.truth.x() << ',' << v.truth.y() << ','
+                   << v.predicted->x << ',' << v.predicted->y << ',' << v.predicted->b_x << ','
+                   << v.predicted->b_y << '\n';
+    };
+  }
+  metrics::MapEvaluator evaluator(eval_options);
   std::ofstream frames_out;
   if (args.Has("frames-jsonl")) {
     frames_out.open(args.Get("frames-jsonl"));
@@ -304,7 +320,7 @@ int RunEval(int argc, char** argv) {
   }
   const std::string what = argv[1];
   if (what == "map") {
-    Args args(argc - 1, argv + 1, {"drive", "version", "maps", "json", "frames-jsonl"}, {});
+    Args args(argc - 1, argv + 1, {"drive", "version", "maps", "json", "frames-jsonl", "vertices-csv"}, {});
     if (args.Help()) return std::printf("%s", kHelp), 0;
     return EvalMap(args);
   }

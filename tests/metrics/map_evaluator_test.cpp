@@ -166,6 +166,31 @@ TEST(MapEvaluator, ShortPredictionHasAlongLineErrorsThatTheNearestDiagnosticLeav
   EXPECT_EQ(r.calibration_by_distance.count("20-30"), 0u);
 }
 
+TEST(MapEvaluator, EveryCalibratedVertexIsReportedWithItsTruthPoint) {
+  // The same short divider: vertex k at x = 17k/19 against its truth point at x = 20k/19;
+  // an unmatched crossing far away reports nothing.
+  std::vector<CalibratedVertex> seen;
+  MapEvalOptions options;
+  options.on_calibrated_vertex = [&seen](const CalibratedVertex& v) { seen.push_back(v); };
+  MapEvaluator eval(options);
+  VectorMap pred;
+  pred.elements = {
+      Element(MapClass::kDivider, ResampleEvenly({{0, 2}, {17, 2}}, 20, false), false, 0.9, 0.1),
+      Element(MapClass::kPedCrossing, {{-20, -10}, {-18, -10}, {-18, -8}, {-20, -8}}, true)};
+  const std::string night = "night";  // the report points at it
+  eval.AddFrame(pred, {Element(MapClass::kDivider, {{0, 2}, {20, 2}}, false)}, night);
+  ASSERT_EQ(seen.size(), 20u);
+  for (size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k].cls, MapClass::kDivider);
+    EXPECT_EQ(*seen[k].condition, "night");
+    EXPECT_EQ(seen[k].index, k);
+    EXPECT_EQ(seen[k].count, 20u);
+    EXPECT_NEAR(seen[k].truth.x(), 20.0 * k / 19.0, 1e-9);
+    EXPECT_NEAR(seen[k].predicted->x, 17.0 * k / 19.0, 1e-9);
+    EXPECT_DOUBLE_EQ(seen[k].predicted->b_x, 0.1);
+  }
+}
+
 TEST(MapEvaluator, MeanScaleByDistanceBand) {
   MapEvaluator eval;
   VectorMap pred;

@@ -43,10 +43,11 @@ mapper:
     unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0
-    # Scale factors on b, fitted on a drive other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.1        # across open lines (dividers, boundaries)
-    along_calibration_factor: 1.2  # along them
-    closed_calibration_factor: 1.0 # crossings (isotropic)
+    # Scale factors on b, fitted on drives other than the ones scored (docs/mapper.md):
+    calibration_factor: 0.2           # across dividers (and centerlines)
+    boundary_calibration_factor: 0.5  # across boundaries
+    along_calibration_factor: 0.8     # along open lines
+    closed_calibration_factor: 0.8    # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

@@ -57,6 +57,7 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.max_b_m = c.Double("max_b_m", 0.01, 100.0);
   if (o.max_b_m < o.min_b_m) throw c.Error("max_b_m", "must not be below min_b_m");
   o.calibration_factor = c.Double("calibration_factor", 0.01, 100.0);
+  o.boundary_calibration_factor = c.Double("boundary_calibration_factor", 0.01, 100.0);
   o.along_calibration_factor = c.Double("along_calibration_factor", 0.01, 100.0);
   o.closed_calibration_factor = c.Double("closed_calibration_factor", 0.01, 100.0);
   return o;

@@ -56,11 +56,13 @@ struct UncertaintyOptions {
   double unobserved_b_m = 2.0;       // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;
-  // Scale factors on b, fitted on a different drive than the scored ones
-  // (docs/mapper.md): across open lines, along them, and for closed polygons.
-  double calibration_factor = 0.85;
-  double along_calibration_factor = 0.85;
-  double closed_calibration_factor = 0.85;
+  // Scale factors on b, fitted on drives other than the scored ones
+  // (docs/mapper.md): across dividers (and centerlines), across boundaries,
+  // along open lines, and for closed polygons.
+  double calibration_factor = 1.0;
+  double boundary_calibration_factor = 1.0;
+  double along_calibration_factor = 1.0;
+  double closed_calibration_factor = 1.0;
 };
 
 struct StreamingOptions {

@@ -104,10 +104,18 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   return cov;
 }
 
+Eigen::Matrix2d CalibrationScale(const RawElement& element, const Eigen::Vector2d& tangent,
+                                 const UncertaintyOptions& o) {
+  if (element.closed) return o.closed_calibration_factor * Eigen::Matrix2d::Identity();
+  const Eigen::Vector2d n(-tangent.y(), tangent.x());
+  const double across = element.cls == MapClass::kBoundary ? o.boundary_calibration_factor
+                                                            : o.calibration_factor;
+  return o.along_calibration_factor * tangent * tangent.transpose() + across * n * n.transpose();
+}
+
 Eigen::Vector2d ScaleFromCovariance(const Eigen::Matrix2d& cov, const UncertaintyOptions& o) {
-  const double k = o.calibration_factor;
-  const double bx = k * std::sqrt(std::max(0.0, cov(0, 0)) / 2.0);
-  const double by = k * std::sqrt(std::max(0.0, cov(1, 1)) / 2.0);
+  const double bx = std::sqrt(std::max(0.0, cov(0, 0)) / 2.0);
+  const double by = std::sqrt(std::max(0.0, cov(1, 1)) / 2.0);
   return {std::clamp(bx, o.min_b_m, o.max_b_m), std::clamp(by, o.min_b_m, o.max_b_m)};
 }
 

@@ -1,6 +1,6 @@
 // The Laplace scale model: b per vertex and axis from where the evidence came
 // from and how good it was. Everything is summed as covariance (sigma^2 =
-// 2 b^2 for a Laplace), then b_j = kappa * sqrt(Sigma_jj / 2):
+// 2 b^2 for a Laplace), then b_j = sqrt((S Sigma S)_jj / 2):
 //
 //  1. Geometry of the camera that saw the vertex's cell (GroundLookup):
 //     pixel noise s_px^2 (J^T J)^-1, with s_px = pixel_noise_px * decode
@@ -22,8 +22,9 @@
 //     an extrapolated vertex in ground no camera saw gets at least
 //     unobserved_b_m. Both act along the line; across it a quarter of the
 //     scale (the heading of a line is known better than where it ends).
-//  kappa = calibration_factor is one global factor fitted on a different
-//  drive than the one scored (docs/mapper.md).
+//  The result is scaled by calibration factors (CalibrationScale: along open
+//  lines, across dividers, across boundaries, crossings) fitted on drives other
+//  than the one scored (docs/mapper.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -48,7 +49,13 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
                                  const RawElement& element, const VertexContext& vertex,
                                  const UncertaintyOptions& options);
 
-/// b per axis from a covariance, scaled by kappa and clamped.
+/// The calibration factors as a linear map S on a vertex's error (the covariance becomes
+/// S Sigma S): along and across an open line (across a boundary its own factor: its edge
+/// localises differently from paint), isotropic for closed polygons.
+Eigen::Matrix2d CalibrationScale(const RawElement& element, const Eigen::Vector2d& tangent,
+                                 const UncertaintyOptions& options);
+
+/// b per axis from a (calibrated) covariance, clamped to [min_b_m, max_b_m].
 Eigen::Vector2d ScaleFromCovariance(const Eigen::Matrix2d& cov, const UncertaintyOptions& options);
 
 }  // namespace mapunc::mapping

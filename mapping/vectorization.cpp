@@ -24,10 +24,8 @@ std::array<double, kNumMapClasses> ClassProbabilities(MapClass cls, double quali
 }
 
 void UpdateScales(VectorElement* e, const UncertaintyOptions& o) {
-  UncertaintyOptions unit = o;
-  unit.calibration_factor = 1.0;  // cov already includes kappa^2
   for (size_t i = 0; i < e->element.vertices.size(); ++i) {
-    const Eigen::Vector2d b = ScaleFromCovariance(e->cov[i], unit);
+    const Eigen::Vector2d b = ScaleFromCovariance(e->cov[i], o);  // cov is calibrated
     e->element.vertices[i].b_x = b.x();
     e->element.vertices[i].b_y = b.y();
   }
@@ -70,12 +68,7 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
         !raw.closed && (s < raw.extrap_start_m - 1e-6 || s > total - raw.extrap_end_m + 1e-6);
     // Calibration: the along-line part of the error (where ends fall) and the
     // across-line part (where the line lies) have their own factors.
-    const Eigen::Vector2d nrm(-v.tangent.y(), v.tangent.x());
-    const Eigen::Matrix2d scale =
-        raw.closed
-            ? Eigen::Matrix2d(o.closed_calibration_factor * Eigen::Matrix2d::Identity())
-            : Eigen::Matrix2d(o.along_calibration_factor * v.tangent * v.tangent.transpose() +
-                              o.calibration_factor * nrm * nrm.transpose());
+    const Eigen::Matrix2d scale = CalibrationScale(raw, v.tangent, o);
     const Eigen::Matrix2d cov = scale * VertexCovariance(lookup, bev, raw, v, o) * scale;
     out.cov.push_back(cov);
     MapVertex mv;

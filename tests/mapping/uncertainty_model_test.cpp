@@ -129,26 +129,46 @@ TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
   EXPECT_GT(dark(0, 0), 1.5 * bright(0, 0));
   f.bev.observed.setTo(0);
   v.extrapolated = true;  // continued into ground no camera saw
-  f.opt.uncertainty.calibration_factor = 1.0;
   const Eigen::Matrix2d unseen = VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty);
   const Eigen::Vector2d b = ScaleFromCovariance(unseen, f.opt.uncertainty);
   EXPECT_GE(b.x(), f.opt.uncertainty.unobserved_b_m);
   EXPECT_GE(b.y(), f.opt.uncertainty.unobserved_b_m);
 }
 
-TEST(UncertaintyModel, CalibrationFactorScalesBAndClampsApply) {
+TEST(UncertaintyModel, ScaleFromCovarianceIsTheLaplaceScaleAndClamps) {
   UncertaintyOptions o;
-  o.calibration_factor = 1.0;
   Eigen::Matrix2d cov;
   cov << 2 * 0.04, 0, 0, 2 * 0.25;  // b = 0.2, 0.5
-  Eigen::Vector2d b = ScaleFromCovariance(cov, o);
+  const Eigen::Vector2d b = ScaleFromCovariance(cov, o);
   EXPECT_NEAR(b.x(), 0.2, 1e-12);
   EXPECT_NEAR(b.y(), 0.5, 1e-12);
-  o.calibration_factor = 2.0;
-  b = ScaleFromCovariance(cov, o);
-  EXPECT_NEAR(b.x(), 0.4, 1e-12);
-  o.max_b_m = 0.6;
-  EXPECT_NEAR(ScaleFromCovariance(cov, o).y(), 0.6, 1e-12);
+  o.max_b_m = 0.4;
+  o.min_b_m = 0.3;
+  EXPECT_NEAR(ScaleFromCovariance(cov, o).x(), 0.3, 1e-12);
+  EXPECT_NEAR(ScaleFromCovariance(cov, o).y(), 0.4, 1e-12);
+}
+
+TEST(UncertaintyModel, CalibrationScalesAlongAndAcrossPerClassAndClosedIsotropically) {
+  UncertaintyOptions o;
+  o.along_calibration_factor = 2.0;
+  o.calibration_factor = 0.5;
+  o.boundary_calibration_factor = 0.25;
+  o.closed_calibration_factor = 3.0;
+  const Eigen::Vector2d tangent = Eigen::Vector2d(1, 1).normalized();
+  const Eigen::Vector2d normal(-tangent.y(), tangent.x());
+  RawElement divider;
+  divider.cls = MapClass::kDivider;
+  const Eigen::Matrix2d s = CalibrationScale(divider, tangent, o);
+  EXPECT_TRUE((s * tangent).isApprox(2.0 * tangent));
+  EXPECT_TRUE((s * normal).isApprox(0.5 * normal));
+  RawElement boundary = divider;
+  boundary.cls = MapClass::kBoundary;
+  EXPECT_TRUE((CalibrationScale(boundary, tangent, o) * normal).isApprox(0.25 * normal));
+  EXPECT_TRUE((CalibrationScale(boundary, tangent, o) * tangent).isApprox(2.0 * tangent));
+  RawElement crossing = divider;
+  crossing.cls = MapClass::kPedCrossing;
+  crossing.closed = true;
+  EXPECT_TRUE(CalibrationScale(crossing, tangent, o).isApprox(3.0 * Eigen::Matrix2d::Identity()));
 }
 
 TEST(ClassProbabilities, SumToOneAndFavourTheDetectedClass) {

@@ -108,8 +108,8 @@ Eigen::Matrix2d CalibrationScale(const RawElement& element, const Eigen::Vector2
                                  const UncertaintyOptions& o) {
   if (element.closed) return o.closed_calibration_factor * Eigen::Matrix2d::Identity();
   const Eigen::Vector2d n(-tangent.y(), tangent.x());
-  const double across = element.cls == MapClass::kBoundary ? o.boundary_calibration_factor
-                                                            : o.calibration_factor;
+  const double across =
+      element.cls == MapClass::kBoundary ? o.boundary_calibration_factor : o.calibration_factor;
   return o.along_calibration_factor * tangent * tangent.transpose() + across * n * n.transpose();
 }
 

@@ -22,8 +22,8 @@ namespace mapunc::metrics {
 struct CalibratedVertex {
   MapClass cls = MapClass::kDivider;
   const std::string* condition = nullptr;
-  size_t index = 0;      // vertex k of the element
-  size_t count = 0;      // vertices of the element
+  size_t index = 0;  // vertex k of the element
+  size_t count = 0;  // vertices of the element
   Eigen::Vector2d truth{0, 0};
   const MapVertex* predicted = nullptr;
 };

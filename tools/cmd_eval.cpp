@@ -91,8 +91,7 @@ int EvalMap(const Args& args) {
   std::ofstream vertices_out;
   if (args.Has("vertices-csv")) {
     vertices_out.open(args.Get("vertices-csv"));
-    if (!vertices_out)
-      throw std::runtime_error("cannot write '" + args.Get("vertices-csv") + "'");
+    if (!vertices_out) throw std::runtime_error("cannot write '" + args.Get("vertices-csv") + "'");
     vertices_out << "class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y\n";
     eval_options.on_calibrated_vertex = [&vertices_out](const metrics::CalibratedVertex& v) {
       vertices_out << kMapClassNames[static_cast<int>(v.cls)] << ',' << *v.condition << ','
@@ -320,7 +319,8 @@ int RunEval(int argc, char** argv) {
   }
   const std::string what = argv[1];
   if (what == "map") {
-    Args args(argc - 1, argv + 1, {"drive", "version", "maps", "json", "frames-jsonl", "vertices-csv"}, {});
+    Args args(argc - 1, argv + 1,
+              {"drive", "version", "maps", "json", "frames-jsonl", "vertices-csv"}, {});
     if (args.Help()) return std::printf("%s", kHelp), 0;
     return EvalMap(args);
   }

@@ -77,8 +77,8 @@ TEST(BevMemory, TheWarpFollowsATurningEgo) {
   // The bright patch, resampled, is centred within a fifth of a cell of where
   // its painted cells lie now.
   const Eigen::Vector2d g = f.grid.ToGrid(MarkInEgo(a));
-  const Eigen::Vector2d painted = b.FromParent(
-      a.ToParent(f.grid.CellCentre(static_cast<int>(g.x()), static_cast<int>(g.y()))));
+  const Eigen::Vector2d painted =
+      b.FromParent(a.ToParent(f.grid.CellCentre(static_cast<int>(g.x()), static_cast<int>(g.y()))));
   const Eigen::Vector2d h = f.grid.ToGrid(painted);
   double mass = 0.0;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();

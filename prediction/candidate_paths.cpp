@@ -174,8 +174,12 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       // Resample the lane polyline at the stations, in the agent frame.
       size_t seg = 0;
       double seg_s0 = 0.0;
-      Eigen::Vector2d last_dir(1.0, 0.0);
-      Cov2 last_cov;
+      // Where the path runs past the mapped lane it goes on straight; until a segment of
+      // its own gives the direction, the lane's at the start (the agent may stand at the
+      // lane's very end, so that the path's first segment has no length).
+      const Eigen::Vector2d start_d = first.pts[ls.seg + 1].p - first.pts[ls.seg].p;
+      Eigen::Vector2d last_dir = start_d.normalized();
+      Cov2 last_cov = leaf.pts[0].cov;
       for (int j = 0;; ++j) {
         const double s = j * spacing;
         if (s > reach.s_hi + 1e-9) break;

@@ -75,6 +75,19 @@ TEST(GoalPredictor, StraightRoadGivesForwardModes) {
   }
 }
 
+TEST(GoalPredictor, ALaneEndingAtTheAgentContinuesAheadNotAlongTheMapAxis) {
+  // A lane along -x that ends 0.5 m behind an agent driving along -x: the path past its
+  // end runs on in the lane's direction (a degenerate first segment once sent it along +x,
+  // i.e. backwards).
+  PredictorOptions o;
+  const MapContext ctx = MapContext::Build(
+      MakeMap({Line(1, MapClass::kCenterline, {{30, 0}, {0.5, 0}}, 0.05, 0.1)}), o);
+  const GoalPredictor pred(o);
+  const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, kPi, 3), ctx);
+  ExpectWellFormed(p, o);
+  for (const auto& m : p.modes) EXPECT_LT(m.steps.back().x, 0.0);
+}
+
 TEST(GoalPredictor, TJunctionGivesBothTurns) {
   // A stem road along +x meets a cross road along y; the far kerb blocks going straight.
   std::vector<V> left = Arc({0, 10}, 10, -kPi / 2, 0);

@@ -20,7 +20,10 @@ double Spacing(const Reach& r, const PredictorOptions& o) {
 struct LaneStart {
   int lane = 0;
   size_t seg = 0;
-  double w = 0.0;
+  double w = 0.0;  // the nearest point, as a fraction of segment seg, in [0, 1]
+  // The agent's projection on the lane's line (the first and last segments extended):
+  // an agent past the lane's end starts where it is, not at the end behind it.
+  double w_line = 0.0;
   double offset = 0.0;  // signed, agent left of the lane > 0
   double heading_diff = 0.0;
 };
@@ -91,13 +94,16 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       const Eigen::Vector2d a = lane.pts[k].p, d = lane.pts[k + 1].p - a;
       const double l2 = d.squaredNorm();
       if (l2 < 1e-12) continue;
-      const double w = std::clamp((g - a).dot(d) / l2, 0.0, 1.0);
+      const double w_line = (g - a).dot(d) / l2;
+      const double w = std::clamp(w_line, 0.0, 1.0);
       const double dist = (a + w * d - g).norm();
       if (dist < best) {
         best = dist;
         ls.lane = static_cast<int>(i);
         ls.seg = k;
         ls.w = w;
+        const bool first_seg = k == 0, last_seg = k + 2 == lane.pts.size();
+        ls.w_line = (first_seg && w_line < 0.0) || (last_seg && w_line > 1.0) ? w_line : w;
         const Eigen::Vector2d u = d / std::sqrt(l2);
         ls.offset = u.x() * (g - a).y() - u.y() * (g - a).x();
         ls.heading_diff = WrapAngle(std::atan2(d.y(), d.x()) - m.pose.yaw);
@@ -118,10 +124,19 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
     // Depth-first over successors; each leaf is one lane sequence.
     struct Node {
       std::vector<UncertainPoint> pts;
+      Eigen::Vector2d dir;  // of the last segment (unit)
       double length;
       int depth;
       int lane;
       double log_branch;
+      // Adds a point ahead of the path's end; one behind it (a successor's start when the
+      // agent is already past the junction) is left out: the path never turns back.
+      void Append(const UncertainPoint& q) {
+        const Eigen::Vector2d step = q.p - pts.back().p;
+        if (step.dot(dir) <= 1e-3) return;
+        dir = step.normalized();
+        pts.push_back(q);
+      }
     };
     const Lane& first = lanes[ls.lane];
     Node root;
@@ -129,12 +144,14 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       UncertainPoint p0;
       const auto& a = first.pts[ls.seg];
       const auto& b = first.pts[ls.seg + 1];
-      p0.p = a.p + ls.w * (b.p - a.p);
+      p0.p = a.p + ls.w_line * (b.p - a.p);
       p0.cov = a.cov.Scaled(1.0 - ls.w) + b.cov.Scaled(ls.w);
       root.pts.push_back(p0);
-      for (size_t k = ls.seg + 1; k < first.pts.size(); ++k) root.pts.push_back(first.pts[k]);
+      root.dir = (b.p - a.p).normalized();
+      // (An agent past the lane's end has nothing of it ahead.)
+      for (size_t k = ls.seg + 1; k < first.pts.size(); ++k) root.Append(first.pts[k]);
       root.length =
-          first.Length() - (first.s[ls.seg] + ls.w * (first.s[ls.seg + 1] - first.s[ls.seg]));
+          first.Length() - (first.s[ls.seg] + ls.w_line * (first.s[ls.seg + 1] - first.s[ls.seg]));
       root.depth = 0;
       root.lane = ls.lane;
       root.log_branch = 0.0;
@@ -152,8 +169,7 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       for (int next : succ) {
         Node c = n;
         const Lane& l = lanes[next];
-        for (size_t k = 0; k < l.pts.size(); ++k)
-          if ((l.pts[k].p - c.pts.back().p).norm() > 1e-3) c.pts.push_back(l.pts[k]);
+        for (const UncertainPoint& q : l.pts) c.Append(q);
         c.length += l.Length();
         c.depth += 1;
         c.lane = next;

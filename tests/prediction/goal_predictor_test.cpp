@@ -88,6 +88,24 @@ TEST(GoalPredictor, ALaneEndingAtTheAgentContinuesAheadNotAlongTheMapAxis) {
   for (const auto& m : p.modes) EXPECT_LT(m.steps.back().x, 0.0);
 }
 
+TEST(GoalPredictor, AnAgentPastALanesEndIsNotPutBackOntoIt) {
+  // A waiting agent 3 m past the end of its lane: the lane's paths start where the agent
+  // is (the lane's line extended), so no mode ends behind it; once they started at the
+  // lane's end, 3 m back.
+  PredictorOptions o;
+  const MapContext ctx = MapContext::Build(
+      MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {-3, 0}}, 0.05, 0.1)}), o);
+  const GoalPredictor pred(o);
+  PredictionDebug debug;
+  const AgentPrediction p =
+      pred.Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 0.0), ctx, &debug);
+  ExpectWellFormed(p, o);
+  bool lane_path = false;
+  for (auto kind : debug.kinds) lane_path |= kind == static_cast<int>(PathKind::kLane);
+  EXPECT_TRUE(lane_path);
+  for (const auto& m : p.modes) EXPECT_GT(m.steps.back().x, -0.5);
+}
+
 TEST(GoalPredictor, TJunctionGivesBothTurns) {
   // A stem road along +x meets a cross road along y; the far kerb blocks going straight.
   std::vector<V> left = Arc({0, 10}, 10, -kPi / 2, 0);
@@ -354,6 +372,26 @@ TEST(CenterlineDerivation, MidwayBetweenDividersWithCarriedUncertainty) {
     for (const auto& p : l.pts) {
       EXPECT_NEAR(p.p.y(), 1.75, 1e-6);
       EXPECT_NEAR(p.cov.yy, (2 * 0.4 * 0.4 + 2 * 1.0 * 1.0) / 4, 1e-6);
+    }
+  }
+}
+
+TEST(CenterlineDerivation, ACornerGivesALaneThatNeverTurnsBack) {
+  // An L-shaped kerb and the lane line 3.5 m inside it: midpoints cast from the kerb's
+  // vertices near the corner fall behind those before them (the inner offset of a corner
+  // loops); a lane that turns back would send modes backwards.
+  PredictorOptions o;
+  VectorMap map = MakeMap({
+      Line(1, MapClass::kBoundary, {{0, 0}, {20, 0}, {20, 20}}, 0.1, 0.1),
+      Line(2, MapClass::kDivider, {{0, 3.5}, {16.5, 3.5}, {16.5, 20}}, 0.1, 0.1),
+  });
+  const MapContext ctx = MapContext::Build(map, o);
+  ASSERT_FALSE(ctx.lanes().empty());
+  for (const Lane& l : ctx.lanes()) {
+    for (size_t k = 2; k < l.pts.size(); ++k) {
+      const V d0 = l.pts[k - 1].p - l.pts[k - 2].p, d1 = l.pts[k].p - l.pts[k - 1].p;
+      EXPECT_GT(d0.dot(d1), 0.0) << "lane turns back at vertex " << k << " ("
+                                 << l.pts[k - 1].p.transpose() << ")";
     }
   }
 }

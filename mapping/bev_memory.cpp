@@ -40,11 +40,11 @@ void BevMemory::Follow(const BevGrid& grid, const Pose2& ego, bool keep) {
   const int64_t want_col = static_cast<int64_t>(std::floor(ego.x / cell_m_)) - n / 2;
   const int64_t want_row = static_cast<int64_t>(std::floor(ego.y / cell_m_)) - n / 2;
   const int64_t reach = static_cast<int64_t>(kMarginM / cell_m_);
-  if (keep && mean_.rows == n && std::abs(want_col - origin_col_) <= reach &&
+  if (keep && weight_.rows == n && std::abs(want_col - origin_col_) <= reach &&
       std::abs(want_row - origin_row_) <= reach)
     return;
-  cv::Mat mean(n, n, CV_32F, cv::Scalar(0)), weight(n, n, CV_32F, cv::Scalar(0));
-  if (keep && mean_.rows == n) {
+  cv::Mat weight(n, n, CV_32F, cv::Scalar(0)), sum(n, n, CV_32F, cv::Scalar(0));
+  if (keep && weight_.rows == n) {
     // Whole cells: the remembered values move without being resampled.
     const int dc = static_cast<int>(want_col - origin_col_),
               dr = static_cast<int>(want_row - origin_row_);
@@ -52,12 +52,12 @@ void BevMemory::Follow(const BevGrid& grid, const Pose2& ego, bool keep) {
     const int c1 = std::min(n, n + dc), r1 = std::min(n, n + dr);
     if (c1 > c0 && r1 > r0) {
       const cv::Rect src(c0, r0, c1 - c0, r1 - r0), dst(c0 - dc, r0 - dr, c1 - c0, r1 - r0);
-      mean_(src).copyTo(mean(dst));
       weight_(src).copyTo(weight(dst));
+      sum_(src).copyTo(sum(dst));
     }
   }
-  mean_ = mean;
   weight_ = weight;
+  sum_ = sum;
   origin_col_ = want_col;
   origin_row_ = want_row;
 }
@@ -71,38 +71,52 @@ BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, co
       has_memory_ && cell_m_ == grid.cell_m && dt_s > 0.0 && dt_s <= kMaxGapS &&
       std::hypot(ego_pose.x - pose_.x, ego_pose.y - pose_.y) <= 1.0 + kMaxSpeedMps * dt_s;
   Follow(grid, ego_pose, usable);
-  if (usable) weight_ *= std::pow(decay_, dt_s / 0.1);
+  // Decay, and forget a cell whose weight fell below that of one view at the
+  // coarsest usable GSD.
+  const float decay = usable ? static_cast<float>(std::pow(decay_, dt_s / 0.1)) : 1.0f;
   const float forget = static_cast<float>(1.0 / (max_gsd_m_ * max_gsd_m_));
-  cv::threshold(weight_, weight_, forget, 0.0, cv::THRESH_TOZERO);
+  float* w = weight_.ptr<float>();
+  float* s = sum_.ptr<float>();
+  for (size_t i = 0, n = weight_.total(); i < n; ++i) {
+    const float keep_cell = w[i] * decay >= forget ? decay : 0.0f;
+    w[i] *= keep_cell;
+    s[i] *= keep_cell;
+  }
 
   // The memory, as seen from the ego now (each past view resampled once more).
   const cv::Mat to_ground = EgoToGround(grid, ego_pose, cell_m_, origin_col_, origin_row_);
-  cv::Mat mem_mean, mem_weight;
-  cv::warpAffine(mean_, mem_mean, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, 0.0);
+  cv::Mat mem_weight, mem_sum;
   cv::warpAffine(weight_, mem_weight, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+  cv::warpAffine(sum_, mem_sum, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_CONSTANT, 0.0);
 
   BevImage out;
   out.gray = cv::Mat(size, CV_8UC1, cv::Scalar(0));
   out.observed = cv::Mat(size, CV_8UC1, cv::Scalar(0));
   out.camera = cv::Mat(size, CV_8SC1, cv::Scalar(-1));
-  cv::Mat now_weight(size, CV_32F, cv::Scalar(0)), now_weighted(size, CV_32F, cv::Scalar(0));
+  // This view's weight and weighted brightness per cell.
+  cv::Mat now_weight(size, CV_32F, cv::Scalar(0)), now_sum(size, CV_32F, cv::Scalar(0));
   const auto& cells = lookup.cells();
-  const float* mm = mem_mean.ptr<float>();
   const float* mw = mem_weight.ptr<float>();
+  const float* ms = mem_sum.ptr<float>();
   float* nw = now_weight.ptr<float>();
-  float* nv = now_weighted.ptr<float>();
+  float* ns = now_sum.ptr<float>();
   int seen = 0;
   for (int i = 0; i < grid.size(); ++i) {
-    float w_mem = mw[i] > 0.5f * forget ? mw[i] : 0.0f;
-    float value = mm[i];
+    // At the memory's edge the warp mixes remembered and empty cells: a cell
+    // counts while half of one coarsest view's weight is there.
+    const bool known = mw[i] > 0.5f * forget;
+    float w_mem = known ? mw[i] : 0.0f;
+    float s_mem = known ? ms[i] : 0.0f;
+    float value = known ? s_mem / w_mem : 0.0f;
     if (current.observed.data[i]) {
       const float gsd = std::max(cells[i].gsd_m, 1e-3f);
       nw[i] = 1.0f / (gsd * gsd);
-      nv[i] = nw[i] * current.gray.data[i];
+      ns[i] = nw[i] * current.gray.data[i];
       w_mem *= seen_weight_;
-      value = (w_mem * value + nv[i]) / (w_mem + nw[i]);
+      s_mem *= seen_weight_;
+      value = (s_mem + ns[i]) / (w_mem + nw[i]);
       out.camera.ptr<int8_t>()[i] = current.camera.ptr<int8_t>()[i];
     } else if (w_mem <= 0.0f) {
       continue;
@@ -114,19 +128,33 @@ BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, co
   out.observed_fraction = grid.size() > 0 ? static_cast<double>(seen) / grid.size() : 0.0;
 
   // The current view joins the memory (resampled once, into the ground grid).
-  const cv::Size ground(mean_.cols, mean_.rows);
-  cv::Mat add_weight, add_weighted;
+  // Only the ground cells under the ego grid can receive anything.
   cv::Mat to_ego;
   cv::invertAffineTransform(to_ground, to_ego);
-  cv::warpAffine(now_weight, add_weight, to_ego, ground, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, 0.0);
-  cv::warpAffine(now_weighted, add_weighted, to_ego, ground,
-                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0.0);
-  cv::Mat total = weight_ + add_weight;
-  cv::Mat sum = weight_.mul(mean_) + add_weighted;
-  cv::divide(sum, total, mean_, 1.0, CV_32F);
-  mean_.setTo(0.0f, total <= 0.0f);
-  weight_ = total;
+  // (A bilinear warp reads up to one cell beyond the ego grid's outer cells.)
+  std::vector<cv::Point2f> corners{{-1.0f, -1.0f},
+                                   {static_cast<float>(grid.cols), -1.0f},
+                                   {-1.0f, static_cast<float>(grid.rows)},
+                                   {static_cast<float>(grid.cols), static_cast<float>(grid.rows)}};
+  cv::transform(corners, corners, to_ground);
+  cv::Rect under = cv::boundingRect(corners);
+  under = cv::Rect(under.x - 1, under.y - 1, under.width + 2, under.height + 2) &
+          cv::Rect(0, 0, weight_.cols, weight_.rows);
+  if (!under.empty()) {
+    // The same map, into the sub-grid's own (col, row).
+    cv::Mat to_ego_under = to_ego.clone();
+    to_ego_under.at<double>(0, 2) +=
+        to_ego.at<double>(0, 0) * under.x + to_ego.at<double>(0, 1) * under.y;
+    to_ego_under.at<double>(1, 2) +=
+        to_ego.at<double>(1, 0) * under.x + to_ego.at<double>(1, 1) * under.y;
+    cv::Mat add_weight, add_sum;
+    cv::warpAffine(now_weight, add_weight, to_ego_under, under.size(),
+                   cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0.0);
+    cv::warpAffine(now_sum, add_sum, to_ego_under, under.size(),
+                   cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0.0);
+    weight_(under) += add_weight;
+    sum_(under) += add_sum;
+  }
 
   pose_ = ego_pose;
   stamp_ns_ = stamp_ns;

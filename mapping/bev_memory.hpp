@@ -59,8 +59,11 @@ class BevMemory {
   Pose2 pose_;
   double cell_m_ = 0.0;
   int64_t origin_col_ = 0, origin_row_ = 0;  // global cell index of the grid's (0, 0)
-  cv::Mat mean_;                             // CV_32F, blended brightness per ground cell
-  cv::Mat weight_;                           // CV_32F, sum of the views' weights (decayed)
+  // Per ground cell (CV_32F): the views' summed weights (decayed) and their
+  // weighted brightness sum; the blended brightness is their ratio. Kept as
+  // sums, a warp interpolates both and their ratio weighs each cell by its
+  // weight, and decay and fusion are plain additions and scalings.
+  cv::Mat weight_, sum_;
 };
 
 }  // namespace mapunc::mapping

@@ -166,6 +166,7 @@ std::optional<AssembledSet> CameraSetAssembler::TakeReady(int64_t wall_now_ns) {
   const std::optional<Pose2> ego = EgoPoseAt(reference);
   out.ego_ok = ego.has_value();
   out.set.ego_pose = ego.value_or(ego_.empty() ? Pose2{} : ego_.back().second);
+  out.set.has_ego_pose = out.ego_ok;
   for (const auto& cal : rig_) {  // rig order, whatever the arrival order
     auto it = frames.find(cal.channel);
     if (it == frames.end()) {

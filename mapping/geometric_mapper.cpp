@@ -71,6 +71,9 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   MapReport& rep = report ? *report : local;
   rep = MapReport{};
   rep.cameras_given = static_cast<int>(set.cameras.size());
+  // Without the ego's motion the remembered BEV, cuts and elements cannot be
+  // moved into this frame: the map is this frame's alone.
+  if (!set.has_ego_pose) Reset();
   *map = VectorMap{};
   map->stamp_ns = set.stamp_ns;
   map->ego_pose = set.ego_pose;

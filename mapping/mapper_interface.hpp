@@ -53,7 +53,10 @@ struct CameraFrame {
 /// absent from the set leave their part of the range unobserved (high b).
 struct CameraSet {
   std::vector<CameraFrame> cameras;
-  Pose2 ego_pose;        // ego in the global frame at stamp_ns
+  Pose2 ego_pose;  // ego in the global frame at stamp_ns
+  // False when no ego pose is known near stamp_ns (ego_pose is then a stale
+  // guess): a memory over frames cannot follow the ego and starts over.
+  bool has_ego_pose = true;
   int64_t stamp_ns = 0;  // the map's stamp (e.g. the reference camera's)
 };
 

@@ -170,5 +170,37 @@ TEST(GeometricMapper, StaticSceneSeenOverSeveralFramesLowersB) {
   }
 }
 
+TEST(GeometricMapper, WithoutAnEgoPoseTheMapIsTheFramesAlone) {
+  // The ego moved 1.2 m but its pose is unknown: nothing remembered is fused.
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, true, 12.0);
+  const CameraSet first = RenderSet(scene, {0, 0, 0}, false);
+  CameraSet second = RenderSet(scene, {1.2, 0, 0}, false);
+  second.stamp_ns += 100'000'000;
+  for (auto& f : second.cameras) f.stamp_ns += 100'000'000;
+  second.has_ego_pose = false;
+  auto remembering = CreateMapper(MapperOptions{});
+  auto fresh = CreateMapper(MapperOptions{});
+  VectorMap before, after, alone;
+  ASSERT_TRUE(remembering->Map(first, &before, nullptr));
+  ASSERT_TRUE(remembering->Map(second, &after, nullptr));
+  ASSERT_TRUE(fresh->Map(second, &alone, nullptr));
+  ASSERT_EQ(after.elements.size(), alone.elements.size());
+  for (size_t i = 0; i < after.elements.size(); ++i) {
+    EXPECT_DOUBLE_EQ(after.elements[i].score, alone.elements[i].score);
+    ASSERT_EQ(after.elements[i].vertices.size(), alone.elements[i].vertices.size());
+    for (size_t k = 0; k < after.elements[i].vertices.size(); ++k)
+      EXPECT_DOUBLE_EQ(after.elements[i].vertices[k].b_y, alone.elements[i].vertices[k].b_y);
+  }
+  // With the pose known, the same second frame is fused with the first.
+  second.has_ego_pose = true;
+  auto fused = CreateMapper(MapperOptions{});
+  ASSERT_TRUE(fused->Map(first, &before, nullptr));
+  ASSERT_TRUE(fused->Map(second, &after, nullptr));
+  bool differs = after.elements.size() != alone.elements.size();
+  for (size_t i = 0; !differs && i < after.elements.size(); ++i)
+    differs = after.elements[i].score != alone.elements[i].score;
+  EXPECT_TRUE(differs);
+}
+
 }  // namespace
 }  // namespace mapunc::mapping

@@ -174,7 +174,8 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
         if (const std::string* band = BandOf(p.vertices[k].x, p.vertices[k].y))
           report_.calibration_by_distance[*band].AddVertex(truth[k], p.vertices[k]);
         if (options_.on_calibrated_vertex)
-          options_.on_calibrated_vertex(CalibratedVertex{static_cast<MapClass>(c), &condition, k,
+          options_.on_calibrated_vertex(CalibratedVertex{prediction.stamp_ns,
+                                                         static_cast<MapClass>(c), &condition, k,
                                                          truth.size(), truth[k], &p.vertices[k]});
       }
       const Points2 gt_points = MeansOf(*gts[m.matched_gt[i]]);

@@ -20,6 +20,7 @@ namespace mapunc::metrics {
 /// One vertex that entered the calibration: the predicted vertex and its ground-truth point.
 /// The pointers are valid during the callback only.
 struct CalibratedVertex {
+  int64_t stamp_ns = 0;  // of the map
   MapClass cls = MapClass::kDivider;
   const std::string* condition = nullptr;
   size_t index = 0;  // vertex k of the element

@@ -42,8 +42,8 @@ constexpr const char* kHelp =
     "  --json OUT           also write the figures as JSON to OUT\n"
     "  --frames-jsonl OUT   map: also write every scored frame (ground truth and predicted\n"
     "                       elements, ego frame) as one JSON line each, for diagnosis\n"
-    "  --vertices-csv OUT   map: also write every calibrated vertex (class, condition, vertex\n"
-    "                       index, truth, mu, b) as one CSV row, to diagnose the b model\n"
+    "  --vertices-csv OUT   map: also write every calibrated vertex (map stamp, class, condition,\n"
+    "                       vertex index, truth, mu, b) as one CSV row, to diagnose the b model\n"
     "See docs/evaluation.md for the protocols and the JSON keys.\n";
 
 void WriteJson(const std::string& path, const nlohmann::json& j) {
@@ -92,12 +92,12 @@ int EvalMap(const Args& args) {
   if (args.Has("vertices-csv")) {
     vertices_out.open(args.Get("vertices-csv"));
     if (!vertices_out) throw std::runtime_error("cannot write '" + args.Get("vertices-csv") + "'");
-    vertices_out << "class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y\n";
+    vertices_out << "stamp_ns,class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y\n";
     eval_options.on_calibrated_vertex = [&vertices_out](const metrics::CalibratedVertex& v) {
-      vertices_out << kMapClassNames[static_cast<int>(v.cls)] << ',' << *v.condition << ','
-                   << v.index << ',' << v.count << ',' << v.truth.x() << ',' << v.truth.y() << ','
-                   << v.predicted->x << ',' << v.predicted->y << ',' << v.predicted->b_x << ','
-                   << v.predicted->b_y << '\n';
+      vertices_out << v.stamp_ns << ',' << kMapClassNames[static_cast<int>(v.cls)] << ','
+                   << *v.condition << ',' << v.index << ',' << v.count << ',' << v.truth.x() << ','
+                   << v.truth.y() << ',' << v.predicted->x << ',' << v.predicted->y << ','
+                   << v.predicted->b_x << ',' << v.predicted->b_y << '\n';
     };
   }
   metrics::MapEvaluator evaluator(eval_options);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "dds/bag_io.hpp"
@@ -119,6 +120,40 @@ TEST_F(EvalCommand, DividersShiftedBySevenTenthsFailOnlyTheTightestThreshold) {
   // The shifted dividers' y errors are 0.7 m against b = 0.2: outside ln 10 * 0.2 = 0.46 m.
   EXPECT_LT(j["calibration_by_class"]["divider"]["y"]["coverage_90"].get<double>(), 0.1);
   EXPECT_NEAR(j["calibration_by_class"]["divider"]["x"]["coverage_90"].get<double>(), 1.0, 1e-9);
+}
+
+TEST_F(EvalCommand, VerticesCsvHoldsEveryCalibratedVertexWithItsError) {
+  // The shifted dividers again: each of their rows is 0.7 m off in y, the others on the truth
+  // (crossings within the ring correspondence's centimetres).
+  const std::string maps = WriteMaps("shifted.db3", 0.2, static_cast<int>(MapClass::kDivider), 0.7);
+  const std::string csv = (dir_ / "vertices.csv").string();
+  const nlohmann::json j =
+      Run("eval map --drive " + root_ + " --maps " + maps + " --vertices-csv " + csv);
+  ASSERT_FALSE(j.is_null());
+  std::ifstream in(csv);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "stamp_ns,class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y");
+  int64_t rows = 0, dividers = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 11u) << line;
+    ++rows;
+    EXPECT_EQ(f[2], "night");
+    const double dy = std::stod(f[6]) - std::stod(f[8]);
+    if (f[1] == "divider") {
+      ++dividers;
+      EXPECT_NEAR(std::abs(dy), 0.7, 1e-3) << line;
+    } else {
+      EXPECT_NEAR(dy, 0.0, 0.02) << line;
+    }
+    EXPECT_NEAR(std::stod(f[10]), 0.2, 1e-6);
+  }
+  EXPECT_GT(dividers, 0);
+  // One row per vertex the calibration counted (two coordinates each).
+  EXPECT_EQ(2 * rows, j["calibration"]["count"].get<int64_t>());
 }
 
 TEST_F(EvalCommand, MissingRecordingFailsWithItsName) {

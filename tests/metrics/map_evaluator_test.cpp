@@ -174,6 +174,7 @@ TEST(MapEvaluator, EveryCalibratedVertexIsReportedWithItsTruthPoint) {
   options.on_calibrated_vertex = [&seen](const CalibratedVertex& v) { seen.push_back(v); };
   MapEvaluator eval(options);
   VectorMap pred;
+  pred.stamp_ns = 42;
   pred.elements = {
       Element(MapClass::kDivider, ResampleEvenly({{0, 2}, {17, 2}}, 20, false), false, 0.9, 0.1),
       Element(MapClass::kPedCrossing, {{-20, -10}, {-18, -10}, {-18, -8}, {-20, -8}}, true)};
@@ -181,6 +182,7 @@ TEST(MapEvaluator, EveryCalibratedVertexIsReportedWithItsTruthPoint) {
   eval.AddFrame(pred, {Element(MapClass::kDivider, {{0, 2}, {20, 2}}, false)}, night);
   ASSERT_EQ(seen.size(), 20u);
   for (size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k].stamp_ns, 42);
     EXPECT_EQ(seen[k].cls, MapClass::kDivider);
     EXPECT_EQ(*seen[k].condition, "night");
     EXPECT_EQ(seen[k].index, k);

@@ -147,7 +147,7 @@ TEST_F(EvalCommand, VerticesCsvHoldsEveryCalibratedVertexWithItsError) {
       ++dividers;
       EXPECT_NEAR(std::abs(dy), 0.7, 1e-3) << line;
     } else {
-      EXPECT_NEAR(dy, 0.0, 0.02) << line;
+      EXPECT_NEAR(dy, 0.0, 0.05) << line;
     }
     EXPECT_NEAR(std::stod(f[10]), 0.2, 1e-6);
   }

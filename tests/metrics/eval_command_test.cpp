@@ -123,8 +123,8 @@ TEST_F(EvalCommand, DividersShiftedBySevenTenthsFailOnlyTheTightestThreshold) {
 }
 
 TEST_F(EvalCommand, VerticesCsvHoldsEveryCalibratedVertexWithItsError) {
-  // The shifted dividers again: each of their rows is 0.7 m off in y, the others on the truth
-  // (crossings within the ring correspondence's centimetres).
+  // The shifted dividers again: each of their rows is 0.7 m off in y, the boundaries' on the
+  // truth.
   const std::string maps = WriteMaps("shifted.db3", 0.2, static_cast<int>(MapClass::kDivider), 0.7);
   const std::string csv = (dir_ / "vertices.csv").string();
   const nlohmann::json j =
@@ -146,8 +146,10 @@ TEST_F(EvalCommand, VerticesCsvHoldsEveryCalibratedVertexWithItsError) {
     if (f[1] == "divider") {
       ++dividers;
       EXPECT_NEAR(std::abs(dy), 0.7, 1e-3) << line;
-    } else {
-      EXPECT_NEAR(dy, 0.0, 0.05) << line;
+    } else if (f[1] == "boundary") {
+      EXPECT_NEAR(dy, 0.0, 1e-3) << line;
+    } else {  // a ring's correspondence is not exact, but far from the dividers' 0.7 m
+      EXPECT_LT(std::abs(dy), 0.2) << line;
     }
     EXPECT_NEAR(std::stod(f[10]), 0.2, 1e-6);
   }

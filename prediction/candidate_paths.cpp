@@ -139,6 +139,8 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       }
     };
     const Lane& first = lanes[ls.lane];
+    // The lane's direction where the agent joins it (that segment has a length).
+    const Eigen::Vector2d start_dir = (first.pts[ls.seg + 1].p - first.pts[ls.seg].p).normalized();
     Node root;
     {
       UncertainPoint p0;
@@ -147,7 +149,7 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       p0.p = a.p + ls.w_line * (b.p - a.p);
       p0.cov = a.cov.Scaled(1.0 - ls.w) + b.cov.Scaled(ls.w);
       root.pts.push_back(p0);
-      root.dir = (b.p - a.p).normalized();
+      root.dir = start_dir;
       // (An agent past the lane's end has nothing of it ahead.)
       for (size_t k = ls.seg + 1; k < first.pts.size(); ++k) root.Append(first.pts[k]);
       root.length =
@@ -193,8 +195,7 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
       // Where the path runs past the mapped lane it goes on straight; until a segment of
       // its own gives the direction, the lane's at the start (the agent may stand at the
       // lane's very end, so that the path's first segment has no length).
-      const Eigen::Vector2d start_d = first.pts[ls.seg + 1].p - first.pts[ls.seg].p;
-      Eigen::Vector2d last_dir = start_d.normalized();
+      Eigen::Vector2d last_dir = start_dir;
       Cov2 last_cov = leaf.pts[0].cov;
       for (int j = 0;; ++j) {
         const double s = j * spacing;

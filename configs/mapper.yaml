@@ -38,16 +38,17 @@ mapper:
     extended_end_b_m: 0.3
     visible_end_b_m: 2.0     # a solid line's paint stops in seen ground
     piece_b_per_m: 0.05      # dividers: the map splits them per road piece, unseen on solid lines
+    crossing_extent_b_m: 0.6 # crossings: where they end along their long axis (grown to the kerbs)
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0
     # Scale factors on b, fitted on drives other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.2           # across dividers (and centerlines)
-    boundary_calibration_factor: 0.5  # across boundaries
-    along_calibration_factor: 0.8     # along open lines
-    closed_calibration_factor: 0.8    # crossings (isotropic)
+    calibration_factor: 0.08          # across dividers (and centerlines)
+    boundary_calibration_factor: 0.6  # across boundaries
+    along_calibration_factor: 1.12    # along open lines
+    closed_calibration_factor: 0.36   # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

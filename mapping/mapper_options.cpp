@@ -50,6 +50,7 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.extended_end_b_m = c.Double("extended_end_b_m", 0.0, 50.0);
   o.visible_end_b_m = c.Double("visible_end_b_m", 0.0, 50.0);
   o.piece_b_per_m = c.Double("piece_b_per_m", 0.0, 10.0);
+  o.crossing_extent_b_m = c.Double("crossing_extent_b_m", 0.0, 50.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
   o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);

@@ -51,7 +51,8 @@ struct UncertaintyOptions {
   double extended_end_b_m = 1.0;  // along-line b of an end continued to the range edge
   double visible_end_b_m = 1.0;   // along-line b where a solid line's paint visibly stops
   double piece_b_per_m = 0.05;    // dividers: along-line b per metre of length (unseen piece ends)
-  double snr_reference = 20.0;    // evidence SNR at which pixel noise is pixel_noise_px
+  double crossing_extent_b_m = 0.0;  // crossings: b along their long axis (where they end)
+  double snr_reference = 20.0;       // evidence SNR at which pixel noise is pixel_noise_px
   double contrast_reference = 60.0;  // evidence contrast (grey levels) likewise
   double unobserved_b_m = 2.0;       // b of a vertex in cells no camera saw
   double min_b_m = 0.03;

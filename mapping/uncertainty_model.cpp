@@ -41,6 +41,23 @@ double EndScale(EndKind kind, const UncertaintyOptions& o) {
   return 0.0;
 }
 
+// How much of a divider's piece term (an unseen road-piece end: the matched
+// ground truth is longer or shorter) reaches the vertex at t. The evaluation
+// pairs vertices by index after resampling both lines, so a length mismatch at
+// one end shifts each vertex in proportion to its distance from the other end.
+// An end at the range edge (reached by evidence or extrapolation) is where the
+// ground truth is clipped too: with one such end, the error grows from it to
+// the free end (measured: |error| q50 0.07-0.13 m next to it, 0.5-3 m at the
+// free end). With both ends free, or both at the edge, either may move.
+double PieceShape(const RawElement& e, double t) {
+  const auto anchored = [](EndKind k) {
+    return k == EndKind::kRangeEdge || k == EndKind::kExtended;
+  };
+  const bool start_anchored = anchored(e.start);
+  if (start_anchored == anchored(e.end)) return 1.0;
+  return start_anchored ? t : 1.0 - t;
+}
+
 }  // namespace
 
 Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
@@ -79,6 +96,12 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   const double spread = element.spread_m * std::sqrt(DimFactor(element, o));
   if (element.closed) {
     cov += 2.0 * spread * spread * Eigen::Matrix2d::Identity();
+    // 3. Where a crossing ends across the road: it is grown to the nearest
+    // kerb, and its stripes fade towards the ends, so its extent along its
+    // long axis is less sure than its edges (measured: |error| along that
+    // axis q50 0.2-0.3 m, q90 1.0-1.5 m; across it 0.06 / 0.2-0.3 m).
+    cov +=
+        2.0 * o.crossing_extent_b_m * o.crossing_extent_b_m * v.long_axis * v.long_axis.transpose();
   } else {
     cov += 2.0 * spread * spread * n * n.transpose();
     // 3. Along the line, from the ends.
@@ -88,7 +111,8 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     // line is invisible: the longer the line, the likelier it holds one, and
     // the matched element is then shorter than the line by metres.
     if (element.cls == MapClass::kDivider) {
-      const double b_piece = o.piece_b_per_m * PolylineLength(element.line, false);
+      const double b_piece =
+          o.piece_b_per_m * PolylineLength(element.line, false) * PieceShape(element, v.t);
       cov += 2.0 * b_piece * b_piece * v.tangent * v.tangent.transpose();
     }
   }

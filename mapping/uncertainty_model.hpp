@@ -37,11 +37,12 @@
 namespace mapunc::mapping {
 
 struct VertexContext {
-  Eigen::Vector2d position{0, 0};  // ego frame
-  Eigen::Vector2d tangent{1, 0};   // unit
-  double t = 0.0;                  // fraction along the element (0 start, 1 end)
-  double gap_m = 0.0;              // distance to the nearest evidence
-  bool extrapolated = false;       // beyond the last evidence (else between evidence)
+  Eigen::Vector2d position{0, 0};   // ego frame
+  Eigen::Vector2d tangent{1, 0};    // unit
+  double t = 0.0;                   // fraction along the element (0 start, 1 end)
+  double gap_m = 0.0;               // distance to the nearest evidence
+  bool extrapolated = false;        // beyond the last evidence (else between evidence)
+  Eigen::Vector2d long_axis{1, 0};  // closed elements: the polygon's principal axis (unit)
 };
 
 /// Covariance (m^2, ego axes, before kappa) of one vertex.

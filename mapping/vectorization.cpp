@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/crossing_cuts.hpp"
 #include "mapping/uncertainty_model.hpp"
 
 namespace mapunc::mapping {
@@ -43,11 +44,13 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
   const double total = cum.empty() ? 0.0 : cum.back();
   const int n = static_cast<int>(pts.size());
   const double step = raw.closed ? total / std::max(1, n) : total / std::max(1, n - 1);
+  const Eigen::Vector2d long_axis = raw.closed ? AxesOf(raw).u : Eigen::Vector2d(1, 0);
   std::vector<double> gaps = raw.gap_m;
   if (raw.closed && !gaps.empty()) gaps.push_back(gaps.front());
   for (int i = 0; i < n; ++i) {
     VertexContext v;
     v.position = pts[i];
+    v.long_axis = long_axis;
     const int a = raw.closed ? (i - 1 + n) % n : std::max(0, i - 1);
     const int b = raw.closed ? (i + 1) % n : std::min(n - 1, i + 1);
     Eigen::Vector2d d = pts[b] - pts[a];

@@ -114,6 +114,35 @@ TEST(UncertaintyModel, LongerDividersGetMoreAlongLineBForUnseenPieceEnds) {
   EXPECT_LT(kerb_x, 0.5 * long_x);  // boundaries are not split per piece
 }
 
+TEST(UncertaintyModel, AnUnseenPieceEndMovesADividerFromItsFreeEndNotFromItsRangeEdge) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kDivider;
+  for (double x = -28; x <= 12 + 1e-9; x += 0.5) e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+  e.start = EndKind::kRangeEdge;  // the ground truth is clipped here too
+  e.end = EndKind::kEvidence;
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.end_b_m = 0.0;  // isolate the piece term
+  UncertaintyOptions no_piece = o;
+  no_piece.piece_b_per_m = 0.0;
+  const auto along = [&](const RawElement& el, double t, const UncertaintyOptions& opt) {
+    VertexContext v;
+    v.position = {-28.0 + 40.0 * t, 1.75};
+    v.t = t;
+    return VertexCovariance(f.lookup, f.bev, el, v, opt)(0, 0);  // x = along the line
+  };
+  const double piece_var = 2.0 * std::pow(o.piece_b_per_m * 40.0, 2);
+  EXPECT_NEAR(along(e, 0.0, o), along(e, 0.0, no_piece), 1e-9);
+  EXPECT_NEAR(along(e, 1.0, o) - along(e, 1.0, no_piece), piece_var, 1e-6 * piece_var);
+  EXPECT_NEAR(along(e, 0.5, o) - along(e, 0.5, no_piece), 0.25 * piece_var, 1e-6 * piece_var);
+  // Reversed, the free end is the start.
+  std::swap(e.start, e.end);
+  EXPECT_NEAR(along(e, 1.0, o), along(e, 1.0, no_piece), 1e-9);
+  // Both ends free: either may move, the whole line carries the term.
+  e.start = EndKind::kEvidence;
+  EXPECT_NEAR(along(e, 0.0, o) - along(e, 0.0, no_piece), piece_var, 1e-6 * piece_var);
+}
+
 TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
   Fixture f;
   RawElement e;
@@ -133,6 +162,30 @@ TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
   const Eigen::Vector2d b = ScaleFromCovariance(unseen, f.opt.uncertainty);
   EXPECT_GE(b.x(), f.opt.uncertainty.unobserved_b_m);
   EXPECT_GE(b.y(), f.opt.uncertainty.unobserved_b_m);
+}
+
+TEST(UncertaintyModel, ACrossingsEndsAlongItsLongAxisAreLessSureThanItsEdges) {
+  Fixture f;
+  RawElement e;  // a zebra across the ego's road: 3 m along x, 12 m across it
+  e.cls = MapClass::kPedCrossing;
+  e.closed = true;
+  e.spread_m = 0.05;
+  e.line = {{10, -6}, {13, -6}, {13, 6}, {10, 6}};
+  e.gap_m.assign(4, 0.0);
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.crossing_extent_b_m = 0.6;
+  UncertaintyOptions no_extent = o;
+  no_extent.crossing_extent_b_m = 0.0;
+  const VectorElement with = Vectorize(e, 20, f.lookup, f.bev, o);
+  const VectorElement without = Vectorize(e, 20, f.lookup, f.bev, no_extent);
+  ASSERT_EQ(with.cov.size(), without.cov.size());
+  const double k = o.closed_calibration_factor;
+  for (size_t i = 0; i < with.cov.size(); ++i) {
+    const Eigen::Matrix2d added = with.cov[i] - without.cov[i];
+    EXPECT_NEAR(added(1, 1), k * k * 2.0 * 0.36, 1e-9) << "vertex " << i;  // along the long axis
+    EXPECT_NEAR(added(0, 0), 0.0, 1e-9) << "vertex " << i;
+    EXPECT_GT(with.element.vertices[i].b_y, with.element.vertices[i].b_x) << "vertex " << i;
+  }
 }
 
 TEST(UncertaintyModel, ScaleFromCovarianceIsTheLaplaceScaleAndClamps) {

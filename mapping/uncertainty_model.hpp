@@ -14,7 +14,11 @@
 //  3. Position along the line: an end fixed by the range edge is exact, an end
 //     where the evidence stops is uncertain by end_b_m; vertex k at fraction t
 //     inherits (1 - t) b_start + t b_end along the tangent (the ground truth
-//     is resampled evenly between its own ends).
+//     is resampled evenly between its own ends). Dividers add piece_b_per_m x
+//     their length for an unseen road-piece end, growing from an end at the
+//     range edge to the free one (both ends alike when neither or both are at
+//     the edge). Crossings add crossing_extent_b_m along their long axis
+//     (where they end across the road).
 //  4. Missing evidence: b grows by gap_b_per_m per metre of distance to the
 //     nearest evidence where the line is extrapolated beyond its last
 //     evidence, and by a quarter of that where it is interpolated between
@@ -42,7 +46,7 @@ struct VertexContext {
   double t = 0.0;                   // fraction along the element (0 start, 1 end)
   double gap_m = 0.0;               // distance to the nearest evidence
   bool extrapolated = false;        // beyond the last evidence (else between evidence)
-  Eigen::Vector2d long_axis{1, 0};  // closed elements: the polygon's principal axis (unit)
+  Eigen::Vector2d long_axis{1, 0};  // closed elements: the long axis (AxesOf: longest edge)
 };
 
 /// Covariance (m^2, ego axes, before kappa) of one vertex.

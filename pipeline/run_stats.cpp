@@ -105,4 +105,22 @@ LatencyResult EndToEndLatency(const LatencyInputs& in) {
   return out;
 }
 
+HealthLatencySummary SummarizeHealthLatency(const std::vector<HealthLatencyReport>& reports,
+                                            uint64_t min_cycles_for_p99) {
+  HealthLatencySummary out;
+  out.messages = reports.size();
+  std::vector<double> p50, p99_steady, p99_startup;
+  for (const HealthLatencyReport& r : reports) {
+    p50.push_back(r.p50_ms);
+    (r.cycles >= min_cycles_for_p99 ? p99_steady : p99_startup).push_back(r.p99_ms);
+  }
+  out.p50_ms = Quantile(p50, 0.5);
+  out.startup_p99_ms = p99_startup.empty()
+                           ? std::numeric_limits<double>::quiet_NaN()
+                           : *std::max_element(p99_startup.begin(), p99_startup.end());
+  out.p99_from_startup_only = p99_steady.empty() && !p99_startup.empty();
+  out.p99_ms = Quantile(out.p99_from_startup_only ? p99_startup : p99_steady, 0.99);
+  return out;
+}
+
 }  // namespace mapunc::pipeline

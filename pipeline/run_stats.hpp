@@ -73,4 +73,29 @@ struct LatencyResult {
 /// camera image of the map it used.
 LatencyResult EndToEndLatency(const LatencyInputs& in);
 
+/// One health report's processing-time figures: its window's percentiles and
+/// how many cycles the service had run by then (outputs_published).
+struct HealthLatencyReport {
+  uint64_t cycles = 0;
+  double p50_ms = 0.0, p99_ms = 0.0;
+};
+
+struct HealthLatencySummary {
+  double p50_ms = 0.0;  // median of the reported p50s (NaN without reports)
+  double p99_ms = 0.0;  // 99th percentile of the reported p99s, once windows are full enough
+  size_t messages = 0;
+  // The largest p99 reported while the service had run fewer than
+  // min_cycles_for_p99 cycles; NaN when there was no such report.
+  double startup_p99_ms = 0.0;
+  // No report reached min_cycles_for_p99 (a short run): p99_ms then comes
+  // from the start-up reports.
+  bool p99_from_startup_only = false;
+};
+
+/// A window of fewer than a hundred cycles has no 99th percentile: its "p99"
+/// is its slowest cycle, and a service's first cycles are slow once (lookup
+/// tables, first DDS writes). Those reports give startup_p99_ms, the rest p99_ms.
+HealthLatencySummary SummarizeHealthLatency(const std::vector<HealthLatencyReport>& reports,
+                                            uint64_t min_cycles_for_p99 = 100);
+
 }  // namespace mapunc::pipeline

@@ -472,7 +472,7 @@ struct Recorded {
     int64_t stamp_ns, map_stamp_ns, tracks_stamp_ns;
   };
   std::vector<Request> requests;
-  std::map<std::string, std::vector<double>> health_p50, health_p99;  // per service
+  std::map<std::string, std::vector<pipeline::HealthLatencyReport>> health_latency;  // per service
   std::map<std::string, std::map<std::string, int64_t>> health_states;
   std::map<std::string, std::string> health_last_error;
   std::map<std::string, int64_t> undecodable;
@@ -510,10 +510,9 @@ Recorded ReadRecording(const std::string& bag_path, const std::vector<CameraReco
   CollectArrivals<msg::ServiceHealth>(
       bag, dds::kHealthTopic, &r, [&](const msg::ServiceHealth& h, const BagMessage&) {
         const std::string svc = h.service().to_string();
-        if (std::isfinite(h.latency_p50_ms()) && h.latency_p50_ms() > 0.0f) {
-          r.health_p50[svc].push_back(h.latency_p50_ms());
-          r.health_p99[svc].push_back(h.latency_p99_ms());
-        }
+        if (std::isfinite(h.latency_p50_ms()) && h.latency_p50_ms() > 0.0f)
+          r.health_latency[svc].push_back(
+              {h.outputs_published(), h.latency_p50_ms(), h.latency_p99_ms()});
         ++r.health_states[svc][dds::HealthStateName(h.state())];
         if (h.last_error().size() > 0) r.health_last_error[svc] = h.last_error().to_string();
       });
@@ -679,10 +678,12 @@ void PrintTable(const json& s) {
     return d.contains(k) && d[k].is_number() ? Fmt("%8.1f", d[k].get<double>())
                                              : std::string("       -");
   };
-  std::printf("\n%-34s %8s %8s\n", "latency (ms)", "p50", "p99");
-  for (const char* k : {"end_to_end", "mapper", "predictor"})
-    std::printf("%-34s %s %s\n", k, ms(s["latency_ms"][k], "p50").c_str(),
-                ms(s["latency_ms"][k], "p99").c_str());
+  std::printf("\n%-34s %8s %8s %s\n", "latency (ms)", "p50", "p99", "  first 100 cycles: p99");
+  for (const char* k : {"end_to_end", "mapper", "predictor"}) {
+    const json& d = s["latency_ms"][k];
+    const std::string startup = d.contains("startup_p99") ? "  " + ms(d, "startup_p99") : "";
+    std::printf("%-34s %s %s%s\n", k, ms(d, "p50").c_str(), ms(d, "p99").c_str(), startup.c_str());
+  }
   const json m = s.value("map", json());
   if (m.is_object() && m.contains("mAP")) {
     std::printf("\nmap: mAP %.3f", m.value("mAP", 0.0));
@@ -787,14 +788,17 @@ int RunRun(int argc, char** argv) {
       DistributionJson(pipeline::Summarize(e2e.camera_spread_ms));
   // Processing time per cycle, from the services' health (each message
   // reports its window's p50/p99): the median of the p50s and the 99th
-  // percentile of the p99s.
+  // percentile of the p99s, the start-up windows apart (SummarizeHealthLatency).
   for (const char* svc : {"mapper", "predictor", "bridge"}) {
     json d = {{"p50", nullptr}, {"p99", nullptr}, {"health_messages", 0}};
-    for (const auto& [name, v] : rec.health_p50)
-      if (name.find(svc) != std::string::npos && !v.empty()) {
-        d["p50"] = pipeline::Quantile(v, 0.5);
-        d["p99"] = pipeline::Quantile(rec.health_p99.at(name), 0.99);
-        d["health_messages"] = v.size();
+    for (const auto& [name, reports] : rec.health_latency)
+      if (name.find(svc) != std::string::npos && !reports.empty()) {
+        const pipeline::HealthLatencySummary h = pipeline::SummarizeHealthLatency(reports);
+        d["p50"] = h.p50_ms;
+        d["p99"] = h.p99_ms;
+        if (std::isfinite(h.startup_p99_ms)) d["startup_p99"] = h.startup_p99_ms;
+        if (h.p99_from_startup_only) d["p99_from_startup_only"] = true;
+        d["health_messages"] = h.messages;
         d["service"] = name;
       }
     s["latency_ms"][svc] = d;

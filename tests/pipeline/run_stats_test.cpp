@@ -21,6 +21,26 @@ TEST(RunStatsTest, QuantilesInterpolate) {
   EXPECT_DOUBLE_EQ(d.mean, 51.0);
 }
 
+TEST(RunStatsTest, HealthP99LeavesOutWindowsTooShortForOne) {
+  // A slow first cycle (lookup tables, first DDS write) is every early
+  // window's "p99"; the steady state is what the later windows report.
+  std::vector<HealthLatencyReport> reports;
+  for (uint64_t cycles = 10; cycles <= 90; cycles += 10) reports.push_back({cycles, 1.0, 275.0});
+  for (uint64_t cycles = 100; cycles <= 800; cycles += 10) reports.push_back({cycles, 1.5, 4.0});
+  const HealthLatencySummary h = SummarizeHealthLatency(reports);
+  EXPECT_EQ(h.messages, reports.size());
+  EXPECT_DOUBLE_EQ(h.p99_ms, 4.0);
+  EXPECT_DOUBLE_EQ(h.startup_p99_ms, 275.0);
+  EXPECT_FALSE(h.p99_from_startup_only);
+  EXPECT_DOUBLE_EQ(h.p50_ms, 1.5);  // the median over every report
+  // A run too short for any full window still reports, and says so.
+  reports.resize(5);
+  const HealthLatencySummary short_run = SummarizeHealthLatency(reports);
+  EXPECT_DOUBLE_EQ(short_run.p99_ms, 275.0);
+  EXPECT_TRUE(short_run.p99_from_startup_only);
+  EXPECT_TRUE(std::isnan(SummarizeHealthLatency({}).p99_ms));
+}
+
 TEST(RunStatsTest, RateCountsLostAndLatePerProducer) {
   std::vector<Arrival> a;
   // Producer "mapper": 10 Hz, seq 1..21 with 5 and 6 missing (a 300 ms gap: late).

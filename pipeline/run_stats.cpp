@@ -112,7 +112,10 @@ HealthLatencySummary SummarizeHealthLatency(const std::vector<HealthLatencyRepor
   std::vector<double> p50, p99_steady, p99_startup;
   for (const HealthLatencyReport& r : reports) {
     p50.push_back(r.p50_ms);
-    (r.cycles >= min_cycles_for_p99 ? p99_steady : p99_startup).push_back(r.p99_ms);
+    if (r.cycles >= min_cycles_for_p99)
+      p99_steady.push_back(r.p99_ms);
+    else
+      p99_startup.push_back(r.p99_ms);
   }
   out.p50_ms = Quantile(p50, 0.5);
   out.startup_p99_ms = p99_startup.empty()

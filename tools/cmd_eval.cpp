@@ -53,6 +53,22 @@ void WriteJson(const std::string& path, const nlohmann::json& j) {
   if (!out) throw std::runtime_error("failed writing '" + path + "'");
 }
 
+// The diagnostics file an option names, opened for writing; not open without the option.
+std::ofstream OpenDiagnostics(const Args& args, const char* option) {
+  std::ofstream out;
+  if (!args.Has(option)) return out;
+  out.open(args.Get(option));
+  if (!out) throw std::runtime_error("cannot write '" + args.Get(option) + "'");
+  return out;
+}
+
+// A diagnostics file cut short (disk full) must not pass for a whole one.
+void CheckWritten(std::ofstream& out, const Args& args, const char* option) {
+  if (!out.is_open()) return;
+  out.flush();
+  if (!out) throw std::runtime_error("failed writing '" + args.Get(option) + "'");
+}
+
 nlohmann::json ElementsJson(const std::vector<MapElement>& elements) {
   nlohmann::json list = nlohmann::json::array();
   for (const MapElement& e : elements) {
@@ -88,10 +104,8 @@ int EvalMap(const Args& args) {
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
   metrics::MapEvalOptions eval_options;
-  std::ofstream vertices_out;
-  if (args.Has("vertices-csv")) {
-    vertices_out.open(args.Get("vertices-csv"));
-    if (!vertices_out) throw std::runtime_error("cannot write '" + args.Get("vertices-csv") + "'");
+  std::ofstream vertices_out = OpenDiagnostics(args, "vertices-csv");
+  if (vertices_out.is_open()) {
     vertices_out << "stamp_ns,class,condition,index,count,truth_x,truth_y,mu_x,mu_y,b_x,b_y\n";
     eval_options.on_calibrated_vertex = [&vertices_out](const metrics::CalibratedVertex& v) {
       vertices_out << v.stamp_ns << ',' << kMapClassNames[static_cast<int>(v.cls)] << ','
@@ -101,11 +115,7 @@ int EvalMap(const Args& args) {
     };
   }
   metrics::MapEvaluator evaluator(eval_options);
-  std::ofstream frames_out;
-  if (args.Has("frames-jsonl")) {
-    frames_out.open(args.Get("frames-jsonl"));
-    if (!frames_out) throw std::runtime_error("cannot write '" + args.Get("frames-jsonl") + "'");
-  }
+  std::ofstream frames_out = OpenDiagnostics(args, "frames-jsonl");
   int64_t frames = 0, outside = 0, invalid_flag = 0, gt_failed = 0, pose_mismatch = 0;
   std::map<std::string, int64_t> frames_by_condition;
   for (const auto& [map, valid] : recorded) {
@@ -144,6 +154,8 @@ int EvalMap(const Args& args) {
     ++frames;
     ++frames_by_condition[scene->condition];
   }
+  CheckWritten(vertices_out, args, "vertices-csv");
+  CheckWritten(frames_out, args, "frames-jsonl");
   const int64_t undecodable = counts.undecodable;
   if (undecodable > 0)
     LOG_WARN("eval",

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -307,6 +308,17 @@ TEST(EvalCommandOnDrive, TruthScoresZeroAndConstantVelocityDoesNot) {
       cv["count"].get<int>(), cv["ego"]["count"].get<int>(), cv["minADE"].get<double>(),
       cv["minFDE"].get<double>(), cv["MR"].get<double>(), cv["ego"]["minFDE"].get<double>());
   fs::remove_all(dir);
+}
+
+TEST_F(EvalCommand, ADiagnosticsFileCutShortIsAnErrorNotAQuietPart) {
+  const std::string maps = WriteMaps("full.db3", 0.2, static_cast<int>(MapClass::kDivider), 0.7);
+  const std::string log = (dir_ / "full.log").string();
+  const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc eval map --drive " + root_ +
+                          " --maps " + maps + " --vertices-csv /dev/full > " + log + " 2>&1";
+  EXPECT_NE(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("failed writing '/dev/full'"), std::string::npos) << text;
 }
 
 }  // namespace

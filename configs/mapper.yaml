@@ -28,6 +28,11 @@ mapper:
     join_corners: true       # boundary legs meeting at a junction corner become one line
     side_road_kerbs: true    # a kerb stopping at a side road's zebra turns into the side road
     centerlines: false
+    # Exact ends (off: measured in docs/mapper.md, "Exact ends"): a divider
+    # stopping this close before a zebra is continued to it, and boundaries at
+    # the range edge end 0.2 m inside it as the ground truth's do. 0: off.
+    continue_to_crossing_m: 0.0
+    boundary_range_inset_m: 0.0
   uncertainty:
     pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels
     pitch_sigma_rad: 0.004
@@ -37,8 +42,13 @@ mapper:
     end_b_m: 1.0
     extended_end_b_m: 0.3
     visible_end_b_m: 2.0     # a solid line's paint stops in seen ground
-    piece_b_per_m: 0.05      # dividers: the map splits them per road piece, unseen on solid lines
+    piece_b_per_m: 0.05      # dividers with a free end: the map splits them per road piece, unseen on solid lines
+    anchored_piece_b_per_m: 0.05  # ... with both ends anchored: per metre beyond
+    piece_free_length_m: 0.0      # this length (shorter lines rarely hold a piece end)
+    along_floor_b_m: 0.0     # least along-line b of an open line's vertex
+    along_geometry: true     # the seeing camera's localisation also along open lines
     crossing_extent_b_m: 0.6 # crossings: where they end along their long axis (grown to the kerbs)
+    crossing_end_b_m: 0.0    # dividers: an end at a zebra's edge (continue_to_crossing_m > 0)
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0

@@ -125,6 +125,83 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
 
 namespace {
 
+const double kAcrossZebraCos = std::cos(25.0 * kPi / 180.0);  // a lane line crossing a zebra
+
+// Where e's end (the last point when at_end), continued straight, meets a
+// crossing it runs across: the distances to the zebra's near and far edges;
+// nothing when it does not.
+struct ZebraAhead {
+  double near_m = std::numeric_limits<double>::infinity();
+  double far_m = std::numeric_limits<double>::infinity();
+};
+ZebraAhead AheadToCrossing(const RawElement& e, bool at_end, const Eigen::Vector2d& d,
+                           const CrossingAxes& a) {
+  const Eigen::Vector2d tip = at_end ? e.line.back() : e.line.front();
+  const double dv = d.dot(a.v);
+  if (std::abs(dv) < kAcrossZebraCos) return {};
+  const double to_centre = -(tip - a.centre).dot(a.v) / dv;
+  const double half_depth = a.half_width / std::abs(dv);
+  const double along = (tip + to_centre * d - a.centre).dot(a.u);
+  if (along < a.lo || along > a.hi) return {};
+  return {to_centre - half_depth, to_centre + half_depth};
+}
+
+// Appends (at_end) or prepends straight points from e's end out to `ahead`
+// metres along d; they have no evidence (the gap grows along them).
+void ContinueStraight(RawElement* e, bool at_end, const Eigen::Vector2d& d, double ahead) {
+  const Eigen::Vector2d tip = at_end ? e->line.back() : e->line.front();
+  const double base = at_end ? e->gap_m.back() : e->gap_m.front();
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> gaps;
+  for (double s = 0.5; s < ahead; s += 0.5) pts.push_back(tip + s * d), gaps.push_back(base + s);
+  pts.push_back(tip + ahead * d), gaps.push_back(base + ahead);
+  if (at_end) {
+    e->line.insert(e->line.end(), pts.begin(), pts.end());
+    e->gap_m.insert(e->gap_m.end(), gaps.begin(), gaps.end());
+    e->extrap_end_m += ahead;
+  } else {
+    std::reverse(pts.begin(), pts.end());
+    std::reverse(gaps.begin(), gaps.end());
+    e->line.insert(e->line.begin(), pts.begin(), pts.end());
+    e->gap_m.insert(e->gap_m.begin(), gaps.begin(), gaps.end());
+    e->extrap_start_m += ahead;
+  }
+}
+
+}  // namespace
+
+void ContinueDividersToCrossings(std::vector<RawElement>* dividers,
+                                 const std::vector<RawElement>& crossings,
+                                 const ZebraEndOptions& o) {
+  std::vector<CrossingAxes> axes;
+  for (const auto& c : crossings) axes.push_back(AxesOf(c));
+  for (RawElement& e : *dividers) {
+    if (e.closed || e.line.size() < 2) continue;
+    for (bool at_end : {false, true}) {
+      EndKind& kind = at_end ? e.end : e.start;
+      if (kind != EndKind::kEvidence && kind != EndKind::kVisible && kind != EndKind::kAtCrossing)
+        continue;
+      const Eigen::Vector2d d = OutwardDirection(e.line, at_end, 4.0);
+      if (d.isZero()) continue;
+      // A side road's lane lines (across the ego's heading) run on under its
+      // zebra to the junction, a kerb stone's width beyond it; the ego's
+      // road's end at the zebra, which lies in the junction.
+      const bool side_road = std::abs(d.x()) < std::cos(45.0 * kPi / 180.0);
+      double ahead = std::numeric_limits<double>::infinity();
+      for (const CrossingAxes& a : axes) {
+        const ZebraAhead z = AheadToCrossing(e, at_end, d, a);
+        if (z.near_m < -o.margin_m - 0.5 || z.near_m > o.max_gap_m) continue;
+        ahead = std::min(ahead, side_road ? z.far_m + o.side_road_past_m : z.near_m - o.margin_m);
+      }
+      if (!std::isfinite(ahead)) continue;
+      if (ahead > 0.25) ContinueStraight(&e, at_end, d, ahead);
+      kind = EndKind::kAtCrossing;
+    }
+  }
+}
+
+namespace {
+
 const double kKerbAlongCos = std::cos(25.0 * kPi / 180.0);
 constexpr double kKerbOffAxisM = 2.0;     // kerb line to the zebra's long side
 constexpr double kKerbShortOfEndM = 4.0;  // the kerb stops at most this far before the zebra

@@ -32,6 +32,26 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
                                        double min_length_m, bool along_only = false,
                                        EndKind cut_end = EndKind::kVisible);
 
+/// Where dividers end at a zebra. Lane lines run up to it, while their paint
+/// may stop short: a dashed line's last dash lies up to a gap before it, and
+/// paint next to the stripes is worn or too faint to be found. A side road's
+/// lane lines run on under its zebra to the junction.
+struct ZebraEndOptions {
+  double max_gap_m = 7.0;          // the paint stops at most this far before the zebra
+  double margin_m = 0.0;           // the ego's road's dividers end this far outside it
+  double side_road_past_m = 0.25;  // a side road's run this far beyond its far edge
+};
+
+/// Continues each divider whose end (cut at a crossing, or free: EndKind
+/// kEvidence / kVisible) points across a crossing's long axis, within its
+/// extent, and stops at most max_gap_m before it, straight on to where the
+/// divider ends there (ZebraEndOptions); across the ego's heading (a side
+/// road) through the zebra. The continued part has no evidence (its gap grows
+/// along it); the end becomes EndKind::kAtCrossing.
+void ContinueDividersToCrossings(std::vector<RawElement>* dividers,
+                                 const std::vector<RawElement>& crossings,
+                                 const ZebraEndOptions& o);
+
 /// A zebra spans the road from kerb to kerb. A crossing (a 4-corner
 /// rectangle) whose long-axis end stops short of a boundary, at most
 /// `max_m` away along that axis, is grown to it: the stripes there were

@@ -241,6 +241,7 @@ constexpr double kBoundaryCrossingCutM = 1.0;
 // beyond their found stripes (dev drives: 6 / 10 / 15 / 22 m gave crossing AP
 // 0.526 / 0.574 / 0.609 / 0.609, 0.471 without).
 constexpr double kCrossingGrowM = 15.0;
+
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());
@@ -981,9 +982,18 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    boundaries.end());
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
+  if (o.boundary_range_inset_m > 0.0)
+    for (auto& b : boundaries) EndAtRangeInset(&b, grid, o.boundary_range_inset_m);
   GrowCrossingsToBoundaries(&crossings, boundaries, kCrossingGrowM);
   dividers =
-      CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM, o.min_divider_length_m);
+      CutAtCrossings(std::move(dividers), crossings, kCrossingCutMarginM, o.min_divider_length_m,
+                     /*along_only=*/false,
+                     o.continue_to_crossing_m > 0.0 ? EndKind::kAtCrossing : EndKind::kVisible);
+  if (o.continue_to_crossing_m > 0.0) {
+    ZebraEndOptions zebra;
+    zebra.max_gap_m = o.continue_to_crossing_m;
+    ContinueDividersToCrossings(&dividers, crossings, zebra);
+  }
   dividers = SuppressDuplicateLines(std::move(dividers), MapClass::kDivider, 0.5, 0.5);
 
   if (debug) {

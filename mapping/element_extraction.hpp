@@ -23,10 +23,11 @@ namespace mapunc::mapping {
 
 /// How an end of an open element was determined.
 enum class EndKind {
-  kEvidence,   // the evidence ends here inside the range (position along the line uncertain)
-  kRangeEdge,  // clipped at the range edge (as the ground truth is)
-  kExtended,   // extrapolated without evidence to the range edge
-  kVisible,    // a solid line's paint stops here with seen ground beyond (the line ends)
+  kEvidence,    // the evidence ends here inside the range (position along the line uncertain)
+  kRangeEdge,   // clipped at the range edge (as the ground truth is)
+  kExtended,    // extrapolated without evidence to the range edge
+  kVisible,     // a solid line's paint stops here with seen ground beyond (the line ends)
+  kAtCrossing,  // a divider ending at a zebra's edge (cut there or continued to it)
 };
 
 struct RawElement {

@@ -58,4 +58,52 @@ void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double t
   }
 }
 
+void EndAtRangeInset(RawElement* e, const BevGrid& grid, double inset_m) {
+  if (e->closed || e->line.size() < 2) return;
+  BevGrid inner = grid;
+  inner.range_x_m -= 2.0 * inset_m;
+  inner.range_y_m -= 2.0 * inset_m;
+  const double hx = inner.range_x_m / 2.0, hy = inner.range_y_m / 2.0;
+  auto inside = [&](const Eigen::Vector2d& p) {
+    return std::abs(p.x()) <= hx && std::abs(p.y()) <= hy;
+  };
+  for (bool at_end : {false, true}) {
+    const EndKind kind = at_end ? e->end : e->start;
+    if (kind != EndKind::kRangeEdge && kind != EndKind::kExtended) continue;
+    if (!at_end) ReverseElement(e);
+    std::vector<Eigen::Vector2d>& l = e->line;
+    std::vector<double>& gaps = e->gap_m;
+    if (inside(l.back())) {
+      const Eigen::Vector2d d = OutwardDirection(l, true, 4.0);
+      const double ahead = d.isZero() ? 0.0 : DistanceToEdge(l.back(), d, inner);
+      if (ahead > 1e-3) {
+        l.push_back(l.back() + ahead * d);
+        gaps.push_back(gaps.back() + ahead);
+        e->extrap_end_m += ahead;
+      }
+    } else {
+      // Trim back to the last point inside, plus where the line leaves it.
+      size_t k = l.size() - 1;
+      while (k > 0 && !inside(l[k - 1])) --k;
+      if (k > 0) {
+        const Eigen::Vector2d a = l[k - 1], b = l[k];
+        double lo = 0.0, hi = 1.0;  // bisection: the crossing of the inner box
+        for (int it = 0; it < 30; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (inside(a + mid * (b - a)) ? lo : hi) = mid;
+        }
+        const double g = gaps[k - 1] + lo * (gaps[k] - gaps[k - 1]);
+        double trimmed = (1.0 - lo) * (b - a).norm();
+        for (size_t j = k + 1; j < l.size(); ++j) trimmed += (l[j] - l[j - 1]).norm();
+        e->extrap_end_m = std::max(0.0, e->extrap_end_m - trimmed);
+        l.resize(k);
+        gaps.resize(k);
+        l.push_back(a + lo * (b - a));
+        gaps.push_back(g);
+      }
+    }
+    if (!at_end) ReverseElement(e);
+  }
+}
+
 }  // namespace mapunc::mapping

@@ -25,4 +25,11 @@ double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const 
 /// at most `max_m` away in that direction. Closed elements are left alone.
 void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m = 4.0);
 
+/// The ground truth's boundaries end `inset_m` inside the range edge (the
+/// MapTR convention: the road outline is cut with the range shrunk by 0.2 m, so
+/// the range's own edges are not boundaries). Each end of `e` at the range edge
+/// (EndKind::kRangeEdge or kExtended) is moved there: trimmed where it lies
+/// beyond, continued straight where it stops short.
+void EndAtRangeInset(RawElement* e, const BevGrid& grid, double inset_m);
+
 }  // namespace mapunc::mapping

@@ -36,6 +36,8 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.join_corners = c.Bool("join_corners");
   o.side_road_kerbs = c.Bool("side_road_kerbs");
   o.centerlines = c.Bool("centerlines");
+  o.continue_to_crossing_m = c.Double("continue_to_crossing_m", 0.0, 30.0);
+  o.boundary_range_inset_m = c.Double("boundary_range_inset_m", 0.0, 5.0);
   return o;
 }
 
@@ -50,7 +52,12 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.extended_end_b_m = c.Double("extended_end_b_m", 0.0, 50.0);
   o.visible_end_b_m = c.Double("visible_end_b_m", 0.0, 50.0);
   o.piece_b_per_m = c.Double("piece_b_per_m", 0.0, 10.0);
+  o.anchored_piece_b_per_m = c.Double("anchored_piece_b_per_m", 0.0, 10.0);
+  o.piece_free_length_m = c.Double("piece_free_length_m", 0.0, 100.0);
+  o.along_floor_b_m = c.Double("along_floor_b_m", 0.0, 10.0);
+  o.along_geometry = c.Bool("along_geometry");
   o.crossing_extent_b_m = c.Double("crossing_extent_b_m", 0.0, 50.0);
+  o.crossing_end_b_m = c.Double("crossing_end_b_m", 0.0, 50.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
   o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);

@@ -39,6 +39,12 @@ struct ExtractionOptions {
   bool join_corners = true;     // join boundary legs meeting at a junction corner
   bool side_road_kerbs = true;  // continue a kerb stopping at a side road's zebra into it
   bool centerlines = false;     // derive centerlines between neighbouring lines
+  // A divider stopping at most this far before a zebra it runs across is
+  // continued to it (lane lines end at the crossing; crossing_cuts.hpp). 0: off.
+  double continue_to_crossing_m = 0.0;
+  // Boundaries ending at the range edge are moved this far inside it, where
+  // the ground truth's end (MapTR convention: 0.2 m). 0: off.
+  double boundary_range_inset_m = 0.0;
 };
 
 struct UncertaintyOptions {
@@ -50,11 +56,17 @@ struct UncertaintyOptions {
   double end_b_m = 4.0;           // along-line b of an end where the evidence stops
   double extended_end_b_m = 1.0;  // along-line b of an end continued to the range edge
   double visible_end_b_m = 1.0;   // along-line b where a solid line's paint visibly stops
-  double piece_b_per_m = 0.05;    // dividers: along-line b per metre of length (unseen piece ends)
-  double crossing_extent_b_m = 0.0;  // crossings: b along their long axis (where they end)
-  double snr_reference = 20.0;       // evidence SNR at which pixel noise is pixel_noise_px
-  double contrast_reference = 60.0;  // evidence contrast (grey levels) likewise
-  double unobserved_b_m = 2.0;       // b of a vertex in cells no camera saw
+  double piece_b_per_m = 0.05;    // dividers with a free end: along-line b per metre of length
+                                  // (unseen piece ends)
+  double anchored_piece_b_per_m = 0.05;  // ... with both ends anchored, per metre beyond
+  double piece_free_length_m = 0.0;      // this length (shorter lines rarely hold one)
+  double along_floor_b_m = 0.0;          // least along-line b of an open line's vertex
+  bool along_geometry = true;            // the seeing camera's localisation also along open lines
+  double crossing_extent_b_m = 0.0;      // crossings: b along their long axis (where they end)
+  double crossing_end_b_m = 0.0;         // along-line b of a divider's end at a zebra's edge
+  double snr_reference = 20.0;           // evidence SNR at which pixel noise is pixel_noise_px
+  double contrast_reference = 60.0;      // evidence contrast (grey levels) likewise
+  double unobserved_b_m = 2.0;           // b of a vertex in cells no camera saw
   double min_b_m = 0.03;
   double max_b_m = 10.0;
   // Scale factors on b, fitted on drives other than the scored ones

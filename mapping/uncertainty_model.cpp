@@ -35,27 +35,35 @@ double EndScale(EndKind kind, const UncertaintyOptions& o) {
       return o.extended_end_b_m;
     case EndKind::kVisible:
       return o.visible_end_b_m;
+    case EndKind::kAtCrossing:
+      return o.crossing_end_b_m;
     case EndKind::kRangeEdge:
       return 0.0;
   }
   return 0.0;
 }
 
-// How much of a divider's piece term (an unseen road-piece end: the matched
-// ground truth is longer or shorter) reaches the vertex at t. The evaluation
-// pairs vertices by index after resampling both lines, so a length mismatch at
-// one end shifts each vertex in proportion to its distance from the other end.
-// An end at the range edge (reached by evidence or extrapolation) is where the
-// ground truth is clipped too: with one such end, the error grows from it to
-// the free end (measured: |error| q50 0.07-0.13 m next to it, 0.5-3 m at the
-// free end). With both ends free, or both at the edge, either may move.
-double PieceShape(const RawElement& e, double t) {
-  const auto anchored = [](EndKind k) {
-    return k == EndKind::kRangeEdge || k == EndKind::kExtended;
-  };
-  const bool start_anchored = anchored(e.start);
-  if (start_anchored == anchored(e.end)) return 1.0;
-  return start_anchored ? t : 1.0 - t;
+bool Anchored(EndKind k) {
+  return k == EndKind::kRangeEdge || k == EndKind::kExtended || k == EndKind::kAtCrossing;
+}
+
+// Along-line b of a divider at t from an unseen road-piece end: the map has one
+// divider per road piece and a piece end on a solid line is invisible, so the
+// matched ground truth may be shorter or longer than the line by metres. The
+// evaluation pairs vertices by index after resampling both lines, so a length
+// mismatch at one end shifts each vertex in proportion to its distance from
+// the other end. An anchored end (range edge, continued to it, at a zebra) is
+// where the ground truth stops too: with one, the error grows from it to the
+// free end, by piece_b_per_m per metre of line. With both anchored, only a
+// line longer than a road piece can hold an unseen piece end (measured on the
+// calibration drives: |error| 0.14 m on such lines under 20 m, 1.5 m over).
+// With both ends free, either may move.
+double PieceScale(const RawElement& e, double t, const UncertaintyOptions& o) {
+  const double length = PolylineLength(e.line, false);
+  const bool start = Anchored(e.start), end = Anchored(e.end);
+  if (start && end) return o.anchored_piece_b_per_m * std::max(0.0, length - o.piece_free_length_m);
+  const double shape = start == end ? 1.0 : (start ? t : 1.0 - t);
+  return o.piece_b_per_m * length * shape;
 }
 
 }  // namespace
@@ -86,7 +94,13 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     Eigen::Matrix2d geo = s_px * s_px * Cov(cell.pix_cov) + Cov(cell.pose_cov);
     // Seen only through the second view (best camera missing): coarser.
     if (bev.camera.at<int8_t>(r, c) != cell.best.camera) geo *= 2.0;
-    cov += geo;
+    // With along_geometry off, a point on a line is localised across it only:
+    // where along the line a vertex falls is then set by the line's ends (3.),
+    // between which the vertices are spread evenly.
+    if (element.closed || o.along_geometry)
+      cov += geo;
+    else
+      cov += n.dot(geo * n) * across;
   }
   // 2. Evidence spread about the line, and quantisation. A dim, noisy image
   // (night, rain) shows the evidence's extent less surely than its measured
@@ -104,17 +118,12 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
         2.0 * o.crossing_extent_b_m * o.crossing_extent_b_m * v.long_axis * v.long_axis.transpose();
   } else {
     cov += 2.0 * spread * spread * n * n.transpose();
-    // 3. Along the line, from the ends.
+    // 3. Along the line, from the ends (at least along_floor_b_m: both the
+    // line and its ground truth are resampled between ends found to a cell or so).
     const double b_al = (1.0 - v.t) * EndScale(element.start, o) + v.t * EndScale(element.end, o);
-    cov += 2.0 * b_al * b_al * v.tangent * v.tangent.transpose();
-    // Dividers are one map element per road piece and a piece end on a solid
-    // line is invisible: the longer the line, the likelier it holds one, and
-    // the matched element is then shorter than the line by metres.
-    if (element.cls == MapClass::kDivider) {
-      const double b_piece =
-          o.piece_b_per_m * PolylineLength(element.line, false) * PieceShape(element, v.t);
-      cov += 2.0 * b_piece * b_piece * v.tangent * v.tangent.transpose();
-    }
+    const double b_piece = element.cls == MapClass::kDivider ? PieceScale(element, v.t, o) : 0.0;
+    const double along = b_al * b_al + b_piece * b_piece + o.along_floor_b_m * o.along_floor_b_m;
+    cov += 2.0 * along * v.tangent * v.tangent.transpose();
   }
   // 4. Missing evidence: a line continued without evidence drifts sideways
   // (curvature, heading error) in proportion to how far it went; between

@@ -8,17 +8,20 @@
 //     fraction of a pixel that grows as contrast over noise falls: night,
 //     rain), plus camera pose uncertainty (tilt, yaw, height) propagated
 //     through the ground intersection. Grows ~ d^2 along the viewing ray.
+//     With along_geometry off, only its part across an open line counts.
 //  2. Evidence spread: the mean absolute deviation m of the evidence about the
 //     fitted line is the Laplace ML scale; it acts along the line's normal
 //     (2 m^2 n n^T), plus the cell quantisation cell^2 / 12.
 //  3. Position along the line: an end fixed by the range edge is exact, an end
 //     where the evidence stops is uncertain by end_b_m; vertex k at fraction t
 //     inherits (1 - t) b_start + t b_end along the tangent (the ground truth
-//     is resampled evenly between its own ends). Dividers add piece_b_per_m x
-//     their length for an unseen road-piece end, growing from an end at the
-//     range edge to the free one (both ends alike when neither or both are at
-//     the edge). Crossings add crossing_extent_b_m along their long axis
-//     (where they end across the road).
+//     is resampled evenly between its own ends), at least along_floor_b_m.
+//     Dividers add piece_b_per_m x their length for an unseen road-piece end,
+//     growing from an anchored end (range edge, or at a zebra) to the free
+//     one (alike along the line when both are free); with both ends anchored,
+//     anchored_piece_b_per_m x their length beyond piece_free_length_m.
+//     Crossings add crossing_extent_b_m along their long axis (where they end
+//     across the road).
 //  4. Missing evidence: b grows by gap_b_per_m per metre of distance to the
 //     nearest evidence where the line is extrapolated beyond its last
 //     evidence, and by a quarter of that where it is interpolated between

@@ -150,3 +150,52 @@ TEST(SideRoadKerbs, OnlyFreeKerbEndsAlongAZebraInTheMouthTurn) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(CrossingCuts, DividersStoppingShortOfAZebraAreContinuedToItsEdge) {
+  // The ego's road along x: a zebra across it at x = 10..13. One divider's
+  // paint stops 4 m before it, one 9 m before (beyond reach), one was cut at it.
+  std::vector<RawElement> dividers = {Straight({-30, 1.75}, {6, 1.75}, MapClass::kDivider),
+                                      Straight({-30, -1.75}, {1, -1.75}, MapClass::kDivider),
+                                      Straight({13.3, 1.75}, {30, 1.75}, MapClass::kDivider)};
+  dividers[0].end = EndKind::kEvidence;
+  dividers[1].end = EndKind::kVisible;
+  dividers[2].start = EndKind::kAtCrossing;
+  dividers[2].end = EndKind::kRangeEdge;
+  ZebraEndOptions o;
+  o.max_gap_m = 7.0;
+  o.margin_m = 0.0;
+  ContinueDividersToCrossings(&dividers, {Crossing(10, 13, -7, 7)}, o);
+  EXPECT_NEAR(dividers[0].line.back().x(), 10.0, 1e-6);
+  EXPECT_NEAR(dividers[0].line.back().y(), 1.75, 1e-6);
+  EXPECT_EQ(dividers[0].end, EndKind::kAtCrossing);
+  EXPECT_NEAR(dividers[0].extrap_end_m, 4.0, 1e-6);  // no evidence there
+  EXPECT_NEAR(dividers[0].gap_m.back(), 4.0, 1e-6);
+  EXPECT_EQ(dividers[0].line.size(), dividers[0].gap_m.size());
+  EXPECT_NEAR(dividers[1].line.back().x(), 1.0, 1e-9);
+  EXPECT_EQ(dividers[1].end, EndKind::kVisible);
+  EXPECT_NEAR(dividers[2].line.front().x(), 13.0, 1e-6);  // the margin given back
+  EXPECT_EQ(dividers[2].end, EndKind::kRangeEdge);
+}
+
+TEST(CrossingCuts, ASideRoadsDividerRunsOnUnderItsZebraToTheJunction) {
+  // A side road leaving the ego's road to the left (along +y); its zebra lies
+  // in its mouth at y = 7.25..10.25, the junction a kerb stone's width before it.
+  std::vector<RawElement> dividers = {Straight({20, 15}, {20, 12}, MapClass::kDivider)};
+  dividers[0].end = EndKind::kEvidence;
+  ZebraEndOptions o;
+  ContinueDividersToCrossings(&dividers, {Crossing(15, 25, 7.25, 10.25)}, o);
+  EXPECT_NEAR(dividers[0].line.back().y(), 7.25 - o.side_road_past_m, 1e-6);
+  EXPECT_EQ(dividers[0].end, EndKind::kAtCrossing);
+  // A zebra beside the line's end, not ahead of it, changes nothing.
+  std::vector<RawElement> beside = {Straight({20, 15}, {20, 12}, MapClass::kDivider)};
+  beside[0].end = EndKind::kEvidence;
+  ContinueDividersToCrossings(&beside, {Crossing(25, 35, 7.25, 10.25)}, o);
+  EXPECT_NEAR(beside[0].line.back().y(), 12.0, 1e-9);
+  EXPECT_EQ(beside[0].end, EndKind::kEvidence);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -41,3 +41,33 @@ TEST(LineExtension, RangeEdgeEndsAndClosedElementsAreLeftAlone) {
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(LineExtension, BoundaryEndsAtTheRangeEdgeMoveToTheGroundTruthsInset) {
+  const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.15);
+  RawElement e;
+  e.cls = MapClass::kBoundary;
+  for (double x = -30; x <= 29.7 + 1e-9; x += 0.5)
+    e.line.emplace_back(x, -7.0), e.gap_m.push_back(0);
+  e.line.back().x() = 29.7;
+  e.start = EndKind::kExtended;  // reaches the edge at -30: trimmed to -29.8
+  e.end = EndKind::kRangeEdge;   // stops 0.3 m short of it: continued to 29.8
+  e.extrap_start_m = 4.0;
+  EndAtRangeInset(&e, grid, 0.2);
+  EXPECT_NEAR(e.line.front().x(), -29.8, 1e-6);
+  EXPECT_NEAR(e.line.back().x(), 29.8, 1e-6);
+  EXPECT_NEAR(e.extrap_start_m, 3.8, 1e-6);
+  EXPECT_EQ(e.line.size(), e.gap_m.size());
+  for (const auto& p : e.line) EXPECT_NEAR(p.y(), -7.0, 1e-9);
+  // An end where the evidence stops is not the range edge's: left alone.
+  RawElement free = e;
+  free.start = free.end = EndKind::kEvidence;
+  free.line.front().x() = -30.0;
+  EndAtRangeInset(&free, grid, 0.2);
+  EXPECT_NEAR(free.line.front().x(), -30.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

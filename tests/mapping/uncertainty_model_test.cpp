@@ -78,7 +78,7 @@ TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {
   ASSERT_NE(r, nullptr);
   RawElement line = *r;
   line.start = line.end = EndKind::kRangeEdge;  // isolate the geometric part
-  f.opt.uncertainty.piece_b_per_m = 0.0;
+  f.opt.uncertainty.piece_b_per_m = f.opt.uncertainty.anchored_piece_b_per_m = 0.0;
   VertexContext near, far;
   near.position = {9.0, 1.75};  // nearer than ~6.5 m ahead the front camera sees no ground
   far.position = {24.0, 1.75};
@@ -109,9 +109,9 @@ TEST(UncertaintyModel, LongerDividersGetMoreAlongLineBForUnseenPieceEnds) {
       VertexCovariance(f.lookup, f.bev, line(-28, 28, MapClass::kDivider), v, o)(0, 0);
   const double kerb_x =
       VertexCovariance(f.lookup, f.bev, line(-28, 28, MapClass::kBoundary), v, o)(0, 0);
-  EXPECT_GT(long_x,
-            short_x + 2.0 * std::pow(o.piece_b_per_m * 40.0, 2));  // along x = along the line
-  EXPECT_LT(kerb_x, 0.5 * long_x);  // boundaries are not split per piece
+  EXPECT_GT(long_x, short_x + 2.0 * std::pow(o.anchored_piece_b_per_m * 40.0,
+                                             2));  // along x: along the line
+  EXPECT_LT(kerb_x, 0.5 * long_x);                 // boundaries are not split per piece
 }
 
 TEST(UncertaintyModel, AnUnseenPieceEndMovesADividerFromItsFreeEndNotFromItsRangeEdge) {
@@ -238,6 +238,65 @@ TEST(ClassProbabilities, SumToOneAndFavourTheDetectedClass) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(UncertaintyModel, ADividerAnchoredAtBothEndsHoldsAPieceEndOnlyBeyondAPiecesLength) {
+  Fixture f;
+  auto line = [](double x0, double x1) {
+    RawElement e;
+    e.cls = MapClass::kDivider;
+    for (double x = x0; x <= x1 + 1e-9; x += 0.5)
+      e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+    e.start = EndKind::kRangeEdge;
+    e.end = EndKind::kAtCrossing;  // ends at a zebra, as its ground truth does
+    return e;
+  };
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.anchored_piece_b_per_m = 0.06;
+  o.piece_free_length_m = 12.5;
+  o.crossing_end_b_m = 0.0;
+  UncertaintyOptions no_piece = o;
+  no_piece.anchored_piece_b_per_m = 0.0;
+  VertexContext v;
+  v.position = {-25.0, 1.75};
+  v.t = 0.5;
+  const auto along = [&](const RawElement& e, const UncertaintyOptions& opt) {
+    return VertexCovariance(f.lookup, f.bev, e, v, opt)(0, 0);
+  };
+  // 10 m: shorter than a piece, no term; 40 m: 0.06 x (40 - 12.5) along the line.
+  EXPECT_NEAR(along(line(-30, -20), o), along(line(-30, -20), no_piece), 1e-12);
+  const double var = 2.0 * std::pow(0.06 * 27.5, 2);
+  EXPECT_NEAR(along(line(-30, 10), o) - along(line(-30, 10), no_piece), var, 1e-6 * var);
+}
+
+TEST(UncertaintyModel, WithoutAlongGeometryAnOpenLinesGeometryActsAcrossItOnly) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kDivider;
+  for (double x = 5; x <= 25 + 1e-9; x += 0.5) e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+  e.start = e.end = EndKind::kRangeEdge;
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.piece_b_per_m = o.anchored_piece_b_per_m = 0.0;
+  VertexContext v;
+  v.position = {22.0, 1.75};  // far ahead: the front camera's ray runs along the line
+  v.t = 0.85;
+  UncertaintyOptions across_only = o;
+  across_only.along_geometry = false;
+  const Eigen::Matrix2d full = VertexCovariance(f.lookup, f.bev, e, v, o);
+  const Eigen::Matrix2d across = VertexCovariance(f.lookup, f.bev, e, v, across_only);
+  EXPECT_GT(full(0, 0), 4.0 * across(0, 0));     // along the line (x): the ray's depth error
+  EXPECT_NEAR(full(1, 1), across(1, 1), 1e-12);  // across it: the same
+  EXPECT_NEAR(across(0, 1), 0.0, 1e-12);
+  o.along_floor_b_m = 0.2;
+  across_only.along_floor_b_m = 0.2;
+  EXPECT_NEAR(VertexCovariance(f.lookup, f.bev, e, v, across_only)(0, 0) - across(0, 0), 2.0 * 0.04,
+              1e-9);
 }
 
 }  // namespace

@@ -49,16 +49,19 @@ mapper:
     along_geometry: true     # the seeing camera's localisation also along open lines
     crossing_extent_b_m: 0.6 # crossings: where they end along their long axis (grown to the kerbs)
     crossing_end_b_m: 0.0    # dividers: an end at a zebra's edge (continue_to_crossing_m > 0)
+    crossing_grown_b_per_m: 1.5  # crossings: per metre grown to the kerbs (stripes hidden) beyond
+    crossing_grown_free_m: 1.0   # this much (the usual gap between the stripes and a kerb)
+    crossing_open_end_b_m: 1.15  # crossings: per long-axis end that found no kerb within reach
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0
     min_b_m: 0.03
     max_b_m: 10.0
     # Scale factors on b, fitted on drives other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.08          # across dividers (and centerlines)
+    calibration_factor: 0.06          # across dividers (and centerlines)
     boundary_calibration_factor: 0.6  # across boundaries
     along_calibration_factor: 1.12    # along open lines
-    closed_calibration_factor: 0.36   # crossings (isotropic)
+    closed_calibration_factor: 0.29   # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

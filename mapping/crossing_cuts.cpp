@@ -77,7 +77,12 @@ void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
       for (const RawElement& b : boundaries) hit = std::min(hit, RayHit(centre, side * u, b.line));
       double& end = side > 0 ? hi : lo;
       const double have = std::abs(end);
-      if (hit > have && hit <= have + max_m) end = side * hit;
+      if (hit > have && hit <= have + max_m) {
+        c.grown_m += hit - have;
+        end = side * hit;
+      } else if (hit > have + max_m) {
+        ++c.open_ends;
+      }
     }
     c.line = {centre + lo * u - half_w * v, centre + hi * u - half_w * v,
               centre + hi * u + half_w * v, centre + lo * u + half_w * v};

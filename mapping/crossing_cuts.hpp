@@ -55,7 +55,10 @@ void ContinueDividersToCrossings(std::vector<RawElement>* dividers,
 /// A zebra spans the road from kerb to kerb. A crossing (a 4-corner
 /// rectangle) whose long-axis end stops short of a boundary, at most
 /// `max_m` away along that axis, is grown to it: the stripes there were
-/// hidden (a car, a pedestrian, their smear) or too faint to be found.
+/// hidden (a car, a pedestrian, their smear) or too faint to be found. The
+/// growth is summed in `grown_m`; an end with no boundary within reach
+/// counts in `open_ends` (for the b model: where the crossing ends is then
+/// less sure).
 void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
                                const std::vector<RawElement>& boundaries, double max_m);
 

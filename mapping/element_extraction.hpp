@@ -45,6 +45,11 @@ struct RawElement {
   // gaps in between are interpolated between evidence on both sides.
   double extrap_start_m = 0.0;
   double extrap_end_m = 0.0;
+  // Crossings: how far they were grown along their long axis to the kerbs
+  // beyond their found stripes (both ends), and how many of those two ends
+  // found no kerb within reach (GrowCrossingsToBoundaries).
+  double grown_m = 0.0;
+  int open_ends = 0;
 };
 
 struct ExtractionDebug {

@@ -58,6 +58,9 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.along_geometry = c.Bool("along_geometry");
   o.crossing_extent_b_m = c.Double("crossing_extent_b_m", 0.0, 50.0);
   o.crossing_end_b_m = c.Double("crossing_end_b_m", 0.0, 50.0);
+  o.crossing_grown_b_per_m = c.Double("crossing_grown_b_per_m", 0.0, 10.0);
+  o.crossing_grown_free_m = c.Double("crossing_grown_free_m", 0.0, 30.0);
+  o.crossing_open_end_b_m = c.Double("crossing_open_end_b_m", 0.0, 50.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
   o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);

@@ -63,6 +63,9 @@ struct UncertaintyOptions {
   double along_floor_b_m = 0.0;          // least along-line b of an open line's vertex
   bool along_geometry = true;            // the seeing camera's localisation also along open lines
   double crossing_extent_b_m = 0.0;      // crossings: b along their long axis (where they end)
+  double crossing_grown_b_per_m = 0.0;   // ... plus this per metre grown to the kerbs beyond
+  double crossing_grown_free_m = 1.0;    // this much (the usual stripes-to-kerb gap)
+  double crossing_open_end_b_m = 0.0;    // ... and this per long-axis end with no kerb in reach
   double crossing_end_b_m = 0.0;         // along-line b of a divider's end at a zebra's edge
   double snr_reference = 20.0;           // evidence SNR at which pixel noise is pixel_noise_px
   double contrast_reference = 60.0;      // evidence contrast (grey levels) likewise

@@ -6,6 +6,8 @@
 namespace mapunc::mapping {
 namespace {
 
+constexpr double kCrossingGrownCapM = 3.0;  // growth beyond the usual gap counted up to this
+
 Eigen::Matrix2d Cov(const float c[3]) {
   Eigen::Matrix2d m;
   m << c[0], c[1], c[1], c[2];
@@ -114,8 +116,18 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     // kerb, and its stripes fade towards the ends, so its extent along its
     // long axis is less sure than its edges (measured: |error| along that
     // axis q50 0.2-0.3 m, q90 1.0-1.5 m; across it 0.06 / 0.2-0.3 m).
-    cov +=
-        2.0 * o.crossing_extent_b_m * o.crossing_extent_b_m * v.long_axis * v.long_axis.transpose();
+    // Grown to the kerbs by more than the usual gap between the stripes and
+    // a kerb (crossing_grown_free_m), its stripes were hidden there and its
+    // end less sure; growing further says no more (measured on the four
+    // calibration drives: mean |error| along the axis 0.16-0.24 m grown by
+    // 0.5-1.5 m, 1.1 / 1.5 / 1.7 / 1.6 m grown by 2-3 / 3-5 / 5-8 / 8+ m); an
+    // end that found no kerb may lie anywhere near.
+    const double grown =
+        o.crossing_grown_b_per_m *
+        std::clamp(element.grown_m - o.crossing_grown_free_m, 0.0, kCrossingGrownCapM);
+    const double extent = o.crossing_extent_b_m * o.crossing_extent_b_m + grown * grown +
+                          element.open_ends * o.crossing_open_end_b_m * o.crossing_open_end_b_m;
+    cov += 2.0 * extent * v.long_axis * v.long_axis.transpose();
   } else {
     cov += 2.0 * spread * spread * n * n.transpose();
     // 3. Along the line, from the ends (at least along_floor_b_m: both the

@@ -68,11 +68,18 @@ TEST(CrossingCuts, ACrossingIsGrownToTheKerbsWithinReachOnly) {
   EXPECT_NEAR(maxy, 7.0, 1e-6);
   EXPECT_NEAR(minx, 10.0, 1e-6);  // its depth along the road is kept
   EXPECT_NEAR(maxx, 13.0, 1e-6);
-  // A kerb farther than the reach leaves that end alone.
+  EXPECT_NEAR(crossings[0].grown_m, 5.0 + 4.0, 1e-6);  // for the b model
+  EXPECT_EQ(crossings[0].open_ends, 0);
+  // A kerb farther than the reach leaves that end alone, and open.
   std::vector<RawElement> far = {Crossing(10, 13, -2, 3)};
-  GrowCrossingsToBoundaries(&far, kerbs, 3.0);
+  GrowCrossingsToBoundaries(&far, kerbs, 4.5);
+  double far_miny = 1e9, far_maxy = -1e9;
   for (const auto& p : far[0].line)
-    EXPECT_TRUE(std::abs(p.y() + 2) < 1e-6 || std::abs(p.y() - 3) < 1e-6);
+    far_miny = std::min(far_miny, p.y()), far_maxy = std::max(far_maxy, p.y());
+  EXPECT_NEAR(far_miny, -2.0, 1e-6);
+  EXPECT_NEAR(far_maxy, 7.0, 1e-6);
+  EXPECT_NEAR(far[0].grown_m, 4.0, 1e-6);
+  EXPECT_EQ(far[0].open_ends, 1);
 }
 
 }  // namespace

@@ -301,3 +301,41 @@ TEST(UncertaintyModel, WithoutAlongGeometryAnOpenLinesGeometryActsAcrossItOnly) 
 
 }  // namespace
 }  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+TEST(UncertaintyModel, ACrossingGrownOverHiddenStripesOrWithoutAKerbEndsLessSurely) {
+  Fixture f;
+  RawElement e;  // a zebra across the ego's road: 3 m along x, 12 m across it
+  e.cls = MapClass::kPedCrossing;
+  e.closed = true;
+  e.line = {{10, -6}, {13, -6}, {13, 6}, {10, 6}};
+  e.gap_m.assign(4, 0.0);
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.crossing_extent_b_m = 0.5;
+  o.crossing_grown_b_per_m = 0.4;
+  o.crossing_grown_free_m = 1.0;
+  o.crossing_open_end_b_m = 0.7;
+  VertexContext v;
+  v.position = {13.0, 0.0};
+  v.long_axis = {0.0, 1.0};
+  const auto extent_var = [&](double grown_m, int open_ends) {
+    RawElement c = e;
+    c.grown_m = grown_m;
+    c.open_ends = open_ends;
+    return VertexCovariance(f.lookup, f.bev, c, v, o)(1, 1);  // y: the long axis
+  };
+  const double base = extent_var(0.0, 0);
+  EXPECT_NEAR(extent_var(1.0, 0), base, 1e-12);  // the usual gap to the kerbs
+  EXPECT_NEAR(extent_var(3.0, 0) - base, 2.0 * std::pow(0.4 * 2.0, 2), 1e-9);
+  EXPECT_NEAR(extent_var(9.0, 0), extent_var(4.0, 0), 1e-12);  // counted up to 3 m beyond
+  EXPECT_NEAR(extent_var(0.0, 2) - base, 2.0 * 2 * 0.49, 1e-9);
+  RawElement c = e;
+  c.grown_m = 5.0;
+  EXPECT_NEAR(VertexCovariance(f.lookup, f.bev, c, v, o)(0, 0),
+              VertexCovariance(f.lookup, f.bev, e, v, o)(0, 0), 1e-12);  // not across it
+}
+
+}  // namespace
+}  // namespace mapunc::mapping

@@ -64,6 +64,12 @@ CrossingAxes AxesOf(const RawElement& crossing) {
   return a;
 }
 
+std::vector<CrossingAxes> AxesOfAll(const std::vector<RawElement>& crossings) {
+  std::vector<CrossingAxes> axes(crossings.size());
+  std::transform(crossings.begin(), crossings.end(), axes.begin(), AxesOf);
+  return axes;
+}
+
 void GrowCrossingsToBoundaries(std::vector<RawElement>* crossings,
                                const std::vector<RawElement>& boundaries, double max_m) {
   for (RawElement& c : *crossings) {
@@ -178,8 +184,7 @@ void ContinueStraight(RawElement* e, bool at_end, const Eigen::Vector2d& d, doub
 void ContinueDividersToCrossings(std::vector<RawElement>* dividers,
                                  const std::vector<RawElement>& crossings,
                                  const ZebraEndOptions& o) {
-  std::vector<CrossingAxes> axes;
-  for (const auto& c : crossings) axes.push_back(AxesOf(c));
+  const std::vector<CrossingAxes> axes = AxesOfAll(crossings);
   for (RawElement& e : *dividers) {
     if (e.closed || e.line.size() < 2) continue;
     for (bool at_end : {false, true}) {
@@ -264,8 +269,7 @@ bool TurnAtEnd(RawElement* e, const std::vector<CrossingAxes>& crossings, const 
 void TurnKerbsIntoSideRoads(std::vector<RawElement>* boundaries,
                             const std::vector<RawElement>& crossings, const BevGrid& grid,
                             double min_length_m) {
-  std::vector<CrossingAxes> axes;
-  for (const auto& c : crossings) axes.push_back(AxesOf(c));
+  const std::vector<CrossingAxes> axes = AxesOfAll(crossings);
   for (RawElement& b : *boundaries) {
     if (b.closed || b.line.size() < 2 || PolylineLength(b.line, false) < min_length_m) continue;
     if (b.end == EndKind::kEvidence) TurnAtEnd(&b, axes, grid);

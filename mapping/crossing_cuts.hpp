@@ -20,6 +20,7 @@ struct CrossingAxes {
   double half_width = 0.0;    // along v
 };
 CrossingAxes AxesOf(const RawElement& crossing);
+std::vector<CrossingAxes> AxesOfAll(const std::vector<RawElement>& crossings);
 
 /// Cuts every open line where it lies inside a crossing polygon grown by
 /// `margin_m`; with `along_only`, only where the line runs along the

@@ -137,6 +137,7 @@ std::vector<RawElement> CutAtCrossings(std::vector<RawElement> lines,
 namespace {
 
 const double kAcrossZebraCos = std::cos(25.0 * kPi / 180.0);  // a lane line crossing a zebra
+const double kSideRoadCos = std::cos(45.0 * kPi / 180.0);     // ... across the ego's heading
 
 // Where e's end (the last point when at_end), continued straight, meets a
 // crossing it runs across: the distances to the zebra's near and far edges;
@@ -196,7 +197,7 @@ void ContinueDividersToCrossings(std::vector<RawElement>* dividers,
       // A side road's lane lines (across the ego's heading) run on under its
       // zebra to the junction, a kerb stone's width beyond it; the ego's
       // road's end at the zebra, which lies in the junction.
-      const bool side_road = std::abs(d.x()) < std::cos(45.0 * kPi / 180.0);
+      const bool side_road = std::abs(d.x()) < kSideRoadCos;
       double ahead = std::numeric_limits<double>::infinity();
       for (const CrossingAxes& a : axes) {
         const ZebraAhead z = AheadToCrossing(e, at_end, d, a);

@@ -241,7 +241,6 @@ constexpr double kBoundaryCrossingCutM = 1.0;
 // beyond their found stripes (dev drives: 6 / 10 / 15 / 22 m gave crossing AP
 // 0.526 / 0.574 / 0.609 / 0.609, 0.471 without).
 constexpr double kCrossingGrowM = 15.0;
-
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {
   const int n = static_cast<int>(pieces.size());

@@ -87,10 +87,12 @@ void EndAtRangeInset(RawElement* e, const BevGrid& grid, double inset_m) {
       while (k > 0 && !inside(l[k - 1])) --k;
       if (k > 0) {
         const Eigen::Vector2d a = l[k - 1], b = l[k];
-        double lo = 0.0, hi = 1.0;  // bisection: the crossing of the inner box
-        for (int it = 0; it < 30; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (inside(a + mid * (b - a)) ? lo : hi) = mid;
+        // Where a -> b (a inside, b outside) leaves the inner box.
+        double lo = 1.0;
+        for (int axis : {0, 1}) {
+          const double h = axis == 0 ? hx : hy;
+          if (std::abs(b[axis]) > h)
+            lo = std::min(lo, (std::copysign(h, b[axis]) - a[axis]) / (b[axis] - a[axis]));
         }
         const double g = gaps[k - 1] + lo * (gaps[k] - gaps[k - 1]);
         double trimmed = (1.0 - lo) * (b - a).norm();

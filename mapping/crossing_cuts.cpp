@@ -158,28 +158,6 @@ ZebraAhead AheadToCrossing(const RawElement& e, bool at_end, const Eigen::Vector
   return {to_centre - half_depth, to_centre + half_depth};
 }
 
-// Appends (at_end) or prepends straight points from e's end out to `ahead`
-// metres along d; they have no evidence (the gap grows along them).
-void ContinueStraight(RawElement* e, bool at_end, const Eigen::Vector2d& d, double ahead) {
-  const Eigen::Vector2d tip = at_end ? e->line.back() : e->line.front();
-  const double base = at_end ? e->gap_m.back() : e->gap_m.front();
-  std::vector<Eigen::Vector2d> pts;
-  std::vector<double> gaps;
-  for (double s = 0.5; s < ahead; s += 0.5) pts.push_back(tip + s * d), gaps.push_back(base + s);
-  pts.push_back(tip + ahead * d), gaps.push_back(base + ahead);
-  if (at_end) {
-    e->line.insert(e->line.end(), pts.begin(), pts.end());
-    e->gap_m.insert(e->gap_m.end(), gaps.begin(), gaps.end());
-    e->extrap_end_m += ahead;
-  } else {
-    std::reverse(pts.begin(), pts.end());
-    std::reverse(gaps.begin(), gaps.end());
-    e->line.insert(e->line.begin(), pts.begin(), pts.end());
-    e->gap_m.insert(e->gap_m.begin(), gaps.begin(), gaps.end());
-    e->extrap_start_m += ahead;
-  }
-}
-
 }  // namespace
 
 void ContinueDividersToCrossings(std::vector<RawElement>* dividers,

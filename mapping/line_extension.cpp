@@ -27,6 +27,26 @@ Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_
   return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
 }
 
+void ContinueStraight(RawElement* e, bool at_end, const Eigen::Vector2d& d, double length_m) {
+  const Eigen::Vector2d tip = at_end ? e->line.back() : e->line.front();
+  const double base = at_end ? e->gap_m.back() : e->gap_m.front();
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> gaps;
+  for (double s = 0.5; s < length_m; s += 0.5) pts.push_back(tip + s * d), gaps.push_back(base + s);
+  pts.push_back(tip + length_m * d), gaps.push_back(base + length_m);
+  if (at_end) {
+    e->line.insert(e->line.end(), pts.begin(), pts.end());
+    e->gap_m.insert(e->gap_m.end(), gaps.begin(), gaps.end());
+    e->extrap_end_m += length_m;
+  } else {
+    std::reverse(pts.begin(), pts.end());
+    std::reverse(gaps.begin(), gaps.end());
+    e->line.insert(e->line.begin(), pts.begin(), pts.end());
+    e->gap_m.insert(e->gap_m.begin(), gaps.begin(), gaps.end());
+    e->extrap_start_m += length_m;
+  }
+}
+
 void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double tangent_m) {
   if (e->closed || e->line.size() < 2) return;
   for (bool at_end : {false, true}) {
@@ -37,23 +57,7 @@ void ExtendEndsToEdge(RawElement* e, const BevGrid& grid, double max_m, double t
     const Eigen::Vector2d tip = at_end ? e->line.back() : e->line.front();
     const double to_edge = DistanceToEdge(tip, d, grid);
     if (to_edge > max_m || to_edge < 1e-3) continue;
-    const double base = at_end ? e->gap_m.back() : e->gap_m.front();
-    std::vector<Eigen::Vector2d> pts;
-    std::vector<double> gaps;
-    for (double s = 0.5; s < to_edge; s += 0.5)
-      pts.push_back(tip + s * d), gaps.push_back(base + s);
-    pts.push_back(tip + to_edge * d), gaps.push_back(base + to_edge);
-    if (at_end) {
-      e->line.insert(e->line.end(), pts.begin(), pts.end());
-      e->gap_m.insert(e->gap_m.end(), gaps.begin(), gaps.end());
-      e->extrap_end_m += to_edge;
-    } else {
-      std::reverse(pts.begin(), pts.end());
-      std::reverse(gaps.begin(), gaps.end());
-      e->line.insert(e->line.begin(), pts.begin(), pts.end());
-      e->gap_m.insert(e->gap_m.begin(), gaps.begin(), gaps.end());
-      e->extrap_start_m += to_edge;
-    }
+    ContinueStraight(e, at_end, d, to_edge);
     kind = EndKind::kExtended;
   }
 }
@@ -76,11 +80,7 @@ void EndAtRangeInset(RawElement* e, const BevGrid& grid, double inset_m) {
     if (inside(l.back())) {
       const Eigen::Vector2d d = OutwardDirection(l, true, 4.0);
       const double ahead = d.isZero() ? 0.0 : DistanceToEdge(l.back(), d, inner);
-      if (ahead > 1e-3) {
-        l.push_back(l.back() + ahead * d);
-        gaps.push_back(gaps.back() + ahead);
-        e->extrap_end_m += ahead;
-      }
+      if (ahead > 1e-3) ContinueStraight(e, true, d, ahead);
     } else {
       // Trim back to the last point inside, plus where the line leaves it.
       size_t k = l.size() - 1;

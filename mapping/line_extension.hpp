@@ -20,6 +20,11 @@ Eigen::Vector2d OutwardDirection(const std::vector<Eigen::Vector2d>& l, bool at_
 /// (0 if p lies outside it).
 double DistanceToEdge(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const BevGrid& g);
 
+/// Continues `e` straight from its end (at_end) or start along the unit
+/// direction d for length_m, with points every 0.5 m. The added part has no
+/// evidence: its gap grows along it and it counts as extrapolated.
+void ContinueStraight(RawElement* e, bool at_end, const Eigen::Vector2d& d, double length_m);
+
 /// Extends each end of `e` that stopped on evidence (EndKind::kEvidence) along
 /// its end direction (chord over the last `tangent_m`) when the range edge is
 /// at most `max_m` away in that direction. Closed elements are left alone.

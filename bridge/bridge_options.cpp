@@ -51,6 +51,7 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
   o.log_interval_s = b.Double("log_interval_s", 0.1, 3600.0);
   o.wait_for_subscribers_s = b.Double("wait_for_subscribers_s", 0.0, 600.0);
   o.health_period_s = b.Double("health_period_s", 0.1, 60.0);
+  o.rig_period_s = b.Double("rig_period_s", 0.0, 3600.0);
   o.dds = dds::ParseDdsOptions(root.Child("dds"));
   root.Finish();
   if (o.map_source == MapSource::kGroundTruth && o.lockstep.topic == "mapunc/map")

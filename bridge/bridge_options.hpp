@@ -40,7 +40,8 @@ struct BridgeOptions {
   double log_interval_s = 5.0;
   double wait_for_subscribers_s = 0.0;  // wait up to this long for a matched image reader
   double health_period_s = 1.0;
-  std::string summary_json;  // "" : none
+  double rig_period_s = 1.0;  // the camera rig again this often (replay time); 0: on change only
+  std::string summary_json;   // "" : none
   dds::DdsOptions dds;
 };
 

@@ -12,19 +12,6 @@ namespace mapunc::bridge {
 
 namespace {
 constexpr size_t kMaxMapElements = 256;  // idl/mapunc_map.idl
-
-bool SameRig(const std::vector<CameraCalibration>& a, const std::vector<CameraCalibration>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    const auto &x = a[i], &y = b[i];
-    if (x.channel != y.channel || x.width != y.width || x.height != y.height || x.fx != y.fx ||
-        x.fy != y.fy || x.cx != y.cx || x.cy != y.cy ||
-        x.sensor_to_ego.translation != y.sensor_to_ego.translation ||
-        !x.sensor_to_ego.rotation.coeffs().isApprox(y.sensor_to_ego.rotation.coeffs(), 0.0))
-      return false;
-  }
-  return true;
-}
 }  // namespace
 
 ReplayRunner::ReplayRunner(const BridgeOptions& options, const drive::NuScenesDrive& drive,
@@ -44,6 +31,14 @@ ReplayRunner::ReplayRunner(const BridgeOptions& options, const drive::NuScenesDr
       maps_[s->location] = std::make_unique<drive::MapExpansion>(drive::MapExpansion::Load(path));
     }
   }
+}
+
+void ReplayRunner::PublishRig(int64_t stamp_ns, ReplaySummary& summary) {
+  if (sink_.PublishRig(last_rig_, stamp_ns))
+    summary.CountMessage(dds::kCameraRigTopic);
+  else
+    summary.CountSkip("camera_rig_rejected");
+  last_rig_stamp_ns_ = stamp_ns;
 }
 
 void ReplayRunner::PublishTick(const drive::SceneInfo& scene,
@@ -96,11 +91,8 @@ bool ReplayRunner::PlayScene(const drive::SceneInfo& scene, int scene_index, int
   for (int c = 0; c < 6; ++c)
     if (scene.has_camera[c]) rig.push_back(scene.rig[c]);
   if (!SameRig(rig, last_rig_)) {
-    if (sink_.PublishRig(rig, plan.start_ns + offset_ns))
-      summary.CountMessage(dds::kCameraRigTopic);
-    else
-      summary.CountSkip("camera_rig_rejected");
     last_rig_ = rig;
+    PublishRig(plan.start_ns + offset_ns, summary);
   }
   LOG_INFO("bridge", "scene " << scene.name << " (" << scene.condition << ", " << scene.location
                               << "): " << plan.image_count() << " images, " << plan.ticks.size()
@@ -133,6 +125,9 @@ bool ReplayRunner::PlayScene(const drive::SceneInfo& scene, int scene_index, int
       }
     } else {
       const int64_t t = plan.ticks[ev.index];
+      if (options_.rig_period_s > 0 && !last_rig_.empty() &&
+          1e-9 * static_cast<double>(t + offset_ns - last_rig_stamp_ns_) >= options_.rig_period_s)
+        PublishRig(t + offset_ns, summary);
       PublishTick(scene, resampler, t, offset_ns, summary);
       if (options_.lockstep.enabled) {
         const auto timeout = std::chrono::nanoseconds(

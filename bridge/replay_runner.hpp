@@ -37,6 +37,12 @@ class ReplayRunner {
  private:
   bool PlayScene(const drive::SceneInfo& scene, int scene_index, int64_t offset_ns,
                  double pass_duration_s, double pass_done_s, ReplaySummary& summary);
+  // The rig goes out when it changes and again every rig_period_s of replay
+  // time: a transient-local sample alone is not enough, since a late-joining
+  // reader can miss it (seen once with Fast DDS 2.9 on loopback: a mapper
+  // waited a whole run for its rig), and a reader started after the bridge's
+  // writer is gone has nothing to join.
+  void PublishRig(int64_t stamp_ns, ReplaySummary& summary);
   void PublishTick(const drive::SceneInfo& scene, const drive::TrackResampler& resampler,
                    int64_t t_ns, int64_t offset_ns, ReplaySummary& summary);
 
@@ -49,6 +55,7 @@ class ReplayRunner {
   std::vector<const drive::SceneInfo*> scenes_;
   std::map<std::string, std::unique_ptr<drive::MapExpansion>> maps_;  // by location
   std::vector<CameraCalibration> last_rig_;
+  int64_t last_rig_stamp_ns_ = 0;
   int64_t wall_start_ns_ = 0;
   double sim_done_s_ = 0.0;
 };

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/geometry.hpp"
 
@@ -33,6 +34,22 @@ struct CameraCalibration {
     return px.x() >= 0 && px.y() >= 0 && px.x() < width && px.y() < height;
   }
 };
+
+/// Whether two rigs list the same cameras with the same calibration, exactly
+/// (a re-sent rig is the same; any change is a new one).
+inline bool SameRig(const std::vector<CameraCalibration>& a,
+                    const std::vector<CameraCalibration>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto &x = a[i], &y = b[i];
+    if (x.channel != y.channel || x.width != y.width || x.height != y.height || x.fx != y.fx ||
+        x.fy != y.fy || x.cx != y.cx || x.cy != y.cy ||
+        x.sensor_to_ego.translation != y.sensor_to_ego.translation ||
+        x.sensor_to_ego.rotation.coeffs() != y.sensor_to_ego.rotation.coeffs())
+      return false;
+  }
+  return true;
+}
 
 /// The six nuScenes camera channels, in the order the rig table lists them.
 inline const char* const kCameraChannels[6] = {"CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",

@@ -27,6 +27,7 @@ bridge:
   log_interval_s: 5.0
   wait_for_subscribers_s: 0.0    # wait up to this for a reader on every camera topic
   health_period_s: 1.0
+  rig_period_s: 1.0              # the camera rig again this often (replay time); 0: only when it changes
 
 dds:
   domain_id: 0

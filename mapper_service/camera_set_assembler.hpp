@@ -66,6 +66,7 @@ class CameraSetAssembler {
 
   void SetRig(const std::vector<CameraCalibration>& rig);
   bool HasRig() const { return !rig_.empty(); }
+  const std::vector<CameraCalibration>& rig() const { return rig_; }
   const CameraCalibration* Calibration(const std::string& channel) const;
 
   /// Adds a frame (`image` decoded at the mapper's working scale, or `jpeg`)

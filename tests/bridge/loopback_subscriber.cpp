@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   out["ego"] = nlohmann::json::array();
   out["tracks"] = nlohmann::json::array();
   out["maps"] = nlohmann::json::array();
-  out["rig"] = nlohmann::json::array();
+  out["rig"] = nlohmann::json::array();  // the cameras of the latest rig
+  out["rig_messages"] = 0;
   out["health"] = nlohmann::json::array();
   const int64_t start = MonoNowNs();
   int64_t last = 0;
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
       got = true;
       std::vector<CameraCalibration> cams;
       if (!dds::FromMsg(*m, &cams).ok()) continue;
+      out["rig_messages"] = out["rig_messages"].get<int>() + 1;
+      out["rig"] = nlohmann::json::array();
       for (const auto& c : cams)
         out["rig"].push_back({{"channel", c.channel}, {"fx", c.fx}, {"width", c.width}});
     }

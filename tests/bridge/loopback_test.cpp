@@ -114,7 +114,11 @@ TEST(BridgeLoopback, LockstepReplayDeliversEveryMessageAsTabled) {
     }
     EXPECT_EQ(seen.size(), list.size()) << ch << ": a frame arrived twice";
   }
-  // Rig: six cameras with the tables' intrinsics.
+  // Rig: six cameras with the tables' intrinsics, sent again every
+  // rig_period_s of replay time (the reader keeps the latest: depth 1).
+  EXPECT_GT(sum["messages"]["mapunc/camera_rig"].get<int>(), 1);
+  EXPECT_GE(rx["rig_messages"].get<int>(), 1);
+  EXPECT_LE(rx["rig_messages"].get<int>(), sum["messages"]["mapunc/camera_rig"].get<int>());
   ASSERT_EQ(rx["rig"].size(), 6u);
   for (const Json& c : rx["rig"]) {
     int idx = -1;

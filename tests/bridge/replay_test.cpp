@@ -129,6 +129,7 @@ TEST(BridgeOptions, RepoConfigParsesAndFlagsOverride) {
   EXPECT_EQ(o.encoding, ImageEncoding::kJpeg);
   EXPECT_EQ(o.map_source, MapSource::kNone);
   EXPECT_EQ(o.resample.rate_hz, 10.0);
+  EXPECT_EQ(o.rig_period_s, 1.0);
   const char* argv[] = {"mapunc-bridge",
                         "--config",
                         "x.yaml",
@@ -181,6 +182,17 @@ TEST(BridgeOptions, UnknownAndMissingKeysStop) {
       FAIL();
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("bridge.rate"), std::string::npos) << e.what();
+    }
+  }
+  {
+    std::string t = text;
+    t.replace(t.find("rig_period_s: 1.0"), 17, "rig_period_s: -1");
+    ConfigReader cfg = ConfigReader::FromString(t, "test.yaml");
+    try {
+      ParseBridgeOptions(cfg);
+      FAIL();
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("bridge.rig_period_s"), std::string::npos) << e.what();
     }
   }
 }
@@ -237,6 +249,7 @@ TEST(ReplayRunner, PublishesEveryFrameAndTickOfTheTables) {
   BridgeOptions o = RepoOptions();
   o.rate = 0.0;
   o.map_source = MapSource::kGroundTruth;
+  o.rig_period_s = 0.0;  // once: the one scene has one rig
   RecordingSink sink;
   ReplayRunner runner(o, drive, sink, NoSleep, [] { return false; });
   const ReplaySummary sum = runner.Run();
@@ -279,6 +292,40 @@ TEST(ReplayRunner, PublishesEveryFrameAndTickOfTheTables) {
   EXPECT_TRUE(j.contains("realtime_factor"));
   EXPECT_EQ(j["skipped"].get<int>(), 0);
   EXPECT_EQ(j["messages"]["mapunc/tracks"].get<size_t>(), r.TickStamps().size());
+}
+
+TEST(ReplayRunner, ReSendsTheRigEveryPeriodBeforeTheTickThatFallsDue) {
+  const std::string root = FreshDir("rig_period");
+  testing::WriteNuScenesFixture(root);
+  const auto drive = drive::NuScenesDrive::Load(root, "v1.0-fixture");
+  BridgeOptions o = RepoOptions();
+  o.rate = 0.0;
+  o.rig_period_s = 0.5;
+  RecordingSink sink;
+  ReplayRunner runner(o, drive, sink, NoSleep, [] { return false; });
+  const ReplaySummary sum = runner.Run();
+  // Expected: at the scene's start, then at the first tick at least 0.5 s
+  // after the previous rig, each time just before that tick's ego state.
+  const std::vector<int64_t> ticks = drive::TrackResampler(drive.scenes()[0]).TickStamps();
+  std::vector<int64_t> rigs, expected;
+  for (size_t i = 0; i < sink.events.size(); ++i) {
+    const Recorded& e = sink.events[i];
+    if (e.kind != Recorded::kRig) continue;
+    EXPECT_EQ(e.channel, "6");
+    rigs.push_back(e.stamp_ns);
+    if (rigs.size() > 1) {
+      ASSERT_LT(i + 1, sink.events.size());
+      EXPECT_EQ(sink.events[i + 1].kind, Recorded::kEgo);
+      EXPECT_EQ(sink.events[i + 1].stamp_ns, e.stamp_ns);
+    }
+  }
+  ASSERT_FALSE(rigs.empty());
+  expected.push_back(rigs.front());
+  for (int64_t t : ticks)
+    if (t - expected.back() >= 500000000) expected.push_back(t);
+  EXPECT_GE(expected.size(), 3u);  // the fixture scene is long enough to show the period
+  EXPECT_EQ(rigs, expected);
+  EXPECT_EQ(sum.Messages("mapunc/camera_rig"), expected.size());
 }
 
 TEST(ReplayRunner, SurvivesMissingAndTruncatedImages) {

@@ -55,13 +55,13 @@ mapper:
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
     unobserved_b_m: 2.0
-    min_b_m: 0.03
+    min_b_m: 0.045           # no vertex is placed better than the BEV grid allows (docs/mapper.md)
     max_b_m: 10.0
     # Scale factors on b, fitted on drives other than the ones scored (docs/mapper.md):
-    calibration_factor: 0.06          # across dividers (and centerlines)
-    boundary_calibration_factor: 0.6  # across boundaries
+    calibration_factor: 0.042         # across dividers (and centerlines)
+    boundary_calibration_factor: 0.54 # across boundaries
     along_calibration_factor: 1.12    # along open lines
-    closed_calibration_factor: 0.29   # crossings (isotropic)
+    closed_calibration_factor: 0.26   # crossings (isotropic)
   streaming:
     enabled: true
     match_distance_m: 1.5

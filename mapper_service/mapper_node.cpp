@@ -64,7 +64,7 @@ void MapperNode::Drain() {
       health_->CountRejected(dds::kCameraRigTopic, st.error());
       continue;
     }
-    if (SameRig(rig, assembler_.rig())) continue;  // the bridge re-sends it every second
+    if (SameRig(rig, assembler_.rig())) continue;  // re-sent (bridge: every rig_period_s)
     assembler_.SetRig(rig);
     LOG_INFO(kComponent, "camera rig with " << rig.size() << " cameras");
   }

@@ -6,6 +6,9 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "bridge/bridge_options.hpp"
 #include "bridge/image_loader.hpp"
@@ -164,53 +167,43 @@ TEST(BridgeOptions, RepoConfigParsesAndFlagsOverride) {
   EXPECT_THROW(ApplyBridgeArgs(o, bad_args), ArgError);
 }
 
-TEST(BridgeOptions, UnknownAndMissingKeysStop) {
+std::string RepoConfigText() {
   std::ifstream in(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  {
-    ConfigReader cfg = ConfigReader::FromString(text + "\nextra_key: 1\n", "test.yaml");
-    EXPECT_THROW(ParseBridgeOptions(cfg), ConfigError);
-  }
-  {
-    std::string t = text;
-    t.replace(t.find("  rate: 1.0"), 10, "  rate: -3.0");
-    ConfigReader cfg = ConfigReader::FromString(t, "test.yaml");
-    try {
-      ParseBridgeOptions(cfg);
-      FAIL();
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("bridge.rate"), std::string::npos) << e.what();
-    }
-  }
-  {
-    std::string t = text;
-    t.replace(t.find("rig_period_s: 1.0"), 17, "rig_period_s: -1");
-    ConfigReader cfg = ConfigReader::FromString(t, "test.yaml");
-    try {
-      ParseBridgeOptions(cfg);
-      FAIL();
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("bridge.rig_period_s"), std::string::npos) << e.what();
-    }
-  }
+  return ss.str();
 }
 
-TEST(BridgeOptions, GroundTruthMapCannotAnswerItsOwnLockstep) {
-  std::ifstream in(std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string t = ss.str();
-  t.replace(t.find("map_source: none"), 16, "map_source: ground_truth");
-  t.replace(t.find("topic: mapunc/predictions"), 25, "topic: mapunc/map");
+// The repo config with each `from` replaced by its `to` must be refused with
+// an error naming `key`.
+void ExpectRefusedNaming(const std::vector<std::pair<std::string, std::string>>& edits,
+                         const std::string& key) {
+  std::string t = RepoConfigText();
+  for (const auto& [from, to] : edits) {
+    const size_t at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+  }
   ConfigReader cfg = ConfigReader::FromString(t, "test.yaml");
   try {
     ParseBridgeOptions(cfg);
-    FAIL();
+    FAIL() << "accepted; expected an error naming " << key;
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bridge.lockstep.topic"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
   }
+}
+
+TEST(BridgeOptions, UnknownAndMissingKeysStop) {
+  ConfigReader cfg = ConfigReader::FromString(RepoConfigText() + "\nextra_key: 1\n", "test.yaml");
+  EXPECT_THROW(ParseBridgeOptions(cfg), ConfigError);
+  ExpectRefusedNaming({{"  rate: 1.0", "  rate: -3.0"}}, "bridge.rate");
+  ExpectRefusedNaming({{"rig_period_s: 1.0", "rig_period_s: -1"}}, "bridge.rig_period_s");
+}
+
+TEST(BridgeOptions, GroundTruthMapCannotAnswerItsOwnLockstep) {
+  ExpectRefusedNaming({{"map_source: none", "map_source: ground_truth"},
+                       {"topic: mapunc/predictions", "topic: mapunc/map"}},
+                      "bridge.lockstep.topic");
 }
 
 TEST(ImageLoader, DetectsMissingTruncatedAndOversizedFiles) {

@@ -117,10 +117,10 @@ double ThreadCpuMs() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args args(argc, argv, {"json", "iterations"}, {});
+  Args args(argc, argv, {"json", "iterations", "config"}, {});
   if (args.Help()) {
     std::printf(
-        "bench_predictor [--json OUT] [--iterations N]\n"
+        "bench_predictor [--json OUT] [--iterations N] [--config configs/predictor.yaml]\n"
         "  Times one prediction cycle (map preparation + all agents, 6 modes x 3 s) for 16, 64\n"
         "  and 256 agents on a 100-element map, single-threaded; writes "
         "agents.<n>.p50_ms/p99_ms.\n");
@@ -129,7 +129,10 @@ int main(int argc, char** argv) {
   const int iterations = args.Int("iterations", 300);
   std::mt19937 rng(11);
   const VectorMap map = BenchMap(rng);
-  const PredictorOptions options;
+  auto cfg = mapunc::ConfigReader::FromFile(args.Get("config", "configs/predictor.yaml"));
+  auto section = cfg.Child("predictor");
+  const PredictorOptions options = mapunc::prediction::ParsePredictorOptions(section);
+  section.Finish();
   const GoalPredictor predictor(options);
   nlohmann::json out;
   std::vector<double> builds;

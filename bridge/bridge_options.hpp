@@ -20,28 +20,28 @@ enum class MapSource { kNone, kGroundTruth };
 enum class ProgressMode { kAuto, kBar, kLog, kOff };  // auto: bar on a terminal, else log lines
 
 struct LockstepOptions {
-  bool enabled = false;
-  std::string topic = "mapunc/predictions";  // or "mapunc/map": the answer a cycle waits for
-  double timeout_s = 2.0;  // then the cycle counts as timed out and replay goes on
+  bool enabled{};
+  std::string topic{};  // or "mapunc/map": the answer a cycle waits for
+  double timeout_s{};   // then the cycle counts as timed out and replay goes on
 };
 
 struct BridgeOptions {
   std::string dataroot;
   std::string version;              // "auto": the only v1.0-* directory under dataroot
   std::vector<std::string> scenes;  // empty: all scenes, in table order
-  double rate = 1.0;                // 1 real time, 2 twice as fast, 0 as fast as possible
-  bool loop = false;
+  double rate{};                    // 1 real time, 2 twice as fast, 0 as fast as possible
+  bool loop{};
   LockstepOptions lockstep;
-  ImageEncoding encoding = ImageEncoding::kJpeg;
-  MapSource map_source = MapSource::kNone;
+  ImageEncoding encoding{};
+  MapSource map_source{};
   drive::GtOptions ground_truth;
   drive::ResampleOptions resample;  // tick rate and interpolation of ego state / tracks
-  ProgressMode progress = ProgressMode::kAuto;
-  double log_interval_s = 5.0;
-  double wait_for_subscribers_s = 0.0;  // wait up to this long for a matched image reader
-  double health_period_s = 1.0;
-  double rig_period_s = 1.0;  // the camera rig again this often (replay time); 0: on change only
-  std::string summary_json;   // "" : none
+  ProgressMode progress{};
+  double log_interval_s{};
+  double wait_for_subscribers_s{};  // wait up to this long for a matched image reader
+  double health_period_s{};
+  double rig_period_s{};     // the camera rig again this often (replay time); 0: on change only
+  std::string summary_json;  // "" : none
   dds::DdsOptions dds;
 };
 

@@ -11,11 +11,11 @@
 namespace mapunc::mapper_service {
 
 struct ServiceOptions {
-  double rate_hz = 10.0;          // at most this many maps per second (one per camera set)
-  double max_skew_ms = 60.0;      // cameras of a set lie within this of its first camera
-  double set_wait_ms = 100.0;     // wall time an incomplete set waits for its missing cameras
-  double ego_max_age_ms = 200.0;  // ego state farther than this from the set: DEGRADED
-  double health_period_s = 1.0;
+  double rate_hz{};         // at most this many maps per second (one per camera set)
+  double max_skew_ms{};     // cameras of a set lie within this of its first camera
+  double set_wait_ms{};     // wall time an incomplete set waits for its missing cameras
+  double ego_max_age_ms{};  // ego state farther than this from the set: DEGRADED
+  double health_period_s{};
 };
 
 struct MapperServiceConfig {

@@ -1,7 +1,8 @@
 // Options of the mappers, parsed strictly from the `mapper:` section of
 // configs/mapper.yaml (every key required; see docs/mapper.md for meanings).
-// The member initialisers mirror configs/mapper.yaml so tests can build an
-// options struct without a file; configuration never falls back on them.
+// The members carry no values of their own (zero until parsed): the YAML is
+// the one source of every shipped value, and tests that mean "the shipped
+// mapper" load it (tests/support/shipped_config.hpp).
 #pragma once
 
 #include <string>
@@ -11,106 +12,105 @@
 namespace mapunc::mapping {
 
 struct BevOptions {
-  double cell_size_m = 0.15;  // BEV grid resolution
-  int decode_reduction = 2;   // JPEGs decoded at 1/N (1, 2, 4 or 8) with IMREAD_REDUCED_*
-  double min_depth_m = 1.0;   // ground points closer to a camera than this are not used
-  double max_gsd_m = 0.6;     // cells a camera sees coarser than this are left to others
+  double cell_size_m{};    // BEV grid resolution
+  int decode_reduction{};  // JPEGs decoded at 1/N (1, 2, 4 or 8) with IMREAD_REDUCED_*
+  double min_depth_m{};    // ground points closer to a camera than this are not used
+  double max_gsd_m{};      // cells a camera sees coarser than this are left to others
 };
 
 struct ExtractionOptions {
-  double marking_contrast = 28.0;       // min brightness over local asphalt (0-255) of a marking
-  double marking_max_width_m = 0.45;    // wider bright structures are not painted lines
-  double min_divider_length_m = 3.0;    // shorter line evidence is dropped
-  double dash_join_gap_m = 18.0;        // dashes closer than this along a line join one divider
-  double join_lateral_m = 0.5;          // max lateral offset of joined dash pieces
-  double extend_to_edge_m = 6.0;        // lines ending this close to the range edge are extended
-  double crossing_stripe_min_m = 0.35;  // stripe width range of a zebra crossing
-  double crossing_stripe_max_m = 1.2;
-  int crossing_min_stripes = 3;  // fewer stripes: not a crossing
-  double road_contrast = 25.0;   // min brightness step asphalt -> kerb/sidewalk/grass
-  double min_boundary_length_m = 4.0;
-  double boundary_extend_m =
-      60.0;                  // boundaries ending this close to the range edge are continued to it
-  double min_quality = 0.3;  // elements with weaker evidence are not reported
+  double marking_contrast{};       // min brightness over local asphalt (0-255) of a marking
+  double marking_max_width_m{};    // wider bright structures are not painted lines
+  double min_divider_length_m{};   // shorter line evidence is dropped
+  double dash_join_gap_m{};        // dashes closer than this along a line join one divider
+  double join_lateral_m{};         // max lateral offset of joined dash pieces
+  double extend_to_edge_m{};       // lines ending this close to the range edge are extended
+  double crossing_stripe_min_m{};  // stripe width range of a zebra crossing
+  double crossing_stripe_max_m{};
+  int crossing_min_stripes{};  // fewer stripes: not a crossing
+  double road_contrast{};      // min brightness step asphalt -> kerb/sidewalk/grass
+  double min_boundary_length_m{};
+  double boundary_extend_m{};  // boundaries ending this close to the range edge are continued to it
+  double min_quality{};        // elements with weaker evidence are not reported
   // Lines whose straight fit passes this close to the camera rig are smear
   // edges (radial_lines.hpp): boundaries always, dividers when at an angle to
   // the heading. 0 keeps them.
-  double radial_reject_m = 1.5;
-  bool join_corners = true;     // join boundary legs meeting at a junction corner
-  bool side_road_kerbs = true;  // continue a kerb stopping at a side road's zebra into it
-  bool centerlines = false;     // derive centerlines between neighbouring lines
+  double radial_reject_m{};
+  bool join_corners{};     // join boundary legs meeting at a junction corner
+  bool side_road_kerbs{};  // continue a kerb stopping at a side road's zebra into it
+  bool centerlines{};      // derive centerlines between neighbouring lines
   // A divider stopping at most this far before a zebra it runs across is
   // continued to it (lane lines end at the crossing; crossing_cuts.hpp). 0: off.
-  double continue_to_crossing_m = 0.0;
+  double continue_to_crossing_m{};
   // Boundaries ending at the range edge are moved this far inside it, where
   // the ground truth's end (MapTR convention: 0.2 m). 0: off.
-  double boundary_range_inset_m = 0.0;
+  double boundary_range_inset_m{};
 };
 
 struct UncertaintyOptions {
-  double pixel_noise_px = 1.0;     // localisation noise of an edge/ridge in full-res pixels
-  double pitch_sigma_rad = 0.004;  // camera pose (extrinsic + ego pitch) uncertainty
-  double yaw_sigma_rad = 0.003;
-  double height_sigma_m = 0.02;
-  double gap_b_per_m = 0.25;      // b added per metre of distance to the nearest evidence
-  double end_b_m = 4.0;           // along-line b of an end where the evidence stops
-  double extended_end_b_m = 1.0;  // along-line b of an end continued to the range edge
-  double visible_end_b_m = 1.0;   // along-line b where a solid line's paint visibly stops
-  double piece_b_per_m = 0.05;    // dividers with a free end: along-line b per metre of length
-                                  // (unseen piece ends)
-  double anchored_piece_b_per_m = 0.05;  // ... with both ends anchored, per metre beyond
-  double piece_free_length_m = 0.0;      // this length (shorter lines rarely hold one)
-  double along_floor_b_m = 0.0;          // least along-line b of an open line's vertex
-  bool along_geometry = true;            // the seeing camera's localisation also along open lines
-  double crossing_extent_b_m = 0.0;      // crossings: b along their long axis (where they end)
-  double crossing_grown_b_per_m = 0.0;   // ... plus this per metre grown to the kerbs beyond
-  double crossing_grown_free_m = 1.0;    // this much (the usual stripes-to-kerb gap)
-  double crossing_open_end_b_m = 0.0;    // ... and this per long-axis end with no kerb in reach
-  double crossing_end_b_m = 0.0;         // along-line b of a divider's end at a zebra's edge
-  double snr_reference = 20.0;           // evidence SNR at which pixel noise is pixel_noise_px
-  double contrast_reference = 60.0;      // evidence contrast (grey levels) likewise
-  double unobserved_b_m = 2.0;           // b of a vertex in cells no camera saw
-  double min_b_m = 0.03;
-  double max_b_m = 10.0;
+  double pixel_noise_px{};   // localisation noise of an edge/ridge in full-res pixels
+  double pitch_sigma_rad{};  // camera pose (extrinsic + ego pitch) uncertainty
+  double yaw_sigma_rad{};
+  double height_sigma_m{};
+  double gap_b_per_m{};             // b added per metre of distance to the nearest evidence
+  double end_b_m{};                 // along-line b of an end where the evidence stops
+  double extended_end_b_m{};        // along-line b of an end continued to the range edge
+  double visible_end_b_m{};         // along-line b where a solid line's paint visibly stops
+  double piece_b_per_m{};           // dividers with a free end: along-line b per metre of length
+                                    // (unseen piece ends)
+  double anchored_piece_b_per_m{};  // ... with both ends anchored, per metre beyond
+  double piece_free_length_m{};     // this length (shorter lines rarely hold one)
+  double along_floor_b_m{};         // least along-line b of an open line's vertex
+  bool along_geometry{};            // the seeing camera's localisation also along open lines
+  double crossing_extent_b_m{};     // crossings: b along their long axis (where they end)
+  double crossing_grown_b_per_m{};  // ... plus this per metre grown to the kerbs beyond
+  double crossing_grown_free_m{};   // this much (the usual stripes-to-kerb gap)
+  double crossing_open_end_b_m{};   // ... and this per long-axis end with no kerb in reach
+  double crossing_end_b_m{};        // along-line b of a divider's end at a zebra's edge
+  double snr_reference{};           // evidence SNR at which pixel noise is pixel_noise_px
+  double contrast_reference{};      // evidence contrast (grey levels) likewise
+  double unobserved_b_m{};          // b of a vertex in cells no camera saw
+  double min_b_m{};
+  double max_b_m{};
   // Scale factors on b, fitted on drives other than the scored ones
   // (docs/mapper.md): across dividers (and centerlines), across boundaries,
   // along open lines, and for closed polygons.
-  double calibration_factor = 1.0;
-  double boundary_calibration_factor = 1.0;
-  double along_calibration_factor = 1.0;
-  double closed_calibration_factor = 1.0;
+  double calibration_factor{};
+  double boundary_calibration_factor{};
+  double along_calibration_factor{};
+  double closed_calibration_factor{};
 };
 
 struct StreamingOptions {
-  bool enabled = true;
-  double match_distance_m = 1.5;  // Chamfer distance to fuse with a remembered element
-  double process_noise_m = 0.05;  // b added (in quadrature) per frame of memory (ego motion)
-  double correlation = 0.5;       // error correlation between frames (0: independent)
-  int max_unseen_frames = 5;      // a remembered element unseen this long is dropped
+  bool enabled{};
+  double match_distance_m{};  // Chamfer distance to fuse with a remembered element
+  double process_noise_m{};   // b added (in quadrature) per frame of memory (ego motion)
+  double correlation{};       // error correlation between frames (0: independent)
+  int max_unseen_frames{};    // a remembered element unseen this long is dropped
   // The score of an element seen k frames in a row is scaled by
   // min(1, (k + 0.5) / (confirm_frames + 0.5)): the ground stays, while the
   // edges of smears turn with the camera and are seen once (1: no scaling).
-  int confirm_frames = 5;
+  int confirm_frames{};
   // Road-piece cuts remembered over frames (road_cut_memory.hpp): a cut is
   // made while its evidence (x decay per frame, +1 per frame that finds it)
   // is at least min_evidence; findings within match_m along the road are one.
   // The BEV remembered over frames (bev_memory.hpp): the remembered views'
   // weight is multiplied by bev_decay per 0.1 s, and by bev_seen_weight where
   // a camera sees the cell now.
-  bool bev_fusion = true;
-  double bev_decay = 0.9;
-  double bev_seen_weight = 0.3;
-  bool piece_cuts = true;
-  double piece_cut_decay = 0.9;
-  double piece_cut_min_evidence = 3.0;
-  double piece_cut_match_m = 2.0;
+  bool bev_fusion{};
+  double bev_decay{};
+  double bev_seen_weight{};
+  bool piece_cuts{};
+  double piece_cut_decay{};
+  double piece_cut_min_evidence{};
+  double piece_cut_match_m{};
 };
 
 struct MapperOptions {
-  std::string backend = "geometric";
-  double range_x_m = 60.0;  // longitudinal extent, centred on the ego
-  double range_y_m = 30.0;  // lateral extent
-  int num_vertices = 20;
+  std::string backend{};
+  double range_x_m{};  // longitudinal extent, centred on the ego
+  double range_y_m{};  // lateral extent
+  int num_vertices{};
   BevOptions bev;
   ExtractionOptions extraction;
   UncertaintyOptions uncertainty;

@@ -16,13 +16,11 @@
 
 #include "common/agent_types.hpp"
 #include "prediction/agent_history.hpp"
+#include "prediction/ego_agent.hpp"
 #include "prediction/map_context.hpp"
 #include "prediction/predictor_options.hpp"
 
 namespace mapunc::prediction {
-
-/// Track id the service uses for the ego vehicle's own prediction.
-constexpr uint32_t kEgoTrackId = 0xFFFFFFFFu;
 
 /// What a prediction was made of (diagnostics and tests): the candidate paths and,
 /// per output mode, the goal it came from.

@@ -17,7 +17,7 @@ constexpr const char* kComponent = "mapunc-predictor";
 }  // namespace
 
 PredictorNode::PredictorNode(const PredictorServiceConfig& config)
-    : config_(config), engine_(config) {
+    : config_(config), engine_(config.predictor, config.engine) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, kComponent);
   map_reader_ = participant_->CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox_, 2);
   tracks_reader_ = participant_->CreateReader<msg::TrackedObjects>(dds::kTracksTopic, &inbox_, 8);
@@ -80,7 +80,7 @@ void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
     return;
   }
   const uint64_t nan_before = engine_.history_counters().rejected_non_finite;
-  EngineOutput out = engine_.OnTracks(tracks);
+  prediction::EngineOutput out = engine_.OnTracks(tracks);
   if (engine_.history_counters().rejected_non_finite > nan_before)
     health_->CountRejected(dds::kTracksTopic, "agent with a non-finite field skipped");
   msg::PredictedTrajectories msg_out;

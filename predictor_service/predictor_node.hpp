@@ -11,7 +11,7 @@
 
 #include "dds/health_reporter.hpp"
 #include "dds/participant.hpp"
-#include "predictor_service/prediction_engine.hpp"
+#include "prediction/prediction_engine.hpp"
 #include "predictor_service/service_options.hpp"
 
 namespace mapunc::predictor_service {
@@ -46,7 +46,7 @@ class PredictorNode {
   std::unique_ptr<dds::Reader<msg::EgoState>> ego_reader_;
   std::unique_ptr<dds::Writer<msg::PredictedTrajectories>> writer_;
   std::unique_ptr<dds::HealthReporter> health_;
-  PredictionEngine engine_;
+  prediction::PredictionEngine engine_;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> published_{0}, rejected_{0}, fallback_{0};
 };

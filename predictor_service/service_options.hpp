@@ -1,27 +1,25 @@
 // Configuration of mapunc-predictor (configs/predictor.yaml): the `service:`
 // section, the `predictor:` section (the core's options) and the `dds:`
-// section. Every key is required; unknown keys stop the service.
+// section. Every key is required; unknown keys stop the service. The structs
+// carry no shipped values: the YAML is their only source.
 #pragma once
 
-#include <cstdint>
 #include <string>
 
 #include "dds/dds_options.hpp"
+#include "prediction/prediction_engine.hpp"
 #include "prediction/predictor_options.hpp"
 
 namespace mapunc::predictor_service {
 
 struct ServiceOptions {
-  double rate_hz = 10.0;                // nominal; one output per tracks message
-  double max_tracks_age_s = 0.5;        // (informative) tracks are predicted at their own stamp
-  double map_wait_ms = 200.0;           // a tracks message waits this long for a newer map
-  uint32_t ego_track_id = 0xFFFFFFFFu;  // reserved id of the ego's own prediction
-  bool predict_ego = true;
-  double health_period_s = 1.0;
+  double map_wait_ms{};  // a tracks message waits this long for a newer map
+  double health_period_s{};
 };
 
 struct PredictorServiceConfig {
   ServiceOptions service;
+  prediction::EngineOptions engine;  // service.predict_ego
   prediction::PredictorOptions predictor;
   dds::DdsOptions dds;
 };

@@ -31,6 +31,7 @@
 #include "mapping/mapper_options.hpp"
 #include "metrics/prediction_metrics.hpp"
 #include "prediction/agent_history.hpp"
+#include "prediction/ego_agent.hpp"
 #include "prediction/goal_predictor.hpp"
 #include "prediction/map_context.hpp"
 #include "prediction/motion_state.hpp"
@@ -80,21 +81,6 @@ bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface*
   if (set.cameras.empty()) return false;
   mapping::MapReport report;
   return mapper->Map(set, map, &report);
-}
-
-AgentState EgoAsAgent(const EgoState& e) {
-  AgentState a;
-  a.id = prediction::kEgoTrackId;
-  a.cls = AgentClass::kVehicle;
-  a.x_m = e.pose.translation.x();
-  a.y_m = e.pose.translation.y();
-  a.z_m = e.pose.translation.z();
-  a.yaw_rad = YawOf(e.pose.rotation);
-  a.vx_mps = e.vx_mps;
-  a.vy_mps = e.vy_mps;
-  a.length_m = 4.5;
-  a.width_m = 1.9;
-  return a;
 }
 
 // Diagnostics (--samples): the map near a point, brute force.
@@ -279,7 +265,7 @@ int RunUncertainty(int argc, char** argv) {
     for (int i = 0; i < n; ++i) {
       TrackedObjects in = tracks[i];
       in.stamp_ns = ticks[i];
-      in.agents.push_back(EgoAsAgent(ego[i]));
+      in.agents.push_back(prediction::EgoAsAgent(ego[i]));
       history.Update(in);
       ++ticks_total;
       if (i < H - 1 || i + F >= n) continue;

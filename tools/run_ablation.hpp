@@ -1,5 +1,5 @@
 // The ablation of `mapunc run`: the predictor service's own engine
-// (predictor_service/prediction_engine.hpp, the service without DDS) replayed
+// (prediction/prediction_engine.hpp, the service without DDS) replayed
 // on a recording, with the map each live prediction named ([map stamp, tracks
 // stamp] in header.input_stamps_ns) fed just before the tracks it named,
 // whenever that map was recorded; ego states and tracks in their recorded order. Changing only
@@ -16,7 +16,7 @@
 #include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
-#include "predictor_service/prediction_engine.hpp"
+#include "prediction/prediction_engine.hpp"
 #include "predictor_service/service_options.hpp"
 #include "recording/bag.hpp"
 
@@ -34,7 +34,7 @@ inline ReplayResult Replay(const BagReader& bag,
                            const predictor_service::PredictorServiceConfig& config,
                            const std::unordered_map<int64_t, int64_t>& live_map_of_tracks) {
   ReplayResult r;
-  predictor_service::PredictionEngine engine(config);
+  prediction::PredictionEngine engine(config.predictor, config.engine);
   struct StoredMap {
     VectorMap map;
     bool valid = true;
@@ -76,7 +76,7 @@ inline ReplayResult Replay(const BagReader& bag,
           ++r.maps_missing;
         }
       }
-      predictor_service::EngineOutput out = engine.OnTracks(t);
+      prediction::EngineOutput out = engine.OnTracks(t);
       if (live == live_map_of_tracks.end()) return;  // the live predictor made none here
       r.map_used.push_back(out.map_used);
       r.sets.push_back(std::move(out.set));

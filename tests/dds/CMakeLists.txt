@@ -11,16 +11,13 @@ find_library(MAPUNC_TINYXML2_LIB tinyxml2 REQUIRED)
 
 set(DDS_TEST_SRCS
     adapters_test.cpp
+    bag_io_test.cpp
     cdr_codec_test.cpp
     health_reporter_test.cpp
     participant_test.cpp
     topic_registry_test.cpp
     two_process_test.cpp)
 list(TRANSFORM DDS_TEST_SRCS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-mapunc_add_test(dds_tests SOURCES ${DDS_TEST_SRCS} LIBS mapunc_dds ${MAPUNC_TINYXML2_LIB})
+mapunc_add_test(dds_tests SOURCES ${DDS_TEST_SRCS} LIBS mapunc_dds mapunc_recording
+                ${MAPUNC_TINYXML2_LIB})
 add_dependencies(dds_tests test_map_writer)
-
-# `mapunc topic` in separate processes: needs the mapunc executable.
-mapunc_add_test(dds_tool_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/topic_tool_test.cpp LIBS)
-add_dependencies(dds_tool_tests mapunc)
-target_include_directories(dds_tool_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -94,8 +94,8 @@ class SystemdUnitsTest : public ::testing::Test {
 };
 
 TEST_F(SystemdUnitsTest, PassSystemdAnalyzeVerify) {
-  if (!HaveSystemdAnalyze())
-    GTEST_SKIP() << "systemd-analyze is not installed (scripts/ensure_deps installs `systemd`)";
+  ASSERT_TRUE(HaveSystemdAnalyze())
+      << "systemd-analyze is not installed (scripts/ensure_deps installs `systemd`)";
   std::string cmd = "systemd-analyze verify --man=no";
   for (const auto& u : units_) cmd += " '" + u + "'";
   int status = 0;
@@ -108,8 +108,8 @@ TEST_F(SystemdUnitsTest, PassSystemdAnalyzeVerify) {
 }
 
 TEST_F(SystemdUnitsTest, VerifyCatchesABrokenUnit) {
-  if (!HaveSystemdAnalyze())
-    GTEST_SKIP() << "systemd-analyze is not installed (scripts/ensure_deps installs `systemd`)";
+  ASSERT_TRUE(HaveSystemdAnalyze())
+      << "systemd-analyze is not installed (scripts/ensure_deps installs `systemd`)";
   // The check above can fail: a unit whose program is missing is rejected.
   std::string text = ReadFile(units_[0]);
   text = ReplaceAll(text, dir_ + "/bin/mapunc-bridge", dir_ + "/bin/absent");

@@ -27,8 +27,7 @@ const std::string& GeneratedDrive() {
   static const std::string root = [] {
     // MAPUNC_RESAMPLE_DRIVE=DIR measures an existing drive instead (docs/drive.md figures).
     if (const char* env = std::getenv("MAPUNC_RESAMPLE_DRIVE")) return std::string(env);
-    const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc";
-    if (!fs::exists(bin)) return std::string();
+    const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc";  // a build dependency
     const fs::path p = mapunc::testing::ScratchRoot() / "generated";
     fs::remove_all(p);
     const std::string cmd = bin + " synth --out " + p.string() +
@@ -51,8 +50,9 @@ Json ReadTable(const std::string& root, const std::string& name) {
   return Json::parse(in);
 }
 
+// The generator is a build dependency of this test: no drive is a failure.
 #define NEED_DRIVE() \
-  if (GeneratedDrive().empty()) GTEST_SKIP() << "build/bin/mapunc synth not available"
+  ASSERT_FALSE(GeneratedDrive().empty()) << "`mapunc synth` failed (see its .log in the scratch dir)"
 
 TEST(GeneratedDrive, ReaderCountsAndOrderMatchTheTables) {
   NEED_DRIVE();

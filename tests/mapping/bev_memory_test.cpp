@@ -3,14 +3,17 @@
 #include <gtest/gtest.h>
 
 #include "mapping/ground_renderer.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
 
+using mapunc::testing::ShippedMapperOptions;
+
 constexpr int64_t kFrameNs = 100'000'000;
 
 struct Fixture {
-  MapperOptions opt;
+  MapperOptions opt = ShippedMapperOptions();
   BevGrid grid = BevGrid::Make(60.0, 30.0, 0.15);
   GroundLookup lookup{NuScenesRig(), grid, opt.bev, opt.uncertainty};
 

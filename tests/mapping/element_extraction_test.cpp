@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
+
+using mapunc::testing::ShippedMapperOptions;
 
 // A BEV patch drawn directly in grid cells: asphalt 60, sidewalks 150 beyond
 // |y| = 7 m, and whatever the test paints.
@@ -52,7 +55,7 @@ TEST(ElementExtraction, SolidAndDashedDividersBecomeOneLineEach) {
   Patch p;
   p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);                                          // solid
   for (double x = -30; x < 30; x += 6) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);  // dashed
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   int dividers = 0;
   for (const auto& e : els) {
     if (e.cls != MapClass::kDivider) continue;
@@ -67,7 +70,7 @@ TEST(ElementExtraction, SolidAndDashedDividersBecomeOneLineEach) {
 
 TEST(ElementExtraction, BoundariesFollowTheKerbs) {
   Patch p;
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   int left = 0, right = 0;
   for (const auto& e : els) {
     if (e.cls != MapClass::kBoundary) continue;
@@ -84,7 +87,7 @@ TEST(ElementExtraction, BoundariesFollowTheKerbs) {
 TEST(ElementExtraction, ZebraStripesBecomeOneClosedPolygon) {
   Patch p;
   for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   int crossings = 0;
   for (const auto& e : els) {
     if (e.cls == MapClass::kDivider) ADD_FAILURE() << "stripe taken for a divider";
@@ -114,7 +117,7 @@ TEST(ElementExtraction, ZebraWithStripesHiddenInTheMiddleStaysOnePolygon) {
     if (y < -1.0 || y > 3.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
   // A second zebra far along the road is another crossing.
   for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({-22.0, y}, {-19.0, y}, 0.5, 225);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   std::vector<const RawElement*> crossings;
   for (const auto& e : els)
     if (e.cls == MapClass::kPedCrossing) crossings.push_back(&e);
@@ -130,7 +133,7 @@ TEST(ElementExtraction, ZebraWithStripesHiddenInTheMiddleStaysOnePolygon) {
 TEST(ElementExtraction, NothingOnPlainAsphalt) {
   Patch p;
   p.FillRect({30, 15}, {-30, -15}, 60);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   for (const auto& e : els) EXPECT_NE(e.cls, MapClass::kDivider);
   for (const auto& e : els) EXPECT_NE(e.cls, MapClass::kPedCrossing);
 }
@@ -138,7 +141,7 @@ TEST(ElementExtraction, NothingOnPlainAsphalt) {
 TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
   Patch p;
   p.Line({-20, 1.75}, {26, 1.75}, 0.15, 220);  // stops 4 m before the front edge
-  ExtractionOptions o;
+  ExtractionOptions o = ShippedMapperOptions().extraction;
   o.extend_to_edge_m = 6.0;
   const auto els = ExtractElements(p.bev, p.grid, o);
   const RawElement* div = nullptr;
@@ -159,7 +162,7 @@ TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
 TEST(ElementExtraction, TheLastDashOfADashedLineIsNoVisibleEnd) {
   Patch p;
   for (double x = -20; x < 10; x += 9) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   const RawElement* div = nullptr;
   for (const auto& e : els)
     if (e.cls == MapClass::kDivider) div = &e;
@@ -175,7 +178,7 @@ TEST(ElementExtraction, DividersAreCutWhereTheDashPatternRestarts) {
     for (double x = -30; x < 0; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);  // piece A
     for (double x = 5; x < 30; x += 9) p.Line({x, y}, {x + 3, y}, 0.15, 220);   // piece B at 5 m
   }
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   int ending = 0, starting = 0, dividers = 0;
   for (const auto& e : els) {
     if (e.cls != MapClass::kDivider) continue;
@@ -205,7 +208,7 @@ TEST(ElementExtraction, AChooserOfRoadCutsDecidesWhichAreMade) {
   std::vector<RoadCut> seen;
   // A memory that has not confirmed the cut yet: no line is cut.
   const auto uncut =
-      ExtractElements(p.bev, p.grid, ExtractionOptions{}, [&](std::vector<RoadCut> found) {
+      ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction, [&](std::vector<RoadCut> found) {
         seen = found;
         return std::vector<RoadCut>{};
       });
@@ -215,7 +218,7 @@ TEST(ElementExtraction, AChooserOfRoadCutsDecidesWhichAreMade) {
   EXPECT_TRUE(seen.front().corroborated);  // found on both dashed lines
   // A remembered cut the frame did not find is made as well.
   const auto extra =
-      ExtractElements(p.bev, p.grid, ExtractionOptions{}, [](std::vector<RoadCut> found) {
+      ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction, [](std::vector<RoadCut> found) {
         found.push_back({{-20.0, 0.0}, {1.0, 0.0}, true});
         return found;
       });
@@ -254,7 +257,7 @@ TEST(ElementExtraction, DashesOfNeighbouringLanesAreNoCrossing) {
   // pattern starts afresh on every road piece), widened to 0.4 m as by blur.
   for (double y : {-4.95, -1.65, 1.65, 4.95})
     for (double x = -28; x < 28; x += 9) p.Line({x, y}, {x + 3, y}, 0.4, 220);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   int dividers = 0;
   for (const auto& e : els) {
     EXPECT_NE(e.cls, MapClass::kPedCrossing) << "lane dashes taken for a zebra";
@@ -267,7 +270,7 @@ TEST(ElementExtraction, ADividerEndsAtAZebraAndStartsAgainAfterIt) {
   Patch p;
   p.Line({-30, 1.75}, {30, 1.75}, 0.15, 220);  // a solid line painted through the zebra
   for (double y = -6.5; y <= 6.5; y += 1.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
-  const auto els = ExtractElements(p.bev, p.grid, ExtractionOptions{});
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   std::vector<const RawElement*> dividers;
   for (const auto& e : els)
     if (e.cls == MapClass::kDivider) dividers.push_back(&e);

@@ -6,9 +6,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mapping/ground_renderer.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
+
+using mapunc::testing::ShippedMapperOptions;
 
 CameraSet RenderSet(const GroundScene& scene, const Pose2& pose, bool jpeg, double noise = 3.0) {
   CameraSet set;
@@ -47,7 +50,7 @@ const MapElement* Nearest(const VectorMap& map, MapClass cls, double y, double* 
 
 TEST(GeometricMapper, FindsDividersBoundariesAndCrossingOfARenderedRoad) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, true, 12.0);
-  auto mapper = CreateMapper(MapperOptions{});
+  auto mapper = CreateMapper(ShippedMapperOptions());
   VectorMap map;
   MapReport rep;
   ASSERT_TRUE(mapper->Map(RenderSet(scene, {0, 0, 0}, true), &map, &rep));
@@ -101,7 +104,7 @@ TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
   CameraSet all = RenderSet(scene, {0, 0, 0}, true);
   CameraSet five = all;
   five.cameras.erase(five.cameras.begin() + 3);  // CAM_BACK
-  auto mapper = CreateMapper(MapperOptions{});
+  auto mapper = CreateMapper(ShippedMapperOptions());
   VectorMap m_all, m_five;
   MapReport r_all, r_five;
   ASSERT_TRUE(mapper->Map(all, &m_all, &r_all));
@@ -123,7 +126,7 @@ TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {
   CameraSet set = RenderSet(scene, {0, 0, 0}, true);
   set.cameras[1].jpeg.resize(set.cameras[1].jpeg.size() / 2);  // truncated
   set.cameras[2].jpeg.assign(5000, 0x42);                      // not a JPEG
-  auto mapper = CreateMapper(MapperOptions{});
+  auto mapper = CreateMapper(ShippedMapperOptions());
   VectorMap map;
   MapReport rep;
   ASSERT_TRUE(mapper->Map(set, &map, &rep));
@@ -153,7 +156,7 @@ TEST(GeometricMapper, StaticSceneSeenOverSeveralFramesLowersB) {
     return n ? s / n : 0.0;
   };
   for (bool streaming : {true, false}) {
-    MapperOptions o;
+    MapperOptions o = ShippedMapperOptions();
     o.streaming.enabled = streaming;
     auto mapper = CreateMapper(o);
     VectorMap map;
@@ -178,8 +181,8 @@ TEST(GeometricMapper, WithoutAnEgoPoseTheMapIsTheFramesAlone) {
   second.stamp_ns += 100'000'000;
   for (auto& f : second.cameras) f.stamp_ns += 100'000'000;
   second.has_ego_pose = false;
-  auto remembering = CreateMapper(MapperOptions{});
-  auto fresh = CreateMapper(MapperOptions{});
+  auto remembering = CreateMapper(ShippedMapperOptions());
+  auto fresh = CreateMapper(ShippedMapperOptions());
   VectorMap before, after, alone;
   ASSERT_TRUE(remembering->Map(first, &before, nullptr));
   ASSERT_TRUE(remembering->Map(second, &after, nullptr));
@@ -193,7 +196,7 @@ TEST(GeometricMapper, WithoutAnEgoPoseTheMapIsTheFramesAlone) {
   }
   // With the pose known, the same second frame is fused with the first.
   second.has_ego_pose = true;
-  auto fused = CreateMapper(MapperOptions{});
+  auto fused = CreateMapper(ShippedMapperOptions());
   ASSERT_TRUE(fused->Map(first, &before, nullptr));
   ASSERT_TRUE(fused->Map(second, &after, nullptr));
   bool differs = after.elements.size() != alone.elements.size();

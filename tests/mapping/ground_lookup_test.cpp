@@ -5,9 +5,12 @@
 #include <cmath>
 
 #include "mapping/bev_image.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
+
+using mapunc::testing::ShippedMapperOptions;
 
 // A level camera at height h looking along +x: camera x = -ego y, y = -ego z, z = ego x.
 CameraCalibration LevelCamera(double h, double f) {
@@ -53,10 +56,10 @@ TEST(GroundLookup, JacobianAndGsdFollowTheDistanceSquaredLaw) {
   EXPECT_NEAR(j(0, 0), 0.0, 1e-9);
   EXPECT_NEAR(j(1, 1), 0.0, 1e-9);
 
-  BevOptions bev;
+  BevOptions bev = ShippedMapperOptions().bev;
   bev.decode_reduction = 1;
   bev.max_gsd_m = 100.0;
-  UncertaintyOptions unc;
+  UncertaintyOptions unc = ShippedMapperOptions().uncertainty;
   unc.pitch_sigma_rad = 0.01;
   unc.yaw_sigma_rad = 0.0;
   unc.height_sigma_m = 0.0;
@@ -88,11 +91,11 @@ TEST(GroundLookup, GsdGrowsWithDistanceAndFinestCameraWins) {
   const CameraCalibration near_cam = LevelCamera(1.5, 1000.0);
   CameraCalibration tele = LevelCamera(1.5, 2000.0);
   tele.channel = "CAM_TELE";
-  BevOptions bev;
+  BevOptions bev = ShippedMapperOptions().bev;
   bev.decode_reduction = 2;
   bev.max_gsd_m = 100.0;
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
-  const GroundLookup lookup({near_cam, tele}, grid, bev, UncertaintyOptions{});
+  const GroundLookup lookup({near_cam, tele}, grid, bev, ShippedMapperOptions().uncertainty);
   const Eigen::Vector2d a = grid.ToGrid({10.25, 0.25}), b = grid.ToGrid({25.25, 0.25});
   const CellGeometry& ca = lookup.Cell(static_cast<int>(a.x()), static_cast<int>(a.y()));
   const CellGeometry& cb = lookup.Cell(static_cast<int>(b.x()), static_cast<int>(b.y()));
@@ -109,11 +112,11 @@ TEST(SampleBev, ReadsTheLookedUpPixelsAndFallsBackWhenACameraIsMissing) {
   const CameraCalibration a = LevelCamera(1.5, 1000.0);
   CameraCalibration b = LevelCamera(1.5, 1000.0);
   b.channel = "CAM_OTHER";
-  BevOptions bev;
+  BevOptions bev = ShippedMapperOptions().bev;
   bev.decode_reduction = 1;
   bev.max_gsd_m = 100.0;
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
-  const GroundLookup lookup({a, b}, grid, bev, UncertaintyOptions{});
+  const GroundLookup lookup({a, b}, grid, bev, ShippedMapperOptions().uncertainty);
   cv::Mat ia(900, 1600, CV_8UC1, cv::Scalar(100)), ib(900, 1600, CV_8UC1, cv::Scalar(200));
   BevImage both = SampleBev(lookup, {ia, ib});
   const Eigen::Vector2d p = grid.ToGrid({15.25, 0.25});
@@ -129,11 +132,11 @@ TEST(SampleBev, ReadsTheLookedUpPixelsAndFallsBackWhenACameraIsMissing) {
 
 TEST(SampleBev, CompensatesEgoMotionBetweenExposureAndMapStamp) {
   const CameraCalibration a = LevelCamera(1.5, 1000.0);
-  BevOptions bev;
+  BevOptions bev = ShippedMapperOptions().bev;
   bev.decode_reduction = 1;
   bev.max_gsd_m = 100.0;
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
-  const GroundLookup lookup({a}, grid, bev, UncertaintyOptions{});
+  const GroundLookup lookup({a}, grid, bev, ShippedMapperOptions().uncertainty);
   // An image where ground row x = 15.25 m (exposure frame) is bright.
   cv::Mat img(900, 1600, CV_8UC1, cv::Scalar(50));
   const int v = static_cast<int>(450.0 + 1000.0 * 1.5 / 15.25);

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
 
+using mapunc::testing::ShippedMapperOptions;
+
 StreamingOptions Options() {
-  StreamingOptions o;
+  StreamingOptions o = ShippedMapperOptions().streaming;
   o.piece_cut_decay = 0.9;
   o.piece_cut_min_evidence = 3.0;
   o.piece_cut_match_m = 2.0;

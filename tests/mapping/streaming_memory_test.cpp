@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
+
+using mapunc::testing::ShippedMapperOptions;
 
 // A straight divider at lateral y (ego frame), 20 vertices, isotropic b.
 VectorElement Line(double y, double b, double x0 = -20, double x1 = 20) {
@@ -19,7 +22,7 @@ VectorElement Line(double y, double b, double x0 = -20, double x1 = 20) {
     e.element.vertices.push_back(v);
     e.cov.push_back(2 * b * b * Eigen::Matrix2d::Identity());
   }
-  UpdateScales(&e, UncertaintyOptions{});
+  UpdateScales(&e, ShippedMapperOptions().uncertainty);
   return e;
 }
 
@@ -30,8 +33,8 @@ double MeanB(const VectorElement& e) {
 }
 
 TEST(StreamingMemory, RepeatedObservationsOfAStaticSceneLowerB) {
-  StreamingOptions so;
-  StreamingMemory mem(so, UncertaintyOptions{}, 60, 30);
+  StreamingOptions so = ShippedMapperOptions().streaming;
+  StreamingMemory mem(so, ShippedMapperOptions().uncertainty, 60, 30);
   // The ego drives 1 m per frame along a straight divider at global y = 2.
   std::vector<double> b;
   uint32_t id = 0;
@@ -51,9 +54,9 @@ TEST(StreamingMemory, RepeatedObservationsOfAStaticSceneLowerB) {
 }
 
 TEST(StreamingMemory, TurnedOffEveryFrameStandsAlone) {
-  StreamingOptions so;
+  StreamingOptions so = ShippedMapperOptions().streaming;
   so.enabled = false;
-  StreamingMemory mem(so, UncertaintyOptions{}, 60, 30);
+  StreamingMemory mem(so, ShippedMapperOptions().uncertainty, 60, 30);
   const double b0 = MeanB(mem.Fuse({Line(2.0, 0.3)}, {0, 0, 0})[0]);
   for (int k = 1; k < 4; ++k) {
     const auto out = mem.Fuse({Line(2.0, 0.3)}, {1.0 * k, 0, 0});
@@ -62,9 +65,9 @@ TEST(StreamingMemory, TurnedOffEveryFrameStandsAlone) {
 }
 
 TEST(StreamingMemory, UnseenElementIsCarriedWarpedWithGrowingBThenForgotten) {
-  StreamingOptions so;
+  StreamingOptions so = ShippedMapperOptions().streaming;
   so.max_unseen_frames = 2;
-  StreamingMemory mem(so, UncertaintyOptions{}, 60, 30);
+  StreamingMemory mem(so, ShippedMapperOptions().uncertainty, 60, 30);
   mem.Fuse({Line(2.0, 0.2, -10, 10)}, {0, 0, 0});
   // The ego turns by 90 degrees in place: the line (global y = 2, along x)
   // now lies along the ego's y axis at ego x = 2.
@@ -82,7 +85,7 @@ TEST(StreamingMemory, UnseenElementIsCarriedWarpedWithGrowingBThenForgotten) {
 }
 
 TEST(StreamingMemory, DifferentClassesAreNotFused) {
-  StreamingMemory mem(StreamingOptions{}, UncertaintyOptions{}, 60, 30);
+  StreamingMemory mem(ShippedMapperOptions().streaming, ShippedMapperOptions().uncertainty, 60, 30);
   mem.Fuse({Line(2.0, 0.3)}, {0, 0, 0});
   VectorElement boundary = Line(2.0, 0.3);
   boundary.element.class_probs = {0.03, 0.03, 0.9, 0.04};
@@ -100,9 +103,9 @@ namespace mapunc::mapping {
 namespace {
 
 TEST(StreamingMemory, ScoreRisesWithConfirmingFramesWhileOneOffsStayLow) {
-  StreamingOptions so;
+  StreamingOptions so = ShippedMapperOptions().streaming;
   so.confirm_frames = 3;
-  StreamingMemory mem(so, UncertaintyOptions{}, 60, 30);
+  StreamingMemory mem(so, ShippedMapperOptions().uncertainty, 60, 30);
   std::vector<double> kept, one_off;
   for (int k = 0; k < 4; ++k) {
     // A divider that stays at global y = 2, and one that appears somewhere new each frame

@@ -6,12 +6,15 @@
 
 #include "mapping/ground_renderer.hpp"
 #include "mapping/vectorization.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
 namespace {
 
+using mapunc::testing::ShippedMapperOptions;
+
 struct Fixture {
-  MapperOptions opt;
+  MapperOptions opt = ShippedMapperOptions();
   BevGrid grid = BevGrid::Make(60.0, 30.0, 0.15);
   GroundLookup lookup{NuScenesRig(), grid, opt.bev, opt.uncertainty};
   BevImage bev;
@@ -189,7 +192,7 @@ TEST(UncertaintyModel, ACrossingsEndsAlongItsLongAxisAreLessSureThanItsEdges) {
 }
 
 TEST(UncertaintyModel, ScaleFromCovarianceIsTheLaplaceScaleAndClamps) {
-  UncertaintyOptions o;
+  UncertaintyOptions o = ShippedMapperOptions().uncertainty;
   Eigen::Matrix2d cov;
   cov << 2 * 0.04, 0, 0, 2 * 0.25;  // b = 0.2, 0.5
   const Eigen::Vector2d b = ScaleFromCovariance(cov, o);
@@ -202,7 +205,7 @@ TEST(UncertaintyModel, ScaleFromCovarianceIsTheLaplaceScaleAndClamps) {
 }
 
 TEST(UncertaintyModel, CalibrationScalesAlongAndAcrossPerClassAndClosedIsotropically) {
-  UncertaintyOptions o;
+  UncertaintyOptions o = ShippedMapperOptions().uncertainty;
   o.along_calibration_factor = 2.0;
   o.calibration_factor = 0.5;
   o.boundary_calibration_factor = 0.25;

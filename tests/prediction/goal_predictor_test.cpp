@@ -10,9 +10,12 @@
 #include "prediction/candidate_paths.hpp"
 #include "prediction/map_context.hpp"
 #include "tests/prediction/test_maps.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::prediction {
 namespace {
+
+using mapunc::testing::ShippedPredictorOptions;
 
 using testing::Line;
 using testing::MakeMap;
@@ -57,7 +60,7 @@ VectorMap StraightRoad(double boundary_b) {
 }
 
 TEST(GoalPredictor, StraightRoadGivesForwardModes) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(StraightRoad(0.1), o);
   const GoalPredictor pred(o);
   const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10), ctx);
@@ -79,7 +82,7 @@ TEST(GoalPredictor, ALaneEndingAtTheAgentContinuesAheadNotAlongTheMapAxis) {
   // A lane along -x that ends 0.5 m behind an agent driving along -x: the path past its
   // end runs on in the lane's direction (a degenerate first segment once sent it along +x,
   // i.e. backwards).
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(
       MakeMap({Line(1, MapClass::kCenterline, {{30, 0}, {0.5, 0}}, 0.05, 0.1)}), o);
   const GoalPredictor pred(o);
@@ -92,7 +95,7 @@ TEST(GoalPredictor, AnAgentPastALanesEndIsNotPutBackOntoIt) {
   // A waiting agent 3 m past the end of its lane: the lane's paths start where the agent
   // is (the lane's line extended), so no mode ends behind it; once they started at the
   // lane's end, 3 m back.
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(
       MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {-3, 0}}, 0.05, 0.1)}), o);
   const GoalPredictor pred(o);
@@ -120,7 +123,7 @@ TEST(GoalPredictor, TJunctionGivesBothTurns) {
       Line(5, MapClass::kCenterline, left, 0.05, 0.05, 30),
       Line(6, MapClass::kCenterline, right, 0.05, 0.05, 30),
   });
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(map, o);
   ASSERT_EQ(ctx.lanes().size(), 3u);
   EXPECT_EQ(ctx.lanes()[0].successors.size(), 2u);
@@ -140,7 +143,7 @@ TEST(GoalPredictor, TJunctionGivesBothTurns) {
 
 // A wall across the road 15 m ahead of an agent doing 10 m/s.
 int ModesPastWall(double wall_b, bool use_uncertainty) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   o.road_weight = 1.0;  // the road term at full weight, to see it act alone
   o.use_map_uncertainty = use_uncertainty;
   VectorMap map = MakeMap({Line(1, MapClass::kBoundary, {{15, -30}, {15, 30}}, wall_b, 0.05)});
@@ -164,7 +167,7 @@ TEST(GoalPredictor, UncertainBoundaryIsCrossedByModesCertainOneIsNot) {
 // Road probability along a straight kinematic path of an agent at the origin
 // heading +x, with one boundary element across or along it.
 std::vector<double> LogRoadAlong(const VectorMap& map, double speed = 10.0, int arc = 2) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(map, o);
   MotionState m;
   m.speed_mps = speed;
@@ -206,7 +209,7 @@ TEST(ScoreRoad, CrossedBoundaryKeepsBlockingFarBeyondTheRaster) {
   // A sure wall at x = 5: a path 30 m past it is blocked as much as one 4 m past.
   const VectorMap map = MakeMap({Line(1, MapClass::kBoundary, {{5, -30}, {5, 30}}, 0.3, 0.3)});
   const std::vector<double> lr = LogRoadAlong(map, 12.0);
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   EXPECT_NEAR(lr.back(), std::log(o.road_probability_floor), 1e-9);
 }
 
@@ -243,7 +246,7 @@ TEST(GoalPredictor, UncertainLanePullsLess) {
   // The agent drives 1.2 m left of a mapped centerline, parallel to it. Map-free
   // goals are made unlikely so the lane's own modes are compared.
   auto lateral_end = [](double lane_b) {
-    PredictorOptions o;
+    PredictorOptions o = ShippedPredictorOptions();
     o.kinematic_prior = 1e-4;
     VectorMap map = MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, lane_b, lane_b)});
     const auto track = StraightTrack(1, AgentClass::kVehicle, 0, 1.2, 0, 10);
@@ -262,7 +265,7 @@ TEST(GoalPredictor, BrakingIsCheaperThanAcceleratingWhenItsScaleIsWider) {
   // Straight lane, 10 m/s, no acceleration: the modes spread around 30 m; with a
   // wider braking scale they reach shorter, with a wider acceleration scale longer.
   auto ends = [](double accel_scale, double brake_scale) {
-    PredictorOptions o;
+    PredictorOptions o = ShippedPredictorOptions();
     o.accel_scale_mps2 = accel_scale;
     o.brake_scale_mps2 = brake_scale;
     const auto p = GoalPredictor(o).Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10),
@@ -281,7 +284,7 @@ TEST(GoalPredictor, BrakingIsCheaperThanAcceleratingWhenItsScaleIsWider) {
 
 TEST(GoalPredictor, OutputScaleGrowsWithTimeAndMapUncertainty) {
   auto end_b = [](double lane_b, int step) {
-    PredictorOptions o;
+    PredictorOptions o = ShippedPredictorOptions();
     VectorMap map = MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, lane_b, lane_b)});
     const auto p = GoalPredictor(o).Predict(StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10),
                                             MapContext::Build(map, o));
@@ -292,7 +295,7 @@ TEST(GoalPredictor, OutputScaleGrowsWithTimeAndMapUncertainty) {
 }
 
 TEST(GoalPredictor, PedestrianModesStayAtWalkingSpeed) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const auto p = GoalPredictor(o).Predict(StraightTrack(3, AgentClass::kPedestrian, 5, 5, 1.0, 1.4),
                                           MapContext::Build(StraightRoad(0.1), o));
   ExpectWellFormed(p, o);
@@ -303,7 +306,7 @@ TEST(GoalPredictor, PedestrianModesStayAtWalkingSpeed) {
 }
 
 TEST(GoalPredictor, NoMapFallsBackToKinematics) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const GoalPredictor pred(o);
   const auto set =
       pred.PredictAll({StraightTrack(1, AgentClass::kVehicle, 0, 0, 0.5, 10)}, nullptr, 7);
@@ -316,7 +319,7 @@ TEST(GoalPredictor, NoMapFallsBackToKinematics) {
 }
 
 TEST(GoalPredictor, NeverNaNOnAnyInput) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const GoalPredictor pred(o);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-40, 40), b(0, 3), yaw(-kPi, kPi), sp(0, 20);
@@ -359,7 +362,7 @@ TEST(GoalPredictor, NeverNaNOnAnyInput) {
 }
 
 TEST(CenterlineDerivation, MidwayBetweenDividersWithCarriedUncertainty) {
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   VectorMap map = MakeMap({
       Line(1, MapClass::kDivider, {{0, 0}, {30, 0}}, 0.2, 0.4),
       Line(2, MapClass::kBoundary, {{0, 3.5}, {30, 3.5}}, 0.2, 1.0),
@@ -380,7 +383,7 @@ TEST(CenterlineDerivation, ACornerGivesALaneThatNeverTurnsBack) {
   // An L-shaped kerb and the lane line 3.5 m inside it: midpoints cast from the kerb's
   // vertices near the corner fall behind those before them (the inner offset of a corner
   // loops); a lane that turns back would send modes backwards.
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   VectorMap map = MakeMap({
       Line(1, MapClass::kBoundary, {{0, 0}, {20, 0}, {20, 20}}, 0.1, 0.1),
       Line(2, MapClass::kDivider, {{0, 3.5}, {16.5, 3.5}, {16.5, 20}}, 0.1, 0.1),

@@ -9,9 +9,12 @@
 #include "prediction/agent_frame.hpp"
 #include "prediction/map_context.hpp"
 #include "tests/prediction/test_maps.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace mapunc::prediction {
 namespace {
+
+using mapunc::testing::ShippedPredictorOptions;
 
 // Samples Laplace(0, b) by inverse CDF.
 double SampleLaplace(std::mt19937_64& rng, double b) {
@@ -133,7 +136,7 @@ TEST(MapContext, MovesVerticesAndSpreadsToTheGlobalFrame) {
   const Pose2 ego{50.0, 20.0, kPi / 2};  // ego facing global +y
   VectorMap map = testing::MakeMap(
       {testing::Line(1, MapClass::kBoundary, {{0, 5}, {20, 5}}, 0.1, 1.0, 2)}, ego);
-  PredictorOptions o;
+  PredictorOptions o = ShippedPredictorOptions();
   const MapContext ctx = MapContext::Build(map, o);
   ASSERT_EQ(ctx.segments().size(), 1u);
   const auto& sg = ctx.segments()[0];

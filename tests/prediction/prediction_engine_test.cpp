@@ -1,19 +1,27 @@
-// The service's logic without DDS: ego joins the agents, stale maps fall back.
-#include "predictor_service/prediction_engine.hpp"
+// The predictor engine (the service's logic without DDS): ego joins the agents, stale maps fall
+// back.
+#include "prediction/prediction_engine.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "tests/predictor_service/service_fixtures.hpp"
+#include "tests/prediction/engine_fixtures.hpp"
+#include "tests/support/shipped_config.hpp"
 
-namespace mapunc::predictor_service {
+namespace mapunc::prediction {
 namespace {
 
 using namespace testing;
+using mapunc::testing::ShippedEngineOptions;
+using mapunc::testing::ShippedPredictorOptions;
+
+PredictionEngine ShippedEngine() {
+  return PredictionEngine(ShippedPredictorOptions(), ShippedEngineOptions());
+}
 
 TEST(PredictionEngine, PredictsEveryAgentAndTheEgoOnTheMap) {
-  PredictionEngine engine(Config(0));
+  PredictionEngine engine = ShippedEngine();
   EngineOutput out;
   for (int k = 0; k < 25; ++k) {
     engine.OnEgo(Ego(k));
@@ -28,7 +36,7 @@ TEST(PredictionEngine, PredictsEveryAgentAndTheEgoOnTheMap) {
   ASSERT_EQ(out.set.agents.size(), 3u);
   bool ego = false;
   for (const auto& a : out.set.agents) {
-    ego |= a.agent_id == prediction::kEgoTrackId;
+    ego |= a.agent_id == kEgoTrackId;
     ASSERT_EQ(a.modes.size(), 6u);
     double sum = 0.0;
     for (const auto& m : a.modes) sum += m.probability;
@@ -44,7 +52,7 @@ TEST(PredictionEngine, PredictsEveryAgentAndTheEgoOnTheMap) {
 }
 
 TEST(PredictionEngine, MissingOrStaleMapFallsBackAndDegrades) {
-  PredictionEngine engine(Config(0));
+  PredictionEngine engine = ShippedEngine();
   EngineOutput out = engine.OnTracks(Tracks(0));
   EXPECT_FALSE(out.map_used);
   EXPECT_TRUE(out.degraded);
@@ -63,9 +71,9 @@ TEST(PredictionEngine, MissingOrStaleMapFallsBackAndDegrades) {
 }
 
 TEST(PredictionEngine, AblationSwitchReportsNoUncertainty) {
-  PredictorServiceConfig c = Config(0);
-  c.predictor.use_map_uncertainty = false;
-  PredictionEngine engine(c);
+  PredictorOptions o = ShippedPredictorOptions();
+  o.use_map_uncertainty = false;
+  PredictionEngine engine(o, ShippedEngineOptions());
   engine.OnMap(Map(0), true);
   const EngineOutput out = engine.OnTracks(Tracks(0));
   EXPECT_TRUE(out.map_used);
@@ -73,7 +81,7 @@ TEST(PredictionEngine, AblationSwitchReportsNoUncertainty) {
 }
 
 TEST(PredictionEngine, NonFiniteInputsAreCountedAndSkipped) {
-  PredictionEngine engine(Config(0));
+  PredictionEngine engine = ShippedEngine();
   EgoState bad = Ego(0);
   bad.vx_mps = std::numeric_limits<double>::quiet_NaN();
   engine.OnEgo(bad);
@@ -86,4 +94,4 @@ TEST(PredictionEngine, NonFiniteInputsAreCountedAndSkipped) {
 }
 
 }  // namespace
-}  // namespace mapunc::predictor_service
+}  // namespace mapunc::prediction

@@ -1,4 +1,5 @@
-// The predictor service without DDS: what it does with each input.
+// The predictor without DDS: what the service (and every offline row that
+// stands for it) does with each input.
 //   map    -> prepared once (MapContext: global frame, lanes, boundary raster)
 //   ego    -> kept; joins each tracks message as the agent kEgoTrackId
 //   tracks -> histories updated, every agent (and the ego) predicted at the
@@ -16,9 +17,9 @@
 #include "prediction/agent_history.hpp"
 #include "prediction/goal_predictor.hpp"
 #include "prediction/map_context.hpp"
-#include "predictor_service/service_options.hpp"
+#include "prediction/predictor_options.hpp"
 
-namespace mapunc::predictor_service {
+namespace mapunc::prediction {
 
 struct EngineOutput {
   PredictionSet set;  // map_stamp_ns = 0 when no map was used
@@ -26,6 +27,11 @@ struct EngineOutput {
   bool map_uncertainty_used = false;
   bool degraded = false;
   std::string reason;  // why degraded
+};
+
+// What the engine adds to the core predictor (the `service:` keys it reads).
+struct EngineOptions {
+  bool predict_ego{};  // the ego joins every tracks message as agent kEgoTrackId
 };
 
 struct EngineCounters {
@@ -36,7 +42,7 @@ struct EngineCounters {
 
 class PredictionEngine {
  public:
-  explicit PredictionEngine(const PredictorServiceConfig& config);
+  PredictionEngine(const PredictorOptions& predictor, const EngineOptions& engine);
 
   /// A new map (ego frame of map.ego_pose); `valid` false maps are not used.
   void OnMap(const VectorMap& map, bool valid);
@@ -45,15 +51,16 @@ class PredictionEngine {
   EngineOutput OnTracks(const TrackedObjects& tracks);
 
   const EngineCounters& counters() const { return counters_; }
-  const prediction::HistoryCounters& history_counters() const { return history_.counters(); }
+  const HistoryCounters& history_counters() const { return history_.counters(); }
 
  private:
-  PredictorServiceConfig config_;
-  prediction::GoalPredictor predictor_;
-  prediction::AgentHistoryBuffer history_;
-  std::optional<prediction::MapContext> map_;
+  PredictorOptions options_;
+  EngineOptions engine_;
+  GoalPredictor predictor_;
+  AgentHistoryBuffer history_;
+  std::optional<MapContext> map_;
   std::optional<EgoState> ego_;
   EngineCounters counters_;
 };
 
-}  // namespace mapunc::predictor_service
+}  // namespace mapunc::prediction

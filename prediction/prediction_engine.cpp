@@ -1,9 +1,9 @@
-#include "predictor_service/prediction_engine.hpp"
+#include "prediction/prediction_engine.hpp"
 
 #include <cmath>
 #include <sstream>
 
-namespace mapunc::predictor_service {
+namespace mapunc::prediction {
 namespace {
 
 bool FiniteEgo(const EgoState& e) {
@@ -20,10 +20,11 @@ bool FiniteEgo(const EgoState& e) {
 
 }  // namespace
 
-PredictionEngine::PredictionEngine(const PredictorServiceConfig& config)
-    : config_(config),
-      predictor_(config.predictor),
-      history_(config.predictor.history_steps, config.predictor.step_s) {}
+PredictionEngine::PredictionEngine(const PredictorOptions& predictor, const EngineOptions& engine)
+    : options_(predictor),
+      engine_(engine),
+      predictor_(predictor),
+      history_(predictor.history_steps, predictor.step_s) {}
 
 void PredictionEngine::OnMap(const VectorMap& map, bool valid) {
   ++counters_.maps;
@@ -32,7 +33,7 @@ void PredictionEngine::OnMap(const VectorMap& map, bool valid) {
     map_.reset();
     return;
   }
-  map_ = prediction::MapContext::Build(map, config_.predictor);
+  map_ = MapContext::Build(map, options_);
 }
 
 void PredictionEngine::OnEgo(const EgoState& ego) {
@@ -50,31 +51,17 @@ EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
   TrackedObjects in = tracks;
   // The ego joins as one more agent, moved to the tracks stamp by its velocity.
   const int64_t max_ego_gap_ns = 200'000'000;
-  if (config_.service.predict_ego && ego_ &&
-      std::llabs(ego_->stamp_ns - tracks.stamp_ns) <= max_ego_gap_ns) {
-    const double dt = (tracks.stamp_ns - ego_->stamp_ns) * 1e-9;
-    AgentState a;
-    a.id = config_.service.ego_track_id;
-    a.cls = AgentClass::kVehicle;
-    a.x_m = ego_->pose.translation.x() + ego_->vx_mps * dt;
-    a.y_m = ego_->pose.translation.y() + ego_->vy_mps * dt;
-    a.z_m = ego_->pose.translation.z();
-    a.yaw_rad = WrapAngle(YawOf(ego_->pose.rotation) + ego_->yaw_rate_rps * dt);
-    a.vx_mps = ego_->vx_mps;
-    a.vy_mps = ego_->vy_mps;
-    a.length_m = 4.5;
-    a.width_m = 1.9;
-    in.agents.push_back(a);
-  }
+  if (engine_.predict_ego && ego_ && std::llabs(ego_->stamp_ns - tracks.stamp_ns) <= max_ego_gap_ns)
+    in.agents.push_back(EgoAsAgent(*ego_, (tracks.stamp_ns - ego_->stamp_ns) * 1e-9));
   history_.Update(in);
   const auto agent_tracks = history_.TracksAt(tracks.stamp_ns);
 
-  const prediction::MapContext* map = nullptr;
+  const MapContext* map = nullptr;
   if (!map_) {
     out.reason = "no valid map";
   } else {
     const double age_s = (tracks.stamp_ns - map_->stamp_ns()) * 1e-9;
-    if (std::abs(age_s) > config_.predictor.max_map_age_s) {
+    if (std::abs(age_s) > options_.max_map_age_s) {
       std::ostringstream os;
       os << "map is stale (" << age_s << " s from the tracks)";
       out.reason = os.str();
@@ -84,11 +71,11 @@ EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
   }
   out.set = predictor_.PredictAll(agent_tracks, map, tracks.stamp_ns);
   out.map_used = map != nullptr;
-  out.map_uncertainty_used = out.map_used && config_.predictor.use_map_uncertainty;
+  out.map_uncertainty_used = out.map_used && options_.use_map_uncertainty;
   out.degraded = !out.map_used;
   ++counters_.outputs;
   if (!out.map_used) ++counters_.fallback_outputs;
   return out;
 }
 
-}  // namespace mapunc::predictor_service
+}  // namespace mapunc::prediction

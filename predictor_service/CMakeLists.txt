@@ -1,7 +1,6 @@
 # predictor_service: the predictor's DDS node (library) and the thin mapunc-predictor executable.
 add_library(mapunc_predictor_service
   service_options.cpp
-  prediction_engine.cpp
   predictor_node.cpp
 )
 target_include_directories(mapunc_predictor_service PUBLIC ${PROJECT_SOURCE_DIR})

@@ -51,3 +51,7 @@ add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)
 add_subdirectory(deploy)
+
+# Core libraries link nothing of DDS (fails the configure otherwise).
+include(cmake/CheckLayering.cmake)
+mapunc_check_layering()

@@ -18,7 +18,7 @@ constexpr const char* kService = "mapunc-bridge";
 
 DdsSink::DdsSink(const BridgeOptions& options)
     : options_(options), participant_(options.dds, kService) {
-  for (int c = 0; c < 6; ++c) {
+  for (int c = 0; c < kNumCameras; ++c) {
     image_writers_[c] =
         participant_.CreateWriter<msg::CameraImage>(dds::CameraImageTopic(kCameraChannels[c]));
     image_msgs_[c] = std::make_unique<msg::CameraImage>();

@@ -40,8 +40,8 @@ class DdsSink : public ReplaySink {
 
   const BridgeOptions& options_;
   dds::Participant participant_;
-  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, 6> image_writers_;
-  std::array<std::unique_ptr<msg::CameraImage>, 6> image_msgs_;
+  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, kNumCameras> image_writers_;
+  std::array<std::unique_ptr<msg::CameraImage>, kNumCameras> image_msgs_;
   std::vector<uint8_t> encoded_;  // bgr8 mode: the file before decoding
   std::unique_ptr<dds::Writer<msg::CameraRig>> rig_writer_;
   std::unique_ptr<dds::Writer<msg::EgoState>> ego_writer_;

@@ -88,7 +88,7 @@ bool ReplayRunner::PlayScene(const drive::SceneInfo& scene, int scene_index, int
     return true;
   }
   std::vector<CameraCalibration> rig;
-  for (int c = 0; c < 6; ++c)
+  for (int c = 0; c < kNumCameras; ++c)
     if (scene.has_camera[c]) rig.push_back(scene.rig[c]);
   if (!SameRig(rig, last_rig_)) {
     last_rig_ = rig;

@@ -51,8 +51,9 @@ inline bool SameRig(const std::vector<CameraCalibration>& a,
   return true;
 }
 
-/// The six nuScenes camera channels, in the order the rig table lists them.
-inline const char* const kCameraChannels[6] = {"CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",
+/// The nuScenes camera channels, in the order the rig table lists them.
+constexpr int kNumCameras = 6;
+inline const char* const kCameraChannels[kNumCameras] = {"CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT",
                                                "CAM_BACK",  "CAM_BACK_LEFT",   "CAM_BACK_RIGHT"};
 
 }  // namespace mapunc

@@ -11,6 +11,11 @@ service:                     # one output per tracks message (10 Hz with the bri
   map_wait_ms: 200.0         # a tracks message is predicted when the next map arrives, or after
                              # this long (0: at once, with the map at hand)
   health_period_s: 1.0
+  # Tracks / ego stamps that stop moving forward (docs/robustness.md, "Time"):
+  max_stamp_back_s: 1.0      # further back than this: the source started again (a restarted or
+                             # looped replay), histories start afresh; less: late, dropped
+  max_stamp_ahead_s: 5.0     # further ahead than this: implausible, dropped and counted ...
+  new_timeline_confirm: 5    # ... unless this many messages in a row keep to the new time
 
 predictor:
   history_steps: 20          # 2 s at 10 Hz

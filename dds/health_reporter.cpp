@@ -85,16 +85,24 @@ void HealthReporter::AddInput(const std::string& topic, double nominal_rate_hz,
   inputs_.push_back(std::move(in));
 }
 
-void HealthReporter::SetOutput(std::function<EndpointStats()> stats) {
+void HealthReporter::SetOutput(std::function<EndpointStats()> stats, double nominal_rate_hz) {
   std::lock_guard<std::mutex> lock(mu_);
   output_ = std::move(stats);
+  output_nominal_hz_ = nominal_rate_hz;
+  output_last_published_ = output_().published;
+  output_last_mono_ns_ = MonoNowNs();
+}
+
+void HealthReporter::NoteError(const std::string& error) {
+  last_error_ = Clip(error, kMaxLastErrorLength);
+  last_error_mono_ns_ = MonoNowNs();
 }
 
 void HealthReporter::CountRejected(const std::string& topic, const std::string& why) {
   std::lock_guard<std::mutex> lock(mu_);
   for (auto& in : inputs_)
     if (in.topic == topic) ++in.rejected;
-  last_error_ = Clip(topic + ": " + why, kMaxLastErrorLength);
+  NoteError(topic + ": " + why);
 }
 
 void HealthReporter::RecordLatency(std::chrono::nanoseconds cycle_time) {
@@ -111,12 +119,12 @@ void HealthReporter::RecordLatency(std::chrono::nanoseconds cycle_time) {
 void HealthReporter::SetState(HealthState state, const std::string& reason) {
   std::lock_guard<std::mutex> lock(mu_);
   state_ = state;
-  if (!reason.empty()) last_error_ = Clip(reason, kMaxLastErrorLength);
+  if (!reason.empty()) NoteError(reason);
 }
 
 void HealthReporter::SetLastError(const std::string& error) {
   std::lock_guard<std::mutex> lock(mu_);
-  last_error_ = Clip(error, kMaxLastErrorLength);
+  NoteError(error);
 }
 
 msg::ServiceHealth HealthReporter::BuildReport() {
@@ -152,7 +160,30 @@ msg::ServiceHealth HealthReporter::BuildReport() {
     const EndpointStats o = output_();
     h.outputs_published(o.published);
     h.deadline_misses(o.deadline_misses);
+    // What the service produces, not only what it is fed: a stalled or slow
+    // output is DEGRADED even while every input flows.
+    const double dt_s = static_cast<double>(now - output_last_mono_ns_) * 1e-9;
+    if (output_nominal_hz_ > 0.0 && dt_s >= 0.5) {
+      const double rate =
+          static_cast<double>(o.published - std::min(o.published, output_last_published_)) / dt_s;
+      if (rate < 0.5 * output_nominal_hz_) {
+        state = Worse(state, HealthState::kDegraded);
+        if (starving.empty()) {
+          char why[96];
+          std::snprintf(why, sizeof(why), "output at %.1f Hz (nominal %.1f Hz)", rate,
+                        output_nominal_hz_);
+          starving = why;
+        }
+      }
+      output_last_published_ = o.published;
+      output_last_mono_ns_ = now;
+    }
   }
+  // An error that has passed is not the service's state any more.
+  if (state_ == HealthState::kOk && !last_error_.empty() &&
+      now - last_error_mono_ns_ >
+          std::chrono::duration_cast<std::chrono::nanoseconds>(options_.error_hold).count())
+    last_error_.clear();
   h.latency_p50_ms(Percentile(latencies_ms_, 0.50));
   h.latency_p99_ms(Percentile(latencies_ms_, 0.99));
   h.state(ToMsg(state));

@@ -7,7 +7,9 @@
 // is busy; the service feeds it through the thread-safe calls below. The
 // reported state is the worse of the state the service set and what the
 // reporter sees itself: an input with a nominal rate that delivered nothing
-// during the last period makes the service DEGRADED.
+// during the last period, or a main output published at less than half its
+// nominal rate, makes the service DEGRADED. last_error is cleared once no
+// error has been reported for `error_hold` while the service says OK.
 #pragma once
 
 #include <chrono>
@@ -29,9 +31,10 @@ enum class HealthState { kOk, kDegraded, kError };
 const char* HealthStateName(HealthState s);
 
 struct HealthReporterOptions {
-  std::chrono::milliseconds period{1000};     // publishing period
-  std::chrono::milliseconds log_every{5000};  // one status line this often (0: never)
-  size_t latency_window = 512;                // cycles the percentiles are taken over
+  std::chrono::milliseconds period{1000};       // publishing period
+  std::chrono::milliseconds log_every{5000};    // one status line this often (0: never)
+  size_t latency_window = 512;                  // cycles the percentiles are taken over
+  std::chrono::milliseconds error_hold{10000};  // an error stays in last_error this long
 };
 
 class HealthReporter {
@@ -53,11 +56,12 @@ class HealthReporter {
     AddInput(reader.topic().name, reader.topic().nominal_rate_hz,
              [&reader] { return reader.Stats(); });
   }
-  /// Reports the service's main output (published count, offered deadline misses).
-  void SetOutput(std::function<EndpointStats()> stats);
+  /// Reports the service's main output (published count, offered deadline
+  /// misses). nominal_rate_hz > 0: publishing at less than half of it is DEGRADED.
+  void SetOutput(std::function<EndpointStats()> stats, double nominal_rate_hz = 0.0);
   template <class T>
   void SetOutput(const Writer<T>& writer) {
-    SetOutput([&writer] { return writer.Stats(); });
+    SetOutput([&writer] { return writer.Stats(); }, writer.topic().nominal_rate_hz);
   }
 
   /// A sample from `topic` was malformed or unusable and skipped; `why` becomes last_error.
@@ -82,6 +86,7 @@ class HealthReporter {
     int64_t last_mono_ns = 0;
     uint64_t rejected = 0;
   };
+  void NoteError(const std::string& error);  // with mu_ held
   void Run();
   void LogLine(const msg::ServiceHealth& h);
 
@@ -92,10 +97,14 @@ class HealthReporter {
   mutable std::mutex mu_;
   std::vector<Input> inputs_;
   std::function<EndpointStats()> output_;
+  double output_nominal_hz_ = 0.0;
+  uint64_t output_last_published_ = 0;
+  int64_t output_last_mono_ns_ = 0;
   std::vector<double> latencies_ms_;  // ring buffer
   size_t latency_next_ = 0;
   HealthState state_ = HealthState::kOk;
   std::string last_error_;
+  int64_t last_error_mono_ns_ = 0;
 
   std::mutex run_mu_;
   std::condition_variable run_cv_;

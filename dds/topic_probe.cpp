@@ -86,7 +86,7 @@ void SetYaw(msg::Pose& p, double yaw) {
 void Fill(msg::CameraRig& m, uint32_t, const std::string&) {
   Stamp(m.header(), "ego");
   m.cameras().clear();
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < kNumCameras; ++i) {
     msg::CameraCalibration c;
     c.camera_id(kCameraChannels[i]);
     c.width_px(1600);

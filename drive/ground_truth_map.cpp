@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "common/log.hpp"
+#include "common/polyline.hpp"
 #include "drive/polygon_union.hpp"
 
 namespace mapunc::drive {
@@ -84,13 +85,6 @@ std::vector<Eigen::Vector2d> RingToEigen(const BRing& r) {
   std::vector<Eigen::Vector2d> v = ToEigen(BLine(r.begin(), r.end()));
   if (v.size() > 1 && (v.front() - v.back()).norm() < 1e-9) v.pop_back();
   return v;
-}
-
-double Length(const std::vector<Eigen::Vector2d>& l, bool closed) {
-  double s = 0;
-  for (size_t i = 1; i < l.size(); ++i) s += (l[i] - l[i - 1]).norm();
-  if (closed && l.size() > 1) s += (l.front() - l.back()).norm();
-  return s;
 }
 
 // Clips a linestring to a box, one Piece per connected part.
@@ -358,7 +352,7 @@ void Centerlines(const MapExpansion& map, const Pose2& ego, const GtOptions& o,
 void Emit(const std::vector<Piece>& pieces, MapClass cls, const GtOptions& o,
           std::vector<MapElement>& out) {
   for (const Piece& p : pieces) {
-    const double len = Length(p.points, p.closed);
+    const double len = PolylineLength(p.points, p.closed);
     if (len <= 1e-6 || (!p.closed && len < o.min_length_m)) continue;
     MapElement e;
     e.id = static_cast<uint32_t>(out.size() + 1);

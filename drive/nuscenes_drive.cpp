@@ -20,7 +20,7 @@ const char* const kTables[] = {
     "sample",    "sample_annotation", "sample_data", "scene",    "sensor",   "visibility"};
 
 int CameraIndexOf(const std::string& channel) {
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < kNumCameras; ++i)
     if (channel == kCameraChannels[i]) return i;
   return -1;
 }
@@ -162,7 +162,7 @@ Pose3 SceneInfo::EgoPoseAt(int64_t t_ns) const {
 CameraSet SceneInfo::NearestCameraSet(int64_t t_ns, int64_t max_offset_ns) const {
   CameraSet set;
   set.stamp_ns = t_ns;
-  for (int c = 0; c < 6; ++c) {
+  for (int c = 0; c < kNumCameras; ++c) {
     const std::vector<int>& idx = camera_frame_indices[c];
     if (idx.empty()) continue;
     auto it = std::lower_bound(idx.begin(), idx.end(), t_ns,

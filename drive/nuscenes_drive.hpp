@@ -99,9 +99,16 @@ struct EgoPoseRecord {
 
 /// For one time, the nearest frame of each camera (index into
 /// SceneInfo::camera_frames, or -1 when that camera has no frame close enough).
+// A camera set's frame indices before any frame is found.
+inline std::array<int, kNumCameras> MissingFrames() {
+  std::array<int, kNumCameras> a;
+  a.fill(-1);
+  return a;
+}
+
 struct CameraSet {
-  int64_t stamp_ns = 0;                                      // the requested time
-  std::array<int, 6> frame_index{{-1, -1, -1, -1, -1, -1}};  // in kCameraChannels order
+  int64_t stamp_ns = 0;                                        // the requested time
+  std::array<int, kNumCameras> frame_index = MissingFrames();  // in kCameraChannels order
   int Count() const;
 };
 
@@ -115,10 +122,11 @@ struct SceneInfo {
   std::vector<Sample> samples;             // keyframes, first..last in order
   std::vector<CameraFrame> camera_frames;  // all cameras, ascending timestamp (ties: channel order)
   std::vector<EgoPoseRecord> ego_poses;    // ascending timestamp
-  std::array<CameraCalibration, 6>
-      rig;                           // first calibration of each channel (kCameraChannels order)
-  std::array<bool, 6> has_camera{};  // channel present in this scene
-  std::array<std::vector<int>, 6> camera_frame_indices;  // per channel: indices into camera_frames
+  std::array<CameraCalibration, kNumCameras>
+      rig;  // first calibration of each channel (kCameraChannels order)
+  std::array<bool, kNumCameras> has_camera{};  // channel present in this scene
+  std::array<std::vector<int>, kNumCameras>
+      camera_frame_indices;  // per channel: indices into camera_frames
 
   /// First and last time of the scene: min/max over samples and camera frames.
   int64_t start_ns() const;

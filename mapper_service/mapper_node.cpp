@@ -4,6 +4,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "common/jpeg_header.hpp"
 #include "common/log.hpp"
 #include "common/sd_notify.hpp"
 #include "common/time.hpp"
@@ -31,7 +32,7 @@ AssemblerOptions AssemblerOptionsOf(const ServiceOptions& s) {
 MapperNode::MapperNode(const MapperServiceConfig& config)
     : config_(config), assembler_(AssemblerOptionsOf(config.service)) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, kComponent);
-  for (int c = 0; c < 6; ++c)
+  for (int c = 0; c < kNumCameras; ++c)
     // Two queued frames per camera: a slow cycle drops the stale ones.
     images_[c] = participant_->CreateReader<msg::CameraImage>(
         dds::CameraImageTopic(kCameraChannels[c]), &inbox_, 2);
@@ -80,7 +81,7 @@ void MapperNode::Drain() {
   // In exposure order across the cameras, so a set is never closed early by
   // a newer frame of one camera that happened to be taken first.
   std::vector<std::pair<int, msg::CameraImage>> frames;
-  for (int c = 0; c < 6; ++c)
+  for (int c = 0; c < kNumCameras; ++c)
     while (auto m = images_[c]->Take()) frames.emplace_back(c, std::move(*m));
   std::stable_sort(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
     return a.second.header().stamp_ns() < b.second.header().stamp_ns();
@@ -106,6 +107,15 @@ std::string MapperNode::AddCameraImage(const std::string& channel, msg::CameraIm
   if (enc == "jpeg") {
     jpeg = std::move(m.data());
     if (jpeg.empty()) return "empty JPEG";
+    // The header's claim is checked before any decode: a decoder allocates
+    // what the header says (a tiny file can claim 30000 x 30000 pixels).
+    JpegHeader header;
+    std::string error;
+    if (!ReadJpegHeader(jpeg.data(), jpeg.size(), &header, &error)) return error;
+    if (header.width != cal->width || header.height != cal->height)
+      return "JPEG header says " + std::to_string(header.width) + "x" +
+             std::to_string(header.height) + ", the camera rig says " + std::to_string(cal->width) +
+             "x" + std::to_string(cal->height);
   } else if (enc == "bgr8") {
     const size_t need = static_cast<size_t>(m.width_px()) * m.height_px() * 3;
     if (m.width_px() == 0 || m.data().size() != need)

@@ -49,7 +49,7 @@ class MapperNode {
   MapperServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;
   dds::Inbox inbox_;
-  std::array<std::unique_ptr<dds::Reader<msg::CameraImage>>, 6> images_;
+  std::array<std::unique_ptr<dds::Reader<msg::CameraImage>>, kNumCameras> images_;
   std::unique_ptr<dds::Reader<msg::CameraRig>> rig_;
   std::unique_ptr<dds::Reader<msg::EgoState>> ego_;
   std::unique_ptr<dds::Writer<msg::ProbVectorMap>> map_writer_;

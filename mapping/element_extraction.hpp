@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/map_types.hpp"
+#include "common/polyline.hpp"
 #include "mapping/bev_grid.hpp"
 #include "mapping/bev_image.hpp"
 #include "mapping/mapper_options.hpp"
@@ -80,7 +81,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                         ExtractionDebug* debug = nullptr);
 
 /// Polyline helpers (shared with vectorization and tests).
-double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed);
+using mapunc::PolylineLength;
 /// Reverses an open element: points, gaps, end kinds and extrapolated lengths.
 void ReverseElement(RawElement* e);
 /// Appends to `out` the runs of `e`'s points not marked in `drop` (one flag per

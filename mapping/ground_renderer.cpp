@@ -55,41 +55,6 @@ cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene, con
   return bgr;
 }
 
-std::vector<CameraCalibration> NuScenesRig() {
-  struct Row {
-    const char* ch;
-    double tx, ty, tz, qw, qx, qy, qz, f, cx, cy;
-  };
-  static const Row rows[6] = {
-      {"CAM_FRONT", 1.7008, 0.0159, 1.5110, 0.499802, -0.503032, 0.499780, -0.497371, 1266.417,
-       816.267, 491.507},
-      {"CAM_FRONT_RIGHT", 1.5508, -0.4934, 1.4957, 0.206035, -0.202694, 0.682451, -0.671361,
-       1260.847, 807.968, 495.334},
-      {"CAM_FRONT_LEFT", 1.5239, 0.4946, 1.5093, 0.675727, -0.673627, 0.212140, -0.211228, 1272.598,
-       826.615, 479.752},
-      {"CAM_BACK", 0.0283, 0.0035, 1.5791, 0.503787, -0.497402, -0.494185, 0.504550, 809.221,
-       829.220, 481.778},
-      {"CAM_BACK_LEFT", 1.0357, 0.4848, 1.5910, 0.692419, -0.703162, -0.116483, 0.112033, 1256.741,
-       792.113, 492.776},
-      {"CAM_BACK_RIGHT", 1.0149, -0.4806, 1.5624, 0.122810, -0.132401, -0.700431, 0.690496,
-       1259.514, 807.253, 501.196},
-  };
-  std::vector<CameraCalibration> rig;
-  for (const Row& r : rows) {
-    CameraCalibration c;
-    c.channel = r.ch;
-    c.width = 1600;
-    c.height = 900;
-    c.fx = c.fy = r.f;
-    c.cx = r.cx;
-    c.cy = r.cy;
-    c.sensor_to_ego.translation = Eigen::Vector3d(r.tx, r.ty, r.tz);
-    c.sensor_to_ego.rotation = Eigen::Quaterniond(r.qw, r.qx, r.qy, r.qz).normalized();
-    rig.push_back(c);
-  }
-  return rig;
-}
-
 GroundPolygon Stripe(const Eigen::Vector2d& c, const Eigen::Vector2d& dir, double length,
                      double width, uint8_t gray) {
   const Eigen::Vector2d u = dir.normalized();

@@ -11,6 +11,7 @@
 
 #include "common/camera_model.hpp"
 #include "common/geometry.hpp"
+#include "common/nuscenes_rig.hpp"
 
 namespace mapunc::mapping {
 
@@ -32,8 +33,7 @@ struct GroundScene {
 cv::Mat RenderCamera(const CameraCalibration& cam, const GroundScene& scene, const Pose2& ego_pose,
                      double noise_sigma = 0.0, uint64_t seed = 1);
 
-/// The nuScenes rig of reference/nuscenes-rig.md (1600 x 900), kCameraChannels order.
-std::vector<CameraCalibration> NuScenesRig();
+using mapunc::NuScenesRig;  // the rig the scenes are rendered with (common/nuscenes_rig.hpp)
 
 /// Rectangle of length `length` along `dir` (unit) and width `width`, centred at `c`.
 GroundPolygon Stripe(const Eigen::Vector2d& c, const Eigen::Vector2d& dir, double length,

@@ -6,13 +6,6 @@
 
 namespace mapunc::mapping {
 
-double PolylineLength(const std::vector<Eigen::Vector2d>& line, bool closed) {
-  double len = 0.0;
-  for (size_t i = 1; i < line.size(); ++i) len += (line[i] - line[i - 1]).norm();
-  if (closed && line.size() > 1) len += (line.front() - line.back()).norm();
-  return len;
-}
-
 void ReverseElement(RawElement* e) {
   std::reverse(e->line.begin(), e->line.end());
   std::reverse(e->gap_m.begin(), e->gap_m.end());

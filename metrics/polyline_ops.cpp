@@ -44,11 +44,6 @@ bool SegmentsCross(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const E
 
 }  // namespace
 
-double PolylineLength(const Points2& points, bool closed) {
-  const Points2 walk = Walk(points, closed);
-  return walk.empty() ? 0.0 : CumulativeLengths(walk).back();
-}
-
 Points2 ResampleEvenly(const Points2& points, int n, bool closed) {
   Points2 out;
   if (points.empty() || n <= 0) return out;
@@ -91,14 +86,6 @@ double ArcLengthOfNearest(const Points2& points, bool closed, const Eigen::Vecto
     }
   }
   return best_s;
-}
-
-double PointToSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
 }
 
 double PolylineDistance(const Points2& a, const Points2& b) {

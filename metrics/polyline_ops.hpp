@@ -5,12 +5,14 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/polyline.hpp"
+
 namespace mapunc::metrics {
 
 using Points2 = std::vector<Eigen::Vector2d>;
 
-/// Total length; a closed polyline includes the segment from the last point back to the first.
-double PolylineLength(const Points2& points, bool closed);
+using mapunc::PointToSegmentDistance;
+using mapunc::PolylineLength;
 
 /// `n` points evenly spaced by arc length from the first point to the end, both ends included
 /// (MapTR's resampling: a closed ring is walked once, so its last sample repeats the first).
@@ -23,9 +25,6 @@ Eigen::Vector2d PointAtArcLength(const Points2& points, bool closed, double s);
 
 /// Arc length of the point of the polyline nearest to `p`.
 double ArcLengthOfNearest(const Points2& points, bool closed, const Eigen::Vector2d& p);
-
-double PointToSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b);
 
 /// Smallest distance between two polylines (0 when they cross). Open polylines only;
 /// pass a closed ring with its first point repeated at the end.

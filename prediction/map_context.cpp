@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/polyline.hpp"
+
 namespace mapunc::prediction {
 namespace {
 
@@ -11,14 +13,6 @@ constexpr int kMaxRasterCells = 400 * 400;
 bool FiniteVertex(const MapVertex& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.b_x) && std::isfinite(v.b_y) &&
          v.b_x >= 0.0 && v.b_y >= 0.0;
-}
-
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double l2 = d.squaredNorm();
-  const double w = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (a + w * d - p).norm();
 }
 
 }  // namespace
@@ -167,7 +161,7 @@ void MapContext::BuildRaster() {
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix) {
         const Eigen::Vector2d centre = origin_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
-        const double d = PointSegmentDistance(centre, sg.a, sg.b);
+        const double d = PointToSegmentDistance(centre, sg.a, sg.b);
         const size_t c = size_t(iy) * nx_ + ix;
         if (d <= close_reach) cells_[c].close.push_back(static_cast<int>(i));
         if (d <= near_reach && d < nearest_d[c]) {

@@ -20,11 +20,24 @@ bool FiniteEgo(const EgoState& e) {
 
 }  // namespace
 
+EngineOptions ParseEngineOptions(ConfigReader& service) {
+  EngineOptions o;
+  o.predict_ego = service.Bool("predict_ego");
+  o.stamps.max_back_ns =
+      static_cast<int64_t>(service.Double("max_stamp_back_s", 0.0, 3600.0) * 1e9);
+  o.stamps.max_ahead_ns =
+      static_cast<int64_t>(service.Double("max_stamp_ahead_s", 0.1, 3600.0) * 1e9);
+  o.stamps.confirm = service.Int("new_timeline_confirm", 1, 1000);
+  return o;
+}
+
 PredictionEngine::PredictionEngine(const PredictorOptions& predictor, const EngineOptions& engine)
     : options_(predictor),
       engine_(engine),
       predictor_(predictor),
-      history_(predictor.history_steps, predictor.step_s) {}
+      history_(predictor.history_steps, predictor.step_s),
+      tracks_stamps_(engine.stamps),
+      ego_stamps_(engine.stamps) {}
 
 void PredictionEngine::OnMap(const VectorMap& map, bool valid) {
   ++counters_.maps;
@@ -36,22 +49,61 @@ void PredictionEngine::OnMap(const VectorMap& map, bool valid) {
   map_ = MapContext::Build(map, options_);
 }
 
-void PredictionEngine::OnEgo(const EgoState& ego) {
+bool PredictionEngine::OnEgo(const EgoState& ego, std::string* why) {
+  const auto drop = [why](const char* reason) {
+    if (why) *why = reason;
+    return false;
+  };
   if (!FiniteEgo(ego)) {
     ++counters_.ego_rejected;
-    return;
+    return drop("ego state with a non-finite field");
   }
   ++counters_.ego_states;
-  if (!ego_ || ego.stamp_ns >= ego_->stamp_ns) ego_ = ego;
+  switch (ego_stamps_.Check(ego.stamp_ns)) {
+    case StampVerdict::kLate:
+      ++counters_.ego_late;
+      return drop("ego stamp not after the last one (late or repeated)");
+    case StampVerdict::kFarAhead:
+      ++counters_.ego_far_ahead;
+      return drop("ego stamp implausibly far ahead of the stream");
+    case StampVerdict::kRestart:
+      ++counters_.restarts;
+      break;
+    case StampVerdict::kAccept:
+      break;
+  }
+  ego_ = ego;
+  return true;
 }
 
 EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
   ++counters_.tracks;
   EngineOutput out;
+  switch (tracks_stamps_.Check(tracks.stamp_ns)) {
+    case StampVerdict::kLate:
+      ++counters_.tracks_late;
+      out.dropped = true;
+      out.reason = "tracks stamp not after the last one (late or repeated)";
+      return out;
+    case StampVerdict::kFarAhead:
+      ++counters_.tracks_far_ahead;
+      out.dropped = true;
+      out.reason = "tracks stamp implausibly far ahead of the stream";
+      return out;
+    case StampVerdict::kRestart:
+      // The source started again (a restarted or looped replay): what was
+      // learnt on the old timeline would reject every new state as out of order.
+      ++counters_.restarts;
+      history_ = AgentHistoryBuffer(options_.history_steps, options_.step_s);
+      break;
+    case StampVerdict::kAccept:
+      break;
+  }
   TrackedObjects in = tracks;
   // The ego joins as one more agent, moved to the tracks stamp by its velocity.
   const int64_t max_ego_gap_ns = 200'000'000;
-  if (engine_.predict_ego && ego_ && std::llabs(ego_->stamp_ns - tracks.stamp_ns) <= max_ego_gap_ns)
+  const bool ego_near = ego_ && std::llabs(ego_->stamp_ns - tracks.stamp_ns) <= max_ego_gap_ns;
+  if (engine_.predict_ego && ego_near)
     in.agents.push_back(EgoAsAgent(*ego_, (tracks.stamp_ns - ego_->stamp_ns) * 1e-9));
   history_.Update(in);
   const auto agent_tracks = history_.TracksAt(tracks.stamp_ns);
@@ -73,6 +125,13 @@ EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
   out.map_used = map != nullptr;
   out.map_uncertainty_used = out.map_used && options_.use_map_uncertainty;
   out.degraded = !out.map_used;
+  if (engine_.predict_ego && !ego_near) {
+    // The ego is expected in every output: its absence is not OK.
+    ++counters_.ego_missing;
+    out.degraded = true;
+    out.reason +=
+        std::string(out.reason.empty() ? "" : "; ") + "no ego state within 0.2 s of the tracks";
+  }
   ++counters_.outputs;
   if (!out.map_used) ++counters_.fallback_outputs;
   return out;

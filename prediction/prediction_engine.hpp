@@ -13,30 +13,46 @@
 #include <string>
 
 #include "common/agent_types.hpp"
+#include "common/config_reader.hpp"
 #include "common/map_types.hpp"
 #include "prediction/agent_history.hpp"
 #include "prediction/goal_predictor.hpp"
 #include "prediction/map_context.hpp"
 #include "prediction/predictor_options.hpp"
+#include "prediction/stamp_guard.hpp"
 
 namespace mapunc::prediction {
 
 struct EngineOutput {
+  // The tracks message was dropped (late, a repeat, or implausibly far
+  // ahead: `reason` says which); nothing is to be published for it.
+  bool dropped = false;
   PredictionSet set;  // map_stamp_ns = 0 when no map was used
   bool map_used = false;
   bool map_uncertainty_used = false;
   bool degraded = false;
-  std::string reason;  // why degraded
+  std::string reason;  // why degraded or dropped
 };
 
 // What the engine adds to the core predictor (the `service:` keys it reads).
 struct EngineOptions {
   bool predict_ego{};  // the ego joins every tracks message as agent kEgoTrackId
+  // How tracks and ego stamps that stop moving forward are taken
+  // (stamp_guard.hpp): a restarted replay starts the histories afresh.
+  StampGuardOptions stamps;
 };
+
+/// Reads the engine's keys of the service's `service:` mapping (predict_ego,
+/// max_stamp_back_s, max_stamp_ahead_s, new_timeline_confirm); throws
+/// ConfigError naming the key. The caller reads the rest and calls Finish().
+EngineOptions ParseEngineOptions(ConfigReader& service);
 
 struct EngineCounters {
   uint64_t maps = 0, maps_invalid = 0, tracks = 0, ego_states = 0;
   uint64_t ego_rejected = 0;  // non-finite ego states
+  uint64_t tracks_late = 0, tracks_far_ahead = 0, ego_late = 0, ego_far_ahead = 0;
+  uint64_t restarts = 0;     // a stream's time went back: histories started afresh
+  uint64_t ego_missing = 0;  // outputs without the ego although it is predicted
   uint64_t outputs = 0, fallback_outputs = 0;
 };
 
@@ -46,8 +62,12 @@ class PredictionEngine {
 
   /// A new map (ego frame of map.ego_pose); `valid` false maps are not used.
   void OnMap(const VectorMap& map, bool valid);
-  void OnEgo(const EgoState& ego);
-  /// Predicts everything the tracks message holds (plus the ego).
+  /// A new ego state; false (and `why`) when dropped: non-finite, late or
+  /// repeated, or implausibly far ahead.
+  bool OnEgo(const EgoState& ego, std::string* why = nullptr);
+  /// Predicts everything the tracks message holds (plus the ego). A stamp
+  /// far behind the last one is a new timeline: the histories and the ego
+  /// start afresh; a late, repeated or implausibly early one is dropped.
   EngineOutput OnTracks(const TrackedObjects& tracks);
 
   const EngineCounters& counters() const { return counters_; }
@@ -60,6 +80,7 @@ class PredictionEngine {
   AgentHistoryBuffer history_;
   std::optional<MapContext> map_;
   std::optional<EgoState> ego_;
+  StampGuard tracks_stamps_, ego_stamps_;
   EngineCounters counters_;
 };
 

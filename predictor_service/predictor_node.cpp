@@ -49,7 +49,11 @@ void PredictorNode::DrainEgo() {
       health_->CountRejected(dds::kEgoStateTopic, st.error());
       continue;
     }
-    engine_.OnEgo(ego);
+    std::string why;
+    if (!engine_.OnEgo(ego, &why)) {
+      ++rejected_;
+      health_->CountRejected(dds::kEgoStateTopic, why);
+    }
   }
 }
 
@@ -83,6 +87,11 @@ void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
   prediction::EngineOutput out = engine_.OnTracks(tracks);
   if (engine_.history_counters().rejected_non_finite > nan_before)
     health_->CountRejected(dds::kTracksTopic, "agent with a non-finite field skipped");
+  if (out.dropped) {
+    ++rejected_;
+    health_->CountRejected(dds::kTracksTopic, out.reason);
+    return;
+  }
   msg::PredictedTrajectories msg_out;
   const dds::Status ws = dds::ToMsg(out.set, out.map_uncertainty_used, &msg_out);
   if (!ws.ok()) {
@@ -93,8 +102,9 @@ void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
   writer_->Write(msg_out);
   ++published_;
   if (out.degraded) {
-    ++fallback_;
-    health_->SetState(dds::HealthState::kDegraded, "kinematic fallback: " + out.reason);
+    if (!out.map_used) ++fallback_;
+    health_->SetState(dds::HealthState::kDegraded,
+                      out.map_used ? out.reason : "kinematic fallback: " + out.reason);
   } else {
     health_->SetState(dds::HealthState::kOk);
   }

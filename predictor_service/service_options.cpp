@@ -11,7 +11,7 @@ PredictorServiceConfig LoadPredictorServiceConfig(const std::string& path) {
   const double ego_id = s.Double("ego_track_id", 0.0, 4294967295.0);
   if (ego_id != static_cast<double>(prediction::kEgoTrackId))
     throw s.Error("ego_track_id", "must be 4294967295 (0xFFFFFFFF), the id the contract reserves");
-  c.engine.predict_ego = s.Bool("predict_ego");
+  c.engine = prediction::ParseEngineOptions(s);
   c.service.map_wait_ms = s.Double("map_wait_ms", 0.0, 1000.0);
   c.service.health_period_s = s.Double("health_period_s", 0.1, 60.0);
   c.predictor = prediction::ParsePredictorOptions(root.Child("predictor"));

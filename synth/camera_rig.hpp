@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "common/camera_model.hpp"
+#include "common/nuscenes_rig.hpp"
 
 namespace mapunc::synth {
 
-/// Calibrations in kCameraChannels order (CAM_FRONT, CAM_FRONT_RIGHT, ...).
-std::vector<CameraCalibration> NuScenesRig();
+using mapunc::NuScenesRig;  // calibrations in kCameraChannels order (common/nuscenes_rig.hpp)
 
 /// Exposure offset of each camera after its keyframe's reference time (µs):
 /// the real rig fires the cameras in sequence as the lidar sweeps past them.

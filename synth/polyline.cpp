@@ -6,12 +6,6 @@
 
 namespace mapunc::synth {
 
-double PolylineLength(const std::vector<Vec2>& line) {
-  double s = 0.0;
-  for (size_t i = 1; i < line.size(); ++i) s += (line[i] - line[i - 1]).norm();
-  return s;
-}
-
 Pose2 PolylinePose(const std::vector<Vec2>& line, double s) {
   if (line.empty()) return {};
   if (line.size() == 1) return {line[0].x(), line[0].y(), 0.0};

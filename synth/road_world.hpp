@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/geometry.hpp"
+#include "common/polyline.hpp"
 #include "synth/rng.hpp"
 
 namespace mapunc::synth {
@@ -137,7 +138,7 @@ struct WorldOptions {
 World GenerateWorld(Rng& rng, const WorldOptions& options);
 
 /// Dense polyline helpers shared by the traffic model and the writers.
-double PolylineLength(const std::vector<Vec2>& line);
+using mapunc::PolylineLength;  // open lines here
 /// Point and heading at arc length s (clamped) along a polyline.
 Pose2 PolylinePose(const std::vector<Vec2>& line, double s);
 /// Offsets a polyline sideways (positive = left of its direction).

@@ -16,3 +16,7 @@ foreach(sub common dds drive synth mapping prediction metrics viz recording brid
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# Core libraries include nothing of DDS (the CMake check covers linking).
+add_test(NAME layering.core_libraries_include_no_dds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@ target_link_libraries(test_map_writer PRIVATE mapunc_dds)
 find_library(MAPUNC_TINYXML2_LIB tinyxml2 REQUIRED)
 
 set(DDS_TEST_SRCS
+    adapters_bounds_test.cpp
     adapters_test.cpp
     bag_io_test.cpp
     cdr_codec_test.cpp

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <thread>
 
 namespace mapunc::dds {
 namespace {
@@ -71,6 +72,40 @@ TEST(HealthReporterTest, ReportCarriesRatesCountersAndPercentiles) {
   const msg::ServiceHealth error = reporter.BuildReport();
   EXPECT_EQ(error.state(), msg::HEALTH_ERROR);
   EXPECT_EQ(std::string(error.last_error().c_str()), "model file unreadable");
+}
+
+// Health says what the service produces: an output below half its nominal
+// rate is DEGRADED though every input flows; an error that has passed is
+// cleared once the service is OK again.
+TEST(HealthReporterTest, ASlowOutputIsDegradedAndPassedErrorsAreCleared) {
+  Participant participant(Domain(17), "health_output_test");
+  HealthReporterOptions opts;
+  opts.period = std::chrono::hours(1);
+  opts.log_every = std::chrono::milliseconds(0);
+  opts.error_hold = std::chrono::milliseconds(0);
+  HealthReporter reporter(participant, "mapper", opts);
+  std::atomic<uint64_t> published{0};
+  reporter.SetOutput(
+      [&] {
+        EndpointStats s;
+        s.published = published;
+        return s;
+      },
+      10.0);
+  // The rate window needs half a second of time to pass; the outcome is set by the counts.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  published = 1;  // ~1.7 Hz against 10 Hz nominal
+  const msg::ServiceHealth slow = reporter.BuildReport();
+  EXPECT_EQ(slow.state(), msg::HEALTH_DEGRADED);
+  EXPECT_NE(std::string(slow.last_error().c_str()).find("output at"), std::string::npos)
+      << slow.last_error().c_str();
+
+  reporter.CountRejected("mapunc/ego_state", "velocity_mps.x: is NaN");
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  published = 11;  // ~17 Hz
+  const msg::ServiceHealth ok = reporter.BuildReport();
+  EXPECT_EQ(ok.state(), msg::HEALTH_OK);
+  EXPECT_EQ(std::string(ok.last_error().c_str()), "") << "the passed error is cleared";
 }
 
 TEST(HealthReporterTest, ReportsArriveOnTheHealthTopic) {

@@ -45,14 +45,14 @@ const Jpegs& Images() {
 // The outside world: a bridge-like publisher and a consumer of maps and health.
 struct World {
   dds::Participant p;
-  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, 6> cams;
+  std::array<std::unique_ptr<dds::Writer<msg::CameraImage>>, kNumCameras> cams;
   std::unique_ptr<dds::Writer<msg::CameraRig>> rig;
   std::unique_ptr<dds::Writer<msg::EgoState>> ego;
   dds::Inbox inbox;
   std::unique_ptr<dds::Reader<msg::ProbVectorMap>> maps;
   std::unique_ptr<dds::Reader<msg::ServiceHealth>> health;
   explicit World(const dds::DdsOptions& o) : p(o, "test-world") {
-    for (int c = 0; c < 6; ++c)
+    for (int c = 0; c < kNumCameras; ++c)
       cams[c] = p.CreateWriter<msg::CameraImage>(dds::CameraImageTopic(kCameraChannels[c]));
     rig = p.CreateWriter<msg::CameraRig>(dds::kCameraRigTopic);
     ego = p.CreateWriter<msg::EgoState>(dds::kEgoStateTopic);
@@ -62,6 +62,8 @@ struct World {
     EXPECT_TRUE(dds::ToMsg(mapping::NuScenesRig(), 1, &r).ok());
     EXPECT_TRUE(rig->Write(r));
   }
+  // What a `corrupt` camera sends instead of its image.
+  std::vector<uint8_t> corrupt_bytes = std::vector<uint8_t>(20000, 0x5A);
   // One tick at t: ego state then the cameras (each `corrupt` one gets garbage).
   std::vector<int64_t> Publish(int64_t t, const std::vector<int>& cameras, int corrupt = -1) {
     EgoState e;
@@ -79,7 +81,7 @@ struct World {
       m.width_px(1600);
       m.height_px(900);
       if (c == corrupt)
-        m.data(std::vector<uint8_t>(20000, 0x5A));
+        m.data(corrupt_bytes);
       else
         m.data(Images().data[c]);
       cams[c]->Write(m);
@@ -188,6 +190,37 @@ TEST(MapperNode, CorruptJpegIsCountedAndSkipped) {
       rejected = in.rejected();
   EXPECT_GT(rejected, 0u);
   EXPECT_EQ(health.back().state(), msg::HEALTH_DEGRADED);
+}
+
+// A valid-looking JPEG whose header claims 30000 x 30000 pixels (a
+// decompression bomb: ~900 MB once decoded) is refused from its header, before
+// any decode, with a reason that says so; the other cameras are mapped.
+TEST(MapperNode, AJpegWhoseHeaderDisagreesWithTheRigIsRefusedBeforeDecoding) {
+  const MapperServiceConfig c = Config(33);
+  World w(c.dds);
+  w.corrupt_bytes = Images().data[2];
+  bool patched = false;
+  for (size_t i = 2; i + 9 < w.corrupt_bytes.size() && !patched; ++i)
+    if (w.corrupt_bytes[i] == 0xFF && w.corrupt_bytes[i + 1] == 0xC0) {
+      for (size_t k : {i + 5, i + 7})
+        w.corrupt_bytes[k] = 30000 >> 8, w.corrupt_bytes[k + 1] = 30000 & 255;
+      patched = true;
+    }
+  ASSERT_TRUE(patched) << "no baseline start-of-frame in the test JPEG";
+  RunningNode run(c);
+  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+  std::vector<msg::ProbVectorMap> maps;
+  std::vector<msg::ServiceHealth> health;
+  std::vector<std::vector<int64_t>> sent;
+  Drive(w, {0, 1, 2, 3, 4, 5}, 2, 2.5, &maps, &health, &sent);
+  ASSERT_GE(maps.size(), 5u);
+  EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  EXPECT_GT(run.node.counters().images_rejected, 3u);
+  bool named = false;
+  for (const auto& h : health)
+    named |= std::string(h.last_error().c_str()).find("JPEG header says 30000x30000") !=
+             std::string::npos;
+  EXPECT_TRUE(named) << "no health report names the header's claim";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+
 #include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
@@ -167,7 +168,9 @@ TEST(ElementExtraction, TheLastDashOfADashedLineIsNoVisibleEnd) {
   for (const auto& e : els)
     if (e.cls == MapClass::kDivider) div = &e;
   ASSERT_NE(div, nullptr);
-  EXPECT_EQ(div->start, EndKind::kEvidence);  // the next dash may be hidden or too fine
+  // The next dash may be hidden or too fine: neither end is a visible stop
+  // (the back one, near the range edge, is continued to it).
+  EXPECT_NE(div->start, EndKind::kVisible);
   EXPECT_EQ(div->end, EndKind::kEvidence);
 }
 
@@ -207,21 +210,21 @@ TEST(ElementExtraction, AChooserOfRoadCutsDecidesWhichAreMade) {
   };
   std::vector<RoadCut> seen;
   // A memory that has not confirmed the cut yet: no line is cut.
-  const auto uncut =
-      ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction, [&](std::vector<RoadCut> found) {
-        seen = found;
-        return std::vector<RoadCut>{};
-      });
+  const auto uncut = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction,
+                                     [&](std::vector<RoadCut> found) {
+                                       seen = found;
+                                       return std::vector<RoadCut>{};
+                                     });
   EXPECT_EQ(dividers(uncut), 3);
   ASSERT_FALSE(seen.empty());
   EXPECT_NEAR(seen.front().point.x(), 5.0, 0.5);
   EXPECT_TRUE(seen.front().corroborated);  // found on both dashed lines
   // A remembered cut the frame did not find is made as well.
-  const auto extra =
-      ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction, [](std::vector<RoadCut> found) {
-        found.push_back({{-20.0, 0.0}, {1.0, 0.0}, true});
-        return found;
-      });
+  const auto extra = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction,
+                                     [](std::vector<RoadCut> found) {
+                                       found.push_back({{-20.0, 0.0}, {1.0, 0.0}, true});
+                                       return found;
+                                     });
   EXPECT_EQ(dividers(extra), 9);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+
 #include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {

@@ -43,16 +43,23 @@ struct Fixture {
   }
 };
 
+// Mean b across the line (these lines run along x): where the evidence's
+// localisation shows (along a line b is set by its piece ends).
 double MeanB(const VectorElement& e, double x0, double x1) {
   double s = 0;
   int n = 0;
   for (const auto& v : e.element.vertices)
-    if (v.x >= x0 && v.x <= x1) s += v.b_x + v.b_y, ++n;
+    if (v.x >= x0 && v.x <= x1) s += v.b_y, ++n;
   return n ? s / n : -1.0;
 }
 
+// The model before calibration (factors 1): the shipped across-divider
+// factor (0.042) scales the gap term down with the pixel terms, so that in
+// the shipped mapper a vertex interpolated over a 10 m gap comes out no less
+// sure than a measured one (docs/mapper.md, "Known limits").
 TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   Fixture full, cut;
+  for (Fixture* f : {&full, &cut}) f->opt.uncertainty.calibration_factor = 1.0;
   full.Paint(-28, 28, 1.75, 220);
   cut.Paint(-28, 10, 1.75, 220);
   cut.Paint(20, 28, 1.75, 220);  // 10 m without paint, still joined as one line

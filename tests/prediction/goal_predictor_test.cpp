@@ -218,8 +218,9 @@ TEST(GoalPredictor, AblationIsTheSamePredictorWithZeroScales) {
   VectorMap zeroed = unsure;
   for (auto& e : zeroed.elements)
     for (auto& v : e.vertices) v.b_x = v.b_y = 0.0;
-  PredictorOptions with, without;
-  with.road_weight = without.road_weight = 1.0;
+  PredictorOptions with = ShippedPredictorOptions();
+  with.road_weight = 1.0;
+  PredictorOptions without = with;
   without.use_map_uncertainty = false;
   const auto track = StraightTrack(1, AgentClass::kVehicle, 0, -1.0, 0.1, 8);
   const AgentPrediction a =

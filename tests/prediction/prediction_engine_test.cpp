@@ -93,5 +93,64 @@ TEST(PredictionEngine, NonFiniteInputsAreCountedAndSkipped) {
   EXPECT_EQ(engine.history_counters().rejected_non_finite, 1u);
 }
 
+// A replay restarted from its beginning (as after a crash, or --loop): the
+// stamps go back 4.5 s, and the very next messages are predicted with the
+// ego and every agent, instead of being refused as out of order.
+TEST(PredictionEngine, StampsGoingBackStartTheHistoriesAfresh) {
+  PredictionEngine engine = ShippedEngine();
+  for (int k = 0; k < 45; ++k) {
+    engine.OnEgo(Ego(k));
+    engine.OnMap(Map(k), true);
+    ASSERT_EQ(engine.OnTracks(Tracks(k)).set.agents.size(), 3u);
+  }
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_TRUE(engine.OnEgo(Ego(k)));
+    engine.OnMap(Map(k), true);
+    const EngineOutput out = engine.OnTracks(Tracks(k));
+    EXPECT_FALSE(out.dropped);
+    EXPECT_EQ(out.set.agents.size(), 3u) << "tick " << k << " after the restart";
+    EXPECT_FALSE(out.degraded) << out.reason;
+  }
+  EXPECT_EQ(engine.counters().restarts, 2u);  // tracks and ego, once each
+}
+
+// Two ego states and two tracks messages stamped an hour ahead are dropped,
+// counted, and change nothing for the real stream.
+TEST(PredictionEngine, StampsFarAheadAreDroppedAndCounted) {
+  PredictionEngine engine = ShippedEngine();
+  for (int k = 0; k < 10; ++k) {
+    engine.OnEgo(Ego(k));
+    engine.OnMap(Map(k), true);
+    engine.OnTracks(Tracks(k));
+  }
+  constexpr int kHour = 36000;  // ticks of 0.1 s
+  std::string why;
+  EXPECT_FALSE(engine.OnEgo(Ego(kHour), &why));
+  EXPECT_NE(why.find("far ahead"), std::string::npos) << why;
+  EXPECT_FALSE(engine.OnEgo(Ego(kHour + 1)));
+  EXPECT_TRUE(engine.OnTracks(Tracks(kHour)).dropped);
+  EXPECT_TRUE(engine.OnTracks(Tracks(kHour + 1)).dropped);
+  for (int k = 10; k < 15; ++k) {
+    EXPECT_TRUE(engine.OnEgo(Ego(k)));
+    engine.OnMap(Map(k), true);
+    const EngineOutput out = engine.OnTracks(Tracks(k));
+    EXPECT_EQ(out.set.agents.size(), 3u) << "tick " << k;
+    EXPECT_FALSE(out.degraded) << out.reason;
+  }
+  EXPECT_EQ(engine.counters().ego_far_ahead, 2u);
+  EXPECT_EQ(engine.counters().tracks_far_ahead, 2u);
+  EXPECT_EQ(engine.counters().restarts, 0u);
+}
+
+TEST(PredictionEngine, AMissingEgoIsDegradedNotOk) {
+  PredictionEngine engine = ShippedEngine();
+  engine.OnMap(Map(0), true);
+  const EngineOutput out = engine.OnTracks(Tracks(0));  // no ego state ever
+  EXPECT_TRUE(out.map_used);
+  EXPECT_TRUE(out.degraded);
+  EXPECT_NE(out.reason.find("no ego state"), std::string::npos) << out.reason;
+  EXPECT_EQ(engine.counters().ego_missing, 1u);
+}
+
 }  // namespace
 }  // namespace mapunc::prediction

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "dds/adapters.hpp"
@@ -35,8 +36,29 @@ struct World {
     predictions = p.CreateReader<msg::PredictedTrajectories>(dds::kPredictionsTopic, &inbox, 256);
     health = p.CreateReader<msg::ServiceHealth>(dds::kHealthTopic, &inbox, 64);
   }
+  // Takes what has arrived until `done` holds; false after `timeout` (a
+  // generous bound: the outcome is decided by the event, not by the wait).
+  template <typename Done>
+  bool DrainUntil(Done done, std::chrono::milliseconds timeout = 10s) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (!done()) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      inbox.WaitFor(10ms);
+      while (auto m = predictions->Take()) got.push_back(*m);
+      while (auto h = health->Take())
+        if (std::string(h->service().c_str()) == "mapunc-predictor") got_health.push_back(*h);
+    }
+    return true;
+  }
+  bool PredictedTracksOf(int k) const {
+    for (const auto& m : got)
+      if (m.header().input_stamps_ns().size() == 2 &&
+          m.header().input_stamps_ns()[1] == kT0 + k * kStep)
+        return true;
+    return false;
+  }
   // One 10 Hz tick: ego state, optionally a map, then the tracks.
-  void Tick(int k, bool with_map, bool corrupt_tracks = false) {
+  void Write(int k, bool with_map, bool corrupt_tracks) {
     msg::EgoState e;
     EXPECT_TRUE(dds::ToMsg(Ego(k), &e).ok());
     ego->Write(e);
@@ -48,15 +70,12 @@ struct World {
     msg::TrackedObjects t;
     EXPECT_TRUE(dds::ToMsg(Tracks(k), &t).ok());
     if (corrupt_tracks) t.objects()[0].position_m().x(std::numeric_limits<double>::quiet_NaN());
-    std::this_thread::sleep_for(5ms);  // let the map land first, as a mapper ahead would
     tracks->Write(t);
-    const auto end = std::chrono::steady_clock::now() + 95ms;
-    while (std::chrono::steady_clock::now() < end) {
-      inbox.WaitFor(10ms);
-      while (auto m = predictions->Take()) got.push_back(*m);
-      while (auto h = health->Take())
-        if (std::string(h->service().c_str()) == "mapunc-predictor") got_health.push_back(*h);
-    }
+  }
+  // A tick whose tracks must be predicted: waits for that prediction.
+  void Tick(int k, bool with_map) {
+    Write(k, with_map, false);
+    EXPECT_TRUE(DrainUntil([&] { return PredictedTracksOf(k); })) << "no prediction of tick " << k;
   }
 };
 
@@ -80,7 +99,7 @@ TEST(PredictorNode, LoopbackPredictionsStampedAndDegradedWithoutMap) {
   ASSERT_TRUE(w.predictions->WaitForMatch(1, 5s));
 
   for (int k = 0; k < 25; ++k) w.Tick(k, true);
-  ASSERT_GE(w.got.size(), 20u);  // one output per tracks message (some may still be in flight)
+  ASSERT_EQ(w.got.size(), 25u);  // one output per tracks message
   const msg::PredictedTrajectories& last = w.got.back();
   PredictionSet set;
   ASSERT_TRUE(dds::FromMsg(last, &set).ok());
@@ -101,11 +120,10 @@ TEST(PredictorNode, LoopbackPredictionsStampedAndDegradedWithoutMap) {
   EXPECT_EQ(ego, 1);
 
   // A corrupt tracks message is counted and skipped; the node carries on.
-  const size_t before = w.got.size();
-  w.Tick(25, true, true);
+  w.Write(25, true, true);
+  EXPECT_TRUE(w.DrainUntil([&] { return run.node.counters().rejected >= 1; }));
   w.Tick(26, true);
-  EXPECT_GE(run.node.counters().rejected, 1u);
-  EXPECT_GT(w.got.size(), before);
+  EXPECT_FALSE(w.PredictedTracksOf(25));
 
   // The map stops: after max_map_age_s the kinematic fallback, health DEGRADED.
   w.got_health.clear();
@@ -115,9 +133,11 @@ TEST(PredictorNode, LoopbackPredictionsStampedAndDegradedWithoutMap) {
   EXPECT_FALSE(stale.map_uncertainty_used());
   EXPECT_EQ(stale.header().input_stamps_ns()[0], 0);
   EXPECT_EQ(stale.agents().size(), 3u);
-  bool degraded = false;
-  for (const auto& h : w.got_health) degraded |= h.state() == msg::HEALTH_DEGRADED;
-  EXPECT_TRUE(degraded);
+  EXPECT_TRUE(w.DrainUntil([&] {
+    for (const auto& h : w.got_health)
+      if (h.state() == msg::HEALTH_DEGRADED) return true;
+    return false;
+  })) << "no DEGRADED health after the map stopped";
   EXPECT_GT(run.node.counters().fallback, 0u);
 }
 

@@ -37,9 +37,8 @@ inline prediction::PredictorOptions ShippedPredictorOptions() {
 /// What the service's engine reads of configs/predictor.yaml's `service:` section.
 inline prediction::EngineOptions ShippedEngineOptions() {
   ConfigReader root = ConfigReader::FromFile(ShippedConfigPath("predictor.yaml"));
-  prediction::EngineOptions o;
-  o.predict_ego = root.Child("service").Bool("predict_ego");
-  return o;
+  ConfigReader service = root.Child("service");
+  return prediction::ParseEngineOptions(service);
 }
 
 }  // namespace mapunc::testing

@@ -1,0 +1,47 @@
+#include "prediction/stamp_guard.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mapunc::prediction {
+namespace {
+
+constexpr int64_t kS = 1'000'000'000;
+constexpr int64_t kT0 = 1'700'000'000 * kS;
+
+StampGuard Guard() { return StampGuard({2 * kS, 5 * kS, 5}); }
+
+TEST(StampGuard, InOrderStampsAreAcceptedAndRepeatsAndLateOnesDropped) {
+  StampGuard g = Guard();
+  EXPECT_EQ(g.Check(kT0), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kLate);  // a repeat
+  EXPECT_EQ(g.Check(kT0), StampVerdict::kLate);            // 0.1 s back
+  EXPECT_EQ(g.Check(kT0 + 2 * kS / 10), StampVerdict::kAccept);
+}
+
+TEST(StampGuard, AStreamStartingAgainFromAnEarlierTimeIsARestart) {
+  StampGuard g = Guard();
+  for (int k = 0; k < 450; ++k) ASSERT_EQ(g.Check(kT0 + k * kS / 10), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0), StampVerdict::kRestart);  // 45 s back: a replay looped
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kAccept);
+}
+
+TEST(StampGuard, TwoStampsAnHourAheadAreDroppedAndTheStreamGoesOn) {
+  StampGuard g = Guard();
+  EXPECT_EQ(g.Check(kT0), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0 + 3600 * kS), StampVerdict::kFarAhead);
+  EXPECT_EQ(g.Check(kT0 + 3600 * kS + kS / 10), StampVerdict::kFarAhead);
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kAccept);  // the real stream, unharmed
+}
+
+TEST(StampGuard, ANewTimelineThatPersistsIsBelieved) {
+  StampGuard g = Guard();
+  EXPECT_EQ(g.Check(kT0), StampVerdict::kAccept);
+  const int64_t t1 = kT0 + 3600 * kS;
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(g.Check(t1 + k * kS / 10), StampVerdict::kFarAhead);
+  EXPECT_EQ(g.Check(t1 + 4 * kS / 10), StampVerdict::kRestart);  // the 5th on the new timeline
+  EXPECT_EQ(g.Check(t1 + 5 * kS / 10), StampVerdict::kAccept);
+}
+
+}  // namespace
+}  // namespace mapunc::prediction

@@ -40,13 +40,14 @@ add_subdirectory(prediction)
 add_subdirectory(metrics)
 add_subdirectory(viz)
 add_subdirectory(recording)
-add_subdirectory(pipeline)
 # The one DDS layer (owns generated IDL code).
 add_subdirectory(dds)
 # Services and tools.
 add_subdirectory(bridge)
 add_subdirectory(mapper_service)
 add_subdirectory(predictor_service)
+# The pieces of `mapunc run` (uses the DDS layer).
+add_subdirectory(run)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)

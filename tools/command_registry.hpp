@@ -1,6 +1,7 @@
 // `mapunc <command> ...` subcommands register themselves here, so each
 // command lives in its own file (tools/cmd_*.cpp) and the dispatcher in
-// tools/mapunc_main.cpp never changes when one is added.
+// tools/mapunc_main.cpp never changes when one is added. Tests call a
+// command in-process through Commands().
 #pragma once
 
 #include <functional>
@@ -16,6 +17,7 @@ struct CommandInfo {
   CommandFn run;
 };
 
+/// Every registered command by name (tools/command_registry.cpp).
 std::map<std::string, CommandInfo>& Commands();
 
 struct RegisterCommand {

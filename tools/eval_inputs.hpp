@@ -1,20 +1,15 @@
 // Inputs shared by `mapunc eval` and `mapunc viz`: the recording file, the drive's version,
 // decoding recorded maps and predictions into core types, and the scene a stamp belongs to.
-// Header-only so each command stays one file (tools/CMakeLists.txt globs cmd_*.cpp).
 #pragma once
 
-#include <filesystem>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common/agent_types.hpp"
 #include "common/map_types.hpp"
-#include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
-#include "dds/topic_registry.hpp"
 #include "drive/map_expansion.hpp"
 #include "drive/nuscenes_drive.hpp"
 #include "recording/bag.hpp"
@@ -22,30 +17,11 @@
 namespace mapunc::tools::eval_inputs {
 
 /// A recording is a bag file, or a directory holding one (*.db3 first, else its only file).
-inline std::string ResolveBagPath(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(path)) throw std::runtime_error("recording '" + path + "' does not exist");
-  if (!fs::is_directory(path)) return path;
-  std::vector<fs::path> db3, files;
-  for (const auto& entry : fs::directory_iterator(path)) {
-    if (!entry.is_regular_file()) continue;
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".db3") == 0)
-      db3.push_back(entry.path());
-    else if (name != "metadata.yaml" && name.find("-wal") == std::string::npos &&
-             name.find("-shm") == std::string::npos)
-      files.push_back(entry.path());
-  }
-  if (db3.size() == 1) return db3[0].string();
-  if (db3.empty() && files.size() == 1) return files[0].string();
-  throw std::runtime_error("recording directory '" + path +
-                           "' must hold exactly one .db3 file (or one file)");
-}
+/// Throws std::runtime_error naming the path when there is none or several.
+std::string ResolveBagPath(const std::string& path);
 
 /// --version, or the only table directory of the dataroot.
-inline std::string ResolveVersion(const std::string& dataroot, const std::string& version) {
-  return version.empty() ? drive::FindTableVersion(dataroot) : version;
-}
+std::string ResolveVersion(const std::string& dataroot, const std::string& version);
 
 /// Every map of the recording that decodes and passes the adapter's checks, with its validity
 /// flag; undecodable and rejected messages are counted in *counts.
@@ -53,42 +29,16 @@ struct RecordedMap {
   VectorMap map;
   bool valid = true;
 };
-inline std::vector<RecordedMap> ReadRecordedMaps(const BagReader& bag, dds::ReadCounts* counts) {
-  std::vector<RecordedMap> out;
-  counts->undecodable += dds::ForEachSample<msg::ProbVectorMap>(
-      bag, dds::kMapTopic, [&](const msg::ProbVectorMap& m, const BagMessage&) {
-        RecordedMap r;
-        const dds::Status st = dds::FromMsg(m, &r.map, &r.valid);
-        if (!st.ok()) {
-          if (counts->rejected++ == 0) counts->first_error = st.error();
-          return;
-        }
-        ++counts->converted;
-        out.push_back(std::move(r));
-      });
-  return out;
-}
+std::vector<RecordedMap> ReadRecordedMaps(const BagReader& bag, dds::ReadCounts* counts);
 
 /// The scene whose time span holds `stamp_ns`, or nullptr.
-inline const drive::SceneInfo* SceneAt(const drive::NuScenesDrive& drive, int64_t stamp_ns) {
-  for (const auto& s : drive.scenes())
-    if (stamp_ns >= s.start_ns() && stamp_ns <= s.end_ns()) return &s;
-  return nullptr;
-}
+const drive::SceneInfo* SceneAt(const drive::NuScenesDrive& drive, int64_t stamp_ns);
 
 /// Map expansions by location, loaded once each.
 class ExpansionCache {
  public:
   explicit ExpansionCache(const drive::NuScenesDrive& drive) : drive_(drive) {}
-  const drive::MapExpansion& Get(const std::string& location) {
-    auto it = cache_.find(location);
-    if (it == cache_.end())
-      it = cache_
-               .emplace(location, std::make_unique<drive::MapExpansion>(
-                                      drive::MapExpansion::Load(drive_.MapExpansionPath(location))))
-               .first;
-    return *it->second;
-  }
+  const drive::MapExpansion& Get(const std::string& location);
 
  private:
   const drive::NuScenesDrive& drive_;

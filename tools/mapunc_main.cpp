@@ -1,18 +1,12 @@
 // mapunc: the project's command-line tool. Each subcommand is a file
-// tools/cmd_<name>.cpp that registers itself with RegisterCommand.
+// tools/cmd_<name>.cpp (in the mapunc_tools library) that registers itself
+// with RegisterCommand; this dispatcher picks one by name.
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
 
 #include "tools/command_registry.hpp"
-
-namespace mapunc::tools {
-std::map<std::string, CommandInfo>& Commands() {
-  static std::map<std::string, CommandInfo> commands;
-  return commands;
-}
-}  // namespace mapunc::tools
 
 namespace {
 void PrintUsage(FILE* out) {

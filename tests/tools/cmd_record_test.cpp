@@ -11,7 +11,7 @@
 #include "dds/bag_io.hpp"
 #include "dds/participant.hpp"
 #include "dds/topic_registry.hpp"
-#include "pipeline/child_process.hpp"
+#include "run/child_process.hpp"
 
 namespace mapunc::dds {
 namespace {
@@ -30,12 +30,11 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   const std::string bag_path =
       ::testing::TempDir() + "/record_cmd_" + std::to_string(::getpid()) + ".db3";
   const std::string log = bag_path + ".log";
-  pipeline::ChildProcess recorder(
-      "record",
-      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics",
-       "mapunc/tracks,mapunc/ego_state", "--out", bag_path, "--domain-id", std::to_string(kDomain),
-       "--dds-profiles", TestDds().profiles_file},
-      log);
+  run::ChildProcess recorder("record",
+                             {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics",
+                              "mapunc/tracks,mapunc/ego_state", "--out", bag_path, "--domain-id",
+                              std::to_string(kDomain), "--dds-profiles", TestDds().profiles_file},
+                             log);
 
   Participant participant(TestDds(), "record_test");
   auto tracks_writer = participant.CreateWriter<msg::TrackedObjects>(kTracksTopic);
@@ -134,7 +133,7 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
 TEST(RecordCommandTest, UnknownTopicStopsWithItsName) {
   const std::string log =
       ::testing::TempDir() + "/record_bad_" + std::to_string(::getpid()) + ".log";
-  pipeline::ChildProcess recorder(
+  run::ChildProcess recorder(
       "record",
       {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/nope", "--out",
        ::testing::TempDir() + "/never.db3", "--domain-id", std::to_string(kDomain)},

@@ -1,5 +1,6 @@
-// `mapunc run` end to end on a short generated drive: the three services start
-// as processes, exchange data over DDS, stop cleanly; the recording holds what
+// `mapunc run`: its options refused in-process before anything starts; then
+// end to end on a short generated drive: the three services start as
+// processes, exchange data over DDS, stop cleanly; the recording holds what
 // the bridge sent through the pipeline; the summary has every key; SIGINT in
 // the middle leaves no process behind and a usable partial recording.
 #include <dirent.h>
@@ -17,9 +18,11 @@
 #include <string>
 #include <thread>
 
+#include "common/args.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
 #include "recording/bag.hpp"
+#include "tools/command_registry.hpp"
 
 namespace mapunc {
 namespace {
@@ -29,13 +32,12 @@ using nlohmann::json;
 
 const std::string kMapunc = std::string(MAPUNC_BIN_DIR) + "/mapunc";
 
-bool ServicesBuilt(std::string* missing) {
-  for (const char* s : {"mapunc-bridge", "mapunc-mapper", "mapunc-predictor"})
-    if (::access((std::string(MAPUNC_BIN_DIR) + "/" + s).c_str(), X_OK) != 0) {
-      *missing = s;
-      return false;
-    }
-  return true;
+// The services are build dependencies of this test (tests/tools/CMakeLists.txt):
+// one that is missing is a failure, not a reason to skip.
+std::string MissingService() {
+  for (const char* s : {"mapunc", "mapunc-bridge", "mapunc-mapper", "mapunc-predictor"})
+    if (::access((std::string(MAPUNC_BIN_DIR) + "/" + s).c_str(), X_OK) != 0) return s;
+  return "";
 }
 
 int Shell(const std::string& cmd) { return std::system(cmd.c_str()); }
@@ -59,21 +61,51 @@ std::vector<std::string> ProcessesWith(const std::string& needle) {
   return found;
 }
 
+// `mapunc run ARGS...` in this process (the registered command).
+int RunInProcess(std::vector<std::string> args) {
+  args.insert(args.begin(), "run");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return tools::Commands().at("run").run(static_cast<int>(args.size()), argv.data());
+}
+
+TEST(RunCommandOptions, HelpNamesEveryOptionAndStartsNothing) {
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(RunInProcess({"--help"}), 0);
+  const std::string help = ::testing::internal::GetCapturedStdout();
+  for (const char* flag : {"--drive", "--version", "--out", "--rate", "--lockstep", "--domain-id",
+                           "--config-dir", "--bin-dir", "--scene", "--startup-timeout-s",
+                           "--stop-timeout-s", "--max-duration-s", "--no-figures", "--no-ablation"})
+    EXPECT_NE(help.find(flag), std::string::npos) << flag;
+}
+
+TEST(RunCommandOptions, RefusesRateTogetherWithLockstep) {
+  EXPECT_THROW(RunInProcess({"--drive", "/nonexistent", "--rate", "2", "--lockstep"}), ArgError);
+}
+
+TEST(RunCommandOptions, RefusesANegativeRateAndADomainOutsideTheDdsRange) {
+  EXPECT_THROW(RunInProcess({"--drive", "/nonexistent", "--rate", "-1"}), ArgError);
+  EXPECT_THROW(RunInProcess({"--drive", "/nonexistent", "--domain-id", "233"}), ArgError);
+  EXPECT_THROW(RunInProcess({"--drive", "/nonexistent", "--domain-id", "-1"}), ArgError);
+}
+
+TEST(RunCommandOptions, RequiresADrive) { EXPECT_THROW(RunInProcess({"--rate", "1"}), ArgError); }
+
 class MapuncRunTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     root_ = ::testing::TempDir() + "/mapunc_run_test_" + std::to_string(::getpid());
     fs::create_directories(root_);
     drive_ = root_ + "/drive";
-    std::string missing;
-    if (!ServicesBuilt(&missing)) return;
+    if (!MissingService().empty()) return;
     drive_ok_ = Shell(kMapunc + " synth --out " + drive_ +
                       " --seed 7 --scenes 1 --duration-s 6 > " + root_ + "/synth.log 2>&1") == 0;
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   void SetUp() override {
-    std::string missing;
-    if (!ServicesBuilt(&missing)) GTEST_SKIP() << missing << " is not built yet";
+    const std::string missing = MissingService();
+    ASSERT_TRUE(missing.empty()) << MAPUNC_BIN_DIR << "/" << missing << " is not built";
     ASSERT_TRUE(drive_ok_) << "mapunc synth failed; see " << root_ << "/synth.log";
   }
   static std::string root_, drive_;

@@ -1,4 +1,4 @@
-#include "pipeline/child_process.hpp"
+#include "run/child_process.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 namespace {
 
 std::string ReadFile(const std::string& p) {
@@ -66,4 +66,4 @@ TEST(ChildProcessTest, MissingProgramIsReportedWithItsPath) {
 }
 
 }  // namespace
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

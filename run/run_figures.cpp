@@ -1,4 +1,4 @@
-#include "pipeline/run_figures.hpp"
+#include "run/run_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 #include "viz/bev_canvas.hpp"
 #include "viz/map_drawing.hpp"
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -253,4 +253,4 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
   return out;
 }
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 
 /// p-quantile (p in [0, 1]) with linear interpolation; NaN when empty.
 double Quantile(std::vector<double> values, double p);
@@ -98,4 +98,4 @@ struct HealthLatencySummary {
 HealthLatencySummary SummarizeHealthLatency(const std::vector<HealthLatencyReport>& reports,
                                             uint64_t min_cycles_for_p99 = 100);
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

@@ -1,10 +1,10 @@
-#include "pipeline/run_stats.hpp"
+#include "run/run_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 
 double Quantile(std::vector<double> values, double p) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -126,4 +126,4 @@ HealthLatencySummary SummarizeHealthLatency(const std::vector<HealthLatencyRepor
   return out;
 }
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

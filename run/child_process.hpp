@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 
 struct ExitStatus {
   bool exited = false;  // normal exit (code valid) vs killed by a signal
@@ -56,4 +56,4 @@ class ChildProcess {
 /// The directory of the running executable (/proc/self/exe), for siblings.
 std::string ExecutableDir();
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

@@ -12,7 +12,7 @@
 #include "common/agent_types.hpp"
 #include "common/map_types.hpp"
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 
 struct FigureInputs {
   std::string dataroot, version, out_dir;
@@ -30,4 +30,4 @@ struct FigureInputs {
 /// std::runtime_error when the drive cannot be read.
 nlohmann::json DrawRunFigures(const FigureInputs& inputs);
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

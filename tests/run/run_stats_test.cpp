@@ -1,10 +1,10 @@
-#include "pipeline/run_stats.hpp"
+#include "run/run_stats.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 namespace {
 
 TEST(RunStatsTest, QuantilesInterpolate) {
@@ -86,4 +86,4 @@ TEST(RunStatsTest, EndToEndUsesTheOldestCameraImageOfTheMap) {
 }
 
 }  // namespace
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

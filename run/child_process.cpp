@@ -1,4 +1,4 @@
-#include "pipeline/child_process.hpp"
+#include "run/child_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace mapunc::pipeline {
+namespace mapunc::run {
 namespace {
 
 ExitStatus FromWaitStatus(int ws) {
@@ -145,4 +145,4 @@ std::string ExecutableDir() {
   return slash == std::string::npos ? "." : exe.substr(0, slash);
 }
 
-}  // namespace mapunc::pipeline
+}  // namespace mapunc::run

@@ -1,0 +1,27 @@
+// The settings of one `mapunc run`, as tools/cmd_run.cpp parses them from
+// the command line (which holds the defaults); every piece of the run reads
+// them from here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mapunc::run {
+
+struct RunOptions {
+  std::string drive;                // dataroot of the drive (absolute)
+  std::string version;              // its table version ("" until resolved)
+  std::string out;                  // RUN_DIR: recording, logs, configs as used, summary
+  std::string config_dir;           // the services' configs (<repo>/configs)
+  std::string bin_dir;              // the service executables
+  std::string self;                 // this `mapunc` executable, for subcommands
+  std::vector<std::string> scenes;  // replay only these (empty: all)
+  double rate{};                    // replay speed (0: flat out)
+  bool lockstep{};
+  int domain_id{};
+  double startup_timeout_s{}, stop_timeout_s{};
+  double max_duration_s{};  // 0: the whole drive
+  bool figures{}, ablation{};
+};
+
+}  // namespace mapunc::run

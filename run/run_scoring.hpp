@@ -1,0 +1,24 @@
+// The scored part of RUN_DIR/summary.json: `mapunc eval map` and `mapunc
+// eval prediction` on the recording, the ablation rows and the figures.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run/recording_readback.hpp"
+#include "run/run_options.hpp"
+#include "run/supervision_outcome.hpp"
+
+namespace mapunc::run {
+
+/// Nothing to score after Ctrl-C, or when the services never ran (a start-up
+/// failure: nothing was recorded).
+bool WorthScoring(const SupervisionOutcome& live, const RecordedTraffic& rec);
+
+/// Adds to *summary: map (or map_error), prediction (or prediction_error;
+/// with the ablation rows and change_pct unless o.ablation is false, or
+/// prediction.ablation_error), figures (or figures_error) when o.figures.
+void ScoreRun(const RunOptions& o, const std::string& bag_path, const RecordedTraffic& rec,
+              nlohmann::json* summary);
+
+}  // namespace mapunc::run

@@ -1,0 +1,193 @@
+#include "run/service_supervision.hpp"
+
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "common/time.hpp"
+#include "dds/shutdown.hpp"
+#include "dds/topic_registry.hpp"
+#include "run/child_process.hpp"
+#include "run/config_override.hpp"
+#include "run/format_double.hpp"
+#include "run/live_recorder.hpp"
+
+namespace mapunc::run {
+
+std::vector<std::string> ServiceArgv(const RunOptions& o, const std::string& svc) {
+  std::string config = o.config_dir + "/" + svc + ".yaml";
+  if (svc == "bridge") config = WriteRunBridgeConfig(o);
+  if (svc == "predictor" && o.lockstep) config = WriteLockstepPredictorConfig(o);
+  return {o.bin_dir + "/mapunc-" + svc, "--config", config, "--domain-id",
+          std::to_string(o.domain_id)};
+}
+
+namespace {
+
+// The service processes of one run and the recorder that watches them; one
+// method per phase of the run.
+class Supervisor {
+ public:
+  Supervisor(const RunOptions& o, const std::string& bag_path, SupervisionOutcome* out)
+      : o_(o), logs_(o.out + "/logs"), live_(o, bag_path), out_(out) {}
+
+  ChildProcess* Start(const std::string& svc, const std::vector<std::string>& extra) {
+    std::vector<std::string> argv = ServiceArgv(o_, svc);
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    std::fprintf(stderr, "mapunc run: starting mapunc-%s (log %s/%s.log)\n", svc.c_str(),
+                 logs_.c_str(), svc.c_str());
+    children_.push_back(std::make_unique<ChildProcess>(svc, argv, logs_ + "/" + svc + ".log"));
+    return children_.back().get();
+  }
+
+  /// Ready when both services' writers are matched by the recorder; throws
+  /// when one ends or the start-up timeout passes.
+  void WaitUntilMapperAndPredictorAreUp(int64_t t0) {
+    const int64_t deadline = t0 + static_cast<int64_t>(o_.startup_timeout_s * 1e9);
+    while (!(live_.Matched(dds::kMapTopic) > 0 && live_.Matched(dds::kPredictionsTopic) > 0)) {
+      live_.Poll(std::chrono::milliseconds(50));
+      if (dds::ShutdownRequested()) break;
+      if (ChildProcess* c = FailedService())
+        throw std::runtime_error("mapunc-" + c->name() + " ended during start-up (" +
+                                 c->status()->Describe() + "); see " + logs_ + "/" + c->name() +
+                                 ".log");
+      if (MonoNowNs() > deadline)
+        throw std::runtime_error("mapper and predictor did not come up within " +
+                                 FormatDouble("%.0f", o_.startup_timeout_s) + " s; see " + logs_);
+    }
+    // Let their readers finish discovery of each other before images flow.
+    for (int i = 0; i < 10 && !dds::ShutdownRequested(); ++i)
+      live_.Poll(std::chrono::milliseconds(50));
+  }
+
+  /// nullptr when the run was interrupted before.
+  ChildProcess* StartBridge() {
+    std::vector<std::string> args = {"--dataroot",     o_.drive,
+                                     "--version",      o_.version,
+                                     "--summary-json", o_.out + "/bridge_summary.json"};
+    if (o_.lockstep) {
+      args.push_back("--lockstep");
+    } else {
+      args.push_back("--rate");
+      args.push_back(FormatDouble("%g", o_.rate));
+    }
+    for (const auto& s : o_.scenes) args.insert(args.end(), {"--scene", s});
+    return dds::ShutdownRequested() ? nullptr : Start("bridge", args);
+  }
+
+  /// Records until the bridge ends, a service fails (out->failed), Ctrl-C or
+  /// --max-duration-s; a progress line every 2 s.
+  void RecordWhileTheDrivePlays(ChildProcess* bridge) {
+    const int64_t play_start = MonoNowNs();
+    int64_t next_progress = play_start + 2'000'000'000LL;
+    while (bridge && !dds::ShutdownRequested()) {
+      live_.Poll(std::chrono::milliseconds(50));
+      if (!bridge->Running()) break;
+      if (ChildProcess* c = FailedService()) {
+        out_->failed = true;
+        out_->failure = "mapunc-" + c->name() + " ended during the run (" +
+                        c->status()->Describe() + "); see " + logs_ + "/" + c->name() + ".log";
+        break;
+      }
+      const int64_t now = MonoNowNs();
+      if (o_.max_duration_s > 0 && now - play_start > o_.max_duration_s * 1e9) break;
+      if (now >= next_progress) {
+        next_progress += 2'000'000'000LL;
+        PrintProgress(now - play_start);
+      }
+    }
+  }
+
+  /// The last map and predictions are still on their way when the drive
+  /// ends: waits until nothing new arrives for 0.5 s (at most 5 s).
+  void DrainAfterTheDrive(ChildProcess* bridge) {
+    if (!bridge || bridge->Running() || dds::ShutdownRequested() || out_->failed) return;
+    std::fprintf(stderr, "mapunc run: drive finished (bridge %s); draining the pipeline\n",
+                 bridge->status()->Describe().c_str());
+    const int64_t drain_end = MonoNowNs() + 5'000'000'000LL;
+    uint64_t last = 0;
+    int64_t last_change = MonoNowNs();
+    while (MonoNowNs() < drain_end && !dds::ShutdownRequested()) {
+      live_.Poll(std::chrono::milliseconds(50));
+      const uint64_t n = live_.Written(dds::kMapTopic) + live_.Written(dds::kPredictionsTopic);
+      if (n != last) last = n, last_change = MonoNowNs();
+      if (MonoNowNs() - last_change > 500'000'000LL) break;
+    }
+  }
+
+  /// SIGTERM to every service at once, then reaps each (SIGKILL after the
+  /// timeout); stores what the recorder saw and flushes the recording.
+  void StopAllAndFinishRecording() {
+    for (auto& c : children_) c->Signal(SIGTERM);
+    for (auto& c : children_) {
+      ProcessReport r;
+      r.name = c->name();
+      r.stopped_by_us = c->Running();
+      r.status = c->Stop(std::chrono::milliseconds(static_cast<int64_t>(o_.stop_timeout_s * 1000)),
+                         &r.killed);
+      std::fprintf(stderr, "mapunc run: mapunc-%s %s%s\n", r.name.c_str(),
+                   r.status.Describe().c_str(), r.killed ? " (SIGKILL after timeout)" : "");
+      out_->processes.push_back(r);
+    }
+    children_.clear();
+    out_->dropped = live_.Dropped();
+    live_.Finish();
+    out_->cameras = live_.cameras();
+  }
+
+ private:
+  // A service that ended by itself (not because Ctrl-C reached the whole
+  // process group, which stops the services too).
+  ChildProcess* FailedService() {
+    if (dds::ShutdownRequested()) return nullptr;
+    for (auto& c : children_)
+      if (c->name() != "bridge" && !c->Running()) return c.get();
+    return nullptr;
+  }
+
+  void PrintProgress(int64_t played_ns) {
+    std::string line = "mapunc run: " + FormatDouble("%6.1f", played_ns / 1e9) + " s  maps " +
+                       std::to_string(live_.Written(dds::kMapTopic)) + "  predictions " +
+                       std::to_string(live_.Written(dds::kPredictionsTopic)) + "  tracks " +
+                       std::to_string(live_.Written(dds::kTracksTopic)) + "  images " +
+                       std::to_string(live_.cameras().size());
+    for (const auto& [svc, h] : live_.health())
+      line += "  | " + svc + " " + h.state + " " + FormatDouble("%.1f", h.p50_ms) + " ms";
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+
+  const RunOptions& o_;
+  const std::string logs_;
+  LiveRecorder live_;
+  SupervisionOutcome* out_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+};
+
+}  // namespace
+
+SupervisionOutcome SuperviseServices(const RunOptions& o, const std::string& bag_path) {
+  SupervisionOutcome out;
+  Supervisor supervisor(o, bag_path, &out);
+  const int64_t t0 = MonoNowNs();
+  try {
+    supervisor.Start("predictor", {});
+    supervisor.Start("mapper", {});
+    supervisor.WaitUntilMapperAndPredictorAreUp(t0);
+    ChildProcess* bridge = supervisor.StartBridge();
+    supervisor.RecordWhileTheDrivePlays(bridge);
+    supervisor.DrainAfterTheDrive(bridge);
+  } catch (const std::exception& e) {
+    out.failed = true;
+    out.failure = e.what();
+  }
+  out.interrupted = dds::ShutdownRequested();
+  if (out.interrupted) std::fprintf(stderr, "mapunc run: interrupted: stopping every process\n");
+  supervisor.StopAllAndFinishRecording();
+  out.wall_s = (MonoNowNs() - t0) / 1e9;
+  return out;
+}
+
+}  // namespace mapunc::run

@@ -1,0 +1,49 @@
+// How a run starts its services: the command line of each (the supervision
+// itself runs processes and is tested end to end in tests/tools/cmd_run_test.cpp).
+#include "run/service_supervision.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mapunc::run {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShippedConfigs = std::string(MAPUNC_SOURCE_DIR) + "/configs";
+
+class ServiceLaunch : public ::testing::Test {
+ protected:
+  ServiceLaunch() {
+    fs::create_directories(out_);
+    o_.config_dir = kShippedConfigs;
+    o_.out = out_;
+    o_.bin_dir = "/opt/mapunc/bin";
+    o_.domain_id = 171;
+  }
+  ~ServiceLaunch() override { fs::remove_all(out_); }
+  const std::string out_ =
+      ::testing::TempDir() + "/mapunc-service-launch-" + std::to_string(::getpid());
+  RunOptions o_;
+};
+
+TEST_F(ServiceLaunch, ServiceArgvUsesTheRewrittenConfigsOnlyWhereTheRunNeedsThem) {
+  using Argv = std::vector<std::string>;
+  EXPECT_EQ(ServiceArgv(o_, "bridge"), (Argv{"/opt/mapunc/bin/mapunc-bridge", "--config",
+                                             out_ + "/bridge.yaml", "--domain-id", "171"}));
+  EXPECT_EQ(ServiceArgv(o_, "mapper"),
+            (Argv{"/opt/mapunc/bin/mapunc-mapper", "--config", kShippedConfigs + "/mapper.yaml",
+                  "--domain-id", "171"}));
+  EXPECT_EQ(ServiceArgv(o_, "predictor")[2], kShippedConfigs + "/predictor.yaml");
+  EXPECT_FALSE(fs::exists(out_ + "/predictor.yaml"));
+  o_.lockstep = true;
+  EXPECT_EQ(ServiceArgv(o_, "predictor")[2], out_ + "/predictor.yaml");
+  EXPECT_TRUE(fs::exists(out_ + "/predictor.yaml"));
+}
+
+}  // namespace
+}  // namespace mapunc::run

@@ -77,10 +77,19 @@ Status FillHeader(int64_t stamp_ns, const std::vector<int64_t>& inputs, const st
 
 // --- Poses --------------------------------------------------------------------
 
+// Finite and of a size the contracts can mean (kMaxMagnitude): a track at
+// x = 1e300 is finite, and its predictions would not be.
+Status CheckPlausible(double v, const std::string& field) {
+  MAPUNC_RETURN_IF_ERROR(CheckFinite(v, field));
+  MAPUNC_REQUIRE(std::abs(v) <= kMaxMagnitude, field,
+                 "is implausibly large (" + std::to_string(v) + ")");
+  return Status::Ok();
+}
+
 Status CheckVector(const msg::Vector3& v, const std::string& field) {
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(v.x(), Sub(field, "x")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(v.y(), Sub(field, "y")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(v.z(), Sub(field, "z")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(v.x(), Sub(field, "x")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(v.y(), Sub(field, "y")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(v.z(), Sub(field, "z")));
   return Status::Ok();
 }
 
@@ -139,10 +148,10 @@ Status CheckLaplacePoint(const P& p, const std::string& field) {
 }
 
 Status CheckLaplaceCore(double x, double y, double bx, double by, const std::string& field) {
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(x, Sub(field, "x")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(y, Sub(field, "y")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(bx, Sub(field, "b_x")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(by, Sub(field, "b_y")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(x, Sub(field, "x")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(y, Sub(field, "y")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(bx, Sub(field, "b_x")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(by, Sub(field, "b_y")));
   MAPUNC_REQUIRE(bx >= 0.0, Sub(field, "b_x"), "is a negative Laplace scale");
   MAPUNC_REQUIRE(by >= 0.0, Sub(field, "b_y"), "is a negative Laplace scale");
   return Status::Ok();
@@ -456,7 +465,7 @@ Status ToMsg(const TrackedObjects& tracks, msg::TrackedObjects* out) {
     const std::pair<double, const char*> fields[] = {{a.x_m, "x_m"},       {a.y_m, "y_m"},
                                                      {a.z_m, "z_m"},       {a.yaw_rad, "yaw_rad"},
                                                      {a.vx_mps, "vx_mps"}, {a.vy_mps, "vy_mps"}};
-    for (const auto& [v, name] : fields) MAPUNC_RETURN_IF_ERROR(CheckFinite(v, Sub(base, name)));
+    for (const auto& [v, name] : fields) MAPUNC_RETURN_IF_ERROR(CheckPlausible(v, Sub(base, name)));
     MAPUNC_RETURN_IF_ERROR(CheckRange(a.length_m, 0.0, 1e3, Sub(base, "length_m")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(a.width_m, 0.0, 1e3, Sub(base, "width_m")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(a.height_m, 0.0, 1e3, Sub(base, "height_m")));

@@ -53,6 +53,10 @@ constexpr size_t kMaxTrajectoryPoints = 80;
 constexpr size_t kMaxHealthInputs = 16;
 constexpr size_t kMaxHealthTopicLength = 64;
 constexpr size_t kMaxLastErrorLength = 256;
+// No coordinate (m), speed, acceleration or Laplace scale the contracts carry
+// is larger in magnitude (a map frame's northings are < 1e7 m); larger
+// finite values are refused like NaN.
+constexpr double kMaxMagnitude = 1e7;
 
 // Frames the contracts promise (header.frame_id).
 inline const char* const kEgoFrame = "ego";

@@ -1,6 +1,7 @@
 # predictor_service: the predictor's DDS node (library) and the thin mapunc-predictor executable.
 add_library(mapunc_predictor_service
   service_options.cpp
+  agent_bound.cpp
   predictor_node.cpp
 )
 target_include_directories(mapunc_predictor_service PUBLIC ${PROJECT_SOURCE_DIR})

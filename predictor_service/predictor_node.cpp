@@ -9,6 +9,7 @@
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
+#include "predictor_service/agent_bound.hpp"
 #include "predictor_service/tracks_gate.hpp"
 
 namespace mapunc::predictor_service {
@@ -91,6 +92,13 @@ void PredictorNode::HandleTracks(const msg::TrackedObjects& m) {
     ++rejected_;
     health_->CountRejected(dds::kTracksTopic, out.reason);
     return;
+  }
+  const size_t over = KeepWithinAgentBound(&out.set);
+  if (over > 0) {
+    out.degraded = true;
+    out.reason += std::string(out.reason.empty() ? "" : "; ") + std::to_string(over) +
+                  " agents beyond the contract's " + std::to_string(dds::kMaxAgents) +
+                  " not predicted (the farthest from the ego)";
   }
   msg::PredictedTrajectories msg_out;
   const dds::Status ws = dds::ToMsg(out.set, out.map_uncertainty_used, &msg_out);

@@ -289,6 +289,14 @@ TEST(AdaptersTest, TracksRoundTripAndRejection) {
   bad = wire;
   bad.objects().resize(1025);
   EXPECT_FALSE(FromMsg(bad, &out).ok());
+  // Finite but meaningless: a track at x = 1e300 would give predictions that
+  // are not finite once they are floats on the wire.
+  bad = wire;
+  bad.objects()[0].position_m().x(1e300);
+  s = FromMsg(bad, &out);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("objects[0].position_m.x: is implausibly large"), std::string::npos)
+      << s.error();
   t.agents[0].vy_mps = kNaN;
   s = ToMsg(t, &wire);
   ASSERT_FALSE(s.ok());

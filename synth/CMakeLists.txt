@@ -16,6 +16,10 @@ endif()
 if(SRCS)
   # The renderer's per-pixel integer loops want the vectoriser (-O3); no FP
   # contraction anywhere, so a target with FMA computes the same bits.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/renderer.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+  set_source_files_properties(
+    ${CMAKE_CURRENT_SOURCE_DIR}/renderer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ground_warp.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/camera_layers.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sensor_effects.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solids.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render_style.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3")
   target_compile_options(mapunc_synth PRIVATE -ffp-contract=off)
 endif()

@@ -50,6 +50,13 @@ nlohmann::json CalibrationJson(const LaplaceCalibration& c) {
   return j;
 }
 
+nlohmann::json ScoreJson(const ScoreSplit& s) {
+  return {{"matched_mean", Num(s.matched.Mean())},
+          {"unmatched_mean", Num(s.unmatched.Mean())},
+          {"matched_count", s.matched.count},
+          {"unmatched_count", s.unmatched.count}};
+}
+
 nlohmann::json ApJson(const ApSummary& s, const std::vector<double>& thresholds) {
   nlohmann::json ap = nlohmann::json::object(), by_thr = nlohmann::json::object(),
                  counts = nlohmann::json::object();
@@ -162,6 +169,8 @@ void MapEvaluator::AddFrame(const VectorMap& prediction,
 
     const FrameMatch& m = matches[calibration_index_];
     for (size_t i = 0; i < preds.size(); ++i) {
+      report_.score.Add(preds[i]->score, m.true_positive[i]);
+      report_.score_by_class[c].Add(preds[i]->score, m.true_positive[i]);
       if (!m.true_positive[i]) continue;
       ++report_.matched_elements;
       const MapElement& p = *preds[i];
@@ -235,6 +244,12 @@ nlohmann::json ToJson(const MapEvalReport& r) {
       cal_class[kMapClassNames[c]] = CalibrationJson(r.calibration_by_class[c]);
   j["calibration_by_class"] = cal_class;
   j["skipped_elements"] = r.skipped_elements;
+  j["score"] = ScoreJson(r.score);
+  nlohmann::json score_class = nlohmann::json::object();
+  for (int c = 0; c < kNumMapClasses; ++c)
+    if (r.score_by_class[c].matched.count + r.score_by_class[c].unmatched.count > 0)
+      score_class[kMapClassNames[c]] = ScoreJson(r.score_by_class[c]);
+  j["score_by_class"] = score_class;
 
   nlohmann::json bd = nlohmann::json::object();
   for (const auto& band : r.distance_bands) {
@@ -321,6 +336,12 @@ std::string FormatTable(const MapEvalReport& r) {
   os << "  (calibrated: cov50 0.500, cov90 0.900, mean_z 1.000; 'nearest' is a diagnostic: each\n"
         "   vertex against the nearest point of its ground truth, without along-line error)\n";
 
+  std::snprintf(line, sizeof(line),
+                "\nMean score (at 1.0 m): matched %s (%lld elements), unmatched %s (%lld)\n",
+                f(r.score.matched.Mean()).c_str(), static_cast<long long>(r.score.matched.count),
+                f(r.score.unmatched.Mean()).c_str(),
+                static_cast<long long>(r.score.unmatched.count));
+  os << line;
   os << "\nMean b (m) by distance band:";
   for (const auto& band : r.distance_bands) {
     const auto it = r.b_by_distance.find(band);

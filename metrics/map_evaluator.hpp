@@ -52,6 +52,14 @@ struct MeanStat {
   double Mean() const;  // NaN when empty
 };
 
+/// Detection scores (MapElement::score) of predicted elements split by whether they match a
+/// ground-truth element at the calibration threshold (1.0 m): an honest mapper scores what it
+/// invents lower than what it finds.
+struct ScoreSplit {
+  MeanStat matched, unmatched;
+  void Add(double score, bool is_matched) { (is_matched ? matched : unmatched).Add(score); }
+};
+
 struct ApSummary {
   int64_t frames = 0;
   std::array<double, kNumMapClasses> ap{};                          // mean over thresholds
@@ -76,6 +84,10 @@ struct MapEvalReport {
   // Calibration by distance band of the vertex mean from the ego (same bands as b).
   std::map<std::string, LaplaceCalibration> calibration_by_distance;
   int64_t matched_elements = 0;
+  // Scores of matched and unmatched predictions (at the calibration threshold), over all
+  // classes and per predicted class.
+  ScoreSplit score;
+  std::array<ScoreSplit, kNumMapClasses> score_by_class;
   int64_t skipped_elements = 0;  // predictions without vertices or with non-finite values
   std::map<std::string, MeanStat> b_by_distance;
   std::map<std::string, MeanStat> b_by_condition;

@@ -85,6 +85,40 @@ TEST(MapEvaluator, PerfectMapHasMapOneAndJsonCarriesTheContractKeys) {
   EXPECT_FALSE(FormatTable(r).empty());
 }
 
+TEST(MapEvaluator, ScoresSplitIntoMatchedAndUnmatchedAtOneMetreOverallAndPerClass) {
+  // Three elements on their ground truth (scores 0.9, 0.8, 0.7); the crossing 1.8 m off in x
+  // and in y (no match at 1.0 m: unmatched, score 0.6); two invented lines (a divider 0.2, a
+  // boundary 0.1) where there is no ground truth.
+  std::vector<MapElement> pred = Scene();
+  pred[0].score = 0.9;
+  pred[1].score = 0.8;
+  pred[2].score = 0.7;
+  pred[3].score = 0.6;
+  for (auto& v : pred[3].vertices) v.x += 1.8, v.y += 1.8;
+  pred.push_back(Element(MapClass::kDivider, {{-20, 14.0}, {20, 14.0}}, false, 0.2));
+  pred.push_back(Element(MapClass::kBoundary, {{-20, -13.0}, {20, -13.0}}, false, 0.1));
+  MapEvaluator eval;
+  VectorMap map;
+  map.elements = pred;
+  eval.AddFrame(map, Scene(), "day");
+  const MapEvalReport r = eval.Report();
+  EXPECT_EQ(r.score.matched.count, 3);
+  EXPECT_EQ(r.score.unmatched.count, 3);
+  EXPECT_NEAR(r.score.matched.Mean(), (0.9 + 0.8 + 0.7) / 3, 1e-12);
+  EXPECT_NEAR(r.score.unmatched.Mean(), (0.6 + 0.2 + 0.1) / 3, 1e-12);
+  const nlohmann::json j = ToJson(r);
+  EXPECT_NEAR(j["score"]["matched_mean"].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(j["score"]["unmatched_mean"].get<double>(), 0.3, 1e-12);
+  EXPECT_NEAR(j["score_by_class"]["divider"]["matched_mean"].get<double>(), 0.9, 1e-12);
+  EXPECT_NEAR(j["score_by_class"]["divider"]["unmatched_mean"].get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(j["score_by_class"]["boundary"]["matched_mean"].get<double>(), 0.75, 1e-12);
+  EXPECT_NEAR(j["score_by_class"]["boundary"]["unmatched_mean"].get<double>(), 0.1, 1e-12);
+  // The crossing matched nothing at 1.0 m: no matched mean, which is null rather than 0.
+  EXPECT_TRUE(j["score_by_class"]["ped_crossing"]["matched_mean"].is_null());
+  EXPECT_NEAR(j["score_by_class"]["ped_crossing"]["unmatched_mean"].get<double>(), 0.6, 1e-12);
+  EXPECT_FALSE(j["score_by_class"].contains("centerline"));  // no centerline predicted
+}
+
 TEST(MapEvaluator, ClassIsTheMostProbableAndConfidenceIsScoreTimesProbability) {
   MapElement e = Element(MapClass::kBoundary, {{0, 0}, {10, 0}}, false, 0.8, 0.1, 0.6);
   EXPECT_EQ(e.Label(), MapClass::kBoundary);

@@ -29,7 +29,10 @@ constexpr const char* kHelp =
     "map: every map recorded on mapunc/map in FILE is compared with the drive's ground-truth\n"
     "  map at the map's ego pose: Chamfer AP per class at 0.5/1.0/1.5 m and mAP (MapTR\n"
     "  protocol), Laplace calibration of matched vertices (coverage of the central 50 %/90 %\n"
-    "  intervals, NLL) and mean b by distance band, condition and class.\n"
+    "  intervals, NLL), the mean score of elements that match the ground truth at 1.0 m and\n"
+    "  of those that match none, and mean b by distance band, condition and class. A drive\n"
+    "  without a map expansion for its location (a real drive without one) has nothing to\n"
+    "  score: the command stops with an error and writes nothing.\n"
     "prediction: every prediction on mapunc/predictions in FILE, for agents with a full 2 s\n"
     "  history and 3 s future in the drive, against the drive's 10 Hz tracks (the ego: track id\n"
     "  4294967295, against its poses): minADE, minFDE, MR (2.0 m), HiVT's convention.\n"
@@ -103,6 +106,15 @@ int EvalMap(const Args& args) {
   dds::ReadCounts counts;
   const std::vector<eval_inputs::RecordedMap> recorded =
       eval_inputs::ReadRecordedMaps(bag, &counts);
+  // Without a map expansion there is no ground truth: say so before any output is written,
+  // rather than score a part of the drive or leave a partial file behind.
+  for (const auto& r : recorded) {
+    const drive::SceneInfo* scene = eval_inputs::SceneAt(drive, r.map.stamp_ns);
+    if (scene && !expansions.Has(scene->location))
+      throw std::runtime_error("no map expansion for location " + scene->location +
+                               ": nothing to score (" + drive.MapExpansionPath(scene->location) +
+                               " does not exist)");
+  }
   metrics::MapEvalOptions eval_options;
   std::ofstream vertices_out = OpenDiagnostics(args, "vertices-csv");
   if (vertices_out.is_open()) {

@@ -26,10 +26,11 @@ constexpr const char* kHelp =
     "                      [--frames N | --stamp NS] [--cameras] [--px-per-m S]\n"
     "\n"
     "Draws recorded maps (topic mapunc/map in FILE) next to the drive's ground truth as PNG\n"
-    "files OUT/map_<stamp_ns>.png: boundary green, divider yellow, crossing blue, centerline\n"
-    "grey; ellipses of one standard deviation (sigma = sqrt(2) b per axis) at every predicted\n"
-    "vertex; less confident elements lighter; the ego box at the centre (x forward is up);\n"
-    "grid lines every 10 m.\n"
+    "files OUT/map_<stamp_ns>.png (without a map expansion for the drive's location, as on a\n"
+    "real drive without one: the prediction alone): boundary green, divider yellow, crossing\n"
+    "blue, centerline grey; ellipses of one standard deviation (sigma = sqrt(2) b per axis)\n"
+    "at every predicted vertex; less confident elements lighter; the ego box at the centre\n"
+    "(x forward is up); grid lines every 10 m.\n"
     "\n"
     "options:\n"
     "  --drive DIR      dataroot of the drive (nuScenes layout)\n"
@@ -117,21 +118,31 @@ int VizMap(const Args& args) {
     view.range_x_m = map.range_x_m;
     view.range_y_m = map.range_y_m;
     view.px_per_m = args.Double("px-per-m", 12.0);
-    drive::GtOptions gt_options;
-    gt_options.range_x_m = map.range_x_m;
-    gt_options.range_y_m = map.range_y_m;
-    gt_options.num_vertices = 100;
-    const auto gt =
-        drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
     const std::string when = scene->name + " " + scene->condition;
-    std::vector<cv::Mat> panels{Panel(gt, view, "ground truth  " + when, false),
-                                Panel(map.elements, view, "predicted, 1-sigma ellipses", true)};
+    std::vector<cv::Mat> panels;
+    std::string truth_note;
+    if (expansions.Has(scene->location)) {
+      drive::GtOptions gt_options;
+      gt_options.range_x_m = map.range_x_m;
+      gt_options.range_y_m = map.range_y_m;
+      gt_options.num_vertices = 100;
+      const auto gt =
+          drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
+      panels.push_back(Panel(gt, view, "ground truth  " + when, false));
+      panels.push_back(Panel(map.elements, view, "predicted, 1-sigma ellipses", true));
+      truth_note = std::to_string(gt.size()) + " ground-truth elements";
+    } else {
+      // A real drive without a map expansion: the prediction and the cameras, no truth panel.
+      panels.push_back(
+          Panel(map.elements, view, "predicted  " + when + "  (no ground truth)", true));
+      truth_note = "no ground truth: no map expansion for location " + scene->location;
+    }
     if (args.Has("cameras")) panels.push_back(Cameras(*scene, map.stamp_ns, panels[0].rows / 2));
     const std::string path = out_dir + "/map_" + std::to_string(map.stamp_ns) + ".png";
     if (!cv::imwrite(path, viz::SideBySide(panels)))
       throw std::runtime_error("cannot write '" + path + "'");
-    std::printf("%s  (%zu predicted, %zu ground-truth elements)\n", path.c_str(),
-                map.elements.size(), gt.size());
+    std::printf("%s  (%zu predicted elements, %s)\n", path.c_str(), map.elements.size(),
+                truth_note.c_str());
   }
   return 0;
 }
@@ -152,7 +163,9 @@ int RunViz(int argc, char** argv) {
   return VizMap(args);
 }
 
-RegisterCommand reg("viz", "draw BEV figures of recorded maps against the ground truth", RunViz);
+RegisterCommand reg("viz",
+                    "draw BEV figures of recorded maps (against the ground truth where known)",
+                    RunViz);
 
 }  // namespace
 }  // namespace mapunc::tools

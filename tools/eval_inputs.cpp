@@ -54,6 +54,11 @@ const drive::SceneInfo* SceneAt(const drive::NuScenesDrive& drive, int64_t stamp
   return nullptr;
 }
 
+bool ExpansionCache::Has(const std::string& location) const {
+  return cache_.count(location) > 0 ||
+         std::filesystem::is_regular_file(drive_.MapExpansionPath(location));
+}
+
 const drive::MapExpansion& ExpansionCache::Get(const std::string& location) {
   auto it = cache_.find(location);
   if (it == cache_.end())

@@ -38,6 +38,8 @@ const drive::SceneInfo* SceneAt(const drive::NuScenesDrive& drive, int64_t stamp
 class ExpansionCache {
  public:
   explicit ExpansionCache(const drive::NuScenesDrive& drive) : drive_(drive) {}
+  /// Whether the drive holds a map expansion for `location` (real drives may hold none).
+  bool Has(const std::string& location) const;
   const drive::MapExpansion& Get(const std::string& location);
 
  private:

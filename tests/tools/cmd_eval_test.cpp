@@ -10,6 +10,7 @@
 #include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 
@@ -181,6 +182,50 @@ TEST_F(EvalCommand, VizWritesOneFigurePerRequestedFrame) {
   int pngs = 0;
   for (const auto& e : fs::directory_iterator(out)) pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, 2);
+}
+
+TEST_F(EvalCommand, WithoutMapExpansionEvalStopsNamingTheLocationAndWritesNothing) {
+  const std::string maps = WriteMaps("gt.db3", 0.2, -1, 0.0);
+  fs::remove(fs::path(root_) / "maps" / "expansion" / "test-town.json");
+  const fs::path json = dir_ / "none.json", frames = dir_ / "none.jsonl", csv = dir_ / "none.csv";
+  const std::string log = (dir_ / "none.log").string();
+  const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc eval map --drive " + root_ +
+                          " --maps " + maps + " --json " + json.string() + " --frames-jsonl " +
+                          frames.string() + " --vertices-csv " + csv.string() + " > " + log +
+                          " 2>&1";
+  EXPECT_NE(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("no map expansion for location test-town: nothing to score"),
+            std::string::npos)
+      << text;
+  EXPECT_FALSE(fs::exists(json));
+  EXPECT_FALSE(fs::exists(frames));
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST_F(EvalCommand, WithoutMapExpansionVizDrawsThePredictionAndCamerasWithoutATruthPanel) {
+  const std::string maps = WriteMaps("gt.db3", 0.3, -1, 0.0);
+  auto figure = [&](const std::string& name) {
+    const std::string out = (dir_ / name).string();
+    const std::string cmd = std::string(MAPUNC_BIN_DIR) + "/mapunc viz map --drive " + root_ +
+                            " --maps " + maps + " --out " + out + " --frames 1 --cameras > " +
+                            (dir_ / (name + ".log")).string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    cv::Mat img;
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.path().extension() == ".png") img = cv::imread(e.path().string());
+    return img;
+  };
+  const cv::Mat with_truth = figure("with");
+  fs::remove(fs::path(root_) / "maps" / "expansion" / "test-town.json");
+  const cv::Mat without = figure("without");
+  ASSERT_FALSE(with_truth.empty());
+  ASSERT_FALSE(without.empty());
+  // One BEV panel fewer: 30 m at the default 12 px/m (and a separator at most).
+  EXPECT_EQ(without.rows, with_truth.rows);
+  EXPECT_LE(without.cols, with_truth.cols - 30 * 12);
+  EXPECT_GE(without.cols, with_truth.cols - 30 * 12 - 16);
 }
 
 TEST_F(EvalCommand, PredictionsNeedFullHistoryAndFuture) {

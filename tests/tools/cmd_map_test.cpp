@@ -1,0 +1,74 @@
+// `mapunc map` on a drive without a map expansion, as real drives come: a generated drive with
+// its maps/expansion removed is mapped, drawn (prediction and cameras), and refused by the
+// evaluation with the location named, as a user would run the commands.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "dds/bag_io.hpp"
+#include "recording/bag.hpp"
+
+namespace mapunc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) {
+  const fs::path dir = fs::temp_directory_path() / ("mapunc-map-cmd-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  const std::string drive = (dir / "drive").string();
+  ASSERT_EQ(std::system((bin + "synth --out " + drive + " --seed 3 --scenes 1 --duration-s 2 > " +
+                         (dir / "synth.log").string() + " 2>&1")
+                            .c_str()),
+            0);
+  fs::remove_all(fs::path(drive) / "maps" / "expansion");
+
+  const std::string maps = (dir / "maps.db3").string();
+  const std::string map_cmd = bin + "map --drive " + drive + " --out " + maps + " --config " +
+                              MAPUNC_SOURCE_DIR + "/configs/mapper.yaml > " +
+                              (dir / "map.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(map_cmd.c_str()), 0) << ReadText(dir / "map.log");
+  {
+    BagReader bag(maps);
+    int64_t n = 0;
+    dds::ForEachSample<msg::ProbVectorMap>(
+        bag, dds::kMapTopic, [&](const msg::ProbVectorMap&, const BagMessage&) { ++n; });
+    EXPECT_GT(n, 10);  // 10 Hz over the scene's 1.5 s of keyframes
+  }
+
+  const std::string viz_cmd = bin + "viz map --drive " + drive + " --maps " + maps + " --out " +
+                              (dir / "fig").string() + " --frames 2 --cameras > " +
+                              (dir / "viz.log").string() + " 2>&1";
+  EXPECT_EQ(std::system(viz_cmd.c_str()), 0) << ReadText(dir / "viz.log");
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "fig")) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 2);
+  EXPECT_NE(ReadText(dir / "viz.log").find("no map expansion for location synth-city"),
+            std::string::npos);
+
+  const std::string eval_cmd = bin + "eval map --drive " + drive + " --maps " + maps + " --json " +
+                               (dir / "eval.json").string() + " > " + (dir / "eval.log").string() +
+                               " 2>&1";
+  EXPECT_NE(std::system(eval_cmd.c_str()), 0);
+  EXPECT_NE(
+      ReadText(dir / "eval.log").find("no map expansion for location synth-city: nothing to score"),
+      std::string::npos)
+      << ReadText(dir / "eval.log");
+  EXPECT_FALSE(fs::exists(dir / "eval.json"));
+  if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mapunc

@@ -139,6 +139,7 @@ class Generator {
     if (!(opt_.duration_s >= 1.0) || opt_.duration_s > 600.0)
       throw std::runtime_error("--duration-s must be in [1, 600]");
     if (opt_.conditions.empty()) throw std::runtime_error("no conditions");
+    opt_.realism.Validate();
     root_ = opt_.out_dir;
     fs::create_directories(root_ / opt_.version);
     fs::create_directories(root_ / "maps" / "expansion");
@@ -184,11 +185,19 @@ class Generator {
     WorldOptions wo;
     wo.origin = Vec2(700.0 + kSceneSpacing * k, 700.0);
     wo.route_length_m = 14.0 * sim_s + 30.0;
+    const RealismOptions& re = opt_.realism;
+    wo.parking_shoulder_chance = re.parking_shoulders;
     s.world = GenerateWorld(wr, wo);
+    Rng rr(opt_.seed, "scene/" + std::to_string(k) + "/realism");
+    ApplyRealism(s.world, re, rr);
     Rng tr(opt_.seed, "scene/" + std::to_string(k) + "/traffic");
     TrafficOptions to;
     to.duration_s = sim_s;
     to.density = opt_.density;
+    to.truck_share = re.truck_share;
+    to.bus_share = re.bus_share;
+    to.parked_fill = re.parked_fill;
+    to.parked_van_share = re.parked_large;
     s.traffic = SimulateTraffic(s.world, tr, to);
     // Time and names: one log per scene, local time +08:00.
     Rng clk(opt_.seed, "scene/" + std::to_string(k) + "/clock");
@@ -522,6 +531,10 @@ class Generator {
     hi = (hi + Vec2(95, 95)).cwiseMin(s.world.max_xy);
     RenderOptions ro;
     ro.threads = std::max(1, opt_.threads);
+    ro.paint_wear = opt_.realism.paint_wear;
+    Rng gains(opt_.seed, "scene/" + std::to_string(s.index) + "/camera-gains");
+    if (opt_.realism.exposure_ev > 0.0 || opt_.realism.white_balance > 0.0)
+      ro.camera_gains = CameraGains(opt_.realism, gains, static_cast<int>(rig_.size()));
     const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo,
                                  hi, ro);
     std::vector<const Frame*> work;
@@ -613,7 +626,13 @@ SynthOptions PresetOptions(const std::string& name) {
     o.conditions = {Condition::kDay, Condition::kNight, Condition::kRain};
     return o;
   }
-  throw std::invalid_argument("unknown preset '" + name + "' (known: default)");
+  if (name == "realistic") {
+    // The default drive's scenes, with the failure modes of real frames (docs/synth.md).
+    SynthOptions o = PresetOptions("default");
+    o.realism = RealisticAmounts();
+    return o;
+  }
+  throw std::invalid_argument("unknown preset '" + name + "' (known: default, realistic)");
 }
 
 std::vector<Condition> ParseConditions(const std::string& list) {

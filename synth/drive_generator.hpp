@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "synth/realism.hpp"
 #include "synth/renderer.hpp"
 
 namespace mapunc::synth {
@@ -22,12 +23,15 @@ struct SynthOptions {
   double density = 1.0;  // agent density multiplier
   int jpeg_quality = 85;
   bool write_images = true;  // false: tables and map only (fast tests of the layout)
+  // The failure modes of real frames (realism.hpp); the defaults give the plain world.
+  RealismOptions realism;
   // When set: for the first scene of each condition, a 3x2 sheet of the six
   // cameras at the scene's middle keyframe is written to <prefix>_<condition>.jpg.
   std::string contact_sheet_prefix;
 };
 
-/// Options of a named preset ("default": the drive the main job uses).
+/// Options of a named preset ("default": the drive the main job uses; "realistic": the same
+/// drive with the failure modes of real frames, RealisticAmounts()).
 /// Throws std::invalid_argument for an unknown name.
 SynthOptions PresetOptions(const std::string& name);
 

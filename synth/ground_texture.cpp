@@ -75,11 +75,12 @@ void GroundTexture::StrokeDashed(const std::vector<Vec2>& line, double width, do
   if (piece.size() >= 2) Stroke(piece, width, color);
 }
 
-void GroundTexture::DrawWorld(const World& world, Rng& rng) {
+void GroundTexture::DrawWorld(const World& world, Rng& rng, double paint_wear, uint64_t wear_seed) {
   const cv::Size size = image_.size();
   image_.setTo(Bgr(66, 128, 98));  // grass: clearly brighter than asphalt (a visible road edge)
   for (const auto& w : world.walkways) FillPolygon(w, Bgr(168, 172, 175));
   for (const auto& k : world.kerbs) FillPolygon(k, Bgr(205, 207, 208));
+  for (const auto& s : world.surfaces) FillPolygon(s.polygon, MaterialColour(s.material));
   for (const auto& s : world.segments) FillPolygon(s.polygon, Bgr(70, 70, 72));
   // Wear and grain before the paint, so paint stays crisp: one pass adding a
   // coarse random field (bilinear between cells) and a tiled fine grain.
@@ -113,6 +114,9 @@ void GroundTexture::DrawWorld(const World& world, Rng& rng) {
       }
     }
   }
+  // Worn paint: the asphalt before the paint is kept and the paint blended back over it.
+  cv::Mat bare;
+  if (paint_wear > 0.0) bare = image_.clone();
   const cv::Scalar white = Bgr(228, 230, 232), yellow = Bgr(40, 185, 225);
   for (const auto& m : world.markings)
     StrokeDashed(m.line, m.width_m, m.dash_on_m, m.dash_off_m,
@@ -128,6 +132,101 @@ void GroundTexture::DrawWorld(const World& world, Rng& rng) {
   }
   for (const auto& s : world.stop_lines)
     FillPolygon({s.corners[0], s.corners[1], s.corners[2], s.corners[3]}, white);
+  if (paint_wear > 0.0) WearPaint(bare, paint_wear, wear_seed);
+  for (const auto& r : world.repairs) {
+    const int g = 70 + r.shade;
+    if (r.line)
+      Stroke(r.points, r.width_m, Bgr(g, g, g + 2));
+    else
+      FillPolygon(r.points, Bgr(g, g, g + 2));
+  }
+}
+
+cv::Scalar GroundTexture::MaterialColour(Material m) {
+  // Each about as bright as the asphalt (70, 70, 72): their colour and grain tell them apart.
+  switch (m) {
+    case Material::kFlushKerb:
+      return Bgr(84, 85, 86);
+    case Material::kGravel:
+      return Bgr(78, 90, 98);
+    case Material::kDryGrass:
+      return Bgr(52, 92, 86);
+    case Material::kPavement:
+      return Bgr(88, 90, 92);
+    case Material::kLotAsphalt:
+    default:
+      return Bgr(74, 74, 76);
+  }
+}
+
+void GroundTexture::WearPaint(const cv::Mat& bare, double wear, uint64_t seed) {
+  // How much paint is left: a coarse field (cells of ~1.9 m: whole dashes and stretches worn
+  // more than others) times fine speckle (paint lost grain by grain), mean 1 - wear.
+  Rng rng(seed, "paint-wear");
+  const int cell = 32;
+  const int cw = image_.cols / cell + 2, ch = image_.rows / cell + 2;
+  std::vector<float> coarse(static_cast<size_t>(cw) * ch);
+  for (auto& c : coarse)
+    c = static_cast<float>(std::clamp(1.0 - wear * rng.Uniform(0.2, 1.8), 0.05, 1.0));
+  std::vector<float> speckle(256 * 256);
+  for (auto& v : speckle) v = static_cast<float>(rng.Uniform(0.55, 1.45));
+  for (int y = 0; y < image_.rows; ++y) {
+    unsigned char* p = image_.ptr<unsigned char>(y);
+    const unsigned char* b = bare.ptr<unsigned char>(y);
+    const int cy = y / cell;
+    const float fy = static_cast<float>(y % cell) / cell;
+    for (int x = 0; x < image_.cols; ++x) {
+      const unsigned char* q = p + 3 * x;
+      const unsigned char* r = b + 3 * x;
+      if (q[0] == r[0] && q[1] == r[1] && q[2] == r[2]) continue;  // no paint here
+      const int cx = x / cell;
+      const float fx = static_cast<float>(x % cell) / cell;
+      const float* c0 = &coarse[static_cast<size_t>(cy) * cw + cx];
+      const float* c1 = c0 + cw;
+      const float keep =
+          (1 - fy) * ((1 - fx) * c0[0] + fx * c0[1]) + fy * ((1 - fx) * c1[0] + fx * c1[1]);
+      const float a =
+          std::clamp(keep * speckle[static_cast<size_t>(y & 255) * 256 + (x & 255)], 0.0f, 1.0f);
+      for (int k = 0; k < 3; ++k)
+        p[3 * x + k] = static_cast<unsigned char>(r[k] + a * (q[k] - r[k]) + 0.5f);
+    }
+  }
+}
+
+void GroundTexture::ApplyShadows(const World& world, double light) {
+  if (world.shadows.empty()) return;
+  // Rasterise the shadows into a light map (255 = lit), soften, multiply, band by band over
+  // the rows the shadows reach.
+  int y_lo = image_.rows, y_hi = 0;
+  for (const auto& poly : world.shadows)
+    for (const auto& p : poly) {
+      const int y = static_cast<int>((origin_.y() - p.y()) / res_);
+      y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+    }
+  y_lo = std::max(0, y_lo - 8), y_hi = std::min(image_.rows, y_hi + 9);
+  if (y_lo >= y_hi) return;
+  cv::Mat lit(y_hi - y_lo, image_.cols, CV_8UC1, cv::Scalar(255));
+  const int dark = static_cast<int>(std::lround(255.0 * light));
+  for (const auto& poly : world.shadows) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : poly) {
+      const cv::Point q = Px(p);
+      pts.push_back(cv::Point(q.x, q.y - (y_lo << kShift)));
+    }
+    const cv::Point* data = pts.data();
+    const int n = static_cast<int>(pts.size());
+    cv::fillPoly(lit, &data, &n, 1, cv::Scalar(dark), cv::LINE_8, kShift);
+  }
+  cv::blur(lit, lit, cv::Size(5, 5));
+  for (int y = y_lo; y < y_hi; ++y) {
+    unsigned char* p = image_.ptr<unsigned char>(y);
+    const unsigned char* l = lit.ptr<unsigned char>(y - y_lo);
+    for (int x = 0; x < image_.cols; ++x) {
+      if (l[x] == 255) continue;
+      for (int k = 0; k < 3; ++k)
+        p[3 * x + k] = static_cast<unsigned char>((p[3 * x + k] * l[x] + 127) / 255);
+    }
+  }
 }
 
 void GroundTexture::ApplyNightLighting(const World& world) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -15,8 +16,14 @@ class GroundTexture {
   /// Allocates a texture covering area_min..area_max at `res` metres per texel.
   GroundTexture(const Vec2& area_min, const Vec2& area_max, double res);
 
-  /// Grass, sidewalks, kerbs, asphalt, wear and paint of the world.
-  void DrawWorld(const World& world, Rng& rng);
+  /// Grass, sidewalks, kerbs, asphalt, wear and paint of the world, then its realism layers
+  /// (synth/realism.hpp: ground materials under the asphalt, repairs over the paint).
+  /// `paint_wear` in [0, 1] wears the paint away by that share on average (0: crisp paint),
+  /// drawn from its own stream of `wear_seed`.
+  void DrawWorld(const World& world, Rng& rng, double paint_wear = 0.0, uint64_t wear_seed = 0);
+  /// Multiplies the ground inside the world's shadow polygons by `light` (< 1), with a soft
+  /// edge (the penumbra of a sun shadow, ~0.3 m).
+  void ApplyShadows(const World& world, double light);
   void ApplyNightLighting(const World& world);
   void ApplyWet();
 
@@ -31,6 +38,8 @@ class GroundTexture {
   cv::Mat& Image() { return image_; }
 
  private:
+  static cv::Scalar MaterialColour(Material m);
+  void WearPaint(const cv::Mat& bare, double wear, uint64_t seed);
   cv::Point Px(const Vec2& p) const;  // texel coordinates << kShift
   Vec2 origin_;                       // global (x, y) of texel (0, 0): top-left
   double res_;

@@ -169,6 +169,9 @@ class ExpansionBuilder {
                {"traffic_light_tokens", Json::array()},
                {"road_block_token", ""}});
     }
+    for (size_t i = 0; i < w.carpark_areas.size(); ++i)
+      j_["carpark_area"].push_back(Json{{"token", Token(sp + "carpark_area/" + std::to_string(i))},
+                                        {"polygon_token", Polygon(w.carpark_areas[i])}});
     for (size_t i = 0; i < w.walkways.size(); ++i)
       j_["walkway"].push_back(Json{{"token", Token(sp + "walkway/" + std::to_string(i))},
                                    {"polygon_token", Polygon(w.walkways[i])}});

@@ -25,14 +25,28 @@
 #include "synth/solids.hpp"
 
 namespace mapunc::synth {
+namespace {
+
+// Light left in a sun shadow: the ambient part only by day (the solids' light model, ambient
+// 0.5 and sun 0.5, puts a shadowed road at about half its sunlit level), little under an
+// overcast sky.
+constexpr double kDayShadowLight = 0.5;
+constexpr double kRainShadowLight = 0.85;
+
+}  // namespace
+
 struct SceneRenderer::Impl {
   Impl(const World& w, Condition c, uint64_t seed, const std::vector<CameraCalibration>& r,
        const Vec2& lo, const Vec2& hi, const RenderOptions& o)
       : world(w), cond(c), rig(r), opt(o), style(StyleOf(c)), tex(lo, hi, o.texture_res_m) {
     Rng rng(seed, "ground");
-    tex.DrawWorld(world, rng);
+    tex.DrawWorld(world, rng, opt.paint_wear, seed);
+    // Sun shadows: deep by day, faint under rain clouds, none at night.
+    if (opt.weather && cond == Condition::kDay) tex.ApplyShadows(world, kDayShadowLight);
+    if (opt.weather && cond == Condition::kRain) tex.ApplyShadows(world, kRainShadowLight);
     if (opt.weather && cond == Condition::kNight) tex.ApplyNightLighting(world);
     if (opt.weather && cond == Condition::kRain) tex.ApplyWet();
+    for (const auto& g : opt.camera_gains) responses.push_back(MakeResponseLut(g));
     world_from_texel = tex.WorldFromTexel();
     cv::Mat tex_half;
     cv::resize(tex.Image(), tex_half,
@@ -136,6 +150,7 @@ struct SceneRenderer::Impl {
     dyn.reserve(agents.size());
     for (const auto& b : agents) dyn.push_back(AgentSolid(b));
     SolidPainter(world, cond, opt.weather, style).DrawFarToNear(out, f, statics, dyn);
+    if (static_cast<size_t>(ci) < responses.size()) ApplyCameraResponse(responses[ci], out);
     // Weather and sensor, one pass: rain contrast and streaks, then noise.
     ApplySensorPass(assets->tiles, key, opt.weather && cond == Condition::kRain, opt.sensor_noise,
                     out);
@@ -155,6 +170,7 @@ struct SceneRenderer::Impl {
   cv::Mat tex4, half4;
   std::shared_ptr<const Assets> assets;
   std::vector<Solid> statics;
+  std::vector<ResponseLut> responses;  // per camera; empty: all alike
 };
 
 SceneRenderer::SceneRenderer(const World& world, Condition condition, uint64_t seed,

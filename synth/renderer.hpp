@@ -5,8 +5,9 @@
 // ground-plane homography of that camera pose, fills the sky, then draws
 // vehicles, pedestrians, buildings and street lights as solid boxes far to
 // near (painter's algorithm, clipped at the near plane), and finally applies
-// the weather (night lighting, rain haze and streaks) and sensor noise from
-// precomputed tiles at seeded offsets. Output is a BGR 8-bit image.
+// the camera's exposure and white balance, the weather (night lighting, rain
+// haze and streaks) and sensor noise from precomputed tiles at seeded offsets.
+// Output is a BGR 8-bit image.
 #pragma once
 
 #include <array>
@@ -43,7 +44,11 @@ struct RenderOptions {
   double texture_res_m = 0.06;  // ground texture resolution
   bool sensor_noise = true;     // off only for geometric tests
   bool weather = true;          // haze, streaks, lighting
-  bool simd = true;  // AVX2 ground sampling where the CPU has it (same bytes; tests compare)
+  bool simd = true;         // AVX2 ground sampling where the CPU has it (same bytes; tests compare)
+  double paint_wear = 0.0;  // [0, 1]: share of the paint's contrast worn away (realism.hpp)
+  // Per camera of the rig: gains [b, g, r] of its exposure and white balance (realism.hpp);
+  // empty: every camera exposes alike.
+  std::vector<std::array<double, 3>> camera_gains;
 };
 
 class SceneRenderer {

@@ -136,8 +136,9 @@ class Builder {
     cs.n_fwd = main ? (u < 0.35 ? 1 : (u < 0.8 ? 2 : 3)) : (u < 0.7 ? 1 : 2);
     cs.n_bwd = main ? std::max(1, cs.n_fwd - rng_.Int(2)) : cs.n_fwd;
     cs.lane_w = rng_.Uniform(3.2, 3.7);
-    cs.shoulder_r = rng_.Chance(main ? 0.7 : 0.4) ? 2.4 : 0.3;
-    cs.shoulder_l = rng_.Chance(main ? 0.6 : 0.4) ? 2.4 : 0.3;
+    const double floor = opt_.parking_shoulder_chance;
+    cs.shoulder_r = rng_.Chance(std::max(floor, main ? 0.7 : 0.4)) ? 2.4 : 0.3;
+    cs.shoulder_l = rng_.Chance(std::max(floor, main ? 0.6 : 0.4)) ? 2.4 : 0.3;
     cs.walk_r = rng_.Chance(0.75) ? rng_.Uniform(2.5, 3.0) : 0.0;
     cs.walk_l = rng_.Chance(0.75) ? rng_.Uniform(2.5, 3.0) : 0.0;
     return cs;
@@ -294,6 +295,8 @@ class Builder {
       // Kerb bands and what lies beyond them (the junction mouth is covered by the arm's asphalt).
       world_.kerbs.push_back(Band(pc, cl, cl + kKerbWidth));
       world_.kerbs.push_back(Band(pc, cr - kKerbWidth, cr));
+      world_.road_edges.push_back({Offset(pc, cl), +1, cs.walk_l > 0.0, junction});
+      world_.road_edges.push_back({Offset(pc, cr), -1, cs.walk_r > 0.0, junction});
       for (int side : {+1, -1}) {
         const double walk = side > 0 ? cs.walk_l : cs.walk_r;
         const bool arm_here = junction && (side > 0 ? pc.arm_left : pc.arm_right);

@@ -103,6 +103,36 @@ struct Footpath {
   std::vector<Vec2> line;
 };
 
+/// The outer edge of a road piece's asphalt on one side (where its kerb starts).
+struct RoadEdge {
+  std::vector<Vec2> line;  // along the piece's reference direction
+  int side = +1;           // +1 left of the reference (outward = left normal), -1 right
+  bool walkway = false;    // a sidewalk lies beyond the kerb (else a grass verge)
+  bool junction = false;   // the edge of a junction box (arm mouths cut it)
+};
+
+/// What the real roads show and the plain generated world does not (synth/realism.hpp adds
+/// them): ground materials over kerbs and verges, trees, shadows, repairs over the paint.
+enum class Material { kFlushKerb, kGravel, kDryGrass, kPavement, kLotAsphalt };
+
+struct Surface {
+  std::vector<Vec2> polygon;
+  Material material = Material::kFlushKerb;
+};
+
+struct Tree {
+  Vec2 position = Vec2::Zero();
+  double crown_radius_m = 2.5, crown_bottom_m = 2.5, crown_top_m = 7.0;
+};
+
+/// A repair in the asphalt drawn over the paint: a patch (polygon) or a sealed crack (line).
+struct Repair {
+  std::vector<Vec2> points;
+  bool line = false;     // a sealed crack of width_m, else a filled patch
+  double width_m = 0.0;  // lines only
+  int shade = 0;         // added to the asphalt grey: < 0 fresh (darker), > 0 old (lighter)
+};
+
 struct World {
   std::string name;
   std::vector<RoadSegment> segments;
@@ -119,6 +149,14 @@ struct World {
   std::vector<Junction> junctions;
   std::vector<Footpath> footpaths;
   std::vector<std::array<Vec2, 2>> parking_slots;  // curb-side slot centre + direction
+  std::vector<RoadEdge> road_edges;
+  // Added by synth/realism.hpp (empty in the plain world):
+  std::vector<Surface> surfaces;  // drawn over kerbs and verges, under asphalt
+  std::vector<Tree> trees;
+  std::vector<std::vector<Vec2>> shadows;          // ground polygons in the sun's shadow
+  std::vector<Repair> repairs;                     // over the paint
+  std::vector<std::vector<Vec2>> carpark_areas;    // lots without lane lines (map: carpark_area)
+  std::vector<std::array<Vec2, 2>> carpark_slots;  // bay centre + direction (rows of bays)
   // Main road reference line (dense, from its start) and where pedestrians walk
   // beside it: lateral offsets of the sidewalk centre lines (0: no sidewalk).
   std::vector<Vec2> main_reference;
@@ -132,6 +170,9 @@ struct World {
 struct WorldOptions {
   Vec2 origin = Vec2(600.0, 600.0);  // start of the main road in the global frame
   double route_length_m = 250.0;     // distance the ego may drive
+  // Least chance that a road side has a parking shoulder (the plain world: 0.6-0.7 on the
+  // main road, 0.4 on arms; a higher floor parks cars along more kerbs).
+  double parking_shoulder_chance = 0.0;
 };
 
 /// Builds a scene world from a random stream.

@@ -72,6 +72,24 @@ SensorTiles MakeSensorTiles(Condition cond, const Style& style, bool weather, bo
   return tiles;
 }
 
+ResponseLut MakeResponseLut(const std::array<double, 3>& gains_bgr) {
+  ResponseLut lut;
+  for (int c = 0; c < 3; ++c)
+    for (int v = 0; v < 256; ++v) lut[c][v] = Sat(v * gains_bgr[c]);
+  return lut;
+}
+
+void ApplyCameraResponse(const ResponseLut& lut, cv::Mat& out) {
+  for (int v = 0; v < out.rows; ++v) {
+    unsigned char* o = out.ptr<unsigned char>(v);
+    for (int u = 0; u < out.cols; ++u, o += 3) {
+      o[0] = lut[0][o[0]];
+      o[1] = lut[1][o[1]];
+      o[2] = lut[2][o[2]];
+    }
+  }
+}
+
 void ApplySensorPass(const SensorTiles& tiles, uint64_t key, bool rain, bool noise_on,
                      cv::Mat& out) {
   if (!rain && !noise_on) return;

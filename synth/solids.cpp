@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
+#include "synth/realism.hpp"
 #include "synth/rng.hpp"
 
 namespace mapunc::synth {
@@ -47,6 +48,22 @@ std::vector<Solid> StaticSolids(const World& world) {
     const Vec3 grey(105, 105, 110);
     s.parts.push_back({-0.08, 0.08, -0.08, 0.08, 0.0, 6.5, grey, grey, Part::kNone});
     s.parts.push_back({-0.3, 0.3, -0.18, 0.18, 6.5, 6.75, grey, grey, Part::kLamp});
+    statics.push_back(s);
+  }
+  for (const auto& t : world.trees) {
+    Solid s;
+    s.pose = {t.position.x(), t.position.y(), 0.0};
+    s.half_l = s.half_w = t.crown_radius_m;
+    s.id = id++;
+    const Vec3 bark(45, 60, 80), leaves(55, 100, 62);
+    const double r = t.crown_radius_m, core = 0.72 * r;
+    s.parts.push_back(
+        {-0.15, 0.15, -0.15, 0.15, 0.0, t.crown_bottom_m + 0.5, bark, bark, Part::kNone});
+    // The crown as two crossed boxes: rounder than one from every side.
+    s.parts.push_back(
+        {-r, r, -core, core, t.crown_bottom_m, t.crown_top_m, leaves, leaves * 1.1, Part::kNone});
+    s.parts.push_back({-core, core, -r, r, t.crown_bottom_m + 0.3, t.crown_top_m - 0.3,
+                       leaves * 0.9, leaves * 1.1, Part::kNone});
     statics.push_back(s);
   }
   return statics;
@@ -100,7 +117,7 @@ Solid AgentSolid(const RenderBox& b) {
 /// Light on a surface point for the current condition (1 = full daylight).
 double SolidPainter::Lighting(const CameraView& f, const Vec3& p, const Vec3& n) const {
   if (!weather_) return 1.0;
-  const Vec3 sun = Vec3(0.35, 0.25, 0.9).normalized();
+  const Vec3 sun = SunDirection();
   double l = style_.ambient + style_.sun * std::max(0.0, n.dot(sun)) + (n.z() > 0.5 ? 0.08 : 0.0);
   if (cond_ == Condition::kNight) {
     const Vec2 e = f.ego.FromParent(Vec2(p.x(), p.y()));

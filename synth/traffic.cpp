@@ -99,16 +99,16 @@ const std::array<std::array<unsigned char, 3>, 10> kCarColors = {{{{30, 30, 200}
                                                                   {{90, 40, 120}},
                                                                   {{170, 160, 150}}}};
 
-void SetVehicleBody(Agent& a, Rng& rng, bool allow_large) {
+void SetVehicleBody(Agent& a, Rng& rng, bool allow_large, double trucks, double buses) {
   const double u = rng.Uniform();
   AgentTrack& t = a.track;
-  if (allow_large && u < 0.08) {
+  if (allow_large && u < trucks) {
     t.kind = AgentKind::kTruck;
     t.category = "vehicle.truck";
     t.length_m = rng.Uniform(6.5, 8.5);
     t.width_m = rng.Uniform(2.3, 2.5);
     t.height_m = rng.Uniform(2.8, 3.4);
-  } else if (allow_large && u < 0.12) {
+  } else if (allow_large && u < trucks + buses) {
     t.kind = AgentKind::kBus;
     t.category = "vehicle.bus.rigid";
     t.length_m = rng.Uniform(10.5, 12.0);
@@ -263,7 +263,7 @@ class Simulator {
       const Vec2 p = PolylinePose(w_.lanes[lane].center, off).ToParent(Vec2::Zero());
       if (!FarFromVehicles(p, 14.0)) continue;
       Agent a;
-      SetVehicleBody(a, rng_, true);
+      SetVehicleBody(a, rng_, true, opt_.truck_share, opt_.bus_share);
       BuildVehiclePath(a, lane, off, rng_.Chance(0.5), 0.25);
       if (a.path.Length() < 5.0) continue;
       InitVehicle(a, 0);
@@ -285,11 +285,17 @@ class Simulator {
   }
 
   void MakeParked() {
-    for (const auto& slot : w_.parking_slots) {
-      if (!rng_.Chance(0.55 * std::min(1.0, opt_.density))) continue;
+    for (const auto& slot : w_.parking_slots) Park(slot, 5.5);
+    // Car-park bays lie 2.7 m apart, side by side.
+    for (const auto& slot : w_.carpark_slots) Park(slot, 2.2);
+  }
+
+  void Park(const std::array<Vec2, 2>& slot, double clearance_m) {
+    {
+      if (!rng_.Chance(opt_.parked_fill * std::min(1.0, opt_.density))) return;
       Agent a;
-      SetVehicleBody(a, rng_, false);
-      if (rng_.Chance(0.15)) {  // vans parked at the curb
+      SetVehicleBody(a, rng_, false, 0.0, 0.0);
+      if (rng_.Chance(opt_.parked_van_share)) {  // vans parked at the curb
         a.track.length_m = rng_.Uniform(5.0, 5.6);
         a.track.height_m = rng_.Uniform(1.9, 2.3);
         a.track.width_m = 2.0;
@@ -301,7 +307,7 @@ class Simulator {
       const Vec2 d = slot[1];
       const Vec2 p = slot[0] + Vec2(-d.y(), d.x()) * jitter;
       a.pose = {p.x(), p.y(), WrapAngle(std::atan2(d.y(), d.x()) + rng_.Uniform(-0.04, 0.04))};
-      if (!FarFromVehicles(p, 5.5)) continue;
+      if (!FarFromVehicles(p, clearance_m)) return;
       agents_.push_back(std::move(a));
     }
   }
@@ -463,7 +469,7 @@ class Simulator {
       const Vec2 p = w_.lanes[lane].center.front();
       if (!FarFromVehicles(p, 16.0)) continue;
       Agent a;
-      SetVehicleBody(a, rng_, true);
+      SetVehicleBody(a, rng_, true, opt_.truck_share, opt_.bus_share);
       BuildVehiclePath(a, lane, 0.0, rng_.Chance(0.4), 0.25);
       if (a.path.Length() < 5.0) continue;
       InitVehicle(a, step);

@@ -44,8 +44,12 @@ struct Traffic {
 
 struct TrafficOptions {
   double duration_s = 20.0;
-  double ego_start_s = 45.0;  // along the ego's first lane
-  double density = 1.0;       // scales the number of agents
+  double ego_start_s = 45.0;       // along the ego's first lane
+  double density = 1.0;            // scales the number of agents
+  double truck_share = 0.08;       // of moving vehicles
+  double bus_share = 0.04;         // of moving vehicles
+  double parked_fill = 0.55;       // share of parking slots taken (times min(1, density))
+  double parked_van_share = 0.15;  // of parked vehicles
 };
 
 Traffic SimulateTraffic(const World& world, Rng& rng, const TrafficOptions& options);

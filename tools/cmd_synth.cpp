@@ -1,5 +1,6 @@
 // `mapunc synth`: writes a generated six-camera drive in the nuScenes v1.0 layout.
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "common/args.hpp"
@@ -24,17 +25,35 @@ constexpr const char* kHelp =
     "  --scenes K         number of scenes (default 6)\n"
     "  --duration-s T     seconds per scene (default 20; keyframes at 2 Hz)\n"
     "  --conditions L     comma list cycled over the scenes (default day,night,rain)\n"
-    "  --preset NAME      'default': the main drive (6 x 15 s, day/night/rain); flags override it\n"
+    "  --preset NAME      'default': the main drive (6 x 15 s, day/night/rain); 'realistic': the\n"
+    "                     same drive with the failure modes of real frames; flags override it\n"
     "  --threads N        rendering threads (default 2; output does not depend on it)\n"
     "  --no-images        tables and map only\n"
     "  --contact-sheets P write the six cameras of each condition's first scene to "
-    "P_<condition>.jpg\n";
+    "P_<condition>.jpg\n"
+    "\n"
+    "Failure modes of real frames (docs/synth.md; 0 and the plain shares: the plain world):\n"
+    "  --shadows F          [0, 1] trees along the kerbs (12 per 100 m at 1) and building shadows\n"
+    "  --paint-wear F       [0, 1] mean share of the paint's contrast worn away\n"
+    "  --repairs F          asphalt patches and sealed cracks per 100 m of road side\n"
+    "  --unpainted-edges F  [0, 1] share of road sides with a flush kerb and a dark verge\n"
+    "  --car-parks F        [0, 1] chance a road side piece opens onto a car park\n"
+    "  --parked-fill F      [0, 1] share of parking bays taken (plain: 0.55)\n"
+    "  --parking-shoulders F  [0, 1] least chance of a parking shoulder per road side (plain: 0)\n"
+    "  --trucks F, --buses F  shares of moving vehicles (plain: 0.08, 0.04)\n"
+    "  --parked-vans F      share of parked vehicles that are vans (plain: 0.15)\n"
+    "  --exposure-ev F      per-camera exposure 2^u, u uniform in [-F, F] stops\n"
+    "  --white-balance F    per-camera blue and red gains 1 + u, u uniform in [-F, F]\n";
 
 int RunSynth(int argc, char** argv) {
-  mapunc::Args args(
-      argc, argv,
-      {"out", "seed", "scenes", "duration-s", "conditions", "preset", "threads", "contact-sheets"},
-      {"no-images"});
+  mapunc::Args args(argc, argv, {"out",         "seed",           "scenes",
+                                 "duration-s",  "conditions",     "preset",
+                                 "threads",     "contact-sheets", "shadows",
+                                 "paint-wear",  "repairs",        "unpainted-edges",
+                                 "car-parks",   "parked-fill",    "parking-shoulders",
+                                 "trucks",      "buses",          "parked-vans",
+                                 "exposure-ev", "white-balance"},
+                    {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -53,6 +72,24 @@ int RunSynth(int argc, char** argv) {
   if (opt.threads < 1 || opt.threads > 64) throw mapunc::ArgError("--threads must be in [1, 64]");
   opt.write_images = !args.Has("no-images");
   opt.contact_sheet_prefix = args.Get("contact-sheets");
+  mapunc::synth::RealismOptions& r = opt.realism;
+  r.shadows = args.Double("shadows", r.shadows);
+  r.paint_wear = args.Double("paint-wear", r.paint_wear);
+  r.repairs = args.Double("repairs", r.repairs);
+  r.unpainted_edges = args.Double("unpainted-edges", r.unpainted_edges);
+  r.car_parks = args.Double("car-parks", r.car_parks);
+  r.parked_fill = args.Double("parked-fill", r.parked_fill);
+  r.parking_shoulders = args.Double("parking-shoulders", r.parking_shoulders);
+  r.truck_share = args.Double("trucks", r.truck_share);
+  r.bus_share = args.Double("buses", r.bus_share);
+  r.parked_large = args.Double("parked-vans", r.parked_large);
+  r.exposure_ev = args.Double("exposure-ev", r.exposure_ev);
+  r.white_balance = args.Double("white-balance", r.white_balance);
+  try {
+    r.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw mapunc::ArgError(e.what());
+  }
   const auto s = mapunc::synth::GenerateDrive(opt);
   std::printf(
       "synth: %s  scenes=%d (day=%d night=%d rain=%d) keyframes=%d sweeps=%d images=%d agents=%d "

@@ -46,6 +46,26 @@ TEST(SynthDeterminism, SameSeedSameBytesAcrossRunsAndThreadCounts) {
   fs::remove_all(b);
 }
 
+TEST(SynthDeterminism, RealisticDriveIsByteIdenticalAcrossRunsAndThreadCounts) {
+  const fs::path a = testing::ScratchDir("real_a"), b = testing::ScratchDir("real_b");
+  SynthOptions oa = Short(a, 2), ob = Short(b, 1);
+  oa.realism = ob.realism = RealisticAmounts();
+  oa.scenes = ob.scenes = 1;
+  oa.conditions = ob.conditions = {Condition::kDay};
+  GenerateDrive(oa);
+  GenerateDrive(ob);
+  const auto fa = AllFiles(a), fb = AllFiles(b);
+  ASSERT_GT(fa.size(), 50u);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (const auto& [name, bytes] : fa) {
+    auto it = fb.find(name);
+    ASSERT_NE(it, fb.end()) << name;
+    EXPECT_TRUE(bytes == it->second) << name << " differs";
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(SynthDeterminism, OtherSeedOtherDrive) {
   const fs::path a = testing::ScratchDir("seed_a"), b = testing::ScratchDir("seed_b");
   SynthOptions oa = Short(a, 2), ob = Short(b, 2);

@@ -1,0 +1,301 @@
+// The failure modes of real frames, as the generator draws them: each changes the images the
+// way it should and nowhere else, by the amount asked for, and the plain amounts change
+// nothing.
+#include "synth/realism.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "synth/camera_rig.hpp"
+#include "synth/ground_texture.hpp"
+#include "synth/renderer.hpp"
+#include "synth/traffic.hpp"
+
+namespace mapunc::synth {
+namespace {
+
+World PlainWorld(uint64_t seed) {
+  Rng wr(seed, "test/world");
+  return GenerateWorld(wr, WorldOptions{});
+}
+
+World WithRealism(uint64_t seed, const RealismOptions& o) {
+  World w = PlainWorld(seed);
+  Rng rr(seed, "test/realism");
+  ApplyRealism(w, o, rr);
+  return w;
+}
+
+/// 120 m x 120 m around the main road, 60 m from its start.
+struct Area {
+  Vec2 lo, hi;
+};
+Area AreaOf(const World& w) {
+  const Pose2 q = PolylinePose(w.main_reference, 60.0);
+  return {Vec2(q.x - 60, q.y - 60), Vec2(q.x + 60, q.y + 60)};
+}
+
+GroundTexture Ground(const World& w, const Area& a, double wear = 0.0) {
+  GroundTexture tex(a.lo, a.hi, 0.06);
+  Rng rng(9, "ground");
+  tex.DrawWorld(w, rng, wear, 9);
+  return tex;
+}
+
+/// The texel of a world point, or (-1, -1) outside.
+cv::Point Texel(const GroundTexture& tex, const Vec2& p) {
+  const Eigen::Vector3d t = tex.WorldFromTexel().inverse() * Eigen::Vector3d(p.x(), p.y(), 1.0);
+  const cv::Point q(static_cast<int>(std::floor(t.x())), static_cast<int>(std::floor(t.y())));
+  if (q.x < 0 || q.y < 0 || q.x >= tex.Image().cols || q.y >= tex.Image().rows) return {-1, -1};
+  return q;
+}
+
+double Luma(const cv::Mat& img, const cv::Point& q) {
+  const cv::Vec3b c = img.at<cv::Vec3b>(q);
+  return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
+}
+
+bool OnRoad(const World& w, const Vec2& p) {
+  for (const auto& s : w.segments)
+    if (PointInPolygon(s.polygon, p)) return true;
+  return false;
+}
+
+TEST(SynthRealism, PlainAmountsAddNothingAndExposeEveryCameraAlike) {
+  const World plain = PlainWorld(4);
+  const World same = WithRealism(4, RealismOptions{});
+  EXPECT_TRUE(same.surfaces.empty() && same.trees.empty() && same.shadows.empty() &&
+              same.repairs.empty() && same.carpark_areas.empty() && same.carpark_slots.empty());
+  EXPECT_EQ(same.buildings.size(), plain.buildings.size());
+  Rng rng(1, "gains");
+  for (const auto& g : CameraGains(RealismOptions{}, rng, 6))
+    EXPECT_TRUE(g[0] == 1.0 && g[1] == 1.0 && g[2] == 1.0);
+}
+
+TEST(SynthRealism, AShadowHalvesTheRoadUnderItAndLeavesTheSunlitGroundAsItWas) {
+  RealismOptions o;
+  o.shadows = 1.0;
+  const World plain = PlainWorld(4), shaded = WithRealism(4, o);
+  ASSERT_FALSE(shaded.shadows.empty());
+  const Area a = AreaOf(plain);
+  const GroundTexture lit = Ground(plain, a);
+  GroundTexture dark = Ground(shaded, a);
+  dark.ApplyShadows(shaded, 0.5);
+  // Where the texture changed, a shadow lies (within its soft edge).
+  cv::Mat mask(lit.Image().size(), CV_8UC1, cv::Scalar(0));
+  for (const auto& poly : shaded.shadows) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : poly) {
+      const Eigen::Vector3d t = lit.WorldFromTexel().inverse() * Eigen::Vector3d(p.x(), p.y(), 1.0);
+      pts.emplace_back(static_cast<int>(std::lround(t.x())), static_cast<int>(std::lround(t.y())));
+    }
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255));
+  }
+  cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), 4);
+  cv::Mat changed;
+  cv::absdiff(lit.Image(), dark.Image(), changed);
+  cv::cvtColor(changed, changed, cv::COLOR_BGR2GRAY);
+  cv::Mat outside = (changed > 0) & (mask == 0);
+  EXPECT_EQ(cv::countNonZero(outside), 0) << "ground changed away from every shadow";
+  EXPECT_GT(cv::countNonZero(changed > 0), 1000);
+  // Inside a tree's shadow on the road the asphalt keeps half its brightness.
+  int road_texels = 0;
+  for (const auto& poly : shaded.shadows) {
+    if (poly.size() < 20) continue;  // crown blobs (trunk bands and building hulls are smaller)
+    Vec2 c = Vec2::Zero();
+    for (const auto& p : poly) c += p;
+    c /= static_cast<double>(poly.size());
+    if (!OnRoad(plain, c)) continue;
+    const cv::Point q = Texel(lit, c);
+    if (q.x < 0) continue;
+    EXPECT_NEAR(Luma(dark.Image(), q), 0.5 * Luma(lit.Image(), q), 1.5);
+    ++road_texels;
+  }
+  EXPECT_GT(road_texels, 2) << "no tree shadow reaches the road";
+}
+
+TEST(SynthRealism, ShadowsFallByDayFaintlyInRainAndNotAtNight) {
+  RealismOptions o;
+  o.shadows = 1.0;
+  const World plain = PlainWorld(4), shaded = WithRealism(4, o);
+  const Area a = AreaOf(plain);
+  const auto rig = NuScenesRig();
+  RenderOptions ro;
+  ro.sensor_noise = false;
+  double diff[3];
+  int k = 0;
+  for (Condition c : {Condition::kDay, Condition::kRain, Condition::kNight}) {
+    const SceneRenderer p(plain, c, 3, rig, a.lo, a.hi, ro), s(shaded, c, 3, rig, a.lo, a.hi, ro);
+    cv::Mat d;
+    cv::absdiff(p.GroundImage(), s.GroundImage(), d);
+    diff[k++] = cv::sum(d)[1];
+  }
+  EXPECT_GT(diff[0], 2.0 * diff[1]);
+  EXPECT_GT(diff[1], 0.0);
+  EXPECT_EQ(diff[2], 0.0);
+}
+
+TEST(SynthRealism, WornPaintLowersTheMarkingContrastByAboutTheConfiguredShare) {
+  const World w = PlainWorld(5);
+  const Area a = AreaOf(w);
+  const GroundTexture crisp = Ground(w, a, 0.0), worn = Ground(w, a, 0.5);
+  double paint_crisp = 0, paint_worn = 0, asphalt = 0;
+  int n = 0;
+  for (const auto& m : w.markings) {
+    if (m.paint != Paint::kYellow) continue;  // the solid centre lines
+    const double len = PolylineLength(m.line);
+    for (double s = 0.5; s < len; s += 0.5) {
+      const Pose2 q = PolylinePose(m.line, s);
+      const Vec2 p(q.x, q.y), side = 0.9 * Vec2(-std::sin(q.yaw), std::cos(q.yaw));
+      const cv::Point on = Texel(crisp, p), off = Texel(crisp, p + side);
+      if (on.x < 0 || off.x < 0 || !OnRoad(w, p + side)) continue;
+      paint_crisp += Luma(crisp.Image(), on);
+      paint_worn += Luma(worn.Image(), on);
+      asphalt += Luma(crisp.Image(), off);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 100);
+  const double contrast_crisp = (paint_crisp - asphalt) / n,
+               contrast_worn = (paint_worn - asphalt) / n;
+  EXPECT_GT(contrast_crisp, 60.0);
+  EXPECT_NEAR(contrast_worn / contrast_crisp, 0.5, 0.12);
+  // Off the paint nothing changed.
+  cv::Mat d;
+  cv::absdiff(crisp.Image(), worn.Image(), d);
+  const Pose2 q = PolylinePose(w.main_reference, 60.0);
+  EXPECT_EQ(cv::norm(d(cv::Rect(Texel(crisp, Vec2(q.x, q.y) + Vec2(30, 30)), cv::Size(2, 2))),
+                     cv::NORM_INF),
+            0.0);
+}
+
+TEST(SynthRealism, AnUnpaintedKerbIsAboutAsDarkAsTheAsphaltWhereAPlainKerbIsBright) {
+  RealismOptions o;
+  o.unpainted_edges = 1.0;
+  const World plain = PlainWorld(6), flush = WithRealism(6, o);
+  const Area a = AreaOf(plain);
+  const GroundTexture tp = Ground(plain, a), tf = Ground(flush, a);
+  int n = 0;
+  double kerb_plain = 0, kerb_flush = 0, verge_flush = 0, road = 0;
+  for (const RoadEdge& e : plain.road_edges) {
+    if (e.junction) continue;
+    const double len = PolylineLength(e.line);
+    for (double s = 2.0; s < len - 2.0; s += 2.0) {
+      const Pose2 q = PolylinePose(e.line, s);
+      const Vec2 out = e.side * Vec2(-std::sin(q.yaw), std::cos(q.yaw));
+      const Vec2 p(q.x, q.y);
+      const cv::Point k = Texel(tp, p + 0.12 * out), v = Texel(tp, p + 1.5 * out),
+                      r = Texel(tp, p - 0.5 * out);
+      if (k.x < 0 || v.x < 0 || r.x < 0) continue;
+      if (OnRoad(plain, p + 0.12 * out)) continue;  // a junction mouth or another road
+      kerb_plain += Luma(tp.Image(), k);
+      kerb_flush += Luma(tf.Image(), k);
+      verge_flush += Luma(tf.Image(), v);
+      road += Luma(tf.Image(), r);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 50);
+  EXPECT_GT((kerb_plain - road) / n, 100.0);
+  EXPECT_LT(std::abs(kerb_flush - road) / n, 25.0);
+  EXPECT_LT(std::abs(verge_flush - road) / n, 25.0);
+}
+
+TEST(SynthRealism, CarParksOpenOntoTheRoadWithoutBuildingsAndFillWithParkedCars) {
+  RealismOptions o;
+  o.car_parks = 1.0;
+  int lots = 0, parked_in_lots = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const World w = WithRealism(seed, o);
+    lots += static_cast<int>(w.carpark_areas.size());
+    for (const auto& b : w.buildings)
+      for (const auto& lot : w.carpark_areas)
+        EXPECT_FALSE(PointInPolygon(lot, Vec2(b.pose.x, b.pose.y)));
+    Rng tr(seed, "test/traffic");
+    TrafficOptions to;
+    to.duration_s = 1.0;
+    to.parked_fill = 1.0;
+    const Traffic t = SimulateTraffic(w, tr, to);
+    for (const auto& a : t.agents) {
+      if (!a.parked) continue;
+      for (const auto& lot : w.carpark_areas)
+        parked_in_lots += PointInPolygon(lot, Vec2(a.poses[0].x, a.poses[0].y));
+    }
+  }
+  EXPECT_GT(lots, 3);
+  EXPECT_GT(parked_in_lots, 5 * lots);
+}
+
+TEST(SynthRealism, TruckAndBusSharesFollowTheOptions) {
+  auto large_share = [](double trucks, double buses) {
+    int large = 0, moving = 0;
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      const World w = PlainWorld(seed);
+      Rng tr(seed, "test/traffic");
+      TrafficOptions to;
+      to.duration_s = 10.0;
+      to.truck_share = trucks;
+      to.bus_share = buses;
+      for (const auto& a : SimulateTraffic(w, tr, to).agents) {
+        if (a.parked || a.kind == AgentKind::kPedestrian) continue;
+        ++moving;
+        large += a.kind == AgentKind::kTruck || a.kind == AgentKind::kBus;
+      }
+    }
+    return static_cast<double>(large) / moving;
+  };
+  EXPECT_LT(large_share(0.08, 0.04), 0.25);
+  EXPECT_GT(large_share(0.35, 0.25), 0.45);
+}
+
+TEST(SynthRealism, CamerasExposeByTheConfiguredGains) {
+  RealismOptions o;
+  o.exposure_ev = 0.5;
+  o.white_balance = 0.08;
+  Rng rng(2, "gains");
+  const auto gains = CameraGains(o, rng, 6);
+  double lo = 1e9, hi = 0;
+  for (const auto& g : gains) {
+    EXPECT_GE(g[1], std::pow(2.0, -0.5) - 1e-12);
+    EXPECT_LE(g[1], std::pow(2.0, 0.5) + 1e-12);
+    EXPECT_NEAR(g[0] / g[1], 1.0, 0.08 + 1e-12);
+    EXPECT_NEAR(g[2] / g[1], 1.0, 0.08 + 1e-12);
+    lo = std::min(lo, g[1]), hi = std::max(hi, g[1]);
+  }
+  EXPECT_GT(hi / lo, 1.15) << "the cameras hardly differ";
+  // Rendered: every channel of every camera scales by its gain (unsaturated pixels).
+  const World w = PlainWorld(3);
+  const Area a = AreaOf(w);
+  const auto rig = NuScenesRig();
+  RenderOptions plain_opt, gain_opt;
+  plain_opt.sensor_noise = gain_opt.sensor_noise = false;
+  gain_opt.camera_gains = gains;
+  const SceneRenderer plain(w, Condition::kDay, 3, rig, a.lo, a.hi, plain_opt);
+  const SceneRenderer exposed(w, Condition::kDay, 3, rig, a.lo, a.hi, gain_opt);
+  const Pose2 q = PolylinePose(w.main_reference, 60.0);
+  const std::vector<RenderBox> none;
+  for (int c = 0; c < 6; ++c) {
+    cv::Mat ip, ie;
+    plain.Render(c, q, none, 1, ip);
+    exposed.Render(c, q, none, 1, ie);
+    for (int ch = 0; ch < 3; ++ch) {
+      double sp = 0, se = 0;
+      for (int y = 0; y < ip.rows; y += 3)
+        for (int x = 0; x < ip.cols; x += 3) {
+          const int v = ip.at<cv::Vec3b>(y, x)[ch];
+          if (v < 10 || v * gains[c][ch] > 250) continue;
+          sp += v;
+          se += ie.at<cv::Vec3b>(y, x)[ch];
+        }
+      ASSERT_GT(sp, 0);
+      EXPECT_NEAR(se / sp, gains[c][ch], 0.01) << "camera " << c << " channel " << ch;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mapunc::synth

@@ -40,12 +40,16 @@ std::vector<Vec2> EdgeBand(const std::vector<Vec2>& line, int side, double a, do
 
 /// Where a point at height z casts its shadow on the ground, relative to the point's foot.
 Vec2 ShadowOffset(double z) {
-  const Eigen::Vector3d s = SunDirection();
+  const Eigen::Vector3d s = ShadowSunDirection();
   return Vec2(-s.x() / s.z(), -s.y() / s.z()) * z;
 }
 
-/// A lumpy round blob (a tree crown's shadow): radius varying smoothly with the angle.
+/// A lumpy blob (a tree crown's shadow): radius varying smoothly with the angle, stretched
+/// along the shadow's direction by 1 / sin(elevation) as a low sun stretches a round crown.
 std::vector<Vec2> Blob(const Vec2& c, double r, Rng& rng) {
+  const Eigen::Vector3d sun = ShadowSunDirection();
+  const Vec2 along = Vec2(sun.x(), sun.y()).normalized(), across(-along.y(), along.x());
+  const double stretch = 1.0 / sun.z();
   const double p1 = rng.Uniform(0, 2 * kPi), p2 = rng.Uniform(0, 2 * kPi),
                p3 = rng.Uniform(0, 2 * kPi);
   const double a1 = rng.Uniform(0.08, 0.16), a2 = rng.Uniform(0.05, 0.12),
@@ -56,7 +60,7 @@ std::vector<Vec2> Blob(const Vec2& c, double r, Rng& rng) {
     const double t = 2 * kPi * i / kN;
     const double k =
         1.0 + a1 * std::sin(2 * t + p1) + a2 * std::sin(3 * t + p2) + a3 * std::sin(5 * t + p3);
-    out.push_back(c + r * k * Vec2(std::cos(t), std::sin(t)));
+    out.push_back(c + r * k * (stretch * std::cos(t) * along + std::sin(t) * across));
   }
   return out;
 }
@@ -274,6 +278,11 @@ std::vector<std::array<double, 3>> CameraGains(const RealismOptions& options, Rn
   return gains;
 }
 
-Eigen::Vector3d SunDirection() { return Eigen::Vector3d(0.35, 0.25, 0.9).normalized(); }
+Eigen::Vector3d ShadowSunDirection() {
+  constexpr double kElevation = 35.0 * kPi / 180.0;
+  const double azimuth = std::atan2(0.25, 0.35);  // of the faces' sun (solids.cpp)
+  return Eigen::Vector3d(std::cos(kElevation) * std::cos(azimuth),
+                         std::cos(kElevation) * std::sin(azimuth), std::sin(kElevation));
+}
 
 }  // namespace mapunc::synth

@@ -49,8 +49,9 @@ void ApplyRealism(World& world, const RealismOptions& options, Rng& rng);
 std::vector<std::array<double, 3>> CameraGains(const RealismOptions& options, Rng& rng,
                                                int cameras);
 
-/// The sun's direction (unit, world frame: towards the sun), shared by face shading and
-/// ground shadows.
-Eigen::Vector3d SunDirection();
+/// The direction towards the sun that casts the ground shadows (unit, world frame): the
+/// azimuth of the faces' light (solids.cpp), 35 degrees high (a morning or afternoon sun,
+/// whose shadows reach across a lane as on the real frames).
+Eigen::Vector3d ShadowSunDirection();
 
 }  // namespace mapunc::synth

@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
-#include "synth/realism.hpp"
 #include "synth/rng.hpp"
 
 namespace mapunc::synth {
@@ -53,7 +52,9 @@ std::vector<Solid> StaticSolids(const World& world) {
   for (const auto& t : world.trees) {
     Solid s;
     s.pose = {t.position.x(), t.position.y(), 0.0};
-    s.half_l = s.half_w = t.crown_radius_m;
+    // Ordered by the trunk: a car parked under the crown, nearer than the trunk, is drawn
+    // over the tree, one beyond it under it.
+    s.half_l = s.half_w = 0.3;
     s.id = id++;
     const Vec3 bark(45, 60, 80), leaves(55, 100, 62);
     const double r = t.crown_radius_m, core = 0.72 * r;
@@ -117,7 +118,7 @@ Solid AgentSolid(const RenderBox& b) {
 /// Light on a surface point for the current condition (1 = full daylight).
 double SolidPainter::Lighting(const CameraView& f, const Vec3& p, const Vec3& n) const {
   if (!weather_) return 1.0;
-  const Vec3 sun = SunDirection();
+  const Vec3 sun = Vec3(0.35, 0.25, 0.9).normalized();
   double l = style_.ambient + style_.sun * std::max(0.0, n.dot(sun)) + (n.z() > 0.5 ? 0.08 : 0.0);
   if (cond_ == Condition::kNight) {
     const Vec2 e = f.ego.FromParent(Vec2(p.x(), p.y()));

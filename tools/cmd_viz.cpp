@@ -133,8 +133,7 @@ int VizMap(const Args& args) {
       truth_note = std::to_string(gt.size()) + " ground-truth elements";
     } else {
       // A real drive without a map expansion: the prediction and the cameras, no truth panel.
-      panels.push_back(
-          Panel(map.elements, view, "predicted  " + when + "  (no ground truth)", true));
+      panels.push_back(Panel(map.elements, view, "predicted, no truth  " + scene->name, true));
       truth_note = "no ground truth: no map expansion for location " + scene->location;
     }
     if (args.Has("cameras")) panels.push_back(Cameras(*scene, map.stamp_ns, panels[0].rows / 2));

@@ -72,7 +72,7 @@ TEST(SynthRealism, PlainAmountsAddNothingAndExposeEveryCameraAlike) {
               same.repairs.empty() && same.carpark_areas.empty() && same.carpark_slots.empty());
   EXPECT_EQ(same.buildings.size(), plain.buildings.size());
   Rng rng(1, "gains");
-  for (const auto& g : CameraGains(RealismOptions{}, rng, 6))
+  for (const auto& g : CameraGains(RealismOptions{}, rng, kNumCameras))
     EXPECT_TRUE(g[0] == 1.0 && g[1] == 1.0 && g[2] == 1.0);
 }
 
@@ -257,7 +257,7 @@ TEST(SynthRealism, CamerasExposeByTheConfiguredGains) {
   o.exposure_ev = 0.5;
   o.white_balance = 0.08;
   Rng rng(2, "gains");
-  const auto gains = CameraGains(o, rng, 6);
+  const auto gains = CameraGains(o, rng, kNumCameras);
   double lo = 1e9, hi = 0;
   for (const auto& g : gains) {
     EXPECT_GE(g[1], std::pow(2.0, -0.5) - 1e-12);
@@ -278,7 +278,7 @@ TEST(SynthRealism, CamerasExposeByTheConfiguredGains) {
   const SceneRenderer exposed(w, Condition::kDay, 3, rig, a.lo, a.hi, gain_opt);
   const Pose2 q = PolylinePose(w.main_reference, 60.0);
   const std::vector<RenderBox> none;
-  for (int c = 0; c < 6; ++c) {
+  for (int c = 0; c < kNumCameras; ++c) {
     cv::Mat ip, ie;
     plain.Render(c, q, none, 1, ip);
     exposed.Render(c, q, none, 1, ie);

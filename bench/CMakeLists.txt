@@ -9,7 +9,7 @@ endif()
 # Mapper: one six-camera 1600x900 JPEG set, decode vs full mapper (bench_mapper --json OUT).
 if(TARGET mapunc_mapping)
   add_executable(bench_mapper bench_mapper.cpp)
-  target_link_libraries(bench_mapper PRIVATE mapunc_mapping nlohmann_json::nlohmann_json)
+  target_link_libraries(bench_mapper PRIVATE mapunc_mapping mapunc_drive nlohmann_json::nlohmann_json)
 endif()
 
 # Drive generator: stage timings and generation time per keyframe (bench_synth --help).

@@ -5,8 +5,10 @@
 // (IMREAD_REDUCED_GRAYSCALE_<N>, configs/mapper.yaml bev.decode_reduction),
 // which is part of its design and included in map_ms.
 //
-// Input: the first tick with six cameras of a drive (--drive DIR), else a
-// synthetic road rendered through the nuScenes rig and JPEG-encoded (q 90).
+// Input: a keyframe of a recorded drive with that drive's own calibration and
+// ego poses (--drive DIR [--sample TOKEN]: the named sample, else the first
+// one with all six cameras), six JPEGs with the synthetic rig (--images DIR),
+// else a synthetic road rendered through the nuScenes rig and JPEG-encoded (q 90).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +22,8 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "common/file_io.hpp"
+#include "drive/nuscenes_drive.hpp"
 #include "mapping/ground_renderer.hpp"
 #include "mapping/mapper_interface.hpp"
 
@@ -53,6 +57,45 @@ CameraSet SyntheticSet() {
   return set;
 }
 
+// The keyframe `sample` (empty: the first with all six cameras) of a
+// recorded drive: each camera's nearest frame with its own calibration and the
+// ego pose at its exposure. Empty set and `error` when there is none.
+CameraSet DriveSet(const std::string& dataroot, const std::string& version,
+                   const std::string& sample, std::string* input, std::string* error) {
+  const auto drv = mapunc::drive::NuScenesDrive::Load(
+      dataroot, version.empty() ? mapunc::drive::FindTableVersion(dataroot) : version);
+  for (const auto& scene : drv.scenes()) {
+    for (const auto& s : scene.samples) {
+      if (!sample.empty() && s.token != sample) continue;
+      const auto near = scene.NearestCameraSet(s.stamp_ns());
+      if (sample.empty() && near.Count() < 6) continue;
+      CameraSet set;
+      set.stamp_ns = s.stamp_ns();
+      set.ego_pose = scene.EgoPoseAt(set.stamp_ns).Planar();
+      for (int c = 0; c < 6; ++c) {
+        if (near.frame_index[c] < 0) continue;
+        const auto& f = scene.camera_frames[near.frame_index[c]];
+        CameraFrame cf;
+        cf.calibration = f.calibration;
+        cf.stamp_ns = f.stamp_ns();
+        cf.has_ego_pose = true;
+        cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
+        if (!mapunc::ReadFileBytes(f.image_path, &cf.jpeg)) {
+          *error = "cannot read " + f.image_path;
+          return {};
+        }
+        set.cameras.push_back(std::move(cf));
+      }
+      *input = "drive " + dataroot + ", " + scene.name + ", sample " + s.token + " (" +
+               std::to_string(set.cameras.size()) + " cameras, the drive's calibration)";
+      return set;
+    }
+  }
+  *error = sample.empty() ? "no keyframe with six cameras in " + dataroot
+                          : "no sample " + sample + " in " + dataroot;
+  return {};
+}
+
 double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -60,14 +103,17 @@ double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 }  // namespace
 
 int main(int argc, char** argv) {
-  mapunc::Args args(argc, argv, {"json", "config", "iterations", "images"}, {});
+  mapunc::Args args(argc, argv,
+                    {"json", "config", "iterations", "images", "drive", "sample", "version"}, {});
   if (args.Help()) {
     std::printf(
         "usage: bench_mapper [--json OUT] [--config configs/mapper.yaml] [--iterations N]\n"
-        "                    [--images DIR]\n"
+        "                    [--images DIR | --drive DIR [--sample TOKEN] [--version V]]\n"
         "  --images DIR  six JPEGs named <CHANNEL>.jpg plus rig from the synthetic default\n"
         "                calibration (a drive's first camera set copied there); default:\n"
-        "                a synthetic rendered road\n");
+        "                a synthetic rendered road\n"
+        "  --drive DIR   a recorded nuScenes dataroot: the keyframe --sample TOKEN (default:\n"
+        "                the first with all six cameras), with the drive's own calibration\n");
     return 0;
   }
   cv::setNumThreads(1);  // one core, as the target says
@@ -79,7 +125,19 @@ int main(int argc, char** argv) {
 
   CameraSet set;
   std::string input = "synthetic rendered road (q90 JPEG)";
-  if (args.Has("images")) {
+  if (args.Has("drive")) {
+    std::string error;
+    try {
+      set = DriveSet(args.Get("drive"), args.Get("version", ""), args.Get("sample", ""), &input,
+                     &error);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (set.cameras.empty()) {
+      std::fprintf(stderr, "bench_mapper: %s\n", error.c_str());
+      return 1;
+    }
+  } else if (args.Has("images")) {
     const std::string dir = args.Get("images");
     for (const auto& cal : mapunc::mapping::NuScenesRig()) {
       CameraFrame f;

@@ -33,6 +33,36 @@ mapper:
     # the range edge end 0.2 m inside it as the ground truth's do. 0: off.
     continue_to_crossing_m: 0.0
     boundary_range_inset_m: 0.0
+    # Data-tuned numbers of the detectors; where each was fitted: docs/mapper.md,
+    # "Extraction constants".
+    crossing_hidden_stripes_m: 8.0   # a car or pedestrian hides at most this much of a zebra
+    crossing_max_stripe_pitch_m: 2.0 # stripes ~1 m apart, one may be lost; lanes >= 3 m
+    crossing_cut_margin_m: 0.3       # dividers through a crossing end this far outside it
+    boundary_crossing_cut_m: 1.0     # boundaries along a crossing's long axis within this: cut
+    crossing_grow_m: 15.0            # crossings grow to a kerb at most this far beyond the stripes
+    crossing_mouth_join_m: 5.0       # corners joined again across a side road's crossing
+    boundary_join_gap_m: 15.0        # boundary pieces facing each other across at most this join
+    boundary_join_lateral_m: 1.2     # ... offset sideways at most this (+10 % of the gap)
+    boundary_min_seen_m: 8.0         # boundaries seen this long are continued to the range edge
+    well_seen_boundary_m: 30.0       # a continued boundary's quality x min(1, seen / this)
+    min_boundary_final_m: 10.0       # shorter boundaries after continuing are fragments: dropped
+    kerb_inset_m: 0.12               # the road edge is the kerb stone's inner edge
+    kerb_trim_m: 1.0                 # road outline this close to a kerb line is dropped
+    dash_pattern:                    # a regular dash pattern and its irregularities (piece ends)
+      min_dash_m: 1.5
+      max_dash_m: 5.0
+      min_gap_m: 2.0
+      max_gap_m: 12.0
+      regular_m: 0.5                 # dashes within this of the median are regular (two needed)
+      irregular_m: 0.7               # a dash this much longer/shorter than the median: a piece end
+      short_gap_m: 0.8               # a gap this much shorter than the median: a piece end
+    angle_gates:
+      stripes_parallel_deg: 15.0     # stripes of one zebra
+      dash_join_deg: 12.0            # dashes of one divider
+      boundary_turn_deg: 35.0        # a road outline turning more than this is cut (cars, shadows)
+      line_join_deg: 25.0            # boundary pieces joined across a gap
+      cut_direction_deg: 20.0        # a road-piece cut cuts lines this close to its direction
+      along_heading_deg: 10.0        # dividers this close to the heading may pass under the rig
   uncertainty:
     pixel_noise_px: 1.0    # ridge/edge localisation noise, full-resolution pixels
     pitch_sigma_rad: 0.004

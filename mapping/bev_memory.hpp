@@ -16,8 +16,8 @@
 // The remembered weight decays by `decay` per 0.1 s, so a moved car or a
 // changed view fades within a few frames. Where a camera sees the cell now,
 // the memory counts `seen_weight` times less: lane paint is found by its dash
-// pattern in the current view, which a long memory blurs (dev drives: divider
-// AP 0.316 with the full memory, 0.340 at 0.3), while hidden and unseen ground
+// pattern in the current view, which a long memory blurs (docs/mapper.md has
+// the measurements), while hidden and unseen ground
 // keeps the long memory (crossings, boundaries). A cell whose weight falls below that
 // of one view at the coarsest usable GSD is forgotten. After a gap of more
 // than a second, or a jump of the ego pose, the memory starts over.

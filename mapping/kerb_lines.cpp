@@ -62,8 +62,7 @@ std::vector<RawElement> TakeKerbs(std::vector<RawElement>* dividers, const cv::M
     int road_side = 0;
     if (s.samples_left >= min_samples && s.samples_right >= min_samples) {
       // The road side may show some off-road samples (a car parked at the kerb, its
-      // smear): dev drives, off-road share allowed on the road side 0.25 / 0.35 / 0.4
-      // gave mAP 0.462 / 0.469 / 0.462 (0.6 required on the other side).
+      // smear; docs/mapper.md says how the shares were chosen).
       if (s.off_left > 0.6 && s.off_right < 0.35) road_side = -1;
       if (s.off_right > 0.6 && s.off_left < 0.35) road_side = +1;
     }

@@ -35,7 +35,7 @@ namespace mapunc::mapping {
 /// One camera's image of the set. Give either a decoded image or the encoded
 /// JPEG bytes; when both are set the decoded image is used. Decoding JPEG
 /// inside the mapper lets it decode at the reduced scale it works at
-/// (options.decode_scale), which is much faster than a full decode.
+/// (options.bev.decode_reduction), which is much faster than a full decode.
 struct CameraFrame {
   CameraCalibration calibration;
   cv::Mat image;              // BGR (CV_8UC3) or gray (CV_8UC1), calibration size or an

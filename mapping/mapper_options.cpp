@@ -15,6 +15,31 @@ BevOptions ParseBev(ConfigReader c) {
   return o;
 }
 
+DashPatternOptions ParseDashPattern(ConfigReader c) {
+  DashPatternOptions o;
+  o.min_dash_m = c.Double("min_dash_m", 0.1, 30.0);
+  o.max_dash_m = c.Double("max_dash_m", 0.1, 30.0);
+  if (o.max_dash_m < o.min_dash_m) throw c.Error("max_dash_m", "must not be below min_dash_m");
+  o.min_gap_m = c.Double("min_gap_m", 0.1, 60.0);
+  o.max_gap_m = c.Double("max_gap_m", 0.1, 60.0);
+  if (o.max_gap_m < o.min_gap_m) throw c.Error("max_gap_m", "must not be below min_gap_m");
+  o.regular_m = c.Double("regular_m", 0.0, 10.0);
+  o.irregular_m = c.Double("irregular_m", 0.0, 10.0);
+  o.short_gap_m = c.Double("short_gap_m", 0.0, 30.0);
+  return o;
+}
+
+AngleGateOptions ParseAngleGates(ConfigReader c) {
+  AngleGateOptions o;
+  o.stripes_parallel_deg = c.Double("stripes_parallel_deg", 0.0, 90.0);
+  o.dash_join_deg = c.Double("dash_join_deg", 0.0, 90.0);
+  o.boundary_turn_deg = c.Double("boundary_turn_deg", 0.0, 180.0);
+  o.line_join_deg = c.Double("line_join_deg", 0.0, 90.0);
+  o.cut_direction_deg = c.Double("cut_direction_deg", 0.0, 90.0);
+  o.along_heading_deg = c.Double("along_heading_deg", 0.0, 90.0);
+  return o;
+}
+
 ExtractionOptions ParseExtraction(ConfigReader c) {
   ExtractionOptions o;
   o.marking_contrast = c.Double("marking_contrast", 1.0, 255.0);
@@ -38,6 +63,21 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.centerlines = c.Bool("centerlines");
   o.continue_to_crossing_m = c.Double("continue_to_crossing_m", 0.0, 30.0);
   o.boundary_range_inset_m = c.Double("boundary_range_inset_m", 0.0, 5.0);
+  o.crossing_hidden_stripes_m = c.Double("crossing_hidden_stripes_m", 0.0, 30.0);
+  o.crossing_max_stripe_pitch_m = c.Double("crossing_max_stripe_pitch_m", 0.2, 10.0);
+  o.crossing_cut_margin_m = c.Double("crossing_cut_margin_m", 0.0, 5.0);
+  o.boundary_crossing_cut_m = c.Double("boundary_crossing_cut_m", 0.0, 10.0);
+  o.crossing_grow_m = c.Double("crossing_grow_m", 0.0, 60.0);
+  o.crossing_mouth_join_m = c.Double("crossing_mouth_join_m", 0.0, 30.0);
+  o.boundary_join_gap_m = c.Double("boundary_join_gap_m", 0.0, 60.0);
+  o.boundary_join_lateral_m = c.Double("boundary_join_lateral_m", 0.0, 10.0);
+  o.boundary_min_seen_m = c.Double("boundary_min_seen_m", 0.0, 60.0);
+  o.well_seen_boundary_m = c.Double("well_seen_boundary_m", 0.1, 200.0);
+  o.min_boundary_final_m = c.Double("min_boundary_final_m", 0.0, 60.0);
+  o.kerb_inset_m = c.Double("kerb_inset_m", 0.0, 1.0);
+  o.kerb_trim_m = c.Double("kerb_trim_m", 0.0, 10.0);
+  o.dash_pattern = ParseDashPattern(c.Child("dash_pattern"));
+  o.angle_gates = ParseAngleGates(c.Child("angle_gates"));
   return o;
 }
 

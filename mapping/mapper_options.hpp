@@ -18,6 +18,28 @@ struct BevOptions {
   double max_gsd_m{};      // cells a camera sees coarser than this are left to others
 };
 
+// What makes a chain of dashes a regular dash pattern, and which of its
+// dashes and gaps are irregular (a road-piece end; dash_splits.hpp).
+struct DashPatternOptions {
+  double min_dash_m{};  // median dash length range of a dash pattern
+  double max_dash_m{};
+  double min_gap_m{};  // median gap range of a dash pattern
+  double max_gap_m{};
+  double regular_m{};    // a dash within this of the median is regular (two needed)
+  double irregular_m{};  // a dash this much longer or shorter than the median is irregular
+  double short_gap_m{};  // a gap this much shorter than the median is irregular
+};
+
+// Angle gates of the detectors, degrees.
+struct AngleGateOptions {
+  double stripes_parallel_deg{};  // stripes of one zebra at most this far from parallel
+  double dash_join_deg{};         // dashes joined into one divider at most this far apart
+  double boundary_turn_deg{};     // a road outline turning more than this (over ~1 m) is cut
+  double line_join_deg{};         // boundary pieces joined across a gap within this
+  double cut_direction_deg{};     // a road-piece cut cuts lines within this of its direction
+  double along_heading_deg{};     // a divider within this of the heading may pass the rig
+};
+
 struct ExtractionOptions {
   double marking_contrast{};       // min brightness over local asphalt (0-255) of a marking
   double marking_max_width_m{};    // wider bright structures are not painted lines
@@ -45,6 +67,24 @@ struct ExtractionOptions {
   // Boundaries ending at the range edge are moved this far inside it, where
   // the ground truth's end (MapTR convention: 0.2 m). 0: off.
   double boundary_range_inset_m{};
+  // Data-tuned numbers of the detectors (docs/mapper.md, "Extraction
+  // constants", says where each was fitted).
+  double crossing_hidden_stripes_m{};  // at most this much of a zebra hidden between found stripes
+  double
+      crossing_max_stripe_pitch_m{};  // a zebra's stripes have a neighbour at most this far beside
+  double crossing_cut_margin_m{};     // dividers through a crossing end this far outside it
+  double boundary_crossing_cut_m{};   // boundaries along a crossing's long axis within this: cut
+  double crossing_grow_m{};          // crossings grow to a kerb at most this far beyond the stripes
+  double crossing_mouth_join_m{};    // corners joined again across a side road's crossing
+  double boundary_join_gap_m{};      // boundary pieces facing each other across at most this join
+  double boundary_join_lateral_m{};  // ... offset sideways at most this (+10 % of the gap)
+  double boundary_min_seen_m{};      // boundaries seen this long are continued to the range edge
+  double well_seen_boundary_m{};     // a continued boundary's quality x min(1, seen / this)
+  double min_boundary_final_m{};     // boundaries shorter than this after continuing: dropped
+  double kerb_inset_m{};             // a kerb line is moved this far towards the road
+  double kerb_trim_m{};              // road outline within this of a kerb line is dropped
+  DashPatternOptions dash_pattern;
+  AngleGateOptions angle_gates;
 };
 
 struct UncertaintyOptions {

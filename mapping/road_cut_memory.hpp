@@ -1,13 +1,11 @@
 // Road-piece cuts remembered over frames, in the global frame. A road piece
 // ends at a fixed place on the ground, so a true cut is found again frame
 // after frame, while one made by a dash that a car hid or the distance blurred
-// is found once: on the dev drives a cut within 2.5 m of a true piece end had
-// been found at the same place in 60 % of the previous 2 s of frames, a wrong
-// one in 19 %. Each remembered cut carries evidence that decays per frame it
-// lies in the range and grows by one per frame that finds it; the cuts made
-// are those whose evidence is high enough, found this frame or not. Every
-// finding counts, also one seen on a single line that a frame alone would not
-// make (the repetition is the better corroboration: dev mAP 0.491 -> 0.506).
+// is found once (docs/mapper.md has how often, on the dev drives). Each remembered cut carries
+// evidence that decays per frame it lies in the range and grows by one per frame that finds it; the
+// cuts made are those whose evidence is high enough, found this frame or not. Every finding counts,
+// also one seen on a single line that a frame alone would not make (the repetition is the better
+// corroboration).
 #pragma once
 
 #include <vector>

@@ -1,0 +1,18 @@
+// Zebra crossings: three or more parallel pieces of stripe width side by
+// side at a zebra's pitch become one closed polygon.
+#pragma once
+
+#include <vector>
+
+#include "mapping/bev_grid.hpp"
+#include "mapping/element_extraction.hpp"
+#include "mapping/marking_pieces.hpp"
+
+namespace mapunc::mapping {
+
+/// Finds the crossings among `pieces` and marks their stripes `in_crossing`.
+/// `noise` is the top-hat's robust noise level (for the SNR).
+std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
+                                      const ExtractionOptions& o, double noise);
+
+}  // namespace mapunc::mapping

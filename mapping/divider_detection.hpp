@@ -1,0 +1,20 @@
+// Lane dividers: thin marking pieces joined along their direction (dashes)
+// into chains, each fitted by an ordered polyline; and the road-piece cuts
+// their dash patterns and bends show.
+#pragma once
+
+#include <vector>
+
+#include "mapping/bev_grid.hpp"
+#include "mapping/element_extraction.hpp"
+#include "mapping/marking_pieces.hpp"
+
+namespace mapunc::mapping {
+
+/// Dividers among the pieces not in a crossing; `piece_cuts` receives the
+/// road-piece cuts found on them (dash irregularities, straight/bend breaks).
+std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
+                                     const BevGrid& grid, const ExtractionOptions& o, double noise,
+                                     std::vector<RoadCut>* piece_cuts);
+
+}  // namespace mapunc::mapping

@@ -10,9 +10,14 @@ mapper:
     decode_reduction: 2    # JPEGs decoded at 1/2 scale (IMREAD_REDUCED_GRAYSCALE_2)
     min_depth_m: 1.0
     max_gsd_m: 0.6         # cells a camera sees coarser than this are not taken from it
+    exposure_alignment: true  # cameras brought to one exposure from their overlaps (docs/mapper.md)
+    exposure_tolerance: 0.05  # gains all within 5 % of 1: nothing to correct
+    max_exposure_gain: 2.0
   extraction:
     marking_contrast: 28.0
     marking_max_width_m: 0.6    # a double centre line (0.3 m) blurs to ~0.5 m
+    marking_side_m: 0.3         # asphalt sampled this far beyond a line's edges, both sides
+    two_sided_fraction: 0.5     # ... its darker side >= this x the marking threshold below the line
     min_divider_length_m: 3.0
     dash_join_gap_m: 18.0
     join_lateral_m: 0.5
@@ -20,6 +25,7 @@ mapper:
     crossing_stripe_min_m: 0.35
     crossing_stripe_max_m: 1.2
     crossing_min_stripes: 3
+    crossing_asphalt_factor: 0.0 # 0: off (2.0 cost crossing AP on the day drive; docs/mapper.md)
     road_contrast: 25.0
     min_boundary_length_m: 4.0
     boundary_extend_m: 60.0  # continue boundaries to the range edge (docs/mapper.md)

@@ -1,5 +1,7 @@
 #include "mapping/bev_image.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -72,7 +74,8 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 }
 
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
-                   const std::vector<std::optional<Pose2>>& motion) {
+                   const std::vector<std::optional<Pose2>>& motion,
+                   const std::vector<double>& gains) {
   const BevGrid& grid = lookup.grid();
   BevImage bev;
   bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
@@ -90,6 +93,14 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
       moved[i] = 1;
       inv[i] = m.Inverse();
     }
+  }
+  // Brightness per camera through a table: the identity unless a gain is given.
+  std::vector<std::array<uint8_t, 256>> lut(n);
+  for (int i = 0; i < n; ++i) {
+    const double gi = i < static_cast<int>(gains.size()) ? gains[i] : 1.0;
+    for (int v = 0; v < 256; ++v)
+      lut[i][v] = gi == 1.0 ? static_cast<uint8_t>(v)
+                            : static_cast<uint8_t>(std::min<long>(255, std::lround(gi * v)));
   }
   const auto& cells = lookup.cells();
   // Pixel of camera `cam` for cell `idx` at (r, c); -1 when not seen.
@@ -112,15 +123,16 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
       const int32_t pa = pixel(cell.best, i, r, c);
       const int32_t pb = cell.second.weight > 0.0f ? pixel(cell.second, i, r, c) : -1;
       if (pa >= 0 && pb >= 0) {
-        const float v = cell.best.weight * images[cell.best.camera].data[pa] +
-                        cell.second.weight * images[cell.second.camera].data[pb];
+        const float v =
+            cell.best.weight * lut[cell.best.camera][images[cell.best.camera].data[pa]] +
+            cell.second.weight * lut[cell.second.camera][images[cell.second.camera].data[pb]];
         g[i] = static_cast<uint8_t>(v + 0.5f);
         cam[i] = cell.best.camera;
       } else if (pa >= 0) {
-        g[i] = images[cell.best.camera].data[pa];
+        g[i] = lut[cell.best.camera][images[cell.best.camera].data[pa]];
         cam[i] = cell.best.camera;
       } else if (pb >= 0) {
-        g[i] = images[cell.second.camera].data[pb];
+        g[i] = lut[cell.second.camera][images[cell.second.camera].data[pb]];
         cam[i] = cell.second.camera;
       } else {
         continue;

@@ -29,8 +29,10 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 /// replaced by its other view, if any. `motion[i]`, when given, is the ego
 /// pose at camera i's exposure expressed in the ego frame of the map's stamp:
 /// the cell is then looked up where it was at that exposure (ego-motion
-/// compensation for cameras exposed at different times).
+/// compensation for cameras exposed at different times). `gains[i]`, when
+/// given, multiplies camera i's brightness (exposure alignment).
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
-                   const std::vector<std::optional<Pose2>>& motion = {});
+                   const std::vector<std::optional<Pose2>>& motion = {},
+                   const std::vector<double>& gains = {});
 
 }  // namespace mapunc::mapping

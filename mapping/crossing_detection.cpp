@@ -2,8 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace mapunc::mapping {
+
+double MedianInside(const RawElement& polygon, const cv::Mat& background, const BevGrid& grid) {
+  std::vector<cv::Point> poly;
+  for (const auto& p : polygon.line) {
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    poly.emplace_back(static_cast<int>(std::lround(g.y())), static_cast<int>(std::lround(g.x())));
+  }
+  const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, grid.cols, grid.rows);
+  if (box.area() <= 0) return -1.0;
+  cv::Mat mask(box.size(), CV_8UC1, cv::Scalar(0));
+  for (auto& q : poly) q -= box.tl();
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
+  std::vector<double> v;
+  for (int r = 0; r < box.height; ++r)
+    for (int c = 0; c < box.width; ++c)
+      if (mask.at<uint8_t>(r, c)) v.push_back(background.at<uint8_t>(box.y + r, box.x + c));
+  return v.empty() ? -1.0 : Median(v);
+}
 
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise) {

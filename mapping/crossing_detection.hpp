@@ -15,4 +15,8 @@ namespace mapunc::mapping {
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise);
 
+/// Median of `background` over the cells inside a closed element's polygon
+/// (-1 when it covers no cell).
+double MedianInside(const RawElement& polygon, const cv::Mat& background, const BevGrid& grid);
+
 }  // namespace mapunc::mapping

@@ -139,8 +139,9 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observ
 }  // namespace
 
 // Lane dividers: thin pieces joined along their direction (dashes).
-std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
-                                     const BevGrid& grid, const ExtractionOptions& o, double noise,
+std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& gray,
+                                     const cv::Mat& observed, const BevGrid& grid,
+                                     const ExtractionOptions& o, double noise,
                                      std::vector<RoadCut>* piece_cuts) {
   std::vector<int> cand;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
@@ -187,6 +188,12 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     double evidence = 0;
     for (const Piece* p : ch) evidence += p->length;
     RawElement e = FitLine(ch, observed, grid, o);
+    double side = 0.0, cells = 0.0;
+    for (const Piece* p : ch) {
+      side += SideContrast(*p, gray, grid, o.marking_side_m) * p->pts.size();
+      cells += p->pts.size();
+    }
+    e.side_contrast = cells > 0 ? side / cells : 0.0;
     DashedLine dl;
     const bool is_dashed = DashSplits(ch, e, observed, grid, o.dash_pattern, &dl);
     if (is_dashed) {

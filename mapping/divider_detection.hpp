@@ -13,8 +13,10 @@ namespace mapunc::mapping {
 
 /// Dividers among the pieces not in a crossing; `piece_cuts` receives the
 /// road-piece cuts found on them (dash irregularities, straight/bend breaks).
-std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& observed,
-                                     const BevGrid& grid, const ExtractionOptions& o, double noise,
+/// `gray` (unseen cells filled) gives each line its side contrast.
+std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& gray,
+                                     const cv::Mat& observed, const BevGrid& grid,
+                                     const ExtractionOptions& o, double noise,
                                      std::vector<RoadCut>* piece_cuts);
 
 }  // namespace mapunc::mapping

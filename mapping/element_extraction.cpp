@@ -60,7 +60,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
   std::vector<RoadCut> piece_cuts;
   std::vector<RawElement> dividers =
-      FindDividers(pieces, bev.observed, grid, o, noise, &piece_cuts);
+      FindDividers(pieces, gray, bev.observed, grid, o, noise, &piece_cuts);
   if (choose_cuts) {
     piece_cuts = choose_cuts(std::move(piece_cuts));
   } else {
@@ -81,6 +81,15 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // Darker scenes (night) have proportionally smaller steps at the kerb.
   const double road_threshold =
       std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
+  if (o.crossing_asphalt_factor > 0.0)
+    crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                                   [&](const RawElement& c) {
+                                     const double ground = MedianInside(c, background, grid);
+                                     return ground >= 0.0 &&
+                                            std::abs(ground - asphalt) >
+                                                o.crossing_asphalt_factor * road_threshold;
+                                   }),
+                    crossings.end());
   std::vector<RawElement> region =
       FindBoundaries(background, bev.observed, asphalt, road_threshold, grid, o);
   for (auto& b : region) b.snr = road_threshold / std::max(1.0, noise);
@@ -88,6 +97,14 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // the region outline fills in elsewhere.
   std::vector<RawElement> boundaries =
       TakeKerbs(&dividers, background, bev.observed, asphalt, road_threshold, grid, o.kerb_inset_m);
+  // What is left must be paint: brighter than the asphalt on both sides. A
+  // bright line with ground as bright on one side is the edge of a shadow, of
+  // a car's or a building's smear, of a patch (the kerbs were taken above).
+  dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
+                                [&](const RawElement& d) {
+                                  return d.side_contrast < o.two_sided_fraction * threshold;
+                                }),
+                 dividers.end());
   region = TrimAlongKerbs(region, boundaries, o.kerb_trim_m, o.min_boundary_length_m);
   boundaries.insert(boundaries.end(), region.begin(), region.end());
   if (o.radial_reject_m > 0.0) {

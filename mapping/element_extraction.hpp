@@ -40,6 +40,9 @@ struct RawElement {
   double contrast = 0.0;              // mean evidence contrast (0-255)
   double snr = 0.0;                   // contrast over the BEV noise level
   double quality = 0.0;               // [0, 1], drives the score and class confidence
+  // Dividers: how much brighter the evidence is than the ground on its darker
+  // side (grey levels; a painted line has asphalt on both sides).
+  double side_contrast = 0.0;
   EndKind start = EndKind::kEvidence;
   EndKind end = EndKind::kEvidence;
   // Arc length at each end continued beyond the last evidence (extrapolated);

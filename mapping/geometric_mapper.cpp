@@ -4,6 +4,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "mapping/exposure_gains.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
@@ -128,7 +130,12 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   t0 = Clock::now();
   const GroundLookup& lookup = LookupFor(mask);
   last_lookup_ = &lookup;
-  last_bev_ = SampleBev(lookup, images, motion);
+  std::vector<double> gains;
+  if (opt_.bev.exposure_alignment)
+    gains = EstimateExposureGains(lookup, images, opt_.bev.exposure_tolerance,
+                                  opt_.bev.max_exposure_gain)
+                .gain;
+  last_bev_ = SampleBev(lookup, images, motion, gains);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)
     last_bev_ = bev_memory_.Fuse(last_bev_, lookup, set.ego_pose, set.stamp_ns);
   rep.observed_fraction = last_bev_.observed_fraction;

@@ -12,6 +12,9 @@ BevOptions ParseBev(ConfigReader c) {
     throw c.Error("decode_reduction", "must be 1, 2, 4 or 8");
   o.min_depth_m = c.Double("min_depth_m", 0.1, 20.0);
   o.max_gsd_m = c.Double("max_gsd_m", 0.01, 10.0);
+  o.exposure_alignment = c.Bool("exposure_alignment");
+  o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
+  o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
   return o;
 }
 
@@ -44,6 +47,8 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   ExtractionOptions o;
   o.marking_contrast = c.Double("marking_contrast", 1.0, 255.0);
   o.marking_max_width_m = c.Double("marking_max_width_m", 0.05, 2.0);
+  o.marking_side_m = c.Double("marking_side_m", 0.0, 3.0);
+  o.two_sided_fraction = c.Double("two_sided_fraction", 0.0, 1.0);
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
   o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
   o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);
@@ -53,6 +58,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   if (o.crossing_stripe_max_m < o.crossing_stripe_min_m)
     throw c.Error("crossing_stripe_max_m", "must not be below crossing_stripe_min_m");
   o.crossing_min_stripes = c.Int("crossing_min_stripes", 1, 100);
+  o.crossing_asphalt_factor = c.Double("crossing_asphalt_factor", 0.0, 20.0);
   o.road_contrast = c.Double("road_contrast", 1.0, 255.0);
   o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);
   o.boundary_extend_m = c.Double("boundary_extend_m", 0.0, 100.0);

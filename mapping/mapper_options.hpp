@@ -16,6 +16,11 @@ struct BevOptions {
   int decode_reduction{};  // JPEGs decoded at 1/N (1, 2, 4 or 8) with IMREAD_REDUCED_*
   double min_depth_m{};    // ground points closer to a camera than this are not used
   double max_gsd_m{};      // cells a camera sees coarser than this are left to others
+  // Per-camera exposure alignment from the cameras' overlaps (exposure_gains.hpp):
+  // gains within exposure_tolerance of 1 are not applied; each at most max_exposure_gain.
+  bool exposure_alignment{};
+  double exposure_tolerance{};
+  double max_exposure_gain{};
 };
 
 // What makes a chain of dashes a regular dash pattern, and which of its
@@ -41,8 +46,14 @@ struct AngleGateOptions {
 };
 
 struct ExtractionOptions {
-  double marking_contrast{};       // min brightness over local asphalt (0-255) of a marking
-  double marking_max_width_m{};    // wider bright structures are not painted lines
+  double marking_contrast{};     // min brightness over local asphalt (0-255) of a marking
+  double marking_max_width_m{};  // wider bright structures are not painted lines
+  // A painted line is brighter than the asphalt on BOTH sides: sampled this
+  // far beyond its edges, the darker side must lie at least
+  // two_sided_fraction x the marking threshold below it (a shadow's or a
+  // smear's edge is bright on one side only).
+  double marking_side_m{};
+  double two_sided_fraction{};
   double min_divider_length_m{};   // shorter line evidence is dropped
   double dash_join_gap_m{};        // dashes closer than this along a line join one divider
   double join_lateral_m{};         // max lateral offset of joined dash pieces
@@ -50,7 +61,11 @@ struct ExtractionOptions {
   double crossing_stripe_min_m{};  // stripe width range of a zebra crossing
   double crossing_stripe_max_m{};
   int crossing_min_stripes{};  // fewer stripes: not a crossing
-  double road_contrast{};      // min brightness step asphalt -> kerb/sidewalk/grass
+  // A zebra is painted on the road: the ground between its stripes (the
+  // opening's background over its polygon) must lie within this many road
+  // thresholds of the asphalt (window bands of a smeared facade do not). 0: off.
+  double crossing_asphalt_factor{};
+  double road_contrast{};  // min brightness step asphalt -> kerb/sidewalk/grass
   double min_boundary_length_m{};
   double boundary_extend_m{};  // boundaries ending this close to the range edge are continued to it
   double min_quality{};        // elements with weaker evidence are not reported

@@ -33,6 +33,29 @@ void DescribePiece(Piece* pc, double cell) {
   pc->mean_contrast = s / std::max<size_t>(1, pc->contrast.size());
 }
 
+double SideContrast(const Piece& piece, const cv::Mat& gray, const BevGrid& grid, double side_m) {
+  const double reach = 0.5 * piece.width + side_m;
+  auto at = [&](const Eigen::Vector2d& p, double* v) {
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    const int r = static_cast<int>(g.x()), c = static_cast<int>(g.y());
+    if (r < 0 || c < 0 || r >= grid.rows || c >= grid.cols) return false;
+    *v = gray.at<uint8_t>(r, c);
+    return true;
+  };
+  std::vector<double> left, right;
+  const size_t step = std::max<size_t>(1, piece.pts.size() / 40);
+  for (size_t k = 0; k < piece.pts.size(); k += step) {
+    const Eigen::Vector2d& p = piece.pts[k];
+    const Eigen::Vector2d on_axis = p - (p - piece.centre).dot(piece.v) * piece.v;
+    double v0, vl, vr;
+    if (!at(p, &v0)) continue;
+    if (at(on_axis + reach * piece.v, &vl)) left.push_back(v0 - vl);
+    if (at(on_axis - reach * piece.v, &vr)) right.push_back(v0 - vr);
+  }
+  if (left.empty() || right.empty()) return 0.0;
+  return std::min(Median(left), Median(right));
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   const size_t m = v.size() / 2;

@@ -39,6 +39,12 @@ void DescribePiece(Piece* pc, double cell);
 std::vector<Piece> FindPieces(const cv::Mat& tophat, const cv::Mat& observed, double threshold,
                               const BevGrid& grid);
 
+/// How much brighter a piece is than the ground on its darker side: per cell,
+/// the gray at the cell minus the gray `side_m` beyond the piece's edge on
+/// either side of its axis (medians per side, the smaller returned). `gray`
+/// must hold a value in every cell (unseen ones filled).
+double SideContrast(const Piece& piece, const cv::Mat& gray, const BevGrid& grid, double side_m);
+
 /// Median (upper median for an even count); 0 for none.
 double Median(std::vector<double> v);
 

@@ -38,7 +38,9 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
   MapElement& e = out.element;
   e.closed = raw.closed;
   e.class_probs = ClassProbabilities(raw.cls, raw.quality);
-  e.score = std::clamp(0.2 + 0.8 * raw.quality, 0.0, 1.0);
+  // The score says how strong the evidence is, nothing more: an element with
+  // no evidence to speak of scores near 0, not at a floor.
+  e.score = std::clamp(raw.quality, 0.0, 1.0);
   std::vector<double> cum;
   const std::vector<Eigen::Vector2d> pts = ResampleEvenly(raw.line, raw.closed, num_vertices, &cum);
   const double total = cum.empty() ? 0.0 : cum.back();

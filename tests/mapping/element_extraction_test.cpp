@@ -162,7 +162,8 @@ TEST(ElementExtraction, LinesEndingNearTheRangeEdgeAreExtendedWithGrowingGap) {
 
 TEST(ElementExtraction, TheLastDashOfADashedLineIsNoVisibleEnd) {
   Patch p;
-  for (double x = -20; x < 10; x += 9) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);
+  // Away from the range edges (more than extend_to_edge_m), so no end is continued to them.
+  for (double x = -10; x < 10; x += 9) p.Line({x, -1.75}, {x + 3, -1.75}, 0.15, 220);
   const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
   const RawElement* div = nullptr;
   for (const auto& e : els)
@@ -283,6 +284,90 @@ TEST(ElementExtraction, ADividerEndsAtAZebraAndStartsAgainAfterIt) {
       EXPECT_TRUE(q.x() < 9.0 - 0.1 || q.x() > 12.0 + 0.1) << q.x();
     EXPECT_LT(MeanAbsY(*d, 1.75), 0.1);
   }
+}
+
+}  // namespace
+}  // namespace mapunc::mapping
+
+namespace mapunc::mapping {
+namespace {
+
+// Real-road cases drawn on the BEV patch: what a camera sees of shadows,
+// parked cars and kerbs without paint.
+
+TEST(ElementExtraction, AShadowEdgeAcrossADividerIsNotADivider) {
+  Patch p;
+  p.FillRect({30, 7}, {-30, -7}, 95);          // sunlit asphalt
+  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 230);  // the divider
+  // A building's shadow over the road beyond a diagonal edge that crosses the
+  // divider; its edge is ragged (penumbra, foliage): sunlit teeth 1.2 m long
+  // and 0.3 m deep along it, as thin and long as dashes.
+  const Eigen::Vector2d a(-30, -5.0), b(30, 5.5);
+  const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+  for (int r = 0; r < p.grid.rows; ++r)
+    for (int c = 0; c < p.grid.cols; ++c) {
+      const Eigen::Vector2d q = p.grid.CellCentre(r, c);
+      const double s = (q - a).dot(n), t = (q - a).dot(d);
+      const bool tooth = std::fmod(t + 100.0, 2.5) < 1.2 && s > -0.3;
+      if (s < 0 && !tooth) {
+        uint8_t& v = p.bev.gray.at<uint8_t>(r, c);
+        v = static_cast<uint8_t>(v * 0.45);
+      }
+    }
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
+  int on_divider = 0;
+  for (const auto& e : els) {
+    if (e.cls != MapClass::kDivider) continue;
+    EXPECT_LT(MeanAbsY(e, 1.75), 0.3) << "a divider off the painted line (along the shadow edge)";
+    on_divider += MeanAbsY(e, 1.75) < 0.3;
+  }
+  EXPECT_GE(on_divider, 1);
+}
+
+TEST(ElementExtraction, AParkedCarOverTheKerbLeavesTheBoundaryContinuousOrUnsure) {
+  Patch p;
+  // A car parked half on the pavement: bright body over the kerb at y = -7,
+  // its dark shadow on the road beside it.
+  p.FillRect({6.5, -5.6}, {2.0, -6.0}, 25);
+  p.FillRect({6.5, -6.0}, {2.0, -8.0}, 200);
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
+  // Every metre of the kerb from x = -25 to 25 is covered by a boundary near
+  // it; where the car hides the kerb, the covering points are bridged (gap_m
+  // > 0, so their b grows) or at least the boundary does not leave the kerb.
+  for (double x = -25.0; x <= 25.0; x += 1.0) {
+    bool covered = false;
+    double gap_under_car = 0.0;
+    for (const auto& e : els) {
+      if (e.cls != MapClass::kBoundary || MeanAbsY(e, -7.0) > 0.5) continue;
+      for (size_t i = 0; i < e.line.size(); ++i)
+        if (std::abs(e.line[i].x() - x) < 0.6 && std::abs(e.line[i].y() + 7.0) < 0.6) {
+          covered = true;
+          gap_under_car = std::max(gap_under_car, e.gap_m[i]);
+        }
+    }
+    EXPECT_TRUE(covered) << "kerb not covered at x = " << x;
+  }
+  int near_kerb = 0;
+  for (const auto& e : els) near_kerb += e.cls == MapClass::kBoundary && MeanAbsY(e, -7.0) < 0.5;
+  EXPECT_EQ(near_kerb, 1) << "the kerb should be one boundary across the car";
+}
+
+TEST(ElementExtraction, AnUnpaintedKerbIsFound) {
+  Patch p;
+  // No kerb stone: the asphalt (60) meets a pavement only 30 grey levels
+  // brighter on the left, and on the right a grass verge darker than the road.
+  p.FillRect({30.0, 15.0}, {-30.0, 6.0}, 90);
+  p.FillRect({30.0, -6.0}, {-30.0, -15.0}, 30);
+  const auto els = ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction);
+  int left = 0, right = 0;
+  for (const auto& e : els) {
+    if (e.cls == MapClass::kDivider) ADD_FAILURE() << "a road edge taken for a divider";
+    if (e.cls != MapClass::kBoundary) continue;
+    left += MeanAbsY(e, 6.0) < 0.3 && PolylineLength(e.line, false) > 50.0;
+    right += MeanAbsY(e, -6.0) < 0.3 && PolylineLength(e.line, false) > 50.0;
+  }
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
 }
 
 }  // namespace

@@ -68,11 +68,11 @@ CameraSet DriveSet(const std::string& dataroot, const std::string& version,
     for (const auto& s : scene.samples) {
       if (!sample.empty() && s.token != sample) continue;
       const auto near = scene.NearestCameraSet(s.stamp_ns());
-      if (sample.empty() && near.Count() < 6) continue;
+      if (sample.empty() && near.Count() < mapunc::kNumCameras) continue;
       CameraSet set;
       set.stamp_ns = s.stamp_ns();
       set.ego_pose = scene.EgoPoseAt(set.stamp_ns).Planar();
-      for (int c = 0; c < 6; ++c) {
+      for (int c = 0; c < mapunc::kNumCameras; ++c) {
         if (near.frame_index[c] < 0) continue;
         const auto& f = scene.camera_frames[near.frame_index[c]];
         CameraFrame cf;

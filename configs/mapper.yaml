@@ -18,6 +18,7 @@ mapper:
     marking_max_width_m: 0.6    # a double centre line (0.3 m) blurs to ~0.5 m
     marking_side_m: 0.3         # asphalt sampled this far beyond a line's edges, both sides
     two_sided_fraction: 0.5     # ... its darker side >= this x the marking threshold below the line
+    side_quality: true          # divider quality x min(1, side contrast / top-hat contrast)
     min_divider_length_m: 3.0
     dash_join_gap_m: 18.0
     join_lateral_m: 0.5

@@ -209,6 +209,8 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
     e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
+    if (o.side_quality && e.contrast > 0.0)
+      e.quality *= std::clamp(e.side_contrast / e.contrast, 0.0, 1.0);
     // A solid line whose paint stops in seen ground ends there (a dashed
     // line's last dash says less: the next may be hidden or too fine to see).
     if (!is_dashed && ch.size() <= 2) {

@@ -49,6 +49,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.marking_max_width_m = c.Double("marking_max_width_m", 0.05, 2.0);
   o.marking_side_m = c.Double("marking_side_m", 0.0, 3.0);
   o.two_sided_fraction = c.Double("two_sided_fraction", 0.0, 1.0);
+  o.side_quality = c.Bool("side_quality");
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
   o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
   o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);

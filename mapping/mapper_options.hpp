@@ -54,6 +54,9 @@ struct ExtractionOptions {
   // smear's edge is bright on one side only).
   double marking_side_m{};
   double two_sided_fraction{};
+  // A divider's quality x min(1, side contrast / top-hat contrast): paint as
+  // bright above the asphalt on both sides as its top-hat says is full evidence.
+  bool side_quality{};
   double min_divider_length_m{};   // shorter line evidence is dropped
   double dash_join_gap_m{};        // dashes closer than this along a line join one divider
   double join_lateral_m{};         // max lateral offset of joined dash pieces

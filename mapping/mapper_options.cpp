@@ -12,6 +12,34 @@ BevOptions ParseBev(ConfigReader c) {
     throw c.Error("decode_reduction", "must be 1, 2, 4 or 8");
   o.min_depth_m = c.Double("min_depth_m", 0.1, 20.0);
   o.max_gsd_m = c.Double("max_gsd_m", 0.01, 10.0);
+  o.exposure_alignment = c.Bool("exposure_alignment");
+  o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
+  o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
+  return o;
+}
+
+DashPatternOptions ParseDashPattern(ConfigReader c) {
+  DashPatternOptions o;
+  o.min_dash_m = c.Double("min_dash_m", 0.1, 30.0);
+  o.max_dash_m = c.Double("max_dash_m", 0.1, 30.0);
+  if (o.max_dash_m < o.min_dash_m) throw c.Error("max_dash_m", "must not be below min_dash_m");
+  o.min_gap_m = c.Double("min_gap_m", 0.1, 60.0);
+  o.max_gap_m = c.Double("max_gap_m", 0.1, 60.0);
+  if (o.max_gap_m < o.min_gap_m) throw c.Error("max_gap_m", "must not be below min_gap_m");
+  o.regular_m = c.Double("regular_m", 0.0, 10.0);
+  o.irregular_m = c.Double("irregular_m", 0.0, 10.0);
+  o.short_gap_m = c.Double("short_gap_m", 0.0, 30.0);
+  return o;
+}
+
+AngleGateOptions ParseAngleGates(ConfigReader c) {
+  AngleGateOptions o;
+  o.stripes_parallel_deg = c.Double("stripes_parallel_deg", 0.0, 90.0);
+  o.dash_join_deg = c.Double("dash_join_deg", 0.0, 90.0);
+  o.boundary_turn_deg = c.Double("boundary_turn_deg", 0.0, 180.0);
+  o.line_join_deg = c.Double("line_join_deg", 0.0, 90.0);
+  o.cut_direction_deg = c.Double("cut_direction_deg", 0.0, 90.0);
+  o.along_heading_deg = c.Double("along_heading_deg", 0.0, 90.0);
   return o;
 }
 
@@ -19,6 +47,9 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   ExtractionOptions o;
   o.marking_contrast = c.Double("marking_contrast", 1.0, 255.0);
   o.marking_max_width_m = c.Double("marking_max_width_m", 0.05, 2.0);
+  o.marking_side_m = c.Double("marking_side_m", 0.0, 3.0);
+  o.two_sided_fraction = c.Double("two_sided_fraction", 0.0, 1.0);
+  o.side_quality = c.Bool("side_quality");
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
   o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
   o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);
@@ -28,6 +59,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   if (o.crossing_stripe_max_m < o.crossing_stripe_min_m)
     throw c.Error("crossing_stripe_max_m", "must not be below crossing_stripe_min_m");
   o.crossing_min_stripes = c.Int("crossing_min_stripes", 1, 100);
+  o.crossing_asphalt_factor = c.Double("crossing_asphalt_factor", 0.0, 20.0);
   o.road_contrast = c.Double("road_contrast", 1.0, 255.0);
   o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);
   o.boundary_extend_m = c.Double("boundary_extend_m", 0.0, 100.0);
@@ -38,6 +70,21 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.centerlines = c.Bool("centerlines");
   o.continue_to_crossing_m = c.Double("continue_to_crossing_m", 0.0, 30.0);
   o.boundary_range_inset_m = c.Double("boundary_range_inset_m", 0.0, 5.0);
+  o.crossing_hidden_stripes_m = c.Double("crossing_hidden_stripes_m", 0.0, 30.0);
+  o.crossing_max_stripe_pitch_m = c.Double("crossing_max_stripe_pitch_m", 0.2, 10.0);
+  o.crossing_cut_margin_m = c.Double("crossing_cut_margin_m", 0.0, 5.0);
+  o.boundary_crossing_cut_m = c.Double("boundary_crossing_cut_m", 0.0, 10.0);
+  o.crossing_grow_m = c.Double("crossing_grow_m", 0.0, 60.0);
+  o.crossing_mouth_join_m = c.Double("crossing_mouth_join_m", 0.0, 30.0);
+  o.boundary_join_gap_m = c.Double("boundary_join_gap_m", 0.0, 60.0);
+  o.boundary_join_lateral_m = c.Double("boundary_join_lateral_m", 0.0, 10.0);
+  o.boundary_min_seen_m = c.Double("boundary_min_seen_m", 0.0, 60.0);
+  o.well_seen_boundary_m = c.Double("well_seen_boundary_m", 0.1, 200.0);
+  o.min_boundary_final_m = c.Double("min_boundary_final_m", 0.0, 60.0);
+  o.kerb_inset_m = c.Double("kerb_inset_m", 0.0, 1.0);
+  o.kerb_trim_m = c.Double("kerb_trim_m", 0.0, 10.0);
+  o.dash_pattern = ParseDashPattern(c.Child("dash_pattern"));
+  o.angle_gates = ParseAngleGates(c.Child("angle_gates"));
   return o;
 }
 

@@ -1,5 +1,6 @@
 #include "prediction/prediction_engine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -76,7 +77,25 @@ bool PredictionEngine::OnEgo(const EgoState& ego, std::string* why) {
   return true;
 }
 
-EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
+const MapContext* PredictionEngine::MapAt(int64_t stamp_ns, std::string* reason) const {
+  if (!map_) {
+    if (reason) *reason = "no valid map";
+    return nullptr;
+  }
+  const double age_s = (stamp_ns - map_->stamp_ns()) * 1e-9;
+  if (std::abs(age_s) > options_.max_map_age_s) {
+    if (reason) {
+      std::ostringstream os;
+      os << "map is stale (" << age_s << " s from the tracks)";
+      *reason = os.str();
+    }
+    return nullptr;
+  }
+  return &*map_;
+}
+
+EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks,
+                                        const std::unordered_set<uint32_t>* only) {
   ++counters_.tracks;
   EngineOutput out;
   switch (tracks_stamps_.Check(tracks.stamp_ns)) {
@@ -106,21 +125,13 @@ EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks) {
   if (engine_.predict_ego && ego_near)
     in.agents.push_back(EgoAsAgent(*ego_, (tracks.stamp_ns - ego_->stamp_ns) * 1e-9));
   history_.Update(in);
-  const auto agent_tracks = history_.TracksAt(tracks.stamp_ns);
+  auto agent_tracks = history_.TracksAt(tracks.stamp_ns);
+  if (only)
+    agent_tracks.erase(std::remove_if(agent_tracks.begin(), agent_tracks.end(),
+                                      [only](const AgentTrack& t) { return !only->count(t.id); }),
+                       agent_tracks.end());
 
-  const MapContext* map = nullptr;
-  if (!map_) {
-    out.reason = "no valid map";
-  } else {
-    const double age_s = (tracks.stamp_ns - map_->stamp_ns()) * 1e-9;
-    if (std::abs(age_s) > options_.max_map_age_s) {
-      std::ostringstream os;
-      os << "map is stale (" << age_s << " s from the tracks)";
-      out.reason = os.str();
-    } else {
-      map = &*map_;
-    }
-  }
+  const MapContext* map = MapAt(tracks.stamp_ns, &out.reason);
   out.set = predictor_.PredictAll(agent_tracks, map, tracks.stamp_ns);
   out.map_used = map != nullptr;
   out.map_uncertainty_used = out.map_used && options_.use_map_uncertainty;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_set>
 
 #include "common/agent_types.hpp"
 #include "common/config_reader.hpp"
@@ -68,7 +69,18 @@ class PredictionEngine {
   /// Predicts everything the tracks message holds (plus the ego). A stamp
   /// far behind the last one is a new timeline: the histories and the ego
   /// start afresh; a late, repeated or implausibly early one is dropped.
-  EngineOutput OnTracks(const TrackedObjects& tracks);
+  /// With `only`, every agent still joins the histories but only those ids are predicted
+  /// (offline scoring, where an agent without a full future is not scored).
+  EngineOutput OnTracks(const TrackedObjects& tracks,
+                        const std::unordered_set<uint32_t>* only = nullptr);
+
+  /// The map OnTracks uses at `stamp_ns` (null: the kinematic fallback, `reason` says why).
+  const MapContext* MapAt(int64_t stamp_ns, std::string* reason = nullptr) const;
+  /// One agent's history at `stamp_ns` as the predictor sees it (diagnostics).
+  bool TrackAt(uint32_t id, int64_t stamp_ns, AgentTrack* out) const {
+    return history_.TrackAt(id, stamp_ns, out);
+  }
+  const GoalPredictor& predictor() const { return predictor_; }
 
   const EngineCounters& counters() const { return counters_; }
   const HistoryCounters& history_counters() const { return history_.counters(); }

@@ -1,12 +1,17 @@
 // `mapunc experiment uncertainty`: does the map's uncertainty help prediction?
-// Runs the mapper core and the predictor core offline (no DDS) on a drive and
-// scores four rows on the same agents at the same times:
-//   gt_map           the ground-truth map (b = 0)
-//   online_no_unc    the online maps with b treated as zero (use_map_uncertainty: false)
-//   online_unc       the same online maps with their b
+// Runs the mapper core and the service's prediction engine offline (no DDS) on a drive
+// and scores these rows on the same agents at the same times; every row is the shipped
+// predictor (prediction/prediction_engine.hpp) with one input changed:
+//   gt_map                the ground-truth map (b = 0)
+//   no_map                no map at all (the kinematic candidates only)
+//   perturbed_no_unc      the ground-truth map with known, seeded errors, b treated as zero
+//   perturbed_oracle_unc  the same perturbed map with b = the true scale of each error
+//   online_no_unc         the online maps with b treated as zero (use_map_uncertainty: false)
+//   online_unc            the same online maps with their b
 //   constant_velocity
-// The drive is mapped once; both online rows read the very same maps, and the
-// predictor differs only in the ablation switch.
+// Rows a drive cannot give are left out, and the output says why: the online rows need
+// camera images (or --maps), the ground-truth and perturbed rows the map expansion.
+// The drive is mapped once; both online rows read the very same maps.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +23,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "common/args.hpp"
@@ -31,10 +37,13 @@
 #include "mapping/mapper_options.hpp"
 #include "metrics/prediction_metrics.hpp"
 #include "prediction/agent_history.hpp"
+#include "prediction/candidate_paths.hpp"
 #include "prediction/ego_agent.hpp"
 #include "prediction/goal_predictor.hpp"
 #include "prediction/map_context.hpp"
+#include "prediction/map_perturbation.hpp"
 #include "prediction/motion_state.hpp"
+#include "prediction/prediction_engine.hpp"
 #include "prediction/predictor_options.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/drive_camera_set.hpp"
@@ -46,32 +55,54 @@ namespace {
 constexpr const char* kHelp =
     "usage: mapunc experiment uncertainty --drive DIR [--version V] [--json OUT]\n"
     "                                     [--config FILE] [--mapper-config FILE] [--scene NAME]\n"
+    "                                     [--perturbation-config FILE]\n"
     "\n"
-    "Maps every 10 Hz tick of the drive with the mapper core, then predicts (no DDS) the ego\n"
-    "and every agent with a full 2 s history and 3 s future, four ways: on the ground-truth\n"
-    "map (b = 0), on the online map without uncertainty (b treated as zero, nothing else\n"
-    "changed), on the same online map with uncertainty, and by constant velocity. Prints\n"
-    "minADE / minFDE / MR (best mode by final displacement, miss > 2 m) with the change\n"
-    "against the row without uncertainty, for the ego (the headline, as in the paper) and\n"
-    "for the tracked agents.\n"
+    "Maps every 10 Hz tick of the drive with the mapper core, then predicts the ego and every\n"
+    "agent with a full 2 s history and 3 s future through the predictor service's engine (no\n"
+    "DDS), each row the shipped predictor with one input changed: gt_map (the ground-truth\n"
+    "map, b = 0), no_map (no map), perturbed_no_unc / perturbed_oracle_unc (the ground-truth\n"
+    "map with seeded errors, b = 0 / b = the true scale of each error), online_no_unc (the\n"
+    "online map, b treated as zero), online_unc (the same map with its b), and\n"
+    "constant_velocity. Rows the drive cannot give (no camera images: online_*; no map\n"
+    "expansion: gt_map, perturbed_*) are left out and the output says why. Prints minADE /\n"
+    "minFDE / MR (best mode by final displacement, miss > 2 m) with the change against\n"
+    "online_no_unc (no_map without it), for the ego (the headline, as in the paper) and for\n"
+    "the tracked agents.\n"
     "\n"
     "  --drive DIR          dataroot (nuScenes layout)\n"
     "  --version V          table directory (default: the single v1.0-* under DIR)\n"
     "  --json OUT           rows.<row>.{minADE,minFDE,MR,count} (ego, the headline),\n"
-    "                       agents.<row>.* (tracked agents), plus counts\n"
+    "                       agents.<row>.* (tracked agents), omitted.<row> (why a row is\n"
+    "                       missing), plus counts\n"
     "  --config FILE        predictor configuration (default configs/predictor.yaml)\n"
     "  --mapper-config FILE mapper configuration (default configs/mapper.yaml)\n"
+    "  --perturbation-config FILE  the perturbed rows' errors (default\n"
+    "                       configs/map_perturbation.yaml)\n"
     "  --scene NAME         only this scene (repeatable)\n"
     "  --maps FILE          use maps recorded by `mapunc map` instead of mapping here (the\n"
     "                       newest map at or before each tick, within 100 ms): for quick\n"
     "                       iterations; the reported figures come from the default path\n"
+    "  --no-online          leave the online rows out (no mapping: quick runs of the others)\n"
     "  --samples FILE       diagnostics: one JSON line per scored vehicle sample (errors of\n"
     "                       every row, the map near its true future) and per tick the online\n"
     "                       map's divider/boundary vertices with b and their error to the\n"
     "                       ground truth\n";
 
-const char* const kRows[] = {"gt_map", "online_no_unc", "online_unc", "constant_velocity"};
-constexpr int kNumRows = 4;
+enum Row {
+  kGtMap,
+  kNoMap,
+  kPerturbedNoUnc,
+  kPerturbedOracleUnc,
+  kOnlineNoUnc,
+  kOnlineUnc,
+  kConstantVelocity,
+  kNumRows
+};
+const char* const kRows[kNumRows] = {
+    "gt_map",        "no_map",     "perturbed_no_unc", "perturbed_oracle_unc",
+    "online_no_unc", "online_unc", "constant_velocity"};
+// The rows predicted by an engine (constant velocity is not).
+constexpr int kNumEngineRows = kConstantVelocity;
 
 // The online map at one tick, or none when no camera could be used.
 bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface* mapper,
@@ -143,12 +174,16 @@ bool ErrorToTruth(const VectorMap& gt, MapClass c, const Eigen::Vector2d& g, Eig
 
 double Change(double v, double ref) { return ref > 0.0 ? 100.0 * (v - ref) / ref : 0.0; }
 
-void PrintTable(const char* title, const metrics::DisplacementSummary (&rows)[kNumRows]) {
-  const auto& ref = rows[1];
-  std::printf("\n%s (count %lld)\n", title, static_cast<long long>(rows[0].count));
+using RowSummaries = metrics::DisplacementSummary[kNumRows];
+
+void PrintTable(const char* title, const RowSummaries& rows, const bool (&present)[kNumRows],
+                int ref_row) {
+  const auto& ref = rows[ref_row];
+  std::printf("\n%s (count %lld)\n", title, static_cast<long long>(rows[kNoMap].count));
   std::printf("  %-20s %9s %8s %9s %8s %7s %8s\n", "row", "minADE", "(%)", "minFDE", "(%)", "MR",
               "(%)");
   for (int r = 0; r < kNumRows; ++r) {
+    if (!present[r]) continue;
     const auto& s = rows[r];
     std::printf("  %-20s %9.4f %+7.1f%% %9.4f %+7.1f%% %7.4f %+7.1f%%\n", kRows[r], s.min_ade,
                 Change(s.min_ade, ref.min_ade), s.min_fde, Change(s.min_fde, ref.min_fde),
@@ -156,9 +191,10 @@ void PrintTable(const char* title, const metrics::DisplacementSummary (&rows)[kN
   }
 }
 
-nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
-  nlohmann::json j;
+nlohmann::json RowsJson(const RowSummaries& rows, const bool (&present)[kNumRows]) {
+  nlohmann::json j = nlohmann::json::object();
   for (int r = 0; r < kNumRows; ++r) {
+    if (!present[r]) continue;
     j[kRows[r]]["minADE"] = rows[r].min_ade;
     j[kRows[r]]["minFDE"] = rows[r].min_fde;
     j[kRows[r]]["MR"] = rows[r].miss_rate;
@@ -167,10 +203,55 @@ nlohmann::json RowsJson(const metrics::DisplacementSummary (&rows)[kNumRows]) {
   return j;
 }
 
+// Which rows this drive can give, and why the others are left out.
+struct RowPlan {
+  bool present[kNumRows] = {};
+  std::map<std::string, std::string> omitted;  // row -> reason
+};
+
+RowPlan PlanRows(const drive::NuScenesDrive& drv,
+                 const std::vector<const drive::SceneInfo*>& scenes, bool recorded_maps,
+                 bool no_online) {
+  RowPlan plan;
+  std::fill(std::begin(plan.present), std::end(plan.present), true);
+  std::string no_cameras, no_expansion;
+  int without_cameras = 0;
+  for (const drive::SceneInfo* s : scenes) {
+    if (!recorded_maps && s->camera_frames.empty() && ++without_cameras == 1)
+      no_cameras = "no camera images in scene " + s->name;
+    const std::string path = drv.MapExpansionPath(s->location);
+    if (!std::filesystem::exists(path) && no_expansion.empty())
+      no_expansion = "no map expansion in this drive (" + path + " is missing)";
+  }
+  if (without_cameras == static_cast<int>(scenes.size()))
+    no_cameras = "no camera images in this drive";
+  if (no_online) no_cameras = "not asked for (--no-online)";
+  if (!no_cameras.empty()) {
+    for (int r : {kOnlineNoUnc, kOnlineUnc}) {
+      plan.present[r] = false;
+      plan.omitted[kRows[r]] = no_cameras;
+    }
+  }
+  if (!no_expansion.empty()) {
+    for (int r : {kGtMap, kPerturbedNoUnc, kPerturbedOracleUnc}) {
+      plan.present[r] = false;
+      plan.omitted[kRows[r]] = no_expansion;
+    }
+  }
+  return plan;
+}
+
+// Misses of row `from` that row `to` avoids, and the ones it adds.
+struct MissFlips {
+  int from, to;
+  int64_t fixed[2] = {}, broken[2] = {};  // [ego, agents]
+};
+
 int RunUncertainty(int argc, char** argv) {
   Args args(argc, argv,
-            {"drive", "version", "json", "config", "mapper-config", "scene", "maps", "samples"},
-            {});
+            {"drive", "version", "json", "config", "mapper-config", "perturbation-config", "scene",
+             "maps", "samples"},
+            {"no-online"});
   if (args.Help()) {
     std::printf("%s", kHelp);
     return 0;
@@ -182,19 +263,40 @@ int RunUncertainty(int argc, char** argv) {
 
   ConfigReader pcfg = ConfigReader::FromFile(args.Get("config", "configs/predictor.yaml"));
   ConfigReader psec = pcfg.Child("predictor");
-  prediction::PredictorOptions with = prediction::ParsePredictorOptions(psec);
+  const prediction::PredictorOptions shipped = prediction::ParsePredictorOptions(psec);
   psec.Finish();
+  // Each row's options: the shipped predictor, only the ablation switch set per row.
+  prediction::PredictorOptions with = shipped, without = shipped;
   with.use_map_uncertainty = true;
-  prediction::PredictorOptions without = with;
-  without.use_map_uncertainty = false;  // the only difference between the two online rows
+  without.use_map_uncertainty = false;
+  const prediction::EngineOptions engine_options{true};  // the ego is the headline
 
-  ConfigReader mcfg = ConfigReader::FromFile(args.Get("mapper-config", "configs/mapper.yaml"));
-  ConfigReader msec = mcfg.Child("mapper");
-  const mapping::MapperOptions mopts = mapping::ParseMapperOptions(msec);
-  msec.Finish();
-  auto mapper = mapping::CreateMapper(mopts);
+  ConfigReader xcfg =
+      ConfigReader::FromFile(args.Get("perturbation-config", "configs/map_perturbation.yaml"));
+  ConfigReader xsec = xcfg.Child("perturbation");
+  const prediction::MapPerturbationOptions perturbation =
+      prediction::ParseMapPerturbationOptions(xsec);
+  xsec.Finish();
 
   const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
+  std::vector<const drive::SceneInfo*> scenes;
+  for (const drive::SceneInfo& scene : drv.scenes())
+    if (only.empty() || std::find(only.begin(), only.end(), scene.name) != only.end())
+      scenes.push_back(&scene);
+  const RowPlan plan = PlanRows(drv, scenes, args.Has("maps"), args.Has("no-online"));
+  const bool(&present)[kNumRows] = plan.present;
+  for (const auto& [row, why] : plan.omitted)
+    std::printf("row %s left out: %s\n", row.c_str(), why.c_str());
+  const bool want_online = present[kOnlineUnc], want_truth = present[kGtMap];
+
+  std::unique_ptr<mapping::MapperInterface> mapper;
+  if (want_online && !args.Has("maps")) {
+    ConfigReader mcfg = ConfigReader::FromFile(args.Get("mapper-config", "configs/mapper.yaml"));
+    ConfigReader msec = mcfg.Child("mapper");
+    const mapping::MapperOptions mopts = mapping::ParseMapperOptions(msec);
+    msec.Finish();
+    mapper = mapping::CreateMapper(mopts);
+  }
   std::map<int64_t, eval_inputs::RecordedMap> recorded;
   if (args.Has("maps")) {
     BagReader bag(eval_inputs::ResolveBagPath(args.Get("maps")));
@@ -206,55 +308,71 @@ int RunUncertainty(int argc, char** argv) {
     std::printf("%zu recorded maps from %s\n", recorded.size(), args.Get("maps").c_str());
   }
   std::map<std::string, std::unique_ptr<drive::MapExpansion>> expansions;
-  const prediction::GoalPredictor pred_with(with), pred_without(without);
 
   metrics::PredictionScorer ego_scorers[kNumRows], agent_scorers[kNumRows];
   // What the online maps hold, and which misses the uncertainty turns into hits.
   int64_t map_elements[kNumMapClasses] = {}, derived_lanes = 0, maps_seen = 0;
   double map_b_sum[kNumMapClasses] = {};
-  int64_t fixed[2] = {}, broken[2] = {};  // [ego, agents]
+  std::vector<MissFlips> flips;
+  if (present[kOnlineUnc]) flips.push_back({kOnlineNoUnc, kOnlineUnc});
+  if (present[kPerturbedOracleUnc]) flips.push_back({kPerturbedNoUnc, kPerturbedOracleUnc});
+  prediction::PerturbationCounts perturbed_total;
   int64_t ticks_total = 0, maps_made = 0, maps_missing = 0, unreadable = 0, gt_failed = 0;
   const auto t_all = std::chrono::steady_clock::now();
   double map_s = 0.0, predict_s = 0.0;
-  const int H = with.history_steps, F = with.future_steps;
+  const int H = shipped.history_steps, F = shipped.future_steps;
   std::ofstream samples;
   if (args.Has("samples")) samples.open(args.Get("samples"));
   int scene_index = -1;
 
-  for (const drive::SceneInfo& scene : drv.scenes()) {
-    if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
+  for (const drive::SceneInfo* scene_ptr : scenes) {
+    const drive::SceneInfo& scene = *scene_ptr;
     ++scene_index;
-    auto& exp = expansions[scene.location];
-    if (!exp)
-      exp = std::make_unique<drive::MapExpansion>(
-          drive::MapExpansion::Load(drv.MapExpansionPath(scene.location)));
+    drive::MapExpansion* exp = nullptr;
+    if (want_truth) {
+      auto& e = expansions[scene.location];
+      if (!e)
+        e = std::make_unique<drive::MapExpansion>(
+            drive::MapExpansion::Load(drv.MapExpansionPath(scene.location)));
+      exp = e.get();
+    }
     const drive::TrackResampler rs(scene);
     const std::vector<int64_t>& ticks = rs.TickStamps();
     const int n = static_cast<int>(ticks.size());
     // Map every tick once (streaming memory runs in order); both online rows reuse these maps.
-    mapper->Reset();
+    if (mapper) mapper->Reset();
     std::vector<VectorMap> online(n);
     std::vector<char> online_ok(n, 0);
     std::vector<TrackedObjects> tracks(n);
     std::vector<EgoState> ego(n);
     const auto t_map = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) {
-      if (args.Has("maps")) {
-        auto it = recorded.upper_bound(ticks[i]);
-        online_ok[i] =
-            it != recorded.begin() && (--it)->second.valid && ticks[i] - it->first <= 100'000'000;
-        if (online_ok[i]) online[i] = it->second.map;
-      } else {
-        online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+      if (want_online) {
+        if (args.Has("maps")) {
+          auto it = recorded.upper_bound(ticks[i]);
+          online_ok[i] =
+              it != recorded.begin() && (--it)->second.valid && ticks[i] - it->first <= 100'000'000;
+          if (online_ok[i]) online[i] = it->second.map;
+        } else {
+          online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+        }
+        online_ok[i] ? ++maps_made : ++maps_missing;
       }
-      online_ok[i] ? ++maps_made : ++maps_missing;
       tracks[i] = rs.TracksAt(ticks[i]);
+      tracks[i].stamp_ns = ticks[i];
       ego[i] = rs.EgoAt(ticks[i]);
+      ego[i].stamp_ns = ticks[i];
     }
     map_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_map).count();
 
     const auto t_pred = std::chrono::steady_clock::now();
-    prediction::AgentHistoryBuffer history(H, with.step_s);
+    // One engine per row, exactly as the service runs it; only its map input differs
+    // (and, for the rows without uncertainty, the ablation switch).
+    std::vector<prediction::PredictionEngine> engines;
+    for (int r = 0; r < kNumEngineRows; ++r) {
+      const bool unc = r == kPerturbedOracleUnc || r == kOnlineUnc || r == kGtMap;
+      engines.emplace_back(unc ? with : without, engine_options);
+    }
     // Per tick: which ids exist, for the full-history / full-future test.
     std::vector<std::unordered_map<uint32_t, Eigen::Vector2d>> where(n);
     for (int i = 0; i < n; ++i) {
@@ -263,27 +381,80 @@ int RunUncertainty(int argc, char** argv) {
                                            ego[i].pose.translation.y()};
     }
     for (int i = 0; i < n; ++i) {
-      TrackedObjects in = tracks[i];
-      in.stamp_ns = ticks[i];
-      in.agents.push_back(prediction::EgoAsAgent(ego[i]));
-      history.Update(in);
       ++ticks_total;
-      if (i < H - 1 || i + F >= n) continue;
-      // The ground-truth map around the ego now, and the two views of the online map.
-      VectorMap gt;
-      try {
-        gt = drive::ExtractGroundTruthMap(*exp, ego[i].pose.Planar(), ticks[i]);
-      } catch (const std::exception& e) {
-        ++gt_failed;
-        continue;
+      const bool scored_tick = i >= H - 1 && i + F < n;
+      // Eligible: present at every history tick and every future tick.
+      std::unordered_set<uint32_t> eligible;
+      std::unordered_map<uint32_t, std::vector<Eigen::Vector2d>> truth_of;
+      if (scored_tick) {
+        for (const auto& [id, pos] : where[i]) {
+          (void)pos;
+          bool full = true;
+          for (int k = 1; k < H && full; ++k) full = where[i - k].count(id) > 0;
+          std::vector<Eigen::Vector2d> truth;
+          for (int k = 1; k <= F && full; ++k) {
+            auto it = where[i + k].find(id);
+            if (it == where[i + k].end())
+              full = false;
+            else
+              truth.push_back(it->second);
+          }
+          if (!full) continue;
+          eligible.insert(id);
+          truth_of[id] = std::move(truth);
+        }
       }
-      const prediction::MapContext ctx_gt = prediction::MapContext::Build(gt, with);
-      prediction::MapContext ctx_with, ctx_without;
-      if (online_ok[i]) {
-        ctx_with = prediction::MapContext::Build(online[i], with);
-        ctx_without = prediction::MapContext::Build(online[i], without);
+      // The maps of this tick: the ground truth around the ego and its perturbed copy.
+      VectorMap gt, perturbed;
+      bool gt_ok = false;
+      if (want_truth) {
+        try {
+          gt = drive::ExtractGroundTruthMap(*exp, ego[i].pose.Planar(), ticks[i]);
+          gt_ok = true;
+        } catch (const std::exception& e) {
+          ++gt_failed;
+        }
+        if (gt_ok) {
+          prediction::PerturbationCounts pc;
+          perturbed =
+              prediction::PerturbMap(gt, perturbation, static_cast<uint64_t>(ticks[i]), &pc);
+          if (scored_tick) {
+            perturbed_total.elements += pc.elements;
+            perturbed_total.dropped += pc.dropped;
+            perturbed_total.false_lines += pc.false_lines;
+            perturbed_total.cut += pc.cut;
+          }
+        } else {
+          eligible.clear();  // every row on the same samples
+        }
+      }
+      const VectorMap* map_of[kNumEngineRows] = {gt_ok ? &gt : nullptr,
+                                                 nullptr,
+                                                 gt_ok ? &perturbed : nullptr,
+                                                 gt_ok ? &perturbed : nullptr,
+                                                 online_ok[i] ? &online[i] : nullptr,
+                                                 online_ok[i] ? &online[i] : nullptr};
+      std::unordered_map<uint32_t, AgentPrediction> pred_of[kNumRows];
+      for (int r = 0; r < kNumEngineRows; ++r) {
+        if (!present[r]) continue;
+        prediction::PredictionEngine& engine = engines[r];
+        engine.OnEgo(ego[i]);
+        if (map_of[r]) engine.OnMap(*map_of[r], true);
+        prediction::EngineOutput out = engine.OnTracks(tracks[i], &eligible);
+        for (auto& a : out.set.agents) pred_of[r][a.agent_id] = std::move(a);
+      }
+      if (online_ok[i] && scored_tick && !eligible.empty()) {
         ++maps_seen;
-        if (samples.is_open()) {
+        const prediction::MapContext* ctx = engines[kOnlineUnc].MapAt(ticks[i]);
+        if (ctx) derived_lanes += ctx->counters().derived_centerlines;
+        for (const MapElement& e : online[i].elements) {
+          const int c = static_cast<int>(e.Label());
+          ++map_elements[c];
+          double b = 0.0;
+          for (const MapVertex& v : e.vertices) b += 0.5 * (v.b_x + v.b_y);
+          map_b_sum[c] += e.vertices.empty() ? 0.0 : b / e.vertices.size();
+        }
+        if (samples.is_open() && gt_ok) {
           // The online map's lines against the ground truth, in the online map's ego axes.
           nlohmann::json verts = nlohmann::json::array();
           const Pose2& me = online[i].ego_pose;
@@ -302,46 +473,31 @@ int RunUncertainty(int argc, char** argv) {
           samples << nlohmann::json{{"tick", i}, {"scene", scene_index}, {"verts", verts}}.dump()
                   << "\n";
         }
-        derived_lanes += ctx_with.counters().derived_centerlines;
-        for (const MapElement& e : online[i].elements) {
-          const int c = static_cast<int>(e.Label());
-          ++map_elements[c];
-          double b = 0.0;
-          for (const MapVertex& v : e.vertices) b += 0.5 * (v.b_x + v.b_y);
-          map_b_sum[c] += e.vertices.empty() ? 0.0 : b / e.vertices.size();
-        }
       }
-      for (const auto& [id, pos] : where[i]) {
-        (void)pos;
-        // Eligible: present at every history tick and every future tick.
-        bool full = true;
-        for (int k = 1; k < H && full; ++k) full = where[i - k].count(id) > 0;
-        std::vector<Eigen::Vector2d> truth;
-        for (int k = 1; k <= F && full; ++k) {
-          auto it = where[i + k].find(id);
-          if (it == where[i + k].end())
-            full = false;
-          else
-            truth.push_back(it->second);
-        }
-        if (!full) continue;
+      for (uint32_t id : eligible) {
         prediction::AgentTrack track;
-        if (!history.TrackAt(id, ticks[i], &track) || static_cast<int>(track.history.size()) < H)
+        if (!engines[kNoMap].TrackAt(id, ticks[i], &track) ||
+            static_cast<int>(track.history.size()) < H)
           continue;
+        bool all = true;
+        for (int r = 0; r < kNumEngineRows; ++r) all &= !present[r] || pred_of[r].count(id) > 0;
+        if (!all) continue;
+        pred_of[kConstantVelocity][id] = prediction::PredictConstantVelocity(track, shipped);
+        const std::vector<Eigen::Vector2d>& truth = truth_of[id];
         const bool is_ego = id == prediction::kEgoTrackId;
-        prediction::PredictionDebug dbg[3];
-        prediction::PredictionDebug* want = samples.is_open() ? dbg : nullptr;
-        const AgentPrediction p[kNumRows] = {
-            pred_with.Predict(track, ctx_gt, want ? &dbg[0] : nullptr),
-            pred_without.Predict(track, ctx_without, want ? &dbg[1] : nullptr),
-            pred_with.Predict(track, ctx_with, want ? &dbg[2] : nullptr),
-            prediction::PredictConstantVelocity(track, with)};
         for (int r = 0; r < kNumRows; ++r)
-          (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(p[r], truth, is_ego);
-        const auto s_without = metrics::ScoreTrajectory(p[1].modes, truth);
-        const auto s_with = metrics::ScoreTrajectory(p[2].modes, truth);
+          if (present[r])
+            (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(pred_of[r][id], truth, is_ego);
+        for (MissFlips& f : flips) {
+          const auto a = metrics::ScoreTrajectory(pred_of[f.from][id].modes, truth);
+          const auto b = metrics::ScoreTrajectory(pred_of[f.to][id].modes, truth);
+          if (a && b) {
+            f.fixed[is_ego ? 0 : 1] += a->miss && !b->miss;
+            f.broken[is_ego ? 0 : 1] += !a->miss && b->miss;
+          }
+        }
         if (samples.is_open() && track.cls != AgentClass::kPedestrian) {
-          const prediction::MotionState ms = prediction::EstimateMotion(track, with);
+          const prediction::MotionState ms = prediction::EstimateMotion(track, shipped);
           nlohmann::json j{{"scene", scene_index},
                            {"i", i},
                            {"id", id},
@@ -354,29 +510,39 @@ int RunUncertainty(int argc, char** argv) {
           j["truth"] = nlohmann::json::array();
           for (int k : {9, 19, 29}) j["truth"].push_back({truth[k].x(), truth[k].y()});
           for (int r = 0; r < kNumRows; ++r) {
-            const auto sc = metrics::ScoreTrajectory(p[r].modes, truth);
-            nlohmann::json row{{"fde", sc ? sc->min_fde : -1.0},
+            if (!present[r]) continue;
+            const auto sc = metrics::ScoreTrajectory(pred_of[r][id].modes, truth);
+            nlohmann::json row{{"row", kRows[r]},
+                               {"fde", sc ? sc->min_fde : -1.0},
                                {"ade", sc ? sc->min_ade : -1.0},
                                {"miss", sc ? sc->miss : true}};
             row["ends"] = nlohmann::json::array();
             row["p"] = nlohmann::json::array();
-            for (const auto& md : p[r].modes) {
+            for (const auto& md : pred_of[r][id].modes) {
               row["ends"].push_back({md.steps.back().x, md.steps.back().y});
               row["p"].push_back(md.probability);
             }
-            if (r < 3) {
+            const prediction::MapContext* ctx =
+                r < kNumEngineRows ? engines[r].MapAt(ticks[i]) : nullptr;
+            if (ctx) {
+              // The same predictor on the same map again, for what the modes came from.
+              prediction::PredictionDebug dbg;
+              (void)engines[r].predictor().Predict(track, *ctx, &dbg);
               row["goals"] = nlohmann::json::array();
-              for (const auto& g : dbg[r].chosen)
-                row["goals"].push_back({dbg[r].kinds[g.path], g.path, g.s, g.score,
-                                        dbg[r].base_scores[g.path], g.log_road, g.off_road});
+              for (const auto& g : dbg.chosen)
+                row["goals"].push_back({dbg.kinds[g.path], g.path, g.s, g.score,
+                                        dbg.base_scores[g.path], g.log_road, g.off_road});
               int lanes = 0;
-              for (int kd : dbg[r].kinds) lanes += kd == 0;
+              for (int kd : dbg.kinds) lanes += kd == static_cast<int>(prediction::PathKind::kLane);
               row["lane_paths"] = lanes;
             }
             j["rows"].push_back(row);
           }
           // The map along the true future (every 0.5 s): nearest lane in the direction of
           // travel and nearest boundary, online (with b) and ground truth.
+          const prediction::MapContext* on =
+              present[kOnlineUnc] ? engines[kOnlineUnc].MapAt(ticks[i]) : nullptr;
+          const prediction::MapContext* tr = gt_ok ? engines[kGtMap].MapAt(ticks[i]) : nullptr;
           j["on"] = nlohmann::json::array();
           j["gt"] = nlohmann::json::array();
           Eigen::Vector2d prev(ms.pose.x, ms.pose.y);
@@ -384,27 +550,26 @@ int RunUncertainty(int argc, char** argv) {
             const Eigen::Vector2d d = truth[k] - prev;
             const double hd = d.norm() > 0.2 ? std::atan2(d.y(), d.x()) : ms.pose.yaw;
             prev = truth[k];
-            const NearLane lo = NearestLane(ctx_with, truth[k], hd);
-            const NearLane bo = NearestBoundary(ctx_with, truth[k]);
-            const NearLane lg = NearestLane(ctx_gt, truth[k], hd);
-            const NearLane bg = NearestBoundary(ctx_gt, truth[k]);
-            j["on"].push_back({lo.dist, lo.sigma, lo.conf, bo.dist, bo.sigma, bo.conf});
-            j["gt"].push_back({lg.dist, bg.dist});
+            if (on) {
+              const NearLane lo = NearestLane(*on, truth[k], hd);
+              const NearLane bo = NearestBoundary(*on, truth[k]);
+              j["on"].push_back({lo.dist, lo.sigma, lo.conf, bo.dist, bo.sigma, bo.conf});
+            }
+            if (tr)
+              j["gt"].push_back(
+                  {NearestLane(*tr, truth[k], hd).dist, NearestBoundary(*tr, truth[k]).dist});
           }
           samples << j.dump() << "\n";
-        }
-        if (s_without && s_with) {
-          fixed[is_ego ? 0 : 1] += s_without->miss && !s_with->miss;
-          broken[is_ego ? 0 : 1] += !s_without->miss && s_with->miss;
         }
       }
     }
     predict_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_pred).count();
-    std::printf("scene %s (%s): %d ticks mapped\n", scene.name.c_str(), scene.condition.c_str(), n);
+    std::printf("scene %s (%s): %d ticks%s\n", scene.name.c_str(), scene.condition.c_str(), n,
+                want_online ? " mapped" : "");
     std::fflush(stdout);
   }
 
-  metrics::DisplacementSummary ego_rows[kNumRows], agent_rows[kNumRows];
+  RowSummaries ego_rows, agent_rows;
   metrics::DisplacementSummary class_rows[kNumAgentClasses][kNumRows];
   for (int r = 0; r < kNumRows; ++r) {
     ego_rows[r] = ego_scorers[r].Report().ego;
@@ -412,50 +577,70 @@ int RunUncertainty(int argc, char** argv) {
     agent_rows[r] = rep.overall;
     for (int c = 0; c < kNumAgentClasses; ++c) class_rows[c][r] = rep.by_class[c];
   }
+  const int ref_row = present[kOnlineNoUnc] ? kOnlineNoUnc : kNoMap;
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-  std::printf("\nmap uncertainty in trajectory prediction (%% change against online_no_unc)\n");
-  PrintTable("ego vehicle (headline, as in the paper)", ego_rows);
-  PrintTable("tracked agents with full 2 s history and 3 s future", agent_rows);
+  std::printf("\nmap uncertainty in trajectory prediction (%% change against %s)\n",
+              kRows[ref_row]);
+  PrintTable("ego vehicle (headline, as in the paper)", ego_rows, present, ref_row);
+  PrintTable("tracked agents with full 2 s history and 3 s future", agent_rows, present, ref_row);
   for (int c = 0; c < kNumAgentClasses; ++c) {
-    if (class_rows[c][0].count == 0) continue;
+    if (class_rows[c][kNoMap].count == 0) continue;
     const std::string title = std::string("  of which ") + kAgentClassNames[c];
-    PrintTable(title.c_str(), class_rows[c]);
+    PrintTable(title.c_str(), class_rows[c], present, ref_row);
   }
+  for (const auto& [row, why] : plan.omitted)
+    std::printf("  %-20s left out: %s\n", row.c_str(), why.c_str());
   std::printf(
       "\n%lld ticks, %lld online maps (%lld ticks without a map), %lld unreadable images, "
       "%lld ground-truth extractions failed; mapping %.1f s, prediction %.1f s, total %.1f s\n",
       static_cast<long long>(ticks_total), static_cast<long long>(maps_made),
       static_cast<long long>(maps_missing), static_cast<long long>(unreadable),
       static_cast<long long>(gt_failed), map_s, predict_s, total_s);
-
-  std::printf("online maps: %lld used;", static_cast<long long>(maps_seen));
-  for (int c = 0; c < kNumMapClasses; ++c)
-    std::printf(" %s %.1f/map (mean b %.2f m)", kMapClassNames[c],
-                maps_seen ? double(map_elements[c]) / maps_seen : 0.0,
-                map_elements[c] ? map_b_sum[c] / map_elements[c] : 0.0);
-  std::printf("; derived lane centerlines %.1f/map\n",
-              maps_seen ? double(derived_lanes) / maps_seen : 0.0);
-  std::printf(
-      "misses of online_no_unc that online_unc avoids / misses online_unc adds: ego %lld / %lld, "
-      "agents %lld / %lld\n",
-      static_cast<long long>(fixed[0]), static_cast<long long>(broken[0]),
-      static_cast<long long>(fixed[1]), static_cast<long long>(broken[1]));
+  if (want_online) {
+    std::printf("online maps: %lld used;", static_cast<long long>(maps_seen));
+    for (int c = 0; c < kNumMapClasses; ++c)
+      std::printf(" %s %.1f/map (mean b %.2f m)", kMapClassNames[c],
+                  maps_seen ? double(map_elements[c]) / maps_seen : 0.0,
+                  map_elements[c] ? map_b_sum[c] / map_elements[c] : 0.0);
+    std::printf("; derived lane centerlines %.1f/map\n",
+                maps_seen ? double(derived_lanes) / maps_seen : 0.0);
+  }
+  if (want_truth)
+    std::printf("perturbed maps: %lld elements, %lld dropped, %lld false lines, %lld cut short\n",
+                static_cast<long long>(perturbed_total.elements),
+                static_cast<long long>(perturbed_total.dropped),
+                static_cast<long long>(perturbed_total.false_lines),
+                static_cast<long long>(perturbed_total.cut));
+  for (const MissFlips& f : flips)
+    std::printf("misses of %s that %s avoids / adds: ego %lld / %lld, agents %lld / %lld\n",
+                kRows[f.from], kRows[f.to], static_cast<long long>(f.fixed[0]),
+                static_cast<long long>(f.broken[0]), static_cast<long long>(f.fixed[1]),
+                static_cast<long long>(f.broken[1]));
 
   if (args.Has("json")) {
     nlohmann::json j;
     j["headline"] = "ego";
-    j["rows"] = RowsJson(ego_rows);
-    j["agents"] = RowsJson(agent_rows);
+    j["rows"] = RowsJson(ego_rows, present);
+    j["agents"] = RowsJson(agent_rows, present);
     for (int c = 0; c < kNumAgentClasses; ++c)
-      if (class_rows[c][0].count > 0)
-        j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c]);
+      if (class_rows[c][kNoMap].count > 0)
+        j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c], present);
+    j["omitted"] = nlohmann::json::object();
+    for (const auto& [row, why] : plan.omitted) j["omitted"][row] = why;
     j["counts"] = {{"ticks", ticks_total},
                    {"online_maps", maps_made},
                    {"ticks_without_map", maps_missing},
-                   {"ego_samples", ego_rows[0].count},
-                   {"agent_samples", agent_rows[0].count},
-                   {"unreadable_images", unreadable}};
+                   {"ego_samples", ego_rows[kNoMap].count},
+                   {"agent_samples", agent_rows[kNoMap].count},
+                   {"unreadable_images", unreadable},
+                   {"ground_truth_failed", gt_failed}};
+    if (want_truth)
+      j["perturbation"] = {{"seed", perturbation.seed},
+                           {"elements", perturbed_total.elements},
+                           {"dropped", perturbed_total.dropped},
+                           {"false_lines", perturbed_total.false_lines},
+                           {"cut", perturbed_total.cut}};
     j["drive"] = root;
     std::ofstream f(args.Get("json"));
     f << j.dump(2) << "\n";
@@ -464,7 +649,7 @@ int RunUncertainty(int argc, char** argv) {
       return 1;
     }
   }
-  return ego_rows[0].count > 0 ? 0 : 1;
+  return ego_rows[kNoMap].count > 0 ? 0 : 1;
 }
 
 int RunExperiment(int argc, char** argv) {

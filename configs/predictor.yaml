@@ -42,12 +42,16 @@ predictor:
     yaw_rate_scale_rps: 0.1        # fitted on the seed-11/12 dev drives
     heading_scale_rad: 0.3
     driver_lateral_b_m: 0.3
-    kinematic_prior: 0.3
+    lane_match_history_s: 1.0      # the lane is matched at the poses now, 0.5 s and 1 s ago
+    kinematic_prior: 0.5           # against a lane that fits exactly; fitted on real-tracks-boston (docs)
     road_weight: 0.25          # weight of log P(path inside the road); see docs/predictor.md
     boundary_floor_b_m: 0.15
     road_probability_floor: 0.001
     kinematic_sigma0_m: 0.1
     kinematic_sigma_growth: 0.35
+  stationary:                # vehicles: a mode that stays put, P = max_probability * exp(-v / scale)
+    max_probability: 0.8
+    speed_scale_mps: 0.3
   modes:
     nms_radius_m: 2.0
     probability_temperature: 1.0

@@ -1,9 +1,10 @@
 // Candidate paths of one agent, in its frame (origin at the agent, x along its
 // heading), sampled at fixed arc-length stations. A path is either a lane
 // sequence reachable within the horizon (lane geometry fused with the
-// kinematic extrapolation, weighted by the map's lateral uncertainty), or a
-// kinematic arc (constant curvature), or, for pedestrians, a straight walk.
-// Every station of every path is a goal candidate.
+// kinematic extrapolation, weighted by the map's lateral uncertainty;
+// prediction/lane_paths.cpp), or a kinematic arc (constant curvature), or, for
+// pedestrians, a straight walk, or staying put. Every station of every path is a
+// goal candidate; the road term along a path is prediction/road_score.cpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +26,7 @@ struct Station {
   double kappa_max = 0.0;    // largest |curvature| up to here
 };
 
-enum class PathKind { kLane, kKinematic, kWalk };
+enum class PathKind { kLane, kKinematic, kWalk, kStationary };
 
 struct CandidatePath {
   PathKind kind = PathKind::kKinematic;
@@ -39,7 +40,9 @@ struct Reach {
 };
 Reach ComputeReach(const MotionState& m, bool pedestrian, const PredictorOptions& o);
 
-/// Lane paths reachable from the agent (empty without lanes nearby).
+/// Lane paths reachable from the agent (empty without lanes nearby), each with its prior:
+/// log(lane existence) + the match of the agent's recent poses to the lane (against the
+/// kinematic hypothesis) + log of the branch probability.
 void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContext& map,
                   const Reach& reach, const PredictorOptions& o, std::vector<CandidatePath>* out);
 /// Constant-curvature arcs around the observed yaw rate.
@@ -48,6 +51,9 @@ void AddKinematicPaths(const MotionState& m, const Reach& reach, const Predictor
 /// Straight walks in a fan of headings (pedestrians).
 void AddWalkPaths(const MotionState& m, const Reach& reach, const PredictorOptions& o,
                   std::vector<CandidatePath>* out);
+
+/// One station at the agent: it stays where it is (scored by GoalPredictor).
+void AddStationaryPath(std::vector<CandidatePath>* out);
 
 /// Fills Station::log_road along the path from the boundaries of `map`.
 void ScoreRoad(const AgentFrame& frame, const MapContext& map, const PredictorOptions& o,

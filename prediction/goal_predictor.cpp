@@ -91,7 +91,16 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
     AddLanePaths(m, frame, map, reach, o, &paths);
     AddKinematicPaths(m, reach, o, &paths);
     for (auto& p : paths) ScoreRoad(frame, map, o, &p);
+    AddStationaryPath(&paths);
   }
+  // Staying put against moving: as likely as the history says (vehicles; a walk's
+  // stations already start at the pedestrian).
+  const double p_stay = pedestrian ? 0.0
+                                   : o.stationary_max_probability *
+                                         std::exp(-std::max(m.speed_mps, m.history_speed_mps) /
+                                                  o.stationary_speed_scale_mps);
+  const double log_stay = std::log(std::max(p_stay, 1e-12));
+  const double log_move = std::log(std::max(1.0 - p_stay, 1e-12));
 
   // Score every station of every path as a goal.
   const double v = m.speed_mps;
@@ -104,10 +113,14 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
   goals.reserve(paths.size() * 64);
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     const CandidatePath& p = paths[pi];
+    if (p.kind == PathKind::kStationary) {
+      goals.push_back({static_cast<int>(pi), 0, log_stay, p.st[0].p, false});
+      continue;
+    }
     for (size_t k = 0; k < p.st.size(); ++k) {
       const Station& st = p.st[k];
       if (st.s < reach.s_lo - 1e-9 || st.s > reach.s_hi + 1e-9) continue;
-      double score = p.base_score + o.road_weight * st.log_road;
+      double score = p.base_score + o.road_weight * st.log_road + log_move;
       if (pedestrian) {
         score -= std::abs(st.s / T - v) / 0.5;
       } else {
@@ -134,7 +147,8 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
   // Non-maximum suppression: greedily the best goal farther than nms_radius
   // from every chosen one among goals that stay on the road (P >= 0.02); when
   // those run out, the best remaining ones regardless of distance and road.
-  const double r2 = std::pow(pedestrian ? 0.5 * o.nms_radius_m : o.nms_radius_m, 2);
+  // (Inclusive, so goals exactly one radius apart on a lane count as one, as on an arc.)
+  const double r2 = std::pow(pedestrian ? 0.5 * o.nms_radius_m : o.nms_radius_m, 2) * (1.0 + 1e-3);
   std::vector<int> chosen;
   std::vector<char> used(goals.size(), 0), suppressed(goals.size(), 0);
   for (size_t i = 0; i < goals.size(); ++i) suppressed[i] = goals[i].off_road;

@@ -35,6 +35,17 @@ MotionState EstimateMotion(const AgentTrack& track, const PredictorOptions& o) {
     m.accel_mps2 = std::clamp((m.speed_mps - std::min(SpeedAlong(old), vmax)) / (k * dt),
                               -o.max_decel_mps2, o.max_accel_mps2);
   }
+  // Recent poses for the lane match, newest first.
+  const int back = std::max(1, static_cast<int>(std::lround(o.lane_match_history_s / dt)));
+  for (int j : {0, back / 2, back}) {
+    if (j > n - 1 || (m.num_recent > 0 && j == 0)) break;
+    const HistoryStep& h = track.history[n - 1 - j];
+    m.recent[m.num_recent++] = {h.x, h.y, WrapAngle(h.yaw)};
+  }
+  if (n >= 2) {
+    const HistoryStep& first = track.history.front();
+    m.history_speed_mps = std::hypot(cur.x - first.x, cur.y - first.y) / ((n - 1) * dt);
+  }
   return m;
 }
 

@@ -1,7 +1,10 @@
 // The current motion of an agent estimated from its history: speed along its
 // heading, yaw rate and longitudinal acceleration, clamped to what the class
-// can do so a noisy track never produces an absurd extrapolation.
+// can do so a noisy track never produces an absurd extrapolation; and what the
+// map hypotheses are checked against: its recent poses and how far it moved.
 #pragma once
+
+#include <array>
 
 #include "common/geometry.hpp"
 #include "prediction/agent_history.hpp"
@@ -14,6 +17,13 @@ struct MotionState {
   double speed_mps = 0.0;  // >= 0, along the heading
   double yaw_rate_rps = 0.0;
   double accel_mps2 = 0.0;
+  // The poses now, lane_match_history_s / 2 and lane_match_history_s ago (as far as the
+  // history reaches), newest first: whether the agent has been following a lane.
+  std::array<Pose2, 3> recent{};
+  int num_recent = 0;
+  // Distance moved over the whole history per second: with the speed, how likely the
+  // agent is to stay where it is (noise-robust for parked cars with jittery boxes).
+  double history_speed_mps = 0.0;
 };
 
 MotionState EstimateMotion(const AgentTrack& track, const PredictorOptions& options);

@@ -30,12 +30,17 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.yaw_rate_scale_rps = score.Double("yaw_rate_scale_rps", 0.001, 5.0);
   o.heading_scale_rad = score.Double("heading_scale_rad", 0.001, 5.0);
   o.driver_lateral_b_m = score.Double("driver_lateral_b_m", 0.01, 5.0);
+  o.lane_match_history_s = score.Double("lane_match_history_s", 0.0, 1.9);
   o.kinematic_prior = score.Double("kinematic_prior", 1e-6, 1.0);
   o.road_weight = score.Double("road_weight", 0.0, 10.0);
   o.boundary_floor_b_m = score.Double("boundary_floor_b_m", 0.01, 5.0);
   o.road_probability_floor = score.Double("road_probability_floor", 1e-9, 0.5);
   o.kinematic_sigma0_m = score.Double("kinematic_sigma0_m", 0.001, 10.0);
   o.kinematic_sigma_growth = score.Double("kinematic_sigma_growth", 0.0, 10.0);
+
+  ConfigReader stationary = cfg.Child("stationary");
+  o.stationary_max_probability = stationary.Double("max_probability", 0.0, 0.99);
+  o.stationary_speed_scale_mps = stationary.Double("speed_scale_mps", 0.01, 10.0);
 
   ConfigReader modes = cfg.Child("modes");
   o.nms_radius_m = modes.Double("nms_radius_m", 0.0, 20.0);

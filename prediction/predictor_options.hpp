@@ -30,14 +30,15 @@ struct PredictorOptions {
   double max_speed_mps{};
 
   // Scoring (log-likelihood terms).
-  double accel_scale_mps2{};    // Laplace scale of the required acceleration (above a_obs/2)
-  double brake_scale_mps2{};    // ... and of the required deceleration (below it)
-  double yaw_rate_scale_rps{};  // Laplace scale of a yaw-rate change (kinematic goals)
-  double heading_scale_rad{};   // Laplace scale of the lane/agent heading mismatch
-  double driver_lateral_b_m{};  // Laplace scale of a driver's offset from the lane centre
-  double kinematic_prior{};     // prior weight of a kinematic (map-free) goal
-  double road_weight{};         // weight of log P(path inside the road)
-  double boundary_floor_b_m{};  // scale added to every boundary b (also when b = 0)
+  double accel_scale_mps2{};      // Laplace scale of the required acceleration (above a_obs/2)
+  double brake_scale_mps2{};      // ... and of the required deceleration (below it)
+  double yaw_rate_scale_rps{};    // Laplace scale of a yaw-rate change (kinematic goals)
+  double heading_scale_rad{};     // Laplace scale of the lane/agent heading mismatch
+  double driver_lateral_b_m{};    // Laplace scale of a driver's offset from the lane centre
+  double lane_match_history_s{};  // a lane is matched against the agent's poses this far back
+  double kinematic_prior{};       // prior weight of a kinematic (map-free) goal
+  double road_weight{};           // weight of log P(path inside the road)
+  double boundary_floor_b_m{};    // scale added to every boundary b (also when b = 0)
   double road_probability_floor{};
 
   // Lateral fusion of lane path and kinematic extrapolation.
@@ -51,6 +52,11 @@ struct PredictorOptions {
   // Output uncertainty: b(t) = b0 + b_growth * t + map term.
   double output_b0_m{};
   double output_b_growth_mps{};
+
+  // Stationary mode (vehicles): P(stay put) = max_probability * exp(-v / speed_scale), v the
+  // larger of the current speed and the distance moved over the history per second.
+  double stationary_max_probability{};
+  double stationary_speed_scale_mps{};
 
   // Pedestrians.
   double pedestrian_max_speed_mps{};

@@ -306,6 +306,30 @@ TEST(GoalPredictor, PedestrianModesStayAtWalkingSpeed) {
   }
 }
 
+TEST(GoalPredictor, AParkedCarWithJitteryVelocityGetsAStationaryMode) {
+  // A parked car: its boxes do not move, but its track reports 0.3 m/s. One mode stays put,
+  // and it is likely; braking from 0.3 m/s alone would never end exactly where it stands.
+  PredictorOptions o = ShippedPredictorOptions();
+  AgentTrack t = StraightTrack(1, AgentClass::kVehicle, 4, 2, 0.3, 0.0);
+  for (auto& h : t.history) h.vx = 0.3 * std::cos(0.3), h.vy = 0.3 * std::sin(0.3);
+  const AgentPrediction p = GoalPredictor(o).Predict(t, MapContext::Build(StraightRoad(0.1), o));
+  ExpectWellFormed(p, o);
+  double stay_p = 0.0;
+  for (const auto& m : p.modes) {
+    double moved = 0.0;
+    for (const auto& s : m.steps) moved = std::max(moved, std::hypot(s.x - 4, s.y - 2));
+    if (moved < 0.05) stay_p += m.probability;
+  }
+  EXPECT_GT(stay_p, 0.2);
+}
+
+TEST(GoalPredictor, AMovingCarGetsNoStationaryMode) {
+  PredictorOptions o = ShippedPredictorOptions();
+  const AgentPrediction p = GoalPredictor(o).Predict(
+      StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 8), MapContext::Build(StraightRoad(0.1), o));
+  for (const auto& m : p.modes) EXPECT_GT(m.steps.back().x, 5.0);
+}
+
 TEST(GoalPredictor, NoMapFallsBackToKinematics) {
   PredictorOptions o = ShippedPredictorOptions();
   const GoalPredictor pred(o);

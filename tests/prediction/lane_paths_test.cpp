@@ -1,0 +1,94 @@
+// Lane paths against the kinematic hypothesis: a lane wins only where the agent's recent
+// motion agrees with it and the map is sure of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "prediction/candidate_paths.hpp"
+#include "prediction/goal_predictor.hpp"
+#include "prediction/map_context.hpp"
+#include "tests/prediction/test_maps.hpp"
+#include "tests/support/shipped_config.hpp"
+
+namespace mapunc::prediction {
+namespace {
+
+using mapunc::testing::ShippedPredictorOptions;
+using testing::Line;
+using testing::MakeMap;
+using testing::StraightTrack;
+using V = Eigen::Vector2d;
+
+// A lane that joins the agent's line (y = 0) from the left, runs along it through the
+// agent's position and then bends away to the left.
+VectorMap JoiningLane(double b) {
+  return MakeMap(
+      {Line(1, MapClass::kCenterline,
+            {{-25, 5}, {-5, 0.6}, {0, 0}, {10, 0}, {20, 2}, {30, 7}, {40, 14}}, b, b, 40)});
+}
+// A lane along the agent's line that bends away to the left ahead of it.
+VectorMap BendingLane(double b) {
+  return MakeMap(
+      {Line(1, MapClass::kCenterline, {{-30, 0}, {10, 0}, {20, 2}, {30, 7}, {40, 14}}, b, b, 40)});
+}
+// An agent that has driven straight along y = 0 at 10 m/s.
+AgentTrack Agent() { return StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10); }
+
+const TrajectoryMode& MostProbable(const AgentPrediction& p) {
+  size_t best = 0;
+  for (size_t i = 1; i < p.modes.size(); ++i)
+    if (p.modes[i].probability > p.modes[best].probability) best = i;
+  return p.modes[best];
+}
+
+TEST(LanePaths, AWrongLaneTheAgentHasNotFollowedLosesToTheKinematicMode) {
+  // The agent has driven straight along y = 0 for the last second; the lane only meets its
+  // line at the agent (it was 1.7 m to the left 1 s ago). The best mode goes on straight, not round
+  // the lane's bend (y > 5).
+  const PredictorOptions o = ShippedPredictorOptions();
+  const AgentPrediction p =
+      GoalPredictor(o).Predict(Agent(), MapContext::Build(JoiningLane(0.05), o));
+  EXPECT_LT(std::abs(MostProbable(p).steps.back().y), 1.5);
+}
+
+TEST(LanePaths, ALaneTheAgentHasFollowedWinsWhenTheMapIsSureOfIt) {
+  const PredictorOptions o = ShippedPredictorOptions();
+  const AgentPrediction sure =
+      GoalPredictor(o).Predict(Agent(), MapContext::Build(BendingLane(0.05), o));
+  EXPECT_GT(MostProbable(sure).steps.back().y, 4.0);
+}
+
+TEST(LanePaths, ALaneTheMapIsUnsureOfLosesToTheKinematicMode) {
+  // The same lane with b = 2 m: as vague as that, it explains the agent's motion
+  // worse than its own kinematics do, and the best mode keeps its line.
+  const PredictorOptions o = ShippedPredictorOptions();
+  PredictorOptions no_unc = o;
+  no_unc.use_map_uncertainty = false;
+  const AgentPrediction unsure =
+      GoalPredictor(o).Predict(Agent(), MapContext::Build(BendingLane(2.0), o));
+  const AgentPrediction ignored =
+      GoalPredictor(no_unc).Predict(Agent(), MapContext::Build(BendingLane(2.0), no_unc));
+  EXPECT_LT(MostProbable(unsure).steps.back().y, MostProbable(ignored).steps.back().y - 2.0);
+}
+
+TEST(LanePaths, ALanesPriorIsItsExistenceTimesItsMatchToTheRecentMotion) {
+  // Two lanes alike but for their detection score: the surer one has the higher prior,
+  // by log of the score ratio.
+  PredictorOptions o = ShippedPredictorOptions();
+  MapElement a = Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, 0.05, 0.05);
+  MapElement b = a;
+  b.score = 0.4;
+  auto prior = [&](const MapElement& e) {
+    const MapContext ctx = MapContext::Build(MakeMap({e}), o);
+    const AgentTrack t = StraightTrack(1, AgentClass::kVehicle, 0, 0.2, 0, 10);
+    const MotionState m = EstimateMotion(t, o);
+    std::vector<CandidatePath> paths;
+    AddLanePaths(m, AgentFrame(m.pose), ctx, ComputeReach(m, false, o), o, &paths);
+    EXPECT_EQ(paths.size(), 1u);
+    return paths.empty() ? 0.0 : paths[0].base_score;
+  };
+  EXPECT_NEAR(prior(a) - prior(b), std::log((1.0 + 1e-3) / (0.4 + 1e-3)), 1e-9);
+}
+
+}  // namespace
+}  // namespace mapunc::prediction

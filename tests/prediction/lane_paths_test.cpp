@@ -19,17 +19,24 @@ using testing::MakeMap;
 using testing::StraightTrack;
 using V = Eigen::Vector2d;
 
-// A lane that joins the agent's line (y = 0) from the left, runs along it through the
-// agent's position and then bends away to the left.
+// A smooth bend to the left (radius 30 m, 3.3 m/s^2 at 10 m/s) starting at x = 10, after
+// the given points.
+std::vector<V> ThenBend(std::vector<V> pts) {
+  for (int i = 1; i <= 30; ++i) {
+    const double th = 0.04 * i;
+    pts.push_back({10.0 + 30.0 * std::sin(th), 30.0 * (1.0 - std::cos(th))});
+  }
+  return pts;
+}
+// A lane that joins the agent's line (y = 0) from the left just behind it, runs along it
+// and bends away ahead.
 VectorMap JoiningLane(double b) {
   return MakeMap(
-      {Line(1, MapClass::kCenterline,
-            {{-25, 5}, {-5, 0.6}, {0, 0}, {10, 0}, {20, 2}, {30, 7}, {40, 14}}, b, b, 40)});
+      {Line(1, MapClass::kCenterline, ThenBend({{-25, 5}, {-2, 0}, {10, 0}}), b, b, 80)});
 }
-// A lane along the agent's line that bends away to the left ahead of it.
+// A lane along the agent's line that bends away ahead of it.
 VectorMap BendingLane(double b) {
-  return MakeMap(
-      {Line(1, MapClass::kCenterline, {{-30, 0}, {10, 0}, {20, 2}, {30, 7}, {40, 14}}, b, b, 40)});
+  return MakeMap({Line(1, MapClass::kCenterline, ThenBend({{-30, 0}, {10, 0}}), b, b, 80)});
 }
 // An agent that has driven straight along y = 0 at 10 m/s.
 AgentTrack Agent() { return StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 10); }
@@ -43,8 +50,8 @@ const TrajectoryMode& MostProbable(const AgentPrediction& p) {
 
 TEST(LanePaths, AWrongLaneTheAgentHasNotFollowedLosesToTheKinematicMode) {
   // The agent has driven straight along y = 0 for the last second; the lane only meets its
-  // line at the agent (it was 1.7 m to the left 1 s ago). The best mode goes on straight, not round
-  // the lane's bend (y > 5).
+  // line at the agent (it was 1.7 m to the left 1 s ago, 0.2 rad off). The best mode goes on
+  // straight, not round the lane's bend (y > 5).
   const PredictorOptions o = ShippedPredictorOptions();
   const AgentPrediction p =
       GoalPredictor(o).Predict(Agent(), MapContext::Build(JoiningLane(0.05), o));

@@ -269,7 +269,10 @@ int RunUncertainty(int argc, char** argv) {
   prediction::PredictorOptions with = shipped, without = shipped;
   with.use_map_uncertainty = true;
   without.use_map_uncertainty = false;
-  const prediction::EngineOptions engine_options{true};  // the ego is the headline
+  // The service's engine options (stamp checks) as shipped; the ego is the headline.
+  ConfigReader ssec = pcfg.Child("service");
+  prediction::EngineOptions engine_options = prediction::ParseEngineOptions(ssec);
+  engine_options.predict_ego = true;
 
   ConfigReader xcfg =
       ConfigReader::FromFile(args.Get("perturbation-config", "configs/map_perturbation.yaml"));

@@ -150,49 +150,50 @@ TEST(PredictionEngine, AMissingEgoIsDegradedNotOk) {
   EXPECT_TRUE(out.degraded);
   EXPECT_NE(out.reason.find("no ego state"), std::string::npos) << out.reason;
   EXPECT_EQ(engine.counters().ego_missing, 1u);
+}
 
-  TEST(PredictionEngine, WithoutAMapItIsThePredictorOnItsKinematicCandidatesAlone) {
-    // The experiment's no_map row: the engine fed no map predicts every agent exactly as the
-    // predictor does on an empty map.
-    const PredictorOptions o = ShippedPredictorOptions();
-    PredictionEngine engine(o, ShippedEngineOptions());
-    EngineOutput out;
-    for (int k = 0; k < 25; ++k) {
-      engine.OnEgo(Ego(k));
-      out = engine.OnTracks(Tracks(k));
-    }
-    EXPECT_FALSE(out.map_used);
-    ASSERT_EQ(out.set.agents.size(), 3u);
-    const GoalPredictor alone(o);
-    for (const AgentPrediction& a : out.set.agents) {
-      AgentTrack track;
-      ASSERT_TRUE(engine.TrackAt(a.agent_id, kT0 + 24 * kStep, &track));
-      const AgentPrediction b = alone.Predict(track, MapContext());
-      ASSERT_EQ(a.modes.size(), b.modes.size());
-      for (size_t m = 0; m < a.modes.size(); ++m) {
-        EXPECT_EQ(a.modes[m].probability, b.modes[m].probability);
-        EXPECT_EQ(a.modes[m].steps.back().x, b.modes[m].steps.back().x);
-        EXPECT_EQ(a.modes[m].steps.back().y, b.modes[m].steps.back().y);
-      }
+TEST(PredictionEngine, WithoutAMapItIsThePredictorOnItsKinematicCandidatesAlone) {
+  // The experiment's no_map row: the engine fed no map predicts every agent exactly as the
+  // predictor does on an empty map.
+  const PredictorOptions o = ShippedPredictorOptions();
+  PredictionEngine engine(o, ShippedEngineOptions());
+  EngineOutput out;
+  for (int k = 0; k < 25; ++k) {
+    engine.OnEgo(Ego(k));
+    out = engine.OnTracks(Tracks(k));
+  }
+  EXPECT_FALSE(out.map_used);
+  ASSERT_EQ(out.set.agents.size(), 3u);
+  const GoalPredictor alone(o);
+  for (const AgentPrediction& a : out.set.agents) {
+    AgentTrack track;
+    ASSERT_TRUE(engine.TrackAt(a.agent_id, kT0 + 24 * kStep, &track));
+    const AgentPrediction b = alone.Predict(track, MapContext());
+    ASSERT_EQ(a.modes.size(), b.modes.size());
+    for (size_t m = 0; m < a.modes.size(); ++m) {
+      EXPECT_EQ(a.modes[m].probability, b.modes[m].probability);
+      EXPECT_EQ(a.modes[m].steps.back().x, b.modes[m].steps.back().x);
+      EXPECT_EQ(a.modes[m].steps.back().y, b.modes[m].steps.back().y);
     }
   }
+}
 
-  TEST(PredictionEngine, PredictingASubsetKeepsEveryHistoryGoing) {
-    // Offline scoring predicts only the agents it scores; the others' histories still grow.
-    PredictionEngine engine = ShippedEngine();
-    const std::unordered_set<uint32_t> only{5u};
-    for (int k = 0; k < 20; ++k) {
-      engine.OnEgo(Ego(k));
-      engine.OnMap(Map(k), true);
-      const EngineOutput out = engine.OnTracks(Tracks(k), &only);
-      ASSERT_EQ(out.set.agents.size(), 1u);
-      EXPECT_EQ(out.set.agents[0].agent_id, 5u);
-    }
-    AgentTrack nine;
-    ASSERT_TRUE(engine.TrackAt(9, kT0 + 19 * kStep, &nine));
-    EXPECT_EQ(nine.history.size(), 20u);
-    EXPECT_EQ(engine.OnTracks(Tracks(20)).set.agents.size(), 3u);
+TEST(PredictionEngine, PredictingASubsetKeepsEveryHistoryGoing) {
+  // Offline scoring predicts only the agents it scores; the others' histories still grow.
+  PredictionEngine engine = ShippedEngine();
+  const std::unordered_set<uint32_t> only{5u};
+  for (int k = 0; k < 20; ++k) {
+    engine.OnEgo(Ego(k));
+    engine.OnMap(Map(k), true);
+    const EngineOutput out = engine.OnTracks(Tracks(k), &only);
+    ASSERT_EQ(out.set.agents.size(), 1u);
+    EXPECT_EQ(out.set.agents[0].agent_id, 5u);
   }
+  AgentTrack nine;
+  ASSERT_TRUE(engine.TrackAt(9, kT0 + 19 * kStep, &nine));
+  EXPECT_EQ(nine.history.size(), 20u);
+  EXPECT_EQ(engine.OnTracks(Tracks(20)).set.agents.size(), 3u);
+}
 
 }  // namespace
 }  // namespace mapunc::prediction

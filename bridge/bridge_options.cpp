@@ -53,6 +53,7 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
   o.health_period_s = b.Double("health_period_s", 0.1, 60.0);
   o.rig_period_s = b.Double("rig_period_s", 0.0, 3600.0);
   o.dds = dds::ParseDdsOptions(root.Child("dds"));
+  o.dds.security_identity = "bridge";  // its grant in dds/security_grants.cpp
   root.Finish();
   if (o.map_source == MapSource::kGroundTruth && o.lockstep.topic == "mapunc/map")
     throw b.Error("lockstep.topic",

@@ -126,3 +126,4 @@ dds:
   domain_id: 0
   profiles_file: configs/dds/localhost.xml
   participant_profile: mapunc_localhost
+  security_dir: ""           # DDS Security: a `mapunc security init` directory; "" = off (docs/deploy.md)

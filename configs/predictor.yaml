@@ -4,6 +4,7 @@ dds:
   domain_id: 0
   profiles_file: configs/dds/localhost.xml
   participant_profile: mapunc_localhost
+  security_dir: ""           # DDS Security: a `mapunc security init` directory; "" = off (docs/deploy.md)
 
 service:                     # one output per tracks message (10 Hz with the bridge)
   ego_track_id: 4294967295   # reserved track id of the ego vehicle (0xFFFFFFFF)

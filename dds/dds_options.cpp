@@ -48,6 +48,7 @@ DdsOptions ParseDdsOptions(ConfigReader cfg) {
   if (o.profiles_file.empty()) throw cfg.Error("profiles_file", "must not be empty");
   o.participant_profile = cfg.String("participant_profile");
   if (o.participant_profile.empty()) throw cfg.Error("participant_profile", "must not be empty");
+  o.security_dir = cfg.String("security_dir");  // "" = DDS Security off
   return o;
 }
 
@@ -67,6 +68,11 @@ void ApplyDdsArgs(DdsOptions& options, const Args& args) {
   if (args.Has("dds-profiles")) options.profiles_file = args.Get("dds-profiles");
   if (args.Has("dds-participant-profile"))
     options.participant_profile = args.Get("dds-participant-profile");
+  if (args.Has("security")) {
+    options.security_dir = args.Get("security");
+    if (options.security_dir.empty()) throw std::invalid_argument("--security needs a directory");
+  }
+  if (args.Has("security-identity")) options.security_identity = args.Get("security-identity");
 }
 
 namespace {

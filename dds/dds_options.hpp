@@ -1,5 +1,6 @@
 // Where a process finds its DDS set-up: the domain id, the Fast DDS XML profiles
-// file and the participant profile in it. Parsed from the `dds:` section of a
+// file and the participant profile in it, and (DDS Security) the security
+// directory and the identity in it. Parsed from the `dds:` section of a
 // service YAML, or defaulted for tools and tests, then overridable from the
 // command line (--domain-id) or the environment (MAPUNC_DOMAIN_ID).
 #pragma once
@@ -16,13 +17,21 @@ struct DdsOptions {
   int domain_id = 0;  // 0..232 (RTPS port mapping limit)
   std::string profiles_file = "configs/dds/localhost.xml";
   std::string participant_profile = "mapunc_localhost";
+  // DDS Security: a directory made by `mapunc security init` ("" = off). It
+  // needs a secure participant profile (configs/dds/localhost-secure.xml,
+  // deploy/dds/secure.xml), and a secure profile needs it.
+  std::string security_dir{};
+  // The identity (sub-directory of security_dir) this process presents; the
+  // program sets it (services: their own name), "" = the read-only observer.
+  std::string security_identity{};
 };
 
 constexpr int kMaxDomainId = 232;
 constexpr const char* kDomainIdEnv = "MAPUNC_DOMAIN_ID";
 
 /// Reads the `dds:` section of a service YAML (pass the child reader):
-///   domain_id: 0..232, profiles_file: path, participant_profile: name.
+///   domain_id: 0..232, profiles_file: path, participant_profile: name,
+///   security_dir: path or "" (DDS Security off).
 /// Throws ConfigError naming file and key path.
 DdsOptions ParseDdsOptions(ConfigReader cfg);
 
@@ -31,17 +40,22 @@ DdsOptions ParseDdsOptions(ConfigReader cfg);
 void ApplyDomainOverride(DdsOptions& options, int domain_id_or_minus1);
 
 /// Applies the flags every DDS tool accepts: --domain-id N, --dds-profiles FILE,
-/// --dds-participant-profile NAME (then MAPUNC_DOMAIN_ID when --domain-id is absent).
+/// --dds-participant-profile NAME, --security DIR, --security-identity NAME (then
+/// MAPUNC_DOMAIN_ID when --domain-id is absent).
 /// The Args must have been built with these value flags (see kDdsValueFlags).
 void ApplyDdsArgs(DdsOptions& options, const Args& args);
 inline const char* const kDdsFlagsHelp =
     "  --domain-id N                  DDS domain id (default 0, or $MAPUNC_DOMAIN_ID)\n"
     "  --dds-profiles FILE            Fast DDS XML profiles (default configs/dds/localhost.xml)\n"
     "  --dds-participant-profile NAME participant profile in that file (default "
-    "mapunc_localhost)\n";
+    "mapunc_localhost)\n"
+    "  --security DIR                 DDS Security: identities from `mapunc security init`;\n"
+    "                                 needs a secure profile (configs/dds/localhost-secure.xml)\n"
+    "  --security-identity NAME       identity in DIR (default: the program's own; tools: "
+    "observer)\n";
 /// Value flags ApplyDdsArgs reads; append them to a command's own flags.
-inline const std::vector<std::string> kDdsValueFlags = {"domain-id", "dds-profiles",
-                                                        "dds-participant-profile"};
+inline const std::vector<std::string> kDdsValueFlags = {
+    "domain-id", "dds-profiles", "dds-participant-profile", "security", "security-identity"};
 
 /// Finds a profiles file: the path itself when it exists (absolute, or relative
 /// to the working directory), else relative to the repository root seen from

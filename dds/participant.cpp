@@ -16,9 +16,14 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "dds/security_grants.hpp"
+#include "dds/security_pki.hpp"
+#include "dds/security_properties.hpp"
 
 namespace mapunc::dds {
 
@@ -35,6 +40,7 @@ struct ParticipantCore {
   std::string profiles_file;
   std::string participant_profile;
   int domain_id = 0;
+  std::string security_identity;  // "" when DDS Security is off
   std::mutex mu;
   std::map<std::string, fdds::Topic*> topics;
   std::unique_ptr<fdds::DomainParticipantListener> listener;
@@ -47,7 +53,15 @@ struct ParticipantCore {
 
   std::string Where() const {
     return "participant '" + name + "' (profile '" + participant_profile + "' in " + profiles_file +
-           ", domain " + std::to_string(domain_id) + ")";
+           ", domain " + std::to_string(domain_id) +
+           (security_identity.empty() ? "" : ", DDS Security identity '" + security_identity + "'") +
+           ")";
+  }
+  // Why an entity may have been refused: under DDS Security, its permissions.
+  std::string PermissionHint(const char* what) const {
+    if (security_identity.empty()) return " (inconsistent QoS?)";
+    return std::string(" (inconsistent QoS, or the permissions of '") + security_identity +
+           "' do not allow it to " + what + " this topic)";
   }
 
   // One Topic per name per participant, shared by its writers and readers.
@@ -218,7 +232,7 @@ EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
       core->publisher->create_datawriter(t, qos, e->writer_listener.get(), fdds::StatusMask::all());
   if (e->writer == nullptr)
     throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile +
-                   "' (inconsistent QoS?) in " + core->Where());
+                   "'" + core->PermissionHint("publish") + " in " + core->Where());
   return e;
 }
 
@@ -239,7 +253,7 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
                                                   fdds::StatusMask::all());
   if (e->reader == nullptr)
     throw DdsError("cannot create a reader on '" + topic.name + "' with profile '" + profile +
-                   "' (inconsistent QoS?) in " + core->Where());
+                   "'" + core->PermissionHint("subscribe to") + " in " + core->Where());
   return e;
 }
 
@@ -316,6 +330,46 @@ void LoadProfilesOnce(const std::string& file) {
   loaded.insert(file);
 }
 
+// DDS Security on exactly when a security directory is given, and then only
+// with a profile that declares the plugins (its transports are sized for
+// security: no data-sharing, so large samples go through the SHM transport).
+// Fills the identity's file properties; returns the identity ("" = off).
+std::string ApplySecurity(const DdsOptions& opts, const std::string& profiles_file,
+                          fdds::DomainParticipantQos& qos) {
+  using eprosima::fastrtps::rtps::PropertyPolicyHelper;
+  const bool secure_profile =
+      PropertyPolicyHelper::find_property(qos.properties(), kAuthPluginProperty) != nullptr;
+  const std::string profile = "participant profile '" + opts.participant_profile + "' in " +
+                              profiles_file;
+  if (opts.security_dir.empty()) {
+    if (secure_profile)
+      throw DdsError(profile +
+                     " enables DDS Security but no security directory is given (--security DIR "
+                     "or dds.security_dir; `mapunc security init --out DIR` makes one)");
+    return "";
+  }
+  if (!secure_profile)
+    throw DdsError("DDS Security (security directory '" + opts.security_dir +
+                   "') needs a secure participant profile, but " + profile +
+                   " does not enable it: use --dds-profiles configs/dds/localhost-secure.xml "
+                   "(one host) or deploy/dds/secure.xml (vehicle)");
+  const std::string identity =
+      opts.security_identity.empty() ? kObserverIdentity : opts.security_identity;
+  PropertyList props;
+  try {
+    props = SecurityProperties(opts.security_dir, identity);
+  } catch (const SecurityError& e) {
+    throw DdsError(std::string(e.what()) + " (identity '" + identity + "')");
+  }
+  for (const auto& [name, value] : props) {
+    if (std::string* v = PropertyPolicyHelper::find_property(qos.properties(), name))
+      *v = value;
+    else
+      qos.properties().properties().emplace_back(name, value);
+  }
+  return identity;
+}
+
 }  // namespace
 
 Participant::Participant(const DdsOptions& opts, const std::string& name)
@@ -340,12 +394,17 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
     throw DdsError("no participant profile '" + opts.participant_profile + "' in " +
                    core_->profiles_file);
   qos.name(name);
+  core_->security_identity = ApplySecurity(opts, core_->profiles_file, qos);
   // StatusMask::none(): a participant listener with data statuses would take
   // samples before the readers' own listeners.
   if (observer != nullptr) core_->listener = std::make_unique<DiscoveryForwarder>(observer);
   core_->participant = factory->create_participant(opts.domain_id, qos, core_->listener.get(),
                                                    fdds::StatusMask::none());
-  if (core_->participant == nullptr) throw DdsError("cannot create " + core_->Where());
+  if (core_->participant == nullptr) {
+    if (core_->security_identity.empty()) throw DdsError("cannot create " + core_->Where());
+    throw DdsError("cannot create " + core_->Where() + ": DDS Security refused it: " +
+                   DiagnoseIdentity(opts.security_dir, core_->security_identity));
+  }
   core_->publisher = core_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   core_->subscriber = core_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (core_->publisher == nullptr || core_->subscriber == nullptr)

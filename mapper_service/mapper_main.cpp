@@ -6,7 +6,7 @@
 namespace {
 constexpr const char* kUsage =
     "usage: mapunc-mapper --config configs/mapper.yaml [--domain-id N]\n"
-    "       [--dds-profiles FILE] [--dds-participant-profile NAME]\n"
+    "       [--dds-profiles FILE] [--dds-participant-profile NAME] [--security DIR]\n"
     "Subscribes to the six camera images, the camera rig and the ego state; maps each\n"
     "camera set as soon as it is complete (at most service.rate_hz sets per second) and\n"
     "publishes mapunc/map, and health on mapunc/health (docs/mapper.md).\n";

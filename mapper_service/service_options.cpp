@@ -13,6 +13,7 @@ MapperServiceConfig LoadMapperServiceConfig(const std::string& path) {
   c.service.health_period_s = s.Double("health_period_s", 0.1, 60.0);
   c.mapper = mapping::ParseMapperOptions(root.Child("mapper"));
   c.dds = dds::ParseDdsOptions(root.Child("dds"));
+  c.dds.security_identity = "mapper";  // its grant in dds/security_grants.cpp
   root.Finish();
   return c;
 }

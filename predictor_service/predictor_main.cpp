@@ -6,7 +6,7 @@
 namespace {
 constexpr const char* kUsage =
     "usage: mapunc-predictor --config configs/predictor.yaml [--domain-id N]\n"
-    "       [--dds-profiles FILE] [--dds-participant-profile NAME]\n"
+    "       [--dds-profiles FILE] [--dds-participant-profile NAME] [--security DIR]\n"
     "Subscribes to mapunc/map, mapunc/tracks and mapunc/ego_state; publishes\n"
     "mapunc/predictions (6 modes x 3 s for every tracked agent and the ego, track id\n"
     "4294967295) once per tracks message, as soon as the next map arrives (at most\n"

@@ -16,6 +16,7 @@ PredictorServiceConfig LoadPredictorServiceConfig(const std::string& path) {
   c.service.health_period_s = s.Double("health_period_s", 0.1, 60.0);
   c.predictor = prediction::ParsePredictorOptions(root.Child("predictor"));
   c.dds = dds::ParseDdsOptions(root.Child("dds"));
+  c.dds.security_identity = "predictor";  // its grant in dds/security_grants.cpp
   root.Finish();
   return c;
 }

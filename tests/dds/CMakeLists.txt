@@ -16,9 +16,24 @@ set(DDS_TEST_SRCS
     cdr_codec_test.cpp
     health_reporter_test.cpp
     participant_test.cpp
+    security_documents_test.cpp
     topic_registry_test.cpp
     two_process_test.cpp)
 list(TRANSFORM DDS_TEST_SRCS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 mapunc_add_test(dds_tests SOURCES ${DDS_TEST_SRCS} LIBS mapunc_dds mapunc_recording
                 ${MAPUNC_TINYXML2_LIB})
 add_dependencies(dds_tests test_map_writer)
+
+# DDS Security (configs/dds/localhost-secure.xml, identities from
+# `mapunc security init`): domain ids 60..69 (60: no certificate, 61: forged
+# health, 62: no permission / forged permissions, 63: expired certificate and
+# profile mismatches; 64-65: tests/predictor_service, 66-67: tests/pipeline
+# secured pipeline, 68-69: two hosts). Its own binary: a process loads one
+# profiles file, and every in-process participant here is a secured one; the
+# outsiders are separate processes (`mapunc topic`, security_forger).
+add_executable(security_forger security_forger.cpp)
+target_include_directories(security_forger PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(security_forger PRIVATE mapunc_dds)
+mapunc_add_test(dds_security_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/security_loopback_test.cpp
+                LIBS mapunc_dds)
+add_dependencies(dds_security_tests security_forger mapunc)

@@ -217,16 +217,19 @@ TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {
 TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
   auto cfg = ConfigReader::FromString(
       "dds:\n  domain_id: 5\n  profiles_file: configs/dds/localhost.xml\n"
-      "  participant_profile: mapunc_localhost\n",
+      "  participant_profile: mapunc_localhost\n  security_dir: \"\"\n",
       "svc.yaml");
   const DdsOptions o = ParseDdsOptions(cfg.Child("dds"));
   cfg.Finish();
   EXPECT_EQ(o.domain_id, 5);
   EXPECT_EQ(o.profiles_file, "configs/dds/localhost.xml");
   EXPECT_EQ(o.participant_profile, "mapunc_localhost");
+  EXPECT_EQ(o.security_dir, "");
 
   auto bad = ConfigReader::FromString(
-      "dds:\n  domain_id: 300\n  profiles_file: x.xml\n  participant_profile: p\n", "svc.yaml");
+      "dds:\n  domain_id: 300\n  profiles_file: x.xml\n  participant_profile: p\n"
+      "  security_dir: \"\"\n",
+      "svc.yaml");
   std::string e = ErrorOf([&] { ParseDdsOptions(bad.Child("dds")); });
   EXPECT_NE(e.find("svc.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("dds.domain_id"), std::string::npos) << e;
@@ -235,6 +238,12 @@ TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
       ConfigReader::FromString("dds:\n  domain_id: 1\n  profiles_file: x.xml\n", "svc.yaml");
   e = ErrorOf([&] { ParseDdsOptions(missing.Child("dds")); });
   EXPECT_NE(e.find("dds.participant_profile"), std::string::npos) << e;
+
+  // security_dir is required like every key ("" = DDS Security off).
+  auto no_security = ConfigReader::FromString(
+      "dds:\n  domain_id: 1\n  profiles_file: x.xml\n  participant_profile: p\n", "svc.yaml");
+  e = ErrorOf([&] { ParseDdsOptions(no_security.Child("dds")); });
+  EXPECT_NE(e.find("dds.security_dir"), std::string::npos) << e;
 }
 
 TEST(DdsOptionsTest, RelativeProfilesFileIsFoundFromTheExecutable) {

@@ -1,5 +1,7 @@
 #include "dds/participant.hpp"
 
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
+
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -16,7 +18,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <map>
 #include <set>
 #include <sstream>
@@ -54,7 +55,8 @@ struct ParticipantCore {
   std::string Where() const {
     return "participant '" + name + "' (profile '" + participant_profile + "' in " + profiles_file +
            ", domain " + std::to_string(domain_id) +
-           (security_identity.empty() ? "" : ", DDS Security identity '" + security_identity + "'") +
+           (security_identity.empty() ? ""
+                                      : ", DDS Security identity '" + security_identity + "'") +
            ")";
   }
   // Why an entity may have been refused: under DDS Security, its permissions.
@@ -231,8 +233,8 @@ EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
   e->writer =
       core->publisher->create_datawriter(t, qos, e->writer_listener.get(), fdds::StatusMask::all());
   if (e->writer == nullptr)
-    throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile +
-                   "'" + core->PermissionHint("publish") + " in " + core->Where());
+    throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile + "'" +
+                   core->PermissionHint("publish") + " in " + core->Where());
   return e;
 }
 
@@ -252,8 +254,8 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
   e->reader = core->subscriber->create_datareader(t, qos, e->reader_listener.get(),
                                                   fdds::StatusMask::all());
   if (e->reader == nullptr)
-    throw DdsError("cannot create a reader on '" + topic.name + "' with profile '" + profile +
-                   "'" + core->PermissionHint("subscribe to") + " in " + core->Where());
+    throw DdsError("cannot create a reader on '" + topic.name + "' with profile '" + profile + "'" +
+                   core->PermissionHint("subscribe to") + " in " + core->Where());
   return e;
 }
 
@@ -339,8 +341,8 @@ std::string ApplySecurity(const DdsOptions& opts, const std::string& profiles_fi
   using eprosima::fastrtps::rtps::PropertyPolicyHelper;
   const bool secure_profile =
       PropertyPolicyHelper::find_property(qos.properties(), kAuthPluginProperty) != nullptr;
-  const std::string profile = "participant profile '" + opts.participant_profile + "' in " +
-                              profiles_file;
+  const std::string profile =
+      "participant profile '" + opts.participant_profile + "' in " + profiles_file;
   if (opts.security_dir.empty()) {
     if (secure_profile)
       throw DdsError(profile +

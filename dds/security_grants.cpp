@@ -43,9 +43,9 @@ SecurityGrant GrantFor(const std::string& identity) {
                                    FindTopic(kEgoStateTopic).qos_profile});
     g.publish = TopicsWithRoles({FindTopic(kMapTopic).qos_profile, health});
   } else if (identity == "predictor") {
-    g.subscribe = TopicsWithRoles({FindTopic(kMapTopic).qos_profile,
-                                   FindTopic(kTracksTopic).qos_profile,
-                                   FindTopic(kEgoStateTopic).qos_profile});
+    g.subscribe =
+        TopicsWithRoles({FindTopic(kMapTopic).qos_profile, FindTopic(kTracksTopic).qos_profile,
+                         FindTopic(kEgoStateTopic).qos_profile});
     g.publish = TopicsWithRoles({FindTopic(kPredictionsTopic).qos_profile, health});
   } else if (identity == kObserverIdentity) {
     g.subscribe = AllTopicNames();

@@ -49,8 +49,8 @@ void WriteTextFile(const std::string& path, const std::string& text) {
 void RunOpenssl(const std::vector<std::string>& args) {
   char log_path[] = "/tmp/mapunc-openssl-XXXXXX";
   const int log_fd = ::mkstemp(log_path);
-  if (log_fd < 0) throw SecurityError(std::string("cannot create a temporary file: ") +
-                                      std::strerror(errno));
+  if (log_fd < 0)
+    throw SecurityError(std::string("cannot create a temporary file: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -80,8 +80,8 @@ void RunOpenssl(const std::vector<std::string>& args) {
 
 void MakeCa(const std::string& key_out, const std::string& cert_out, const std::string& subject,
             int days) {
-  RunOpenssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out",
-              key_out});
+  RunOpenssl(
+      {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", key_out});
   MakePrivate(key_out);
   RunOpenssl({"req", "-x509", "-new", "-key", key_out, "-sha256", "-days", std::to_string(days),
               "-subj", subject, "-addext", "basicConstraints=critical,CA:TRUE", "-addext",
@@ -91,15 +91,15 @@ void MakeCa(const std::string& key_out, const std::string& cert_out, const std::
 void MakeIdentityCertificate(const std::string& ca_cert, const std::string& ca_key,
                              const std::string& subject, int days, const std::string& key_out,
                              const std::string& cert_out) {
-  RunOpenssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out",
-              key_out});
+  RunOpenssl(
+      {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", key_out});
   MakePrivate(key_out);
   const std::string csr = cert_out + ".csr";
   RunOpenssl({"req", "-new", "-key", key_out, "-sha256", "-subj", subject, "-out", csr});
   // Serials from a file beside the CA key: certificates re-issued on rotation stay distinct.
   RunOpenssl({"x509", "-req", "-in", csr, "-CA", ca_cert, "-CAkey", ca_key, "-sha256", "-days",
-              std::to_string(days), "-CAserial", ca_key + ".srl", "-CAcreateserial",
-              "-out", cert_out});
+              std::to_string(days), "-CAserial", ca_key + ".srl", "-CAcreateserial", "-out",
+              cert_out});
   ::unlink(csr.c_str());
 }
 

@@ -60,9 +60,8 @@ int RunInit(int argc, char** argv) {
   std::printf("  identity_ca.pem permissions_ca.pem governance.p7s (CA keys in private/)\n");
   for (const auto& id : o.identities) {
     const dds::SecurityGrant g = dds::GrantFor(id);
-    std::printf("  %s/ (%s): publishes %zu topics, subscribes to %zu, valid %d days\n",
-                id.c_str(), dds::SubjectName(id).c_str(), g.publish.size(), g.subscribe.size(),
-                o.days);
+    std::printf("  %s/ (%s): publishes %zu topics, subscribes to %zu, valid %d days\n", id.c_str(),
+                dds::SubjectName(id).c_str(), g.publish.size(), g.subscribe.size(), o.days);
   }
   return 0;
 }

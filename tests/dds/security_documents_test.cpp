@@ -1,13 +1,14 @@
 // The DDS Security documents and grants, as text: least privilege per
 // identity, every name from the topic registry, well-formed XML of the shapes
 // the Access-Permissions plugin reads.
+#include "dds/security_documents.hpp"
+
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
 #include <set>
 
-#include "dds/security_documents.hpp"
 #include "dds/security_grants.hpp"
 #include "dds/security_pki.hpp"
 #include "dds/security_properties.hpp"
@@ -69,8 +70,8 @@ std::vector<std::string> Texts(const tinyxml2::XMLElement* parent, const char* c
 TEST(SecurityDocumentsTest, GovernanceProtectsEveryRegisteredTopicAndRefusesOutsiders) {
   tinyxml2::XMLDocument doc;
   ASSERT_EQ(doc.Parse(GovernanceXml().c_str()), tinyxml2::XML_SUCCESS);
-  auto* rule = doc.RootElement()->FirstChildElement("domain_access_rules")->FirstChildElement(
-      "domain_rule");
+  auto* rule =
+      doc.RootElement()->FirstChildElement("domain_access_rules")->FirstChildElement("domain_rule");
   ASSERT_NE(rule, nullptr);
   EXPECT_STREQ(rule->FirstChildElement("allow_unauthenticated_participants")->GetText(), "false");
   EXPECT_STREQ(rule->FirstChildElement("enable_join_access_control")->GetText(), "true");

@@ -42,9 +42,8 @@ inline std::string InitSecurity(const std::string& name, const std::string& extr
       ::testing::TempDir() + "/mapunc_sec_" + name + "_" + std::to_string(::getpid());
   fs::remove_all(dir);
   const std::string log = dir + ".log";
-  const int rc = std::system((kMapunc + " security init --out " + dir + " " + extra + " > " + log +
-                              " 2>&1")
-                                 .c_str());
+  const int rc = std::system(
+      (kMapunc + " security init --out " + dir + " " + extra + " > " + log + " 2>&1").c_str());
   EXPECT_EQ(rc, 0) << ReadFile(log);
   return rc == 0 ? dir : "";
 }
@@ -59,13 +58,15 @@ inline DdsOptions Secure(int domain, const std::string& dir, const std::string& 
   return o;
 }
 
-inline std::vector<std::string> SecureFlags(const std::string& dir, const std::string& identity = "") {
+inline std::vector<std::string> SecureFlags(const std::string& dir,
+                                            const std::string& identity = "") {
   std::vector<std::string> f = {"--dds-profiles", kSecureProfiles, "--security", dir};
   if (!identity.empty()) f.insert(f.end(), {"--security-identity", identity});
   return f;
 }
 
-inline std::vector<std::string> With(std::vector<std::string> a, const std::vector<std::string>& b) {
+inline std::vector<std::string> With(std::vector<std::string> a,
+                                     const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }

@@ -76,23 +76,23 @@ TEST(SecurityLoopback, ParticipantWithoutCertificateDiscoversNoTopicAndReceivesN
                                 domain));
   ASSERT_TRUE(list.started() && echo.started());
   EXPECT_FALSE(echo.WaitForLine("# mapunc/ego_state", 8s));
-  EXPECT_EQ(echo.Wait(10s), 1);  // "nothing on mapunc/ego_state"
+  EXPECT_EQ(echo.Wait(10s), 1);          // "nothing on mapunc/ego_state"
   list.WaitForLine("no-such-line", 8s);  // reads every line until list exits
   EXPECT_EQ(list.Wait(5s), 0);
   const std::string row = LineOf(list.lines(), kEgoStateTopic);
   ASSERT_FALSE(row.empty());
   EXPECT_EQ(row.back(), '-') << row;  // no publisher seen
-  for (const auto& l : list.lines())
-    EXPECT_EQ(l.find("mapunc-bridge"), std::string::npos) << l;
+  for (const auto& l : list.lines()) EXPECT_EQ(l.find("mapunc-bridge"), std::string::npos) << l;
   EXPECT_EQ(ego.writer().Stats().matched, 0u);
 
   // The same tools with the observer identity see the writer and its samples.
   Subprocess secured_list(kMapunc,
                           With(With({"topic", "list", "--wait-s", "4"}, domain), SecureFlags(dir)));
-  Subprocess secured_echo(kMapunc, With(With({"topic", "echo", std::string(kEgoStateTopic),
-                                              "--count", "1", "--timeout-s", "20"},
-                                             domain),
-                                        SecureFlags(dir)));
+  Subprocess secured_echo(
+      kMapunc,
+      With(With({"topic", "echo", std::string(kEgoStateTopic), "--count", "1", "--timeout-s", "20"},
+                domain),
+           SecureFlags(dir)));
   EXPECT_TRUE(secured_echo.WaitForLine("# mapunc/ego_state", 25s));
   EXPECT_EQ(secured_echo.Wait(10s), 0);
   secured_list.WaitForLine("no-such-line", 10s);
@@ -108,8 +108,8 @@ TEST(SecurityLoopback, ForgedHealthDoesNotReachASecuredObserver) {
   Participant observer(Secure(kDomain, dir, "observer"), "observer");
   Inbox inbox;
   auto health = observer.CreateReader<msg::ServiceHealth>(kHealthTopic, &inbox, 64);
-  const std::vector<std::string> forge = {"--kind", "health", "--duration-s", "5", "--domain-id",
-                                          std::to_string(kDomain)};
+  const std::vector<std::string> forge = {"--kind", "health",      "--duration-s",
+                                          "5",      "--domain-id", std::to_string(kDomain)};
   {
     Subprocess outsider(kForger, forge);  // plain profile, no certificate
     ASSERT_TRUE(outsider.WaitForLine("forger: writing", 20s));
@@ -154,8 +154,8 @@ TEST(SecurityLoopback, ValidIdentityWithoutTheGrantCannotPublishTheMap) {
   // the secured reader refuses the participant.
   Participant observer(Secure(kDomain, dir, "observer"), "observer");
   auto maps = observer.CreateReader<msg::ProbVectorMap>(kMapTopic, nullptr, 64);
-  const std::vector<std::string> forge = {"--kind", "map", "--duration-s", "5", "--domain-id",
-                                          std::to_string(kDomain)};
+  const std::vector<std::string> forge = {"--kind", "map",         "--duration-s",
+                                          "5",      "--domain-id", std::to_string(kDomain)};
   const std::string rogue = ForgePermissions(dir, "bridge");
   {
     Subprocess forger(kForger, With(forge, SecureFlags(rogue, "bridge")));
@@ -216,15 +216,16 @@ TEST(SecurityLoopback, HalfConfiguredSecurityIsRefusedWithTheFix) {
     Participant p(Secure(kDomain, dir, "mapper"), "mapunc-mapper");
     ADD_FAILURE() << "missing identity accepted";
   } catch (const DdsError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + "/mapper/cert.pem"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(fs::canonical(dir).string() + "/mapper/cert.pem"),
+              std::string::npos)
         << e.what();
   }
   // A security directory with the plain profile (a separate process: it loads
   // configs/dds/localhost.xml).
   const std::string log = dir + ".plain.log";
-  const int rc = std::system((kMapunc + " topic list --wait-s 0 --domain-id 63 --security " + dir +
-                              " > " + log + " 2>&1")
-                                 .c_str());
+  const int rc = std::system(
+      (kMapunc + " topic list --wait-s 0 --domain-id 63 --security " + dir + " > " + log + " 2>&1")
+          .c_str());
   EXPECT_NE(rc, 0);
   EXPECT_NE(ReadFile(log).find("localhost-secure.xml"), std::string::npos) << ReadFile(log);
 }

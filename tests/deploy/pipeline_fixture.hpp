@@ -35,14 +35,14 @@ inline const std::string kBin = MAPUNC_BIN_DIR;
 inline const std::string kSource = MAPUNC_SOURCE_DIR;
 
 struct PipelineSetup {
-  std::string dir;                 // scratch directory (logs, configs, the recording)
-  std::string drive;               // a `mapunc synth` drive
+  std::string dir;    // scratch directory (logs, configs, the recording)
+  std::string drive;  // a `mapunc synth` drive
   int domain = 0;
-  std::string security_dir;        // "" = plain
-  std::string bridge_profiles;     // profiles file of the bridge's side
-  std::string consumer_profiles;   // of the mapper, predictor and recorder
+  std::string security_dir;                                 // "" = plain
+  std::string bridge_profiles;                              // profiles file of the bridge's side
+  std::string consumer_profiles;                            // of the mapper, predictor and recorder
   std::vector<std::string> bridge_prefix, consumer_prefix;  // e.g. ip netns exec NS
-  double settle_s = 5.0;           // consumers and recorder up before the bridge starts
+  double settle_s = 5.0;  // consumers and recorder up before the bridge starts
 };
 
 struct TopicFigures {
@@ -146,12 +146,12 @@ inline PipelineResult RunPipeline(const PipelineSetup& s) {
       s.dir + "/mapper.log");
   std::this_thread::sleep_for(std::chrono::duration<double>(s.settle_s));
   const std::string summary = s.dir + "/bridge_summary.json";
-  ChildProcess bridge("bridge",
-                      Cat(s.bridge_prefix,
-                          Cat({kBin + "/mapunc-bridge", "--config", s.dir + "/bridge.yaml",
-                               "--dataroot", s.drive, "--summary-json", summary},
-                              DdsFlags(s, s.bridge_profiles))),
-                      s.dir + "/bridge.log");
+  ChildProcess bridge(
+      "bridge",
+      Cat(s.bridge_prefix, Cat({kBin + "/mapunc-bridge", "--config", s.dir + "/bridge.yaml",
+                                "--dataroot", s.drive, "--summary-json", summary},
+                               DdsFlags(s, s.bridge_profiles))),
+      s.dir + "/bridge.log");
   const auto bridge_status = bridge.WaitFor(std::chrono::seconds(300));
   r.bridge_exit = bridge_status ? bridge_status->Describe() : "still running after 300 s";
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the last map and prediction
@@ -209,11 +209,11 @@ inline void PrintFigures(const std::string& title, const PipelineResult& r) {
   for (const auto& [name, f] : r.topics)
     std::printf("%-34s %9lld %9lld %5lld %8.2f %9.2f %9.2f\n", name.c_str(),
                 static_cast<long long>(f.published), static_cast<long long>(f.received),
-                static_cast<long long>(f.seq_gaps), f.rate_hz, f.latency_p50_ms,
-                f.latency_p99_ms);
-  std::printf("predictions %zu (with map %zu); tracks -> prediction latency p50 %.1f ms, p99 %.1f "
-              "ms (%zu samples)\n",
-              r.predictions, r.predictions_with_map, r.e2e_p50_ms, r.e2e_p99_ms, r.e2e_samples);
+                static_cast<long long>(f.seq_gaps), f.rate_hz, f.latency_p50_ms, f.latency_p99_ms);
+  std::printf(
+      "predictions %zu (with map %zu); tracks -> prediction latency p50 %.1f ms, p99 %.1f "
+      "ms (%zu samples)\n",
+      r.predictions, r.predictions_with_map, r.e2e_p50_ms, r.e2e_p99_ms, r.e2e_samples);
   std::fflush(stdout);
 }
 

@@ -42,7 +42,9 @@ struct TwoHosts {
             " up && ip -n " + a + " link set lo up && ip -n " + b + " link set lo up") == 0;
   }
   ~TwoHosts() { Sh("ip netns del " + a + " 2>/dev/null; ip netns del " + b + " 2>/dev/null"); }
-  std::vector<std::string> In(const std::string& ns) const { return {"/usr/sbin/ip", "netns", "exec", ns}; }
+  std::vector<std::string> In(const std::string& ns) const {
+    return {"/usr/sbin/ip", "netns", "exec", ns};
+  }
   int64_t RxBytes() const {
     const std::string out = ::testing::TempDir() + "/rx_" + b;
     Sh("ip netns exec " + b + " cat /sys/class/net/" + if_b + "/statistics/rx_bytes > " + out);
@@ -119,9 +121,7 @@ void PipelineAcrossTheLink(bool secured, int domain, int subnet) {
 
 TEST(TwoHosts, PipelineAcrossAVethLinkLosesNothing) { PipelineAcrossTheLink(false, 68, 68); }
 
-TEST(TwoHosts, SecuredPipelineAcrossAVethLinkLosesNothing) {
-  PipelineAcrossTheLink(true, 69, 69);
-}
+TEST(TwoHosts, SecuredPipelineAcrossAVethLinkLosesNothing) { PipelineAcrossTheLink(true, 69, 69); }
 
 // Six raw cameras (1600 x 900 bgr8, 4.32 MB each) at 12 Hz from host a to a
 // reader on host b: nothing lost between the first and last frame received.
@@ -129,8 +129,8 @@ void CamerasAcrossTheLink(bool secured, int domain, int subnet) {
   ASSERT_EQ(NeedRoot(), "") << NeedRoot();
   TwoHosts hosts(subnet);
   ASSERT_TRUE(hosts.ok);
-  const std::string dir = ::testing::TempDir() + "/mapunc_two_hosts_cam_" +
-                          std::to_string(domain) + "_" + std::to_string(::getpid());
+  const std::string dir = ::testing::TempDir() + "/mapunc_two_hosts_cam_" + std::to_string(domain) +
+                          "_" + std::to_string(::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string file = secured ? "secure.xml" : "vehicle.xml";
@@ -142,9 +142,9 @@ void CamerasAcrossTheLink(bool secured, int domain, int subnet) {
     sec = {"--security", dir + "/security"};
   }
   const auto flags = [&](const std::string& self, const std::string& peer) {
-    return Cat({"--domain-id", std::to_string(domain), "--dds-profiles",
-                Profiles(dir, file, self, peer)},
-               sec);
+    return Cat(
+        {"--domain-id", std::to_string(domain), "--dds-profiles", Profiles(dir, file, self, peer)},
+        sec);
   };
   using pipeline::ChildProcess;
   ChildProcess probe("probe",

@@ -98,10 +98,9 @@ TEST(PredictorNodeSecurity, ForgedMapsAreNotUsed) {
   ASSERT_TRUE(w.predictions->WaitForMatch(1, 20s));
 
   const int64_t start = WallNowNs();
-  const std::vector<std::string> forge = {"--kind",          "map",
-                                          "--start-wall-ns", std::to_string(start),
-                                          "--duration-s",    "6",
-                                          "--domain-id",     std::to_string(kDomain)};
+  const std::vector<std::string> forge = {
+      "--kind",       "map", "--start-wall-ns", std::to_string(start),
+      "--duration-s", "6",   "--domain-id",     std::to_string(kDomain)};
   {  // An outsider on the plain profile.
     Subprocess forger(dds::testing::kForger, forge);
     ASSERT_TRUE(forger.WaitForLine("forger: writing", 20s));

@@ -27,6 +27,14 @@ std::string TopicsXml(const std::vector<std::string>& topics, const std::string&
 
 }  // namespace
 
+const char* MetadataProtection(const TopicInfo& topic) {
+  // Signing every submessage of a 4.3 MB frame (66 fragments, one MAC per
+  // reader each) halved the camera rate; the encrypted payload is still
+  // authenticated (AES-GCM) with a key only permitted participants hold.
+  return topic.qos_profile == FindTopic(CameraImageTopic("CAM_FRONT")).qos_profile ? "NONE"
+                                                                                   : "SIGN";
+}
+
 std::string XmlDateTime(int64_t epoch_s) {
   const std::time_t t = static_cast<std::time_t>(epoch_s);
   std::tm tm{};
@@ -59,7 +67,8 @@ std::string GovernanceXml() {
        << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
        << "          <enable_read_access_control>true</enable_read_access_control>\n"
        << "          <enable_write_access_control>true</enable_write_access_control>\n"
-       << "          <metadata_protection_kind>SIGN</metadata_protection_kind>\n"
+       << "          <metadata_protection_kind>" << MetadataProtection(t)
+       << "</metadata_protection_kind>\n"
        << "          <data_protection_kind>ENCRYPT</data_protection_kind>\n"
        << "        </topic_rule>\n";
   os << "      </topic_access_rules>\n"

@@ -7,15 +7,22 @@
 #include <string>
 
 #include "dds/security_grants.hpp"
+#include "dds/topic_registry.hpp"
 
 namespace mapunc::dds {
 
 /// Governance for every domain 0..232: unauthenticated participants refused,
 /// join access control on, discovery and liveliness traffic encrypted, and one
 /// topic rule per registered topic with read and write access control, data
-/// encrypted and submessages signed. Topics outside the registry match no rule,
-/// so no secured participant can create them.
+/// encrypted and submessages signed (MetadataProtection). Topics outside the
+/// registry match no rule, so no secured participant can create them.
 std::string GovernanceXml();
+
+/// "SIGN" (submessages carry a MAC per reader), except "NONE" for the camera
+/// images, whose payload encryption (authenticated) is what protects them:
+/// signing each fragment of a raw frame costs more than the frame rate allows
+/// (docs/deploy.md, "What security costs").
+const char* MetadataProtection(const TopicInfo& topic);
 
 /// Validity window of a permissions grant, in seconds since the epoch (UTC).
 struct Validity {

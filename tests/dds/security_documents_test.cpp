@@ -80,7 +80,11 @@ TEST(SecurityDocumentsTest, GovernanceProtectsEveryRegisteredTopicAndRefusesOuts
   std::set<std::string> protected_topics;
   for (auto* t = rule->FirstChildElement("topic_access_rules")->FirstChildElement("topic_rule"); t;
        t = t->NextSiblingElement("topic_rule")) {
-    protected_topics.insert(t->FirstChildElement("topic_expression")->GetText());
+    const std::string name = t->FirstChildElement("topic_expression")->GetText();
+    protected_topics.insert(name);
+    EXPECT_STREQ(t->FirstChildElement("metadata_protection_kind")->GetText(),
+                 FindTopic(name).type_name == "mapunc::msg::CameraImage" ? "NONE" : "SIGN")
+        << name;
     EXPECT_STREQ(t->FirstChildElement("data_protection_kind")->GetText(), "ENCRYPT");
     EXPECT_STREQ(t->FirstChildElement("enable_read_access_control")->GetText(), "true");
     EXPECT_STREQ(t->FirstChildElement("enable_write_access_control")->GetText(), "true");

@@ -42,7 +42,7 @@ struct PipelineSetup {
   std::string bridge_profiles;                              // profiles file of the bridge's side
   std::string consumer_profiles;                            // of the mapper, predictor and recorder
   std::vector<std::string> bridge_prefix, consumer_prefix;  // e.g. ip netns exec NS
-  double settle_s = 5.0;  // consumers and recorder up before the bridge starts
+  double settle_s = 10.0;  // consumers and recorder up (and authenticated) before the bridge
 };
 
 struct TopicFigures {
@@ -89,7 +89,7 @@ void Measure(const BagReader& bag, const std::string& topic, TopicFigures* f,
   int64_t first = 0, last = 0;
   dds::ForEachSample<T>(bag, topic, [&](const T& s, const BagMessage& m) {
     auto& h = const_cast<T&>(s).header();
-    seqs[h.producer()].push_back(h.seq());
+    seqs[h.producer().to_string()].push_back(h.seq());
     lat.push_back(static_cast<double>(m.receive_time_ns - h.publish_time_ns()) * 1e-6);
     if (publish_by_stamp) (*publish_by_stamp)[h.stamp_ns()] = h.publish_time_ns();
     if (first == 0) first = m.receive_time_ns;
@@ -224,7 +224,9 @@ inline void ExpectEverythingDelivered(const PipelineResult& r) {
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   for (const auto& [name, f] : r.topics) {
     EXPECT_GT(f.received, 0) << name;
-    if (f.published >= 0) EXPECT_EQ(f.received, f.published) << name << ": lost on the way";
+    if (f.published >= 0) {
+      EXPECT_EQ(f.received, f.published) << name << ": lost on the way";
+    }
     EXPECT_EQ(f.seq_gaps, 0) << name;
   }
   EXPECT_GT(r.predictions_with_map, r.predictions / 2);

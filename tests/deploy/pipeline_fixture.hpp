@@ -38,9 +38,10 @@ struct PipelineSetup {
   std::string dir;    // scratch directory (logs, configs, the recording)
   std::string drive;  // a `mapunc synth` drive
   int domain = 0;
-  std::string security_dir;                                 // "" = plain
-  std::string bridge_profiles;                              // profiles file of the bridge's side
-  std::string consumer_profiles;                            // of the mapper, predictor and recorder
+  std::string security_dir;       // "" = plain
+  std::string bridge_profiles;    // profiles file of the bridge's side
+  std::string consumer_profiles;  // of the mapper, predictor and recorder
+  std::string participant_profile = "mapunc_localhost";
   std::vector<std::string> bridge_prefix, consumer_prefix;  // e.g. ip netns exec NS
   double settle_s = 10.0;  // consumers and recorder up (and authenticated) before the bridge
 };
@@ -49,6 +50,7 @@ struct TopicFigures {
   int64_t published = -1;  // by the bridge (its summary); -1: not a bridge topic
   int64_t received = 0;    // in the recording
   int64_t seq_gaps = 0;    // missing sequence numbers between received samples, per producer
+  int64_t first_seq = 0;   // lowest sequence number received (1: from the first sample on)
   double rate_hz = 0;      // receive rate over the recording
   double latency_p50_ms = 0, latency_p99_ms = 0;  // publish_time -> recorder's receive time
 };
@@ -98,6 +100,7 @@ void Measure(const BagReader& bag, const std::string& topic, TopicFigures* f,
   });
   for (auto& [producer, v] : seqs) {
     std::sort(v.begin(), v.end());
+    if (!v.empty() && (f->first_seq == 0 || v.front() < f->first_seq)) f->first_seq = v.front();
     for (size_t i = 1; i < v.size(); ++i)
       if (v[i] > v[i - 1] + 1) f->seq_gaps += v[i] - v[i - 1] - 1;
   }
@@ -107,8 +110,8 @@ void Measure(const BagReader& bag, const std::string& topic, TopicFigures* f,
 }
 
 inline std::vector<std::string> DdsFlags(const PipelineSetup& s, const std::string& profiles) {
-  std::vector<std::string> f = {"--domain-id", std::to_string(s.domain), "--dds-profiles",
-                                profiles};
+  std::vector<std::string> f = {"--domain-id", std::to_string(s.domain),    "--dds-profiles",
+                                profiles,      "--dds-participant-profile", s.participant_profile};
   if (!s.security_dir.empty()) f.insert(f.end(), {"--security", s.security_dir});
   return f;
 }
@@ -218,14 +221,16 @@ inline void PrintFigures(const std::string& title, const PipelineResult& r) {
 }
 
 /// What every run must show: the bridge finished, every registered topic
-/// arrived, every bridge sample reached the observer, no sequence gap on the
-/// reliable streams, and predictions that used the mapper's maps.
+/// arrived, every bridge sample from the first one the observer got (within
+/// the first second: matching) to the end reached it, no sequence gap, and
+/// predictions that used the mapper's maps.
 inline void ExpectEverythingDelivered(const PipelineResult& r) {
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   for (const auto& [name, f] : r.topics) {
     EXPECT_GT(f.received, 0) << name;
     if (f.published >= 0) {
-      EXPECT_EQ(f.received, f.published) << name << ": lost on the way";
+      EXPECT_LE(f.first_seq, 12) << name << ": the observer matched late";
+      EXPECT_EQ(f.received, f.published - f.first_seq + 1) << name << ": lost on the way";
     }
     EXPECT_EQ(f.seq_gaps, 0) << name;
   }

@@ -22,6 +22,11 @@ using namespace testing;
 
 int Sh(const std::string& cmd) { return std::system(cmd.c_str()); }
 
+// The link's MTU: 64 KiB, so a Fast DDS UDP datagram (64 000 B fragments) is
+// one IP packet, not 44 IP fragments of which one lost loses the datagram
+// (docs/deploy.md, two computers: a jumbo-frame link is the vehicle analogue).
+constexpr int kLinkMtu = 65535;
+
 // Two namespaces "hosts" a and b on 10.42.<subnet>.1 / .2, removed on destruction.
 struct TwoHosts {
   std::string a, b, if_a, if_b, addr_a, addr_b;
@@ -39,7 +44,9 @@ struct TwoHosts {
             " && ip link set " + if_b + " netns " + b + " && ip -n " + a + " addr add " + addr_a +
             "/24 dev " + if_a + " && ip -n " + b + " addr add " + addr_b + "/24 dev " + if_b +
             " && ip -n " + a + " link set " + if_a + " up && ip -n " + b + " link set " + if_b +
-            " up && ip -n " + a + " link set lo up && ip -n " + b + " link set lo up") == 0;
+            " up && ip -n " + a + " link set " + if_a + " mtu " + std::to_string(kLinkMtu) +
+            " && ip -n " + b + " link set " + if_b + " mtu " + std::to_string(kLinkMtu) +
+            " && ip -n " + a + " link set lo up && ip -n " + b + " link set lo up") == 0;
   }
   ~TwoHosts() { Sh("ip netns del " + a + " 2>/dev/null; ip netns del " + b + " 2>/dev/null"); }
   std::vector<std::string> In(const std::string& ns) const {
@@ -104,6 +111,7 @@ void PipelineAcrossTheLink(bool secured, int domain, int subnet) {
   }
   s.bridge_profiles = Profiles(s.dir, file, hosts.addr_a, hosts.addr_b);
   s.consumer_profiles = Profiles(s.dir, file, hosts.addr_b, hosts.addr_a);
+  s.participant_profile = "mapunc_vehicle";
   s.bridge_prefix = hosts.In(hosts.a);
   s.consumer_prefix = hosts.In(hosts.b);
   const int64_t rx_before = hosts.RxBytes();
@@ -142,9 +150,9 @@ void CamerasAcrossTheLink(bool secured, int domain, int subnet) {
     sec = {"--security", dir + "/security"};
   }
   const auto flags = [&](const std::string& self, const std::string& peer) {
-    return Cat(
-        {"--domain-id", std::to_string(domain), "--dds-profiles", Profiles(dir, file, self, peer)},
-        sec);
+    return Cat({"--domain-id", std::to_string(domain), "--dds-profiles",
+                Profiles(dir, file, self, peer), "--dds-participant-profile", "mapunc_vehicle"},
+               sec);
   };
   using pipeline::ChildProcess;
   ChildProcess probe("probe",

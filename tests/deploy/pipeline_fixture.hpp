@@ -157,7 +157,8 @@ inline PipelineResult RunPipeline(const PipelineSetup& s) {
       s.dir + "/bridge.log");
   const auto bridge_status = bridge.WaitFor(std::chrono::seconds(300));
   r.bridge_exit = bridge_status ? bridge_status->Describe() : "still running after 300 s";
-  std::this_thread::sleep_for(std::chrono::seconds(2));  // the last map and prediction
+  // The last map and prediction, and the observer draining what it queued.
+  std::this_thread::sleep_for(std::chrono::seconds(5));
   mapper->Stop();
   predictor->Stop();
   recorder->Signal(SIGINT);

@@ -26,9 +26,9 @@ add_dependencies(dds_tests test_map_writer)
 
 # DDS Security (configs/dds/localhost-secure.xml, identities from
 # `mapunc security init`): domain ids 60..69 (60: no certificate, 61: forged
-# health, 62: no permission / forged permissions, 63: expired certificate and
-# profile mismatches; 64-65: tests/predictor_service, 66-67: tests/pipeline
-# secured pipeline, 68-69: two hosts). Its own binary: a process loads one
+# health, 62: no permission / forged permissions, 63: expired certificate, 65:
+# profile mismatches; 64: tests/predictor_service, 66-69: tests/deploy
+# pipeline one host and two hosts). Its own binary: a process loads one
 # profiles file, and every in-process participant here is a secured one; the
 # outsiders are separate processes (`mapunc topic`, security_forger).
 add_executable(security_forger security_forger.cpp)

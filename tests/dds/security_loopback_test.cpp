@@ -203,7 +203,7 @@ TEST(SecurityLoopback, ExpiredCertificateIsRefused) {
 }
 
 TEST(SecurityLoopback, HalfConfiguredSecurityIsRefusedWithTheFix) {
-  constexpr int kDomain = 63;
+  constexpr int kDomain = 65;
   const std::string dir = InitSecurity("half", "--services observer");
   ASSERT_FALSE(dir.empty());
   try {  // a secure profile without a security directory
@@ -224,7 +224,7 @@ TEST(SecurityLoopback, HalfConfiguredSecurityIsRefusedWithTheFix) {
   // configs/dds/localhost.xml).
   const std::string log = dir + ".plain.log";
   const int rc = std::system(
-      (kMapunc + " topic list --wait-s 0 --domain-id 63 --security " + dir + " > " + log + " 2>&1")
+      (kMapunc + " topic list --wait-s 0 --domain-id 65 --security " + dir + " > " + log + " 2>&1")
           .c_str());
   EXPECT_NE(rc, 0);
   EXPECT_NE(ReadFile(log).find("localhost-secure.xml"), std::string::npos) << ReadFile(log);

@@ -24,8 +24,8 @@
 
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
-#include "pipeline/child_process.hpp"
 #include "recording/bag.hpp"
+#include "run/child_process.hpp"
 
 namespace mapunc::deploy::testing {
 
@@ -130,7 +130,7 @@ inline PipelineResult RunPipeline(const PipelineSetup& s) {
   const std::string bag = s.dir + "/observer.db3";
   fs::remove(bag);
   const auto consumer = DdsFlags(s, s.consumer_profiles);
-  using pipeline::ChildProcess;
+  using run::ChildProcess;
   auto recorder = std::make_unique<ChildProcess>(
       "record",
       Cat(s.consumer_prefix,

@@ -154,7 +154,7 @@ void CamerasAcrossTheLink(bool secured, int domain, int subnet) {
                 Profiles(dir, file, self, peer), "--dds-participant-profile", "mapunc_vehicle"},
                sec);
   };
-  using pipeline::ChildProcess;
+  using run::ChildProcess;
   ChildProcess probe("probe",
                      Cat(hosts.In(hosts.b), Cat({kBin + "/camera_link_probe", "--duration-s", "25"},
                                                 flags(hosts.addr_b, hosts.addr_a))),
@@ -195,7 +195,9 @@ void CamerasAcrossTheLink(bool secured, int domain, int subnet) {
 // measure it: deploy_two_hosts_tests --gtest_also_run_disabled_tests
 // --gtest_filter='*Raw*'. Disabled, not skipped: they never count as passed.
 TEST(TwoHosts, DISABLED_SixRawCamerasAt12HzCrossTheLink) { CamerasAcrossTheLink(false, 68, 68); }
-TEST(TwoHosts, DISABLED_SixRawCamerasAt12HzCrossTheLinkSecured) { CamerasAcrossTheLink(true, 69, 69); }
+TEST(TwoHosts, DISABLED_SixRawCamerasAt12HzCrossTheLinkSecured) {
+  CamerasAcrossTheLink(true, 69, 69);
+}
 
 }  // namespace
 }  // namespace mapunc::deploy

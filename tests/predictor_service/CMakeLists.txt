@@ -1,5 +1,5 @@
 # Predictor service tests. DDS participants use configs/dds/localhost.xml and domain ids 40..49;
-# the DDS Security test (its own binary: configs/dds/localhost-secure.xml) uses 64..65.
+# the DDS Security test (its own binary: configs/dds/localhost-secure.xml) uses 64.
 file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER SRCS EXCLUDE REGEX "_security_test\\.cpp$")
 if(SRCS)

@@ -11,12 +11,14 @@
 namespace mapunc::run {
 namespace {
 
-
 dds::DdsOptions RunDds(const RunOptions& o) {
   dds::DdsOptions d;
   d.domain_id = o.domain_id;
-  d.profiles_file = dds::ResolveProfilesFile("configs/dds/localhost.xml");
+  d.profiles_file = dds::ResolveProfilesFile(
+      o.security_dir.empty() ? "configs/dds/localhost.xml" : "configs/dds/localhost-secure.xml");
   d.participant_profile = "mapunc_localhost";
+  d.security_dir = o.security_dir;
+  d.security_identity = o.security_dir.empty() ? "" : "observer";
   return d;
 }
 

@@ -22,6 +22,7 @@ struct RunOptions {
   double startup_timeout_s{}, stop_timeout_s{};
   double max_duration_s{};  // 0: the whole drive
   bool figures{}, ablation{};
+  std::string security_dir;  // DDS Security identities ("" : unsecured)
 };
 
 }  // namespace mapunc::run

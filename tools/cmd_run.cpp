@@ -69,7 +69,10 @@ constexpr const char* kHelp =
     "  --stop-timeout-s S      SIGTERM -> SIGKILL grace per process (default 10)\n"
     "  --max-duration-s S      stop the replay after S seconds (default: the whole drive)\n"
     "  --no-figures            skip the figures\n"
-    "  --no-ablation           skip the offline rerun without map uncertainty\n";
+    "  --no-ablation           skip the offline rerun without map uncertainty\n"
+    "  --security DIR          run secured (DDS Security) with the identities of\n"
+    "                          `mapunc security init --out DIR`: each service its own, the\n"
+    "                          recorder the read-only observer; profile localhost-secure.xml\n";
 
 std::string UtcStamp() {
   const std::time_t t = std::time(nullptr);
@@ -106,6 +109,12 @@ run::RunOptions ParseOptions(const Args& args) {
   o.startup_timeout_s = args.Double("startup-timeout-s", 60.0);
   o.stop_timeout_s = args.Double("stop-timeout-s", 10.0);
   o.max_duration_s = args.Double("max-duration-s", 0.0);
+  if (args.Has("security")) {
+    o.security_dir = fs::absolute(args.Get("security")).lexically_normal().string();
+    if (!fs::is_directory(o.security_dir))
+      throw ArgError("--security " + o.security_dir +
+                     ": no such directory (make it with `mapunc security init --out DIR`)");
+  }
   o.figures = !args.Has("no-figures");
   o.ablation = !args.Has("no-ablation");
   return o;
@@ -133,7 +142,7 @@ int ExitCode(const run::SupervisionOutcome& live, const std::string& bag_path) {
 int RunCommand(int argc, char** argv) {
   Args args(argc, argv,
             {"drive", "version", "out", "rate", "domain-id", "config-dir", "bin-dir", "scene",
-             "startup-timeout-s", "stop-timeout-s", "max-duration-s"},
+             "startup-timeout-s", "stop-timeout-s", "max-duration-s", "security"},
             {"lockstep", "no-figures", "no-ablation"});
   if (args.Help()) {
     std::printf("%s", kHelp);

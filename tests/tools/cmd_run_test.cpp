@@ -178,6 +178,31 @@ TEST_F(MapuncRunTest, WholePipelineRunsRecordsScoresAndStopsCleanly) {
   for (const auto& m : maps) EXPECT_FALSE(m.header().input_stamps_ns().empty());
 }
 
+// The whole job secured: `mapunc security init` makes the identities, every
+// service runs under its own, the recorder under the read-only observer, and
+// maps and predictions flow with nothing lost.
+TEST_F(MapuncRunTest, SecuredRunUsesTheIdentitiesSecurityInitMade) {
+  const std::string sec = root_ + "/security", out = root_ + "/run-secured";
+  ASSERT_EQ(Shell(kMapunc + " security init --out " + sec + " > " + root_ + "/sec.log 2>&1"), 0)
+      << "see " << root_ << "/sec.log";
+  const int rc = Shell(kMapunc + " run --drive " + drive_ + " --out " + out + " --security " + sec +
+                       " --domain-id 57 --rate 1 --no-figures --no-ablation > " + root_ +
+                       "/run-secured.log 2>&1");
+  EXPECT_EQ(rc, 0) << "see " << root_ << "/run-secured.log";
+  EXPECT_TRUE(ProcessesWith("--domain-id 57").empty());
+  const json s = LoadJson(out + "/summary.json");
+  for (const char* topic :
+       {"mapunc/map", "mapunc/predictions", "mapunc/tracks", "mapunc/camera/CAM_FRONT/image"}) {
+    ASSERT_TRUE(s["rates"].contains(topic)) << topic;
+    EXPECT_GT(s["rates"][topic]["messages"].get<int64_t>(), 0) << topic;
+  }
+  EXPECT_EQ(s["rates"]["mapunc/map"]["lost"].get<int64_t>(), 0);
+  EXPECT_EQ(s["rates"]["mapunc/predictions"]["lost"].get<int64_t>(), 0);
+  // That anything was recorded shows both ends were secured: the secure
+  // governance refuses unauthenticated participants, so a plain service and
+  // the secured recorder (or the reverse) would never have matched.
+}
+
 TEST_F(MapuncRunTest, InterruptLeavesNoProcessAndAUsablePartialRecording) {
   const std::string out = root_ + "/interrupted";
   const std::string bag_path = out + "/recording.db3";

@@ -15,8 +15,10 @@ service:                     # one output per tracks message (10 Hz with the bri
   # Tracks / ego stamps that stop moving forward (docs/robustness.md, "Time"):
   max_stamp_back_s: 1.0      # further back than this: the source started again (a restarted or
                              # looped replay), histories start afresh; less: late, dropped
-  max_stamp_ahead_s: 5.0     # further ahead than this: implausible, dropped and counted ...
-  new_timeline_confirm: 5    # ... unless this many messages in a row keep to the new time
+  max_stamp_ahead_s: 5.0     # further ahead than this: a new timeline (the next scene), taken at
+                             # once; the old histories are kept ...
+  new_timeline_confirm: 5    # ... for this many messages: a return to the old time (a glitch)
+                             # restores them
 
 predictor:
   history_steps: 20          # 2 s at 10 Hz

@@ -64,9 +64,12 @@ bool PredictionEngine::OnEgo(const EgoState& ego, std::string* why) {
     case StampVerdict::kLate:
       ++counters_.ego_late;
       return drop("ego stamp not after the last one (late or repeated)");
-    case StampVerdict::kFarAhead:
-      ++counters_.ego_far_ahead;
-      return drop("ego stamp implausibly far ahead of the stream");
+    case StampVerdict::kJump:  // the newest ego state is the one to use either way
+      ++counters_.jumps;
+      break;
+    case StampVerdict::kReturn:
+      ++counters_.returns;
+      break;
     case StampVerdict::kRestart:
       ++counters_.restarts;
       break;
@@ -104,11 +107,19 @@ EngineOutput PredictionEngine::OnTracks(const TrackedObjects& tracks,
       out.dropped = true;
       out.reason = "tracks stamp not after the last one (late or repeated)";
       return out;
-    case StampVerdict::kFarAhead:
-      ++counters_.tracks_far_ahead;
-      out.dropped = true;
-      out.reason = "tracks stamp implausibly far ahead of the stream";
-      return out;
+    case StampVerdict::kJump:
+      // The next scene of a recorded drive, or a glitch: start afresh, but
+      // keep the histories in case the stream returns.
+      ++counters_.jumps;
+      history_before_jump_ = std::move(history_);
+      history_ = AgentHistoryBuffer(options_.history_steps, options_.step_s);
+      break;
+    case StampVerdict::kReturn:
+      // Back on the timeline before the jump: the jump was a glitch.
+      ++counters_.returns;
+      if (history_before_jump_) history_ = std::move(*history_before_jump_);
+      history_before_jump_.reset();
+      break;
     case StampVerdict::kRestart:
       // The source started again (a restarted or looped replay): what was
       // learnt on the old timeline would reject every new state as out of order.

@@ -51,8 +51,10 @@ EngineOptions ParseEngineOptions(ConfigReader& service);
 struct EngineCounters {
   uint64_t maps = 0, maps_invalid = 0, tracks = 0, ego_states = 0;
   uint64_t ego_rejected = 0;  // non-finite ego states
-  uint64_t tracks_late = 0, tracks_far_ahead = 0, ego_late = 0, ego_far_ahead = 0;
-  uint64_t restarts = 0;     // a stream's time went back: histories started afresh
+  uint64_t tracks_late = 0, ego_late = 0;
+  uint64_t jumps = 0;     // a stream's time jumped ahead: a new timeline, the old one kept a while
+  uint64_t returns = 0;   // ... and came back to the old one: the jump was a glitch, undone
+  uint64_t restarts = 0;  // a stream's time went back: histories started afresh
   uint64_t ego_missing = 0;  // outputs without the ego although it is predicted
   uint64_t outputs = 0, fallback_outputs = 0;
 };
@@ -64,11 +66,13 @@ class PredictionEngine {
   /// A new map (ego frame of map.ego_pose); `valid` false maps are not used.
   void OnMap(const VectorMap& map, bool valid);
   /// A new ego state; false (and `why`) when dropped: non-finite, late or
-  /// repeated, or implausibly far ahead.
+  /// repeated.
   bool OnEgo(const EgoState& ego, std::string* why = nullptr);
   /// Predicts everything the tracks message holds (plus the ego). A stamp
-  /// far behind the last one is a new timeline: the histories and the ego
-  /// start afresh; a late, repeated or implausibly early one is dropped.
+  /// far behind or far ahead of the last one is a new timeline: the histories
+  /// start afresh (after a jump ahead the old ones are kept, and restored if
+  /// the stream returns within a few messages: a glitch); a late or repeated
+  /// one is dropped.
   /// With `only`, every agent still joins the histories but only those ids are predicted
   /// (offline scoring, where an agent without a full future is not scored).
   EngineOutput OnTracks(const TrackedObjects& tracks,
@@ -93,6 +97,8 @@ class PredictionEngine {
   std::optional<MapContext> map_;
   std::optional<EgoState> ego_;
   StampGuard tracks_stamps_, ego_stamps_;
+  // The histories before the tracks' last jump ahead, restored if they return.
+  std::optional<AgentHistoryBuffer> history_before_jump_;
   EngineCounters counters_;
 };
 

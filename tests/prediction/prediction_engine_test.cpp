@@ -114,31 +114,34 @@ TEST(PredictionEngine, StampsGoingBackStartTheHistoriesAfresh) {
   EXPECT_EQ(engine.counters().restarts, 2u);  // tracks and ego, once each
 }
 
-// Two ego states and two tracks messages stamped an hour ahead are dropped,
-// counted, and change nothing for the real stream.
-TEST(PredictionEngine, StampsFarAheadAreDroppedAndCounted) {
+// Two ego states and two tracks messages stamped an hour ahead (a glitch):
+// once the real stream returns, its histories are back and every agent and
+// the ego are predicted as before.
+TEST(PredictionEngine, AGlitchAnHourAheadIsUndoneWhenTheStreamReturns) {
   PredictionEngine engine = ShippedEngine();
-  for (int k = 0; k < 10; ++k) {
+  for (int k = 0; k < 25; ++k) {
     engine.OnEgo(Ego(k));
     engine.OnMap(Map(k), true);
     engine.OnTracks(Tracks(k));
   }
   constexpr int kHour = 36000;  // ticks of 0.1 s
-  std::string why;
-  EXPECT_FALSE(engine.OnEgo(Ego(kHour), &why));
-  EXPECT_NE(why.find("far ahead"), std::string::npos) << why;
-  EXPECT_FALSE(engine.OnEgo(Ego(kHour + 1)));
-  EXPECT_TRUE(engine.OnTracks(Tracks(kHour)).dropped);
-  EXPECT_TRUE(engine.OnTracks(Tracks(kHour + 1)).dropped);
-  for (int k = 10; k < 15; ++k) {
+  for (int k = kHour; k < kHour + 2; ++k) {
+    engine.OnEgo(Ego(k));
+    engine.OnTracks(Tracks(k));
+  }
+  for (int k = 25; k < 28; ++k) {
     EXPECT_TRUE(engine.OnEgo(Ego(k)));
     engine.OnMap(Map(k), true);
     const EngineOutput out = engine.OnTracks(Tracks(k));
-    EXPECT_EQ(out.set.agents.size(), 3u) << "tick " << k;
+    ASSERT_EQ(out.set.agents.size(), 3u) << "tick " << k;
     EXPECT_FALSE(out.degraded) << out.reason;
+    // The restored histories hold the 2 s before the glitch, not a fresh start.
+    prediction::AgentTrack t;
+    ASSERT_TRUE(engine.TrackAt(5, kT0 + k * kStep, &t));
+    EXPECT_EQ(static_cast<int>(t.history.size()), ShippedPredictorOptions().history_steps);
   }
-  EXPECT_EQ(engine.counters().ego_far_ahead, 2u);
-  EXPECT_EQ(engine.counters().tracks_far_ahead, 2u);
+  EXPECT_EQ(engine.counters().jumps, 2u);  // ego and tracks
+  EXPECT_EQ(engine.counters().returns, 2u);
   EXPECT_EQ(engine.counters().restarts, 0u);
 }
 

@@ -26,21 +26,26 @@ TEST(StampGuard, AStreamStartingAgainFromAnEarlierTimeIsARestart) {
   EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kAccept);
 }
 
-TEST(StampGuard, TwoStampsAnHourAheadAreDroppedAndTheStreamGoesOn) {
+// Two messages an hour ahead, then the real stream again: a jump, then a
+// return to the timeline before it (the caller restores what it had).
+TEST(StampGuard, AGlitchAheadIsAJumpUndoneWhenTheStreamReturns) {
   StampGuard g = Guard();
   EXPECT_EQ(g.Check(kT0), StampVerdict::kAccept);
-  EXPECT_EQ(g.Check(kT0 + 3600 * kS), StampVerdict::kFarAhead);
-  EXPECT_EQ(g.Check(kT0 + 3600 * kS + kS / 10), StampVerdict::kFarAhead);
-  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kAccept);  // the real stream, unharmed
+  EXPECT_EQ(g.Check(kT0 + 3600 * kS), StampVerdict::kJump);
+  EXPECT_EQ(g.Check(kT0 + 3600 * kS + kS / 10), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kReturn);
+  EXPECT_EQ(g.Check(kT0 + 2 * kS / 10), StampVerdict::kAccept);
 }
 
-TEST(StampGuard, ANewTimelineThatPersistsIsBelieved) {
+// The next scene of a recorded drive, a day later: taken at once, and once
+// it has held for `confirm` messages a step back is a restart, not a return.
+TEST(StampGuard, ANewSceneAheadIsTakenAtOnceAndHolds) {
   StampGuard g = Guard();
   EXPECT_EQ(g.Check(kT0), StampVerdict::kAccept);
-  const int64_t t1 = kT0 + 3600 * kS;
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(g.Check(t1 + k * kS / 10), StampVerdict::kFarAhead);
-  EXPECT_EQ(g.Check(t1 + 4 * kS / 10), StampVerdict::kRestart);  // the 5th on the new timeline
-  EXPECT_EQ(g.Check(t1 + 5 * kS / 10), StampVerdict::kAccept);
+  const int64_t t1 = kT0 + 86400 * kS;
+  EXPECT_EQ(g.Check(t1), StampVerdict::kJump);
+  for (int k = 1; k <= 5; ++k) EXPECT_EQ(g.Check(t1 + k * kS / 10), StampVerdict::kAccept);
+  EXPECT_EQ(g.Check(kT0 + kS / 10), StampVerdict::kRestart);
 }
 
 }  // namespace

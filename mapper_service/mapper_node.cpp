@@ -4,13 +4,13 @@
 #include <chrono>
 #include <sstream>
 
-#include "common/jpeg_header.hpp"
 #include "common/log.hpp"
 #include "common/sd_notify.hpp"
 #include "common/time.hpp"
 #include "dds/adapters.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
+#include "mapper_service/image_checks.hpp"
 #include "mapping/bev_image.hpp"
 
 namespace mapunc::mapper_service {
@@ -107,15 +107,8 @@ std::string MapperNode::AddCameraImage(const std::string& channel, msg::CameraIm
   if (enc == "jpeg") {
     jpeg = std::move(m.data());
     if (jpeg.empty()) return "empty JPEG";
-    // The header's claim is checked before any decode: a decoder allocates
-    // what the header says (a tiny file can claim 30000 x 30000 pixels).
-    JpegHeader header;
-    std::string error;
-    if (!ReadJpegHeader(jpeg.data(), jpeg.size(), &header, &error)) return error;
-    if (header.width != cal->width || header.height != cal->height)
-      return "JPEG header says " + std::to_string(header.width) + "x" +
-             std::to_string(header.height) + ", the camera rig says " + std::to_string(cal->width) +
-             "x" + std::to_string(cal->height);
+    const std::string why = JpegHeaderMismatch(jpeg, *cal);
+    if (!why.empty()) return why;
   } else if (enc == "bgr8") {
     const size_t need = static_cast<size_t>(m.width_px()) * m.height_px() * 3;
     if (m.width_px() == 0 || m.data().size() != need)

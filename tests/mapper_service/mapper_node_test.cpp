@@ -194,7 +194,8 @@ TEST(MapperNode, CorruptJpegIsCountedAndSkipped) {
 
 // A valid-looking JPEG whose header claims 30000 x 30000 pixels (a
 // decompression bomb: ~900 MB once decoded) is refused from its header, before
-// any decode, with a reason that says so; the other cameras are mapped.
+// any decode (the reason: image_checks_test), counted on its camera's input;
+// the other cameras are mapped.
 TEST(MapperNode, AJpegWhoseHeaderDisagreesWithTheRigIsRefusedBeforeDecoding) {
   const MapperServiceConfig c = Config(33);
   World w(c.dds);
@@ -216,11 +217,12 @@ TEST(MapperNode, AJpegWhoseHeaderDisagreesWithTheRigIsRefusedBeforeDecoding) {
   ASSERT_GE(maps.size(), 5u);
   EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
   EXPECT_GT(run.node.counters().images_rejected, 3u);
-  bool named = false;
-  for (const auto& h : health)
-    named |= std::string(h.last_error().c_str()).find("JPEG header says 30000x30000") !=
-             std::string::npos;
-  EXPECT_TRUE(named) << "no health report names the header's claim";
+  ASSERT_FALSE(health.empty());
+  uint64_t rejected = 0;
+  for (const auto& in : health.back().inputs())
+    if (std::string(in.topic().c_str()) == dds::CameraImageTopic("CAM_FRONT_LEFT"))
+      rejected = in.rejected();
+  EXPECT_GT(rejected, 0u);
 }
 
 }  // namespace

@@ -171,24 +171,34 @@ TEST(MapperNode, MissingCameraGivesDegradedAndAMapFromTheRest) {
       << health.back().last_error().c_str();
 }
 
-TEST(MapperNode, CorruptJpegIsCountedAndSkipped) {
-  const MapperServiceConfig c = Config(32);
-  World w(c.dds);
+// Drives all six cameras with CAM_FRONT_LEFT sending `w.corrupt_bytes`: the
+// others are mapped, and the bad frames are counted on that camera's input.
+// Returns the health reports for further checks.
+std::vector<msg::ServiceHealth> DriveWithOneBadCamera(World& w, const MapperServiceConfig& c) {
   RunningNode run(c);
-  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+  EXPECT_TRUE(w.maps->WaitForMatch(1, 5s));
   std::vector<msg::ProbVectorMap> maps;
   std::vector<msg::ServiceHealth> health;
   std::vector<std::vector<int64_t>> sent;
   Drive(w, {0, 1, 2, 3, 4, 5}, 2, 2.5, &maps, &health, &sent);
-  ASSERT_GE(maps.size(), 5u);
-  EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  EXPECT_GE(maps.size(), 5u);
+  if (!maps.empty()) EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
   EXPECT_GT(run.node.counters().images_rejected, 3u);
-  ASSERT_FALSE(health.empty());
+  EXPECT_FALSE(health.empty());
   uint64_t rejected = 0;
-  for (const auto& in : health.back().inputs())
-    if (std::string(in.topic().c_str()) == dds::CameraImageTopic("CAM_FRONT_LEFT"))
-      rejected = in.rejected();
+  if (!health.empty())
+    for (const auto& in : health.back().inputs())
+      if (std::string(in.topic().c_str()) == dds::CameraImageTopic("CAM_FRONT_LEFT"))
+        rejected = in.rejected();
   EXPECT_GT(rejected, 0u);
+  return health;
+}
+
+TEST(MapperNode, CorruptJpegIsCountedAndSkipped) {
+  const MapperServiceConfig c = Config(32);
+  World w(c.dds);
+  const std::vector<msg::ServiceHealth> health = DriveWithOneBadCamera(w, c);
+  ASSERT_FALSE(health.empty());
   EXPECT_EQ(health.back().state(), msg::HEALTH_DEGRADED);
 }
 
@@ -208,21 +218,7 @@ TEST(MapperNode, AJpegWhoseHeaderDisagreesWithTheRigIsRefusedBeforeDecoding) {
       patched = true;
     }
   ASSERT_TRUE(patched) << "no baseline start-of-frame in the test JPEG";
-  RunningNode run(c);
-  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
-  std::vector<msg::ProbVectorMap> maps;
-  std::vector<msg::ServiceHealth> health;
-  std::vector<std::vector<int64_t>> sent;
-  Drive(w, {0, 1, 2, 3, 4, 5}, 2, 2.5, &maps, &health, &sent);
-  ASSERT_GE(maps.size(), 5u);
-  EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
-  EXPECT_GT(run.node.counters().images_rejected, 3u);
-  ASSERT_FALSE(health.empty());
-  uint64_t rejected = 0;
-  for (const auto& in : health.back().inputs())
-    if (std::string(in.topic().c_str()) == dds::CameraImageTopic("CAM_FRONT_LEFT"))
-      rejected = in.rejected();
-  EXPECT_GT(rejected, 0u);
+  DriveWithOneBadCamera(w, c);
 }
 
 }  // namespace

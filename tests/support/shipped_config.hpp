@@ -16,22 +16,24 @@ inline std::string ShippedConfigPath(const std::string& name) {
   return std::string(MAPUNC_SOURCE_DIR) + "/configs/" + name;
 }
 
+/// `parse` applied to the `section:` mapping of configs/<file>, every key read.
+template <typename Parse>
+auto ParseShippedSection(const std::string& file, const std::string& section, Parse parse) {
+  ConfigReader root = ConfigReader::FromFile(ShippedConfigPath(file));
+  ConfigReader child = root.Child(section);
+  auto options = parse(child);
+  child.Finish();
+  return options;
+}
+
 /// The `mapper:` section of configs/mapper.yaml.
 inline mapping::MapperOptions ShippedMapperOptions() {
-  ConfigReader root = ConfigReader::FromFile(ShippedConfigPath("mapper.yaml"));
-  ConfigReader m = root.Child("mapper");
-  mapping::MapperOptions o = mapping::ParseMapperOptions(m);
-  m.Finish();
-  return o;
+  return ParseShippedSection("mapper.yaml", "mapper", mapping::ParseMapperOptions);
 }
 
 /// The `predictor:` section of configs/predictor.yaml.
 inline prediction::PredictorOptions ShippedPredictorOptions() {
-  ConfigReader root = ConfigReader::FromFile(ShippedConfigPath("predictor.yaml"));
-  ConfigReader p = root.Child("predictor");
-  prediction::PredictorOptions o = prediction::ParsePredictorOptions(p);
-  p.Finish();
-  return o;
+  return ParseShippedSection("predictor.yaml", "predictor", prediction::ParsePredictorOptions);
 }
 
 /// What the service's engine reads of configs/predictor.yaml's `service:` section.

@@ -16,7 +16,9 @@
 #include "drive/nuscenes_drive.hpp"
 #include "drive/track_resampler.hpp"
 #include "viz/bev_canvas.hpp"
+#include "viz/figure_frame.hpp"
 #include "viz/map_drawing.hpp"
+#include "viz/map_panel.hpp"
 
 namespace mapunc::run {
 namespace {
@@ -98,44 +100,55 @@ std::optional<Eigen::Vector2d> TopEnd(const AgentPrediction& a) {
   return Eigen::Vector2d(best->steps.back().x, best->steps.back().y);
 }
 
+const cv::Scalar kAgentColour{90, 90, 200};
+const cv::Scalar kTrueFutureColour{30, 30, 30};
+
 void DrawAgents(viz::BevCanvas& c, const TrackedObjects& tracks, const Pose2& ego) {
   const Pose2 inv = ego.Inverse();
   for (const auto& a : tracks.agents) {
     const Pose2 p = inv.Compose({a.x_m, a.y_m, a.yaw_rad});
-    viz::DrawAgentBox(c, p, std::max(a.length_m, 0.5), std::max(a.width_m, 0.5), {90, 90, 200});
+    viz::DrawAgentBox(c, p, std::max(a.length_m, 0.5), std::max(a.width_m, 0.5), kAgentColour);
   }
 }
 
-cv::Mat MapPanel(const std::vector<MapElement>& elements, const std::string& title, bool ellipses) {
-  viz::BevCanvas c;
-  viz::MapStyle style;
-  style.draw_ellipses = ellipses;
-  viz::DrawMap(c, elements, style);
-  viz::DrawEgo(c);
-  viz::DrawLegend(c);
-  c.Title(title);
-  return c.image().clone();
-}
-
-// Predicted modes against the true future over the online map.
+// Predicted modes against the true future over the online map. The ego's modes (or, with
+// `only`, those agents') are drawn with each mode's probability and the per-step 1-sigma
+// ellipses of the predicted Laplace scale; the other agents' modes plainly.
 cv::Mat PredictionPanel(DriveTruth& truth, int scene, const VectorMap& map,
                         const PredictionSet& set, const std::string& title,
                         const std::vector<uint32_t>& only = {}) {
   viz::BevCanvas c;
   viz::MapStyle style;
   style.draw_ellipses = false;
+  style.draw_vertices = false;
   style.line_width_px = 1.5;
+  viz::DrawGrid(c);
   viz::DrawMap(c, map.elements, style);
   DrawAgents(c, truth.TracksAt(scene, set.stamp_ns), map.ego_pose);
   viz::DrawEgo(c);
   for (const auto& a : set.agents) {
-    if (!only.empty() && std::find(only.begin(), only.end(), a.agent_id) == only.end()) continue;
+    const bool focus = only.empty() ? IsEgo(a.agent_id)
+                                    : std::find(only.begin(), only.end(), a.agent_id) != only.end();
+    if (!only.empty() && !focus) continue;
     const auto future = truth.Future(scene, a.agent_id, IsEgo(a.agent_id), set.stamp_ns, 30);
-    if (!future.empty()) viz::DrawTrueFuture(c, future, map.ego_pose);
-    viz::DrawPrediction(c, a, map.ego_pose);
+    if (!future.empty()) viz::DrawTrueFuture(c, future, map.ego_pose, kTrueFutureColour);
+    viz::TrajectoryStyle ts;
+    ts.draw_step_scale = focus;
+    ts.label_probabilities = focus;
+    viz::DrawPrediction(c, a, map.ego_pose, ts);
   }
-  c.Title(title);
-  return c.image().clone();
+  viz::DrawScaleBar(c);
+  const viz::TrajectoryStyle ts;
+  std::vector<viz::LegendEntry> legend = {
+      {"predicted modes", ts.colour},
+      {"(width: probability)", {255, 255, 255}},
+      {"1-sigma per step", {220, 170, 230}, viz::LegendEntry::Mark::kEllipse},
+      {"true future", kTrueFutureColour, viz::LegendEntry::Mark::kDashed},
+      {"true end", kTrueFutureColour, viz::LegendEntry::Mark::kCross},
+      {"tracked agent", kAgentColour, viz::LegendEntry::Mark::kBox},
+      {"ego", {60, 60, 60}, viz::LegendEntry::Mark::kBox}};
+  for (const auto& e : viz::MapClassLegend()) legend.push_back(e);
+  return viz::FramePanel(c, title, legend);
 }
 
 }  // namespace
@@ -160,13 +173,14 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
 
   const auto gt = truth.GroundTruth(scene, map.ego_pose);
   const std::string map_png = in.out_dir + "/map_gt_vs_online.png";
-  cv::imwrite(map_png, viz::SideBySide({MapPanel(gt, "ground truth", false),
-                                        MapPanel(map.elements, "online map, 1-sigma", true)}));
+  cv::imwrite(map_png, viz::SideBySide(
+                           {viz::MapPanel(gt, nullptr, viz::BevView(), "ground truth", false),
+                            viz::MapPanel(map.elements, &gt, viz::BevView(), "online map", true)}));
   out["map_gt_vs_online"] = map_png;
 
   if (const PredictionSet* set = PredictionFor(in.predictions, map.stamp_ns)) {
     const std::string p = in.out_dir + "/prediction_modes.png";
-    cv::imwrite(p, PredictionPanel(truth, scene, map, *set, "predicted modes vs true future"));
+    cv::imwrite(p, PredictionPanel(truth, scene, map, *set, "ego: predicted modes vs true future"));
     out["prediction_modes"] = p;
   }
 
@@ -215,8 +229,11 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     }
   }
 
-  // The animation: online map with ellipses and the predictions, frame by frame.
+  // The animation: online map with ellipses and the predictions, frame by frame, as an MJPG
+  // file and as numbered JPEG frames (what a browser can show: the HTML report's flip-book).
   const std::string avi = in.out_dir + "/drive.avi";
+  const std::string frames_dir = in.out_dir + "/animation";
+  fs::create_directories(frames_dir);
   cv::VideoWriter video;
   const size_t stride =
       std::max<size_t>(1, in.maps.size() / static_cast<size_t>(in.max_animation_frames));
@@ -229,6 +246,7 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     const int sc = truth.SceneAt(m.stamp_ns);
     if (sc < 0) continue;
     viz::BevCanvas c;
+    viz::DrawGrid(c);
     viz::DrawMap(c, m.elements);
     DrawAgents(c, truth.TracksAt(sc, m.stamp_ns), m.ego_pose);
     viz::DrawEgo(c);
@@ -238,17 +256,22 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
     std::snprintf(title, sizeof(title), "t = %.1f s",
                   1e-9 * (m.stamp_ns - in.maps.front().stamp_ns));
     c.Title(title);
+    viz::DrawScaleBar(c);
     if (!video.isOpened()) {
       video.open(avi, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), in.animation_fps,
                  c.image().size());
       if (!video.isOpened()) break;
     }
     video.write(c.image());
+    char name[32];
+    std::snprintf(name, sizeof(name), "/frame_%04d.jpg", frames);
+    cv::imwrite(frames_dir + name, c.image(), {cv::IMWRITE_JPEG_QUALITY, 85});
     ++frames;
   }
   if (frames > 0) {
     out["animation"] = avi;
     out["animation_frames"] = frames;
+    out["animation_frames_dir"] = frames_dir;
   }
   return out;
 }

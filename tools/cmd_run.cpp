@@ -29,6 +29,7 @@
 #include "run/json_file.hpp"
 #include "run/recording_readback.hpp"
 #include "run/run_drive.hpp"
+#include "run/run_html_report.hpp"
 #include "run/run_options.hpp"
 #include "run/run_report.hpp"
 #include "run/run_scoring.hpp"
@@ -52,7 +53,8 @@ constexpr const char* kHelp =
     "the drive plays; stops every process at the end (Ctrl-C: SIGTERM, then SIGKILL after\n"
     "--stop-timeout-s); scores the maps and predictions, reruns the predictor core offline\n"
     "with use_map_uncertainty false on the same maps and tracks (the ablation), draws\n"
-    "figures and writes RUN_DIR/summary.json. When DIR holds no drive, it is generated\n"
+    "figures and writes RUN_DIR/summary.json and RUN_DIR/index.html (the report for a\n"
+    "browser). When DIR holds no drive, it is generated\n"
     "first (`mapunc synth --preset default`).\n"
     "\n"
     "options:\n"
@@ -177,6 +179,7 @@ int RunCommand(int argc, char** argv) {
     f << s.dump(2) << "\n";
   }
   run::PrintRunReport(s, stdout);
+  std::fprintf(stderr, "mapunc run: report in %s\n", run::WriteHtmlReport(s, o.out).c_str());
   std::printf("\nsummary: %s/summary.json   recording: %s\n", o.out.c_str(), bag_path.c_str());
   return ExitCode(live, bag_path);
 }

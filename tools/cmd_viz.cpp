@@ -13,10 +13,11 @@
 #include "common/args.hpp"
 #include "common/log.hpp"
 #include "drive/ground_truth_map.hpp"
+#include "metrics/map_evaluator.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/eval_inputs.hpp"
 #include "viz/bev_canvas.hpp"
-#include "viz/map_drawing.hpp"
+#include "viz/map_panel.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -27,10 +28,12 @@ constexpr const char* kHelp =
     "\n"
     "Draws recorded maps (topic mapunc/map in FILE) next to the drive's ground truth as PNG\n"
     "files OUT/map_<stamp_ns>.png (without a map expansion for the drive's location, as on a\n"
-    "real drive without one: the prediction alone): boundary green, divider yellow, crossing\n"
-    "blue, centerline grey; ellipses of one standard deviation (sigma = sqrt(2) b per axis)\n"
-    "at every predicted vertex; less confident elements lighter; the ego box at the centre\n"
-    "(x forward is up); grid lines every 10 m.\n"
+    "real drive without one: the prediction alone, with the cameras if asked): boundary\n"
+    "green, divider yellow, crossing blue, centerline grey; filled ellipses of one standard\n"
+    "deviation (sigma = sqrt(2) b per axis) at every predicted vertex; less confident\n"
+    "elements lighter; the ground truth as thin grey lines under the prediction and the\n"
+    "frame's mAP in the title; the ego box at the centre (x forward is up); axes in metres,\n"
+    "grid lines every 10 m, a 10 m scale bar, the legend beside the map.\n"
     "\n"
     "options:\n"
     "  --drive DIR      dataroot of the drive (nuScenes layout)\n"
@@ -42,21 +45,12 @@ constexpr const char* kHelp =
     "  --cameras        add the six camera images nearest in time\n"
     "  --px-per-m S     scale of the BEV panels (default 12)\n";
 
-cv::Mat Panel(const std::vector<MapElement>& elements, const viz::BevView& view,
-              const std::string& title, bool ellipses) {
-  viz::BevCanvas canvas(view);
-  viz::MapStyle style;
-  // The ground truth has b = 0 and 100 vertices: plain lines; the prediction shows its vertices,
-  // their 1-sigma ellipses and its confidence.
-  style.draw_ellipses = ellipses;
-  style.draw_vertices = ellipses;
-  style.fade_by_confidence = ellipses;
-  viz::DrawGrid(canvas);
-  viz::DrawMap(canvas, elements, style);
-  viz::DrawEgo(canvas);
-  viz::DrawLegend(canvas);
-  canvas.Title(title);
-  return canvas.image();
+// mAP of one frame (MapTR protocol, as `mapunc eval map`), for the panel's title.
+double FrameMeanAp(const VectorMap& map, const std::vector<MapElement>& truth,
+                   const std::string& condition) {
+  metrics::MapEvaluator evaluator;
+  evaluator.AddFrame(map, truth, condition);
+  return evaluator.Report().ap.map;
 }
 
 cv::Mat Cameras(const drive::SceneInfo& scene, int64_t stamp_ns, int tile_height) {
@@ -128,12 +122,16 @@ int VizMap(const Args& args) {
       gt_options.num_vertices = 100;
       const auto gt =
           drive::ExtractGroundTruth(expansions.Get(scene->location), map.ego_pose, gt_options);
-      panels.push_back(Panel(gt, view, "ground truth  " + when, false));
-      panels.push_back(Panel(map.elements, view, "predicted, 1-sigma ellipses", true));
-      truth_note = std::to_string(gt.size()) + " ground-truth elements";
+      char ap[64];
+      std::snprintf(ap, sizeof(ap), "frame mAP %.3f", FrameMeanAp(map, gt, scene->condition));
+      panels.push_back(viz::MapPanel(gt, nullptr, view, "ground truth\n" + when, false));
+      panels.push_back(viz::MapPanel(map.elements, &gt, view,
+                                     std::string("predicted, ") + ap + "\n" + when, true));
+      truth_note = std::to_string(gt.size()) + " ground-truth elements, " + ap;
     } else {
       // A real drive without a map expansion: the prediction and the cameras, no truth panel.
-      panels.push_back(Panel(map.elements, view, "predicted, no truth  " + scene->name, true));
+      panels.push_back(
+          viz::MapPanel(map.elements, nullptr, view, "predicted (no ground truth)\n" + when, true));
       truth_note = "no ground truth: no map expansion for location " + scene->location;
     }
     if (args.Has("cameras")) panels.push_back(Cameras(*scene, map.stamp_ns, panels[0].rows / 2));

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <utility>
 
 namespace mapunc::viz {
 namespace {
@@ -25,19 +28,34 @@ void Polyline(BevCanvas& canvas, const std::vector<Eigen::Vector2d>& pts, bool c
                 cv::LINE_AA, kShift);
 }
 
-// 1-sigma ellipse of an axis-aligned Laplace in the ego frame: the image's u axis is -y and its
-// v axis is -x, so the ellipse's horizontal half-axis is sigma_y and its vertical one sigma_x.
-void SigmaEllipse(BevCanvas& canvas, const Eigen::Vector2d& centre, double b_x, double b_y,
-                  const cv::Scalar& colour) {
-  if (!(b_x > 0.0) || !(b_y > 0.0) || !std::isfinite(b_x) || !std::isfinite(b_y)) return;
-  const double f = static_cast<double>(1 << kShift);
-  const double sx = std::sqrt(2.0) * b_x * canvas.PxPerM(),
-               sy = std::sqrt(2.0) * b_y * canvas.PxPerM();
-  const double lim = 1e5;
-  cv::ellipse(
-      canvas.image(), canvas.ToFixedPixel(centre, kShift),
-      cv::Size(static_cast<int>(std::min(sy, lim) * f), static_cast<int>(std::min(sx, lim) * f)),
-      0.0, 0.0, 360.0, colour, 1, cv::LINE_AA, kShift);
+// Half-axes of the 1-sigma ellipse of an axis-aligned Laplace, in pixels: the image's u axis is
+// -y and its v axis is -x, so the horizontal half-axis is sigma_y and the vertical one sigma_x.
+// Drawn at least kMinEllipsePx so that a sure vertex still shows a (small) ellipse.
+constexpr double kMinEllipsePx = 1.5;
+std::optional<cv::Size> EllipseAxes(const BevCanvas& canvas, double b_x, double b_y) {
+  if (!(b_x > 0.0) || !(b_y > 0.0) || !std::isfinite(b_x) || !std::isfinite(b_y))
+    return std::nullopt;
+  const double f = static_cast<double>(1 << kShift), lim = 1e5;
+  auto px = [&](double b) {
+    return static_cast<int>(std::clamp(std::sqrt(2.0) * b * canvas.PxPerM(), kMinEllipsePx, lim) *
+                            f);
+  };
+  return cv::Size(px(b_y), px(b_x));
+}
+
+// Translucent filled ellipses with a darker outline, drawn under the lines: the fill shows the
+// area at every size, the outline where one sigma ends.
+void SigmaEllipses(BevCanvas& canvas, const std::vector<std::pair<Eigen::Vector2d, cv::Size>>& e,
+                   const std::vector<cv::Scalar>& colours) {
+  if (e.empty()) return;
+  cv::Mat overlay = canvas.image().clone();
+  for (size_t i = 0; i < e.size(); ++i)
+    cv::ellipse(overlay, canvas.ToFixedPixel(e[i].first, kShift), e[i].second, 0.0, 0.0, 360.0,
+                Lighter(colours[i], 0.45), cv::FILLED, cv::LINE_AA, kShift);
+  cv::addWeighted(overlay, 0.5, canvas.image(), 0.5, 0.0, canvas.image());
+  for (size_t i = 0; i < e.size(); ++i)
+    cv::ellipse(canvas.image(), canvas.ToFixedPixel(e[i].first, kShift), e[i].second, 0.0, 0.0,
+                360.0, Lighter(colours[i], 0.75), 1, cv::LINE_AA, kShift);
 }
 
 }  // namespace
@@ -66,22 +84,47 @@ void DrawMap(BevCanvas& canvas, const std::vector<MapElement>& elements, const M
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return conf(a) < conf(b); });
+  auto colour_of = [&](size_t i) {
+    const cv::Scalar colour = ClassColour(elements[i].Label());
+    return style.fade_by_confidence ? Lighter(colour, 0.35 + 0.65 * std::clamp(conf(i), 0.0, 1.0))
+                                    : colour;
+  };
+  auto shown = [&](size_t i) {
+    return !elements[i].vertices.empty() && conf(i) >= style.min_confidence;
+  };
+  if (style.draw_ellipses) {
+    std::vector<std::pair<Eigen::Vector2d, cv::Size>> ellipses;
+    std::vector<cv::Scalar> colours;
+    for (size_t i : order) {
+      if (!shown(i)) continue;
+      for (const auto& v : elements[i].vertices)
+        if (const auto axes = EllipseAxes(canvas, v.b_x, v.b_y)) {
+          ellipses.emplace_back(Eigen::Vector2d(v.x, v.y), *axes);
+          colours.push_back(colour_of(i));
+        }
+    }
+    SigmaEllipses(canvas, ellipses, colours);
+  }
   for (size_t i : order) {
+    if (!shown(i)) continue;
     const MapElement& e = elements[i];
-    const double c = conf(i);
-    if (e.vertices.empty() || c < style.min_confidence) continue;
-    cv::Scalar colour = ClassColour(e.Label());
-    if (style.fade_by_confidence) colour = Lighter(colour, 0.35 + 0.65 * std::clamp(c, 0.0, 1.0));
+    const cv::Scalar colour = colour_of(i);
     std::vector<Eigen::Vector2d> pts;
     for (const auto& v : e.vertices) pts.emplace_back(v.x, v.y);
-    if (style.draw_ellipses)
-      for (const auto& v : e.vertices)
-        SigmaEllipse(canvas, {v.x, v.y}, v.b_x, v.b_y, Lighter(colour, 0.7));
     Polyline(canvas, pts, e.closed, colour, style.line_width_px);
     if (style.draw_vertices)
       for (const auto& p : pts)
         cv::circle(canvas.image(), canvas.ToFixedPixel(p, kShift), 2 << kShift, colour, cv::FILLED,
                    cv::LINE_AA, kShift);
+  }
+}
+
+void DrawTruthLines(BevCanvas& canvas, const std::vector<MapElement>& truth,
+                    const cv::Scalar& colour) {
+  for (const auto& e : truth) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& v : e.vertices) pts.emplace_back(v.x, v.y);
+    Polyline(canvas, pts, e.closed, colour, 1.0);
   }
 }
 
@@ -115,13 +158,29 @@ void DrawPrediction(BevCanvas& canvas, const AgentPrediction& prediction, const 
     for (const auto& s : m.steps) pts.push_back(ego_global.FromParent({s.x, s.y}));
     const double width = style.min_width_px + p * (style.max_width_px - style.min_width_px);
     const cv::Scalar colour = Lighter(style.colour, 0.3 + 0.7 * p);
-    if (style.draw_step_scale)
-      for (size_t k = 0; k < m.steps.size(); ++k)
-        SigmaEllipse(canvas, pts[k], m.steps[k].b_x, m.steps[k].b_y, Lighter(colour, 0.5));
+    if (style.draw_step_scale) {
+      // Every third step, so the growth along the horizon reads without a solid band.
+      std::vector<std::pair<Eigen::Vector2d, cv::Size>> ellipses;
+      for (size_t k = 2; k < m.steps.size(); k += 3)
+        if (const auto axes = EllipseAxes(canvas, m.steps[k].b_x, m.steps[k].b_y))
+          ellipses.emplace_back(pts[k], *axes);
+      SigmaEllipses(canvas, ellipses, std::vector<cv::Scalar>(ellipses.size(), colour));
+    }
     Polyline(canvas, pts, false, colour, width);
     if (i == order.back() && !pts.empty())
       cv::circle(canvas.image(), canvas.ToFixedPixel(pts.back(), kShift), 3 << kShift, colour,
                  cv::FILLED, cv::LINE_AA, kShift);
+  }
+  if (!style.label_probabilities) return;
+  for (const auto& m : prediction.modes) {
+    if (m.steps.empty() || !(m.probability >= style.min_labelled_probability)) continue;
+    const cv::Point2d end =
+        canvas.ToPixel(ego_global.FromParent({m.steps.back().x, m.steps.back().y}));
+    char text[16];
+    std::snprintf(text, sizeof(text), "%.2f", m.probability);
+    cv::putText(canvas.image(), text,
+                cv::Point(static_cast<int>(end.x) + 4, static_cast<int>(end.y)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.35, Lighter(style.colour, 0.9), 1, cv::LINE_AA);
   }
 }
 
@@ -145,16 +204,6 @@ void DrawGrid(BevCanvas& canvas, double spacing_m, const cv::Scalar& colour) {
     Polyline(canvas, {{x, -hy}, {x, hy}}, false, colour, 1.0);
   for (double y = -std::floor(hy / spacing_m) * spacing_m; y <= hy; y += spacing_m)
     Polyline(canvas, {{-hx, y}, {hx, y}}, false, colour, 1.0);
-}
-
-void DrawLegend(BevCanvas& canvas) {
-  cv::Mat& im = canvas.image();
-  int y = im.rows - 8 - 16 * (kNumMapClasses - 1);
-  for (int c = 0; c < kNumMapClasses; ++c, y += 16) {
-    cv::line(im, {8, y - 4}, {28, y - 4}, ClassColour(static_cast<MapClass>(c)), 2, cv::LINE_AA);
-    cv::putText(im, kMapClassNames[c], {34, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {40, 40, 40}, 1,
-                cv::LINE_AA);
-  }
 }
 
 }  // namespace mapunc::viz

@@ -1,6 +1,7 @@
 // Drawing of probabilistic vector maps and predicted trajectories onto a BevCanvas, in the
 // paper's style: boundary green, divider yellow (drawn a darker amber to read on white),
-// crossing blue, centerline grey; 1-sigma ellipses (sigma = sqrt(2) b per axis) at vertices.
+// crossing blue, centerline grey; 1-sigma ellipses (sigma = sqrt(2) b per axis) at vertices,
+// filled translucent under the lines and never smaller than 1.5 px, so every size shows.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,6 +30,14 @@ struct MapStyle {
 void DrawMap(BevCanvas& canvas, const std::vector<MapElement>& elements,
              const MapStyle& style = MapStyle());
 
+/// Grey of the ground truth drawn under a prediction.
+inline const cv::Scalar kTruthGrey{165, 165, 165};
+
+/// The ground truth as thin grey lines (class ignored), drawn under a prediction so misses and
+/// inventions show in one panel.
+void DrawTruthLines(BevCanvas& canvas, const std::vector<MapElement>& truth,
+                    const cv::Scalar& colour = kTruthGrey);
+
 /// The ego vehicle as a box (nuScenes' ego is about 4.1 m x 1.7 m) with a heading tick.
 void DrawEgo(BevCanvas& canvas, double length_m = 4.08, double width_m = 1.73,
              const cv::Scalar& colour = {60, 60, 60});
@@ -42,6 +51,9 @@ struct TrajectoryStyle {
   double max_width_px = 5.0;        // width of a mode with probability 1
   double min_width_px = 1.0;
   bool draw_step_scale = false;  // 1-sigma ellipses of the per-step Laplace scale
+  // Each mode's probability written at its end (modes below min_labelled_probability are not).
+  bool label_probabilities = false;
+  double min_labelled_probability = 0.05;
 };
 
 /// Draws the modes of a prediction given in the global frame, seen from `ego_global` (the
@@ -57,8 +69,5 @@ void DrawTrueFuture(BevCanvas& canvas, const std::vector<Eigen::Vector2d>& futur
 /// Faint grid lines every `spacing_m` through the ego origin, so distances can be read.
 void DrawGrid(BevCanvas& canvas, double spacing_m = 10.0,
               const cv::Scalar& colour = {235, 235, 235});
-
-/// A small legend of the map classes at the bottom-left corner.
-void DrawLegend(BevCanvas& canvas);
 
 }  // namespace mapunc::viz

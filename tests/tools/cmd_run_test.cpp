@@ -147,6 +147,16 @@ TEST_F(MapuncRunTest, WholePipelineRunsRecordsScoresAndStopsCleanly) {
   ASSERT_TRUE(s.contains("map")) << s.value("map_error", std::string());
   ASSERT_TRUE(s.contains("prediction")) << s.value("prediction_error", std::string());
   EXPECT_TRUE(s["map"]["mAP"].is_number()) << s["map"];
+  for (const char* figure : {"map_gt_vs_online", "prediction_modes", "animation"})
+    EXPECT_TRUE(s["figures"].contains(figure)) << figure << ": " << s["figures"];
+  // The report as a browser shows it: every figure and the animation's frame load in headless
+  // Chromium (the script fails on a missing or undecodable image).
+  ASSERT_TRUE(fs::exists(out + "/index.html"));
+  EXPECT_EQ(
+      Shell(std::string("python3 ") + MAPUNC_SOURCE_DIR + "/tests/run/html_report_in_browser.py " +
+            out + "/index.html > " + root_ + "/browser.log 2>&1"),
+      0)
+      << "see " << root_ << "/browser.log";
   EXPECT_TRUE(s["map"]["calibration"]["coverage_90"].is_number()) << s["map"];
   for (const char* row : {"with_map_uncertainty", "without_map_uncertainty"})
     for (const char* k : {"minADE", "minFDE", "MR"})

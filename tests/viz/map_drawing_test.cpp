@@ -57,25 +57,40 @@ TEST(DrawMap, EllipseRadiusIsOneSigma) {
   style.fade_by_confidence = false;
   MapElement e = Line(MapClass::kPedCrossing, {{0, 0}}, 1.0);
   DrawMap(canvas, {e}, style);
-  const cv::Mat& im = canvas.image();
-  int first_dark = -1;
-  for (int u = 151; u < 180; ++u)
-    if (im.at<cv::Vec3b>(300, u) != cv::Vec3b(255, 255, 255)) {
-      first_dark = u;
-      break;
-    }
-  EXPECT_NEAR(first_dark, 150 + 14, 1);
+  // The ellipse is filled: its edge is the first ink met coming in from outside.
+  auto edge = [](const cv::Mat& im) {
+    for (int u = 180; u > 150; --u)
+      if (im.at<cv::Vec3b>(300, u) != cv::Vec3b(255, 255, 255)) return u;
+    return -1;
+  };
+  const int outer = edge(canvas.image());
+  EXPECT_NEAR(outer, 150 + 14, 1);
+  EXPECT_NE(canvas.image().at<cv::Vec3b>(300, 157), cv::Vec3b(255, 255, 255));  // filled
   // A quarter of b: the ring is four times closer (anti-aliasing blurs it by about a pixel).
   BevCanvas wide(BevView{60.0, 30.0, 10.0});
   DrawMap(wide, {Line(MapClass::kPedCrossing, {{0, 0}}, 0.25)}, style);
-  int first = -1;
-  for (int u = 151; u < 180; ++u)
-    if (wide.image().at<cv::Vec3b>(300, u) != cv::Vec3b(255, 255, 255)) {
-      first = u;
-      break;
-    }
-  EXPECT_NEAR(first, 150 + 3.5, 2);
-  EXPECT_LT(first, first_dark - 8);
+  const int inner = edge(wide.image());
+  EXPECT_NEAR(inner, 150 + 3.5, 2);
+  EXPECT_LT(inner, outer - 8);
+}
+
+TEST(DrawMap, AnEllipseFarBelowAPixelStillShows) {
+  // b = 1 cm is 0.14 px at 10 px/m: drawn at the 1.5 px floor, so a sure vertex is visible.
+  auto inked = [](bool ellipses) {
+    BevCanvas canvas(BevView{60.0, 30.0, 10.0});
+    MapStyle style;
+    style.draw_vertices = false;
+    style.draw_ellipses = ellipses;
+    style.line_width_px = 0.0;
+    style.fade_by_confidence = false;
+    DrawMap(canvas, {Line(MapClass::kPedCrossing, {{0, 0}}, 0.01)}, style);
+    int n = 0;
+    for (int v = 295; v <= 305; ++v)
+      for (int u = 145; u <= 155; ++u)
+        n += canvas.image().at<cv::Vec3b>(v, u) != cv::Vec3b(255, 255, 255);
+    return n;
+  };
+  EXPECT_GE(inked(true), inked(false) + 4);
 }
 
 int InkAcross(const cv::Mat& im, int row, int u0, int u1) {

@@ -53,7 +53,6 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const std::exception& e) {
-    LOG_ERROR("bridge", e.what());
-    return 2;
+    return ReportFailure("mapunc-bridge", e);
   }
 }

@@ -2,9 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
+#include "common/log.hpp"
+
 namespace mapunc {
+
+const char* Version() { return MAPUNC_VERSION; }
+
+int ReportFailure(const std::string& program, const std::exception& e) {
+  std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+  return dynamic_cast<const ArgError*>(&e) ? 2 : 1;
+}
+
+namespace {
+// "mapunc-mapper" for a service, "mapunc" for the tool and its subcommands (argv[0] is then
+// the subcommand's name).
+std::string ProgramName(const char* argv0) {
+  std::string name = argv0 ? argv0 : "";
+  if (const auto slash = name.rfind('/'); slash != std::string::npos) name = name.substr(slash + 1);
+  return name.rfind("mapunc", 0) == 0 ? name : "mapunc";
+}
+}  // namespace
 
 Args::Args(int argc, char** argv, const std::vector<std::string>& value_flags,
            const std::vector<std::string>& bool_flags) {
@@ -15,6 +35,27 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& value_flags,
     std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       help_ = true;
+      continue;
+    }
+    // "--version V" where the program takes a value for it (a drive's table version) is that
+    // value; "--version" alone prints the program's version.
+    const bool version_value = a == "--version" && is(value_flags, "version") && i + 1 < argc &&
+                               std::string(argv[i + 1]).rfind("--", 0) != 0;
+    if (a == "--version" && !version_value) {
+      std::printf("%s %s\n", ProgramName(argc > 0 ? argv[0] : nullptr).c_str(), Version());
+      std::exit(0);
+    }
+    if (a == "--log-level" || a.rfind("--log-level=", 0) == 0) {
+      std::string level = a.size() > 11 ? a.substr(12) : "";
+      if (a.size() == 11) {
+        if (i + 1 >= argc) throw ArgError("--log-level needs a value (debug info warn error)");
+        level = argv[++i];
+      }
+      try {
+        SetLogLevel(ParseLogLevel(level));
+      } catch (const std::invalid_argument& e) {
+        throw ArgError(std::string("--log-level: ") + e.what());
+      }
       continue;
     }
     if (a.rfind("--", 0) != 0) {

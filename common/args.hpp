@@ -1,5 +1,10 @@
 // A tiny, strict argument parser shared by the tools and services:
 // "--flag value" / "--flag=value" / boolean "--flag"; unknown flags are errors.
+// Every program also takes, without declaring them: --help / -h (Help()), --version (prints
+// "<program> <version>" and exits 0; where a program declares a value flag "version" — a
+// drive's table version — "--version V" is that value and "--version" alone still prints) and
+// --log-level debug|info|warn|error (the level of common/log.hpp, and of Fast DDS's messages routed
+// into it).
 #pragma once
 
 #include <map>
@@ -13,6 +18,13 @@ class ArgError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The project's version (CMake's PROJECT_VERSION).
+const char* Version();
+
+/// What a program prints and returns when it stops on an exception: "PROGRAM: error: MESSAGE"
+/// on stderr; exit status 2 for a usage error (ArgError), 1 for anything else.
+int ReportFailure(const std::string& program, const std::exception& e);
 
 class Args {
  public:

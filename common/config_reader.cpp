@@ -1,9 +1,46 @@
 #include "common/config_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace mapunc {
+namespace {
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// yaml-cpp keeps every pair of a mapping, duplicates included, while lookups find the first:
+// a key written twice would silently drop one of its values.
+void RejectDuplicateKeys(const YAML::Node& map, const std::string& origin,
+                         const std::string& path) {
+  std::map<std::string, int> seen;  // key -> line (1-based)
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = it->first.Scalar();
+    const int line = it->first.Mark().line + 1;
+    const auto [where, fresh] = seen.emplace(key, line);
+    if (!fresh)
+      throw ConfigError(origin + ": " + (path.empty() ? key : path + "." + key) +
+                        ": duplicate key (lines " + std::to_string(where->second) + " and " +
+                        std::to_string(line) + ")");
+  }
+}
+
+}  // namespace
 
 ConfigReader ConfigReader::FromFile(const std::string& path) {
   YAML::Node root;
@@ -34,7 +71,10 @@ ConfigReader::ConfigReader(std::shared_ptr<State> state, YAML::Node node, std::s
       node_(std::move(node)),
       path_(std::move(path)),
       read_(std::make_shared<std::set<std::string>>()),
-      children_(std::make_shared<std::vector<ConfigReader>>()) {}
+      asked_(std::make_shared<std::set<std::string>>()),
+      children_(std::make_shared<std::vector<ConfigReader>>()) {
+  if (node_.IsMap()) RejectDuplicateKeys(node_, state_->origin, path_);
+}
 
 std::string ConfigReader::PathOf(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -44,9 +84,13 @@ ConfigError ConfigReader::Error(const std::string& key, const std::string& what)
   return ConfigError(state_->origin + ": " + PathOf(key) + ": " + what);
 }
 
-bool ConfigReader::Has(const std::string& key) const { return node_[key].IsDefined(); }
+bool ConfigReader::Has(const std::string& key) const {
+  asked_->insert(key);
+  return node_[key].IsDefined();
+}
 
 YAML::Node ConfigReader::Required(const std::string& key) {
+  asked_->insert(key);
   YAML::Node n = node_[key];
   if (!n.IsDefined()) throw Error(key, "missing required key");
   if (n.IsNull()) throw Error(key, "has no value");
@@ -160,7 +204,15 @@ std::vector<double> ConfigReader::DoubleList(const std::string& key, double min,
 void ConfigReader::Finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.as<std::string>();
-    if (!read_->count(key)) throw Error(key, "unknown key");
+    if (read_->count(key)) continue;
+    // The nearest key this mapping knows, so a typo names its fix.
+    std::string nearest;
+    size_t best = std::max<size_t>(2, key.size() / 3) + 1;
+    for (const auto& known : *asked_)
+      if (const size_t d = EditDistance(key, known); d < best && !node_[known].IsDefined())
+        best = d, nearest = known;
+    throw Error(key,
+                nearest.empty() ? "unknown key" : "unknown key (did you mean '" + nearest + "'?)");
   }
   for (const auto& c : *children_) c.Finish();
 }

@@ -3,7 +3,8 @@
 // Every getter names its key; a missing key, a wrong type or an out-of-range
 // value throws ConfigError whose message carries the file and the full key
 // path ("configs/mapper.yaml: mapper.bev.cell_size_m: ..."). Finish() rejects
-// keys nobody read, so typos never pass silently. Exceptions are used because
+// keys nobody read, naming the nearest key the reader asked for, so typos never pass
+// silently; a key written twice in one mapping is an error too. Exceptions are used because
 // configuration is read once, at startup.
 #pragma once
 
@@ -59,6 +60,7 @@ class ConfigReader {
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> read_;
+  std::shared_ptr<std::set<std::string>> asked_;  // every key looked up, present or not
   std::shared_ptr<std::vector<ConfigReader>> children_;
 };
 

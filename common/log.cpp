@@ -1,13 +1,15 @@
 #include "common/log.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <mutex>
+#include <stdexcept>
 
 namespace mapunc {
 namespace {
-LogLevel g_level = LogLevel::kInfo;
+std::atomic<LogLevel> g_level{LogLevel::kInfo};
 std::mutex g_mutex;
 const char* Name(LogLevel l) {
   switch (l) {
@@ -25,6 +27,15 @@ const char* Name(LogLevel l) {
 }  // namespace
 
 void SetLogLevel(LogLevel level) { g_level = level; }
+LogLevel CurrentLogLevel() { return g_level; }
+
+LogLevel ParseLogLevel(const std::string& name) {
+  if (name == "debug") return LogLevel::kDebug;
+  if (name == "info") return LogLevel::kInfo;
+  if (name == "warn") return LogLevel::kWarn;
+  if (name == "error") return LogLevel::kError;
+  throw std::invalid_argument("log level '" + name + "' is not one of debug info warn error");
+}
 
 void LogLine(LogLevel level, const std::string& component, const std::string& message) {
   if (level < g_level) return;

@@ -9,6 +9,9 @@ namespace mapunc {
 enum class LogLevel { kDebug, kInfo, kWarn, kError };
 
 void SetLogLevel(LogLevel level);
+LogLevel CurrentLogLevel();
+/// "debug", "info", "warn" or "error"; throws std::invalid_argument naming the choices.
+LogLevel ParseLogLevel(const std::string& name);
 void LogLine(LogLevel level, const std::string& component, const std::string& message);
 
 }  // namespace mapunc

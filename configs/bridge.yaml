@@ -2,7 +2,7 @@
 # Every key is required; a missing, unknown or out-of-range key stops the service.
 # Command-line flags (--dataroot, --version, --scene, --rate, --lockstep, --loop) override.
 bridge:
-  dataroot: /tmp/drive/default   # holds v1.0-*/, samples/, sweeps/, maps/expansion/
+  dataroot: data/default         # holds v1.0-*/, samples/, sweeps/, maps/expansion/ (relative: to the working directory)
   version: auto                  # v1.0-mini, v1.0-trainval, ...; auto: the only directory holding scene.json
   scenes: []                     # names to replay, in order; [] = all, in table order
   rate: 1.0                      # 1 real time, 2 twice as fast, 0 as fast as possible

@@ -22,6 +22,7 @@
 #include <set>
 #include <sstream>
 
+#include "dds/fastdds_log.hpp"
 #include "dds/security_grants.hpp"
 #include "dds/security_pki.hpp"
 #include "dds/security_properties.hpp"
@@ -387,6 +388,7 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
   if (opts.domain_id < 0 || opts.domain_id > kMaxDomainId)
     throw DdsError("domain id " + std::to_string(opts.domain_id) + " is outside 0.." +
                    std::to_string(kMaxDomainId));
+  RouteFastDdsLog();  // before the XML is read: its warnings go through the project's log
   LoadProfilesOnce(core_->profiles_file);
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();

@@ -20,7 +20,7 @@
 namespace mapunc::dds {
 
 /// `Config` has a `dds` member (DdsOptions); `Node` is constructed from the
-/// config and has Run(). Exit codes: 0 clean stop, 1 start-up or run error.
+/// config and has Run(). Exit codes: 0 clean stop, 2 usage error, 1 start-up or run error.
 template <class Node, class Config>
 int RunService(int argc, char** argv, const char* name, const char* usage,
                Config (*load_config)(const std::string& path)) {
@@ -41,8 +41,7 @@ int RunService(int argc, char** argv, const char* name, const char* usage,
     sd::NotifyStopping();
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", name, e.what());
-    return 1;
+    return ReportFailure(name, e);
   }
 }
 

@@ -91,6 +91,27 @@ TEST(ConfigReaderTest, UnknownKeyNamesFileAndKeyPath) {
             "configs/mapper.yaml: mapper.unused_typo: unknown key");
 }
 
+TEST(ConfigReaderTest, AnUnknownKeySuggestsTheNearestKeyTheProgramAskedFor) {
+  ConfigReader cfg = ConfigReader::FromString("rate_hz: 10\nmax_agnets: 5\n", "p.yaml");
+  (void)cfg.Double("rate_hz", 0.0, 100.0);
+  EXPECT_FALSE(cfg.Has("max_agents"));  // optional: asked for, absent
+  EXPECT_EQ(ConfigErrorOf([&] { cfg.Finish(); }),
+            "p.yaml: max_agnets: unknown key (did you mean 'max_agents'?)");
+  // Nothing near: no suggestion.
+  ConfigReader far = ConfigReader::FromString("rate_hz: 10\ncolour: red\n", "p.yaml");
+  (void)far.Double("rate_hz", 0.0, 100.0);
+  EXPECT_EQ(ConfigErrorOf([&] { far.Finish(); }), "p.yaml: colour: unknown key");
+}
+
+TEST(ConfigReaderTest, AKeyWrittenTwiceIsAnErrorNamingBothLines) {
+  EXPECT_EQ(ConfigErrorOf([] { ConfigReader::FromString("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml: a: duplicate key (lines 1 and 3)");
+  ConfigReader cfg = ConfigReader::FromString("m:\n  x: 1\n  x: 2\n", "d.yaml");
+  EXPECT_EQ(ConfigErrorOf([&] { cfg.Child("m"); }), "d.yaml: m.x: duplicate key (lines 2 and 3)");
+  // The same key in two mappings is no duplicate.
+  EXPECT_NO_THROW(ConfigReader::FromString("m:\n  x: 1\nn:\n  x: 2\n", "d.yaml"));
+}
+
 TEST(ConfigReaderTest, WrongTypeNamesFileAndKeyPath) {
   const char* text = R"(svc:
   rate_hz: fast

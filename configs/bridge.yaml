@@ -34,3 +34,4 @@ dds:
   profiles_file: configs/dds/localhost.xml
   participant_profile: mapunc_localhost
   security_dir: ""           # DDS Security: a `mapunc security init` directory; "" = off (docs/deploy.md)
+  naming: native             # native, or ros2: topic/type names as ROS 2 uses them (docs/dds.md)

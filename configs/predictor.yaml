@@ -5,6 +5,7 @@ dds:
   profiles_file: configs/dds/localhost.xml
   participant_profile: mapunc_localhost
   security_dir: ""           # DDS Security: a `mapunc security init` directory; "" = off (docs/deploy.md)
+  naming: native             # native, or ros2: topic/type names as ROS 2 uses them (docs/dds.md)
 
 service:                     # one output per tracks message (10 Hz with the bridge)
   ego_track_id: 4294967295   # reserved track id of the ego vehicle (0xFFFFFFFF)

@@ -49,6 +49,7 @@ DdsOptions ParseDdsOptions(ConfigReader cfg) {
   o.participant_profile = cfg.String("participant_profile");
   if (o.participant_profile.empty()) throw cfg.Error("participant_profile", "must not be empty");
   o.security_dir = cfg.String("security_dir");  // "" = DDS Security off
+  o.naming = ParseTopicNaming(cfg.Enum("naming", {"native", "ros2"}), cfg.origin());
   return o;
 }
 
@@ -73,6 +74,8 @@ void ApplyDdsArgs(DdsOptions& options, const Args& args) {
     if (options.security_dir.empty()) throw std::invalid_argument("--security needs a directory");
   }
   if (args.Has("security-identity")) options.security_identity = args.Get("security-identity");
+  if (args.Has("dds-naming"))
+    options.naming = ParseTopicNaming(args.Get("dds-naming"), "--dds-naming");
 }
 
 namespace {

@@ -10,6 +10,7 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "dds/topic_naming.hpp"
 
 namespace mapunc::dds {
 
@@ -24,6 +25,10 @@ struct DdsOptions {
   // The identity (sub-directory of security_dir) this process presents; the
   // program sets it (services: their own name), "" = the read-only observer.
   std::string security_identity{};
+  // Topic and type names on the wire: native ("mapunc/map") or as ROS 2 names
+  // them ("rt/mapunc/map", "mapunc::msg::dds_::ProbVectorMap_"); see
+  // dds/topic_naming.hpp. Every participant of one pipeline uses the same.
+  TopicNaming naming{};
 };
 
 constexpr int kMaxDomainId = 232;
@@ -31,7 +36,7 @@ constexpr const char* kDomainIdEnv = "MAPUNC_DOMAIN_ID";
 
 /// Reads the `dds:` section of a service YAML (pass the child reader):
 ///   domain_id: 0..232, profiles_file: path, participant_profile: name,
-///   security_dir: path or "" (DDS Security off).
+///   security_dir: path or "" (DDS Security off), naming: native | ros2.
 /// Throws ConfigError naming file and key path.
 DdsOptions ParseDdsOptions(ConfigReader cfg);
 
@@ -40,7 +45,8 @@ DdsOptions ParseDdsOptions(ConfigReader cfg);
 void ApplyDomainOverride(DdsOptions& options, int domain_id_or_minus1);
 
 /// Applies the flags every DDS tool accepts: --domain-id N, --dds-profiles FILE,
-/// --dds-participant-profile NAME, --security DIR, --security-identity NAME (then
+/// --dds-participant-profile NAME, --security DIR, --security-identity NAME,
+/// --dds-naming native|ros2 (then
 /// MAPUNC_DOMAIN_ID when --domain-id is absent).
 /// The Args must have been built with these value flags (see kDdsValueFlags).
 void ApplyDdsArgs(DdsOptions& options, const Args& args);
@@ -52,10 +58,13 @@ inline const char* const kDdsFlagsHelp =
     "  --security DIR                 DDS Security: identities from `mapunc security init`;\n"
     "                                 needs a secure profile (configs/dds/localhost-secure.xml)\n"
     "  --security-identity NAME       identity in DIR (default: the program's own; tools: "
-    "observer)\n";
+    "observer)\n"
+    "  --dds-naming native|ros2       topic/type names: native (mapunc/map) or as ROS 2 names\n"
+    "                                 them (rt/mapunc/map, mapunc::msg::dds_::ProbVectorMap_)\n";
 /// Value flags ApplyDdsArgs reads; append them to a command's own flags.
 inline const std::vector<std::string> kDdsValueFlags = {
-    "domain-id", "dds-profiles", "dds-participant-profile", "security", "security-identity"};
+    "domain-id", "dds-profiles",      "dds-participant-profile",
+    "security",  "security-identity", "dds-naming"};
 
 /// Finds a profiles file: the path itself when it exists (absolute, or relative
 /// to the working directory), else relative to the repository root seen from

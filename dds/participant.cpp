@@ -42,6 +42,7 @@ struct ParticipantCore {
   std::string participant_profile;
   int domain_id = 0;
   std::string security_identity;  // "" when DDS Security is off
+  TopicNaming naming = TopicNaming::kNative;
   std::mutex mu;
   std::map<std::string, fdds::Topic*> topics;
   std::unique_ptr<fdds::DomainParticipantListener> listener;
@@ -55,6 +56,7 @@ struct ParticipantCore {
   std::string Where() const {
     return "participant '" + name + "' (profile '" + participant_profile + "' in " + profiles_file +
            ", domain " + std::to_string(domain_id) +
+           (naming == TopicNaming::kNative ? "" : ", ros2 naming") +
            (security_identity.empty() ? ""
                                       : ", DDS Security identity '" + security_identity + "'") +
            ")";
@@ -67,18 +69,24 @@ struct ParticipantCore {
   }
 
   // One Topic per name per participant, shared by its writers and readers.
+  // Under ros2 naming the type is registered under its ROS 2 name (the
+  // serialization is the same: the .msg files match the IDL field for field)
+  // and the topic gets the "rt/" prefix.
   fdds::Topic* TopicFor(const TopicInfo& info, fdds::TypeSupport type) {
     std::lock_guard<std::mutex> lock(mu);
     if (type.get_type_name() != info.type_name)
       throw DdsError("topic '" + info.name + "' carries " + info.type_name + ", not " +
                      type.get_type_name());
-    if (participant->find_type(info.type_name).empty() &&
+    const std::string wire_type = WireTypeName(info.type_name, naming);
+    type->setName(wire_type.c_str());
+    if (participant->find_type(wire_type).empty() &&
         type.register_type(participant) != ReturnCode_t::RETCODE_OK)
-      throw DdsError("cannot register type " + info.type_name + " in " + Where());
+      throw DdsError("cannot register type " + wire_type + " in " + Where());
     auto it = topics.find(info.name);
     if (it != topics.end()) return it->second;
-    fdds::Topic* t = participant->create_topic(info.name, info.type_name, fdds::TOPIC_QOS_DEFAULT);
-    if (t == nullptr) throw DdsError("cannot create topic '" + info.name + "' in " + Where());
+    const std::string wire_topic = WireTopicName(info.name, naming);
+    fdds::Topic* t = participant->create_topic(wire_topic, wire_type, fdds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw DdsError("cannot create topic '" + wire_topic + "' in " + Where());
     topics[info.name] = t;
     return t;
   }
@@ -384,6 +392,7 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
   core_->profiles_file = ResolveProfilesFile(opts.profiles_file);
   core_->participant_profile = opts.participant_profile;
   core_->domain_id = opts.domain_id;
+  core_->naming = opts.naming;
   if (opts.domain_id < 0 || opts.domain_id > kMaxDomainId)
     throw DdsError("domain id " + std::to_string(opts.domain_id) + " is outside 0.." +
                    std::to_string(kMaxDomainId));
@@ -417,6 +426,7 @@ Participant::~Participant() = default;
 
 const std::string& Participant::name() const { return core_->name; }
 int Participant::domain_id() const { return core_->domain_id; }
+TopicNaming Participant::naming() const { return core_->naming; }
 const std::string& Participant::profiles_file() const { return core_->profiles_file; }
 fdds::DomainParticipant* Participant::native() const { return core_->participant; }
 

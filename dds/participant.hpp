@@ -334,6 +334,7 @@ class Participant {
 
   const std::string& name() const;
   int domain_id() const;
+  TopicNaming naming() const;                // how its topics and types are named on the wire
   const std::string& profiles_file() const;  // as resolved
   /// The Fast DDS participant, for the DDS layer's own tools (discovery).
   eprosima::fastdds::dds::DomainParticipant* native() const;

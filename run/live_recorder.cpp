@@ -19,6 +19,7 @@ dds::DdsOptions RunDds(const RunOptions& o) {
   d.participant_profile = "mapunc_localhost";
   d.security_dir = o.security_dir;
   d.security_identity = o.security_dir.empty() ? "" : "observer";
+  d.naming = o.naming;
   return d;
 }
 

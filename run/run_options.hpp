@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "dds/topic_naming.hpp"
+
 namespace mapunc::run {
 
 struct RunOptions {
@@ -22,7 +24,8 @@ struct RunOptions {
   double startup_timeout_s{}, stop_timeout_s{};
   double max_duration_s{};  // 0: the whole drive
   bool figures{}, ablation{};
-  std::string security_dir;  // DDS Security identities ("" : unsecured)
+  std::string security_dir;   // DDS Security identities ("" : unsecured)
+  dds::TopicNaming naming{};  // topic/type names of every participant of the run
 };
 
 }  // namespace mapunc::run

@@ -22,8 +22,13 @@ std::vector<std::string> ServiceArgv(const RunOptions& o, const std::string& svc
   std::string config = o.config_dir + "/" + svc + ".yaml";
   if (svc == "bridge") config = WriteRunBridgeConfig(o);
   if (svc == "predictor" && o.lockstep) config = WriteLockstepPredictorConfig(o);
-  std::vector<std::string> argv = {o.bin_dir + "/mapunc-" + svc, "--config", config, "--domain-id",
-                                   std::to_string(o.domain_id)};
+  std::vector<std::string> argv = {o.bin_dir + "/mapunc-" + svc,
+                                   "--config",
+                                   config,
+                                   "--domain-id",
+                                   std::to_string(o.domain_id),
+                                   "--dds-naming",
+                                   dds::TopicNamingName(o.naming)};
   if (!o.security_dir.empty())  // each service presents its own identity
     argv.insert(argv.end(), {"--security", o.security_dir, "--dds-profiles",
                              dds::ResolveProfilesFile("configs/dds/localhost-secure.xml")});

@@ -72,7 +72,9 @@ constexpr const char* kHelp =
     "  --no-ablation           skip the offline rerun without map uncertainty\n"
     "  --security DIR          run secured (DDS Security) with the identities of\n"
     "                          `mapunc security init --out DIR`: each service its own, the\n"
-    "                          recorder the read-only observer; profile localhost-secure.xml\n";
+    "                          recorder the read-only observer; profile localhost-secure.xml\n"
+    "  --dds-naming native|ros2  topic/type names on DDS: native (default) or as ROS 2\n"
+    "                          names them (rt/mapunc/map, mapunc::msg::dds_::<Type>_)\n";
 
 std::string UtcStamp() {
   const std::time_t t = std::time(nullptr);
@@ -115,6 +117,13 @@ run::RunOptions ParseOptions(const Args& args) {
       throw ArgError("--security " + o.security_dir +
                      ": no such directory (make it with `mapunc security init --out DIR`)");
   }
+  if (args.Has("dds-naming")) {
+    try {
+      o.naming = dds::ParseTopicNaming(args.Get("dds-naming"), "--dds-naming");
+    } catch (const std::invalid_argument& e) {
+      throw ArgError(e.what());
+    }
+  }
   o.figures = !args.Has("no-figures");
   o.ablation = !args.Has("no-ablation");
   return o;
@@ -142,7 +151,7 @@ int ExitCode(const run::SupervisionOutcome& live, const std::string& bag_path) {
 int RunCommand(int argc, char** argv) {
   Args args(argc, argv,
             {"drive", "version", "out", "rate", "domain-id", "config-dir", "bin-dir", "scene",
-             "startup-timeout-s", "stop-timeout-s", "max-duration-s", "security"},
+             "startup-timeout-s", "stop-timeout-s", "max-duration-s", "security", "dds-naming"},
             {"lockstep", "no-figures", "no-ablation"});
   if (args.Help()) {
     std::printf("%s", kHelp);

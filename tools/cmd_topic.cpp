@@ -68,7 +68,8 @@ int64_t MonoToWall(int64_t mono_ns) { return mono_ns + (WallNowNs() - MonoNowNs(
 
 int RunList(const Args& args) {
   dds::TopicDirectory directory;
-  dds::Participant participant(Options(args), "mapunc_topic_list", &directory);
+  const dds::DdsOptions options = Options(args);
+  dds::Participant participant(options, "mapunc_topic_list", &directory);
   dds::SleepUnlessShutdown(nanoseconds(static_cast<int64_t>(args.Double("wait-s", 2.0) * 1e9)));
 
   std::map<std::string, dds::TopicDirectory::Topic> live;
@@ -76,14 +77,15 @@ int RunList(const Args& args) {
   std::printf("%-36s %-36s %7s  %-13s %s\n", "TOPIC", "TYPE", "RATE_HZ", "QOS_ROLE", "PUBLISHERS");
   for (const auto& t : dds::AllTopics()) {
     std::string pubs;
-    auto it = live.find(t.name);
+    // Discovery sees the wire names (rt/... under ros2 naming).
+    auto it = live.find(dds::WireTopicName(t.name, options.naming));
     if (it != live.end()) {
       std::map<std::string, int> by_name;
       for (const auto& p : it->second.publishers)
         ++by_name[p.participant_name.empty() ? "?" : p.participant_name];
       for (const auto& [name, n] : by_name)
         pubs += (pubs.empty() ? "" : ", ") + name + (n > 1 ? " x" + std::to_string(n) : "");
-      if (it->second.type_name != t.type_name)
+      if (it->second.type_name != dds::WireTypeName(t.type_name, options.naming))
         pubs += "  (TYPE MISMATCH: " + it->second.type_name + ")";
       live.erase(it);
     }

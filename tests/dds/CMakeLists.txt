@@ -1,7 +1,8 @@
 # DDS layer tests. Every participant uses configs/dds/localhost.xml and a
 # domain id in 10..19; tests that run in parallel never share a topic on one
 # domain (10, 14: in-process; 11-13, 19: map processes; 15, 16, 18: topic
-# tools; 17: health).
+# tools; 17: health); 142: the ros2 naming (tests/deploy's cross-vendor test
+# has 140-141).
 add_executable(test_map_writer test_map_writer.cpp)
 target_include_directories(test_map_writer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_map_writer PRIVATE mapunc_dds)
@@ -17,6 +18,7 @@ set(DDS_TEST_SRCS
     health_reporter_test.cpp
     participant_test.cpp
     security_documents_test.cpp
+    topic_naming_test.cpp
     topic_registry_test.cpp
     two_process_test.cpp)
 list(TRANSFORM DDS_TEST_SRCS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

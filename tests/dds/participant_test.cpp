@@ -217,7 +217,7 @@ TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {
 TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
   auto cfg = ConfigReader::FromString(
       "dds:\n  domain_id: 5\n  profiles_file: configs/dds/localhost.xml\n"
-      "  participant_profile: mapunc_localhost\n  security_dir: \"\"\n",
+      "  participant_profile: mapunc_localhost\n  security_dir: \"\"\n  naming: ros2\n",
       "svc.yaml");
   const DdsOptions o = ParseDdsOptions(cfg.Child("dds"));
   cfg.Finish();
@@ -225,10 +225,11 @@ TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
   EXPECT_EQ(o.profiles_file, "configs/dds/localhost.xml");
   EXPECT_EQ(o.participant_profile, "mapunc_localhost");
   EXPECT_EQ(o.security_dir, "");
+  EXPECT_EQ(o.naming, TopicNaming::kRos2);
 
   auto bad = ConfigReader::FromString(
       "dds:\n  domain_id: 300\n  profiles_file: x.xml\n  participant_profile: p\n"
-      "  security_dir: \"\"\n",
+      "  security_dir: \"\"\n  naming: native\n",
       "svc.yaml");
   std::string e = ErrorOf([&] { ParseDdsOptions(bad.Child("dds")); });
   EXPECT_NE(e.find("svc.yaml"), std::string::npos) << e;
@@ -244,6 +245,33 @@ TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
       "dds:\n  domain_id: 1\n  profiles_file: x.xml\n  participant_profile: p\n", "svc.yaml");
   e = ErrorOf([&] { ParseDdsOptions(no_security.Child("dds")); });
   EXPECT_NE(e.find("dds.security_dir"), std::string::npos) << e;
+
+  // naming is required too, and only native or ros2.
+  auto no_naming = ConfigReader::FromString(
+      "dds:\n  domain_id: 1\n  profiles_file: x.xml\n  participant_profile: p\n"
+      "  security_dir: \"\"\n",
+      "svc.yaml");
+  e = ErrorOf([&] { ParseDdsOptions(no_naming.Child("dds")); });
+  EXPECT_NE(e.find("dds.naming"), std::string::npos) << e;
+  auto bad_naming = ConfigReader::FromString(
+      "dds:\n  domain_id: 1\n  profiles_file: x.xml\n  participant_profile: p\n"
+      "  security_dir: \"\"\n  naming: ros\n",
+      "svc.yaml");
+  e = ErrorOf([&] { ParseDdsOptions(bad_naming.Child("dds")); });
+  EXPECT_NE(e.find("dds.naming"), std::string::npos) << e;
+  EXPECT_NE(e.find("'ros'"), std::string::npos) << e;
+}
+
+TEST(DdsOptionsTest, DdsNamingFlagOverridesTheConfig) {
+  const char* argv[] = {"prog", "--dds-naming", "ros2"};
+  const Args args(3, const_cast<char**>(argv), kDdsValueFlags, {});
+  DdsOptions o;
+  EXPECT_EQ(o.naming, TopicNaming::kNative) << "native unless asked";
+  ApplyDdsArgs(o, args);
+  EXPECT_EQ(o.naming, TopicNaming::kRos2);
+  const char* bad_argv[] = {"prog", "--dds-naming", "ROS2"};
+  const Args bad(3, const_cast<char**>(bad_argv), kDdsValueFlags, {});
+  EXPECT_THROW(ApplyDdsArgs(o, bad), std::invalid_argument);
 }
 
 TEST(DdsOptionsTest, RelativeProfilesFileIsFoundFromTheExecutable) {

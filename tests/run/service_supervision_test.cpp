@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -33,16 +34,28 @@ class ServiceLaunch : public ::testing::Test {
 
 TEST_F(ServiceLaunch, ServiceArgvUsesTheRewrittenConfigsOnlyWhereTheRunNeedsThem) {
   using Argv = std::vector<std::string>;
-  EXPECT_EQ(ServiceArgv(o_, "bridge"), (Argv{"/opt/mapunc/bin/mapunc-bridge", "--config",
-                                             out_ + "/bridge.yaml", "--domain-id", "171"}));
+  EXPECT_EQ(ServiceArgv(o_, "bridge"),
+            (Argv{"/opt/mapunc/bin/mapunc-bridge", "--config", out_ + "/bridge.yaml", "--domain-id",
+                  "171", "--dds-naming", "native"}));
   EXPECT_EQ(ServiceArgv(o_, "mapper"),
             (Argv{"/opt/mapunc/bin/mapunc-mapper", "--config", kShippedConfigs + "/mapper.yaml",
-                  "--domain-id", "171"}));
+                  "--domain-id", "171", "--dds-naming", "native"}));
   EXPECT_EQ(ServiceArgv(o_, "predictor")[2], kShippedConfigs + "/predictor.yaml");
   EXPECT_FALSE(fs::exists(out_ + "/predictor.yaml"));
   o_.lockstep = true;
   EXPECT_EQ(ServiceArgv(o_, "predictor")[2], out_ + "/predictor.yaml");
   EXPECT_TRUE(fs::exists(out_ + "/predictor.yaml"));
+}
+
+TEST_F(ServiceLaunch, EveryServiceGetsTheRunsNaming) {
+  o_.naming = dds::TopicNaming::kRos2;
+  for (const char* svc : {"bridge", "mapper", "predictor"}) {
+    const std::vector<std::string> argv = ServiceArgv(o_, svc);
+    auto it = std::find(argv.begin(), argv.end(), "--dds-naming");
+    ASSERT_NE(it, argv.end()) << svc;
+    ASSERT_NE(it + 1, argv.end()) << svc;
+    EXPECT_EQ(*(it + 1), "ros2") << svc;
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "dds/dds_options.hpp"
+#include "dds/topic_naming.hpp"
 #include "dds/topic_registry.hpp"
 
 namespace mapunc::dds {
@@ -17,10 +18,21 @@ std::string DomainsXml(const std::string& indent) {
   return os.str();
 }
 
+}  // namespace
+
+std::vector<std::string> SecuredTopicNames(const std::string& registry_name) {
+  return {WireTopicName(registry_name, TopicNaming::kNative),
+          WireTopicName(registry_name, TopicNaming::kRos2)};
+}
+
+namespace {
+
 std::string TopicsXml(const std::vector<std::string>& topics, const std::string& indent) {
   std::ostringstream os;
   os << indent << "<topics>\n";
-  for (const auto& t : topics) os << indent << "  <topic>" << t << "</topic>\n";
+  for (const auto& t : topics)
+    for (const auto& wire : SecuredTopicNames(t))
+      os << indent << "  <topic>" << wire << "</topic>\n";
   os << indent << "</topics>\n";
   return os.str();
 }
@@ -61,16 +73,17 @@ std::string GovernanceXml() {
      << "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
      << "      <topic_access_rules>\n";
   for (const auto& t : AllTopics())
-    os << "        <topic_rule>\n"
-       << "          <topic_expression>" << t.name << "</topic_expression>\n"
-       << "          <enable_discovery_protection>true</enable_discovery_protection>\n"
-       << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
-       << "          <enable_read_access_control>true</enable_read_access_control>\n"
-       << "          <enable_write_access_control>true</enable_write_access_control>\n"
-       << "          <metadata_protection_kind>" << MetadataProtection(t)
-       << "</metadata_protection_kind>\n"
-       << "          <data_protection_kind>ENCRYPT</data_protection_kind>\n"
-       << "        </topic_rule>\n";
+    for (const auto& wire : SecuredTopicNames(t.name))
+      os << "        <topic_rule>\n"
+         << "          <topic_expression>" << wire << "</topic_expression>\n"
+         << "          <enable_discovery_protection>true</enable_discovery_protection>\n"
+         << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
+         << "          <enable_read_access_control>true</enable_read_access_control>\n"
+         << "          <enable_write_access_control>true</enable_write_access_control>\n"
+         << "          <metadata_protection_kind>" << MetadataProtection(t)
+         << "</metadata_protection_kind>\n"
+         << "          <data_protection_kind>ENCRYPT</data_protection_kind>\n"
+         << "        </topic_rule>\n";
   os << "      </topic_access_rules>\n"
      << "    </domain_rule>\n"
      << "  </domain_access_rules>\n"

@@ -5,15 +5,22 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dds/security_grants.hpp"
 #include "dds/topic_registry.hpp"
 
 namespace mapunc::dds {
 
+/// The names a registry topic is secured under: its native name and its ROS 2
+/// name ("rt/" + name), so one `mapunc security init` directory serves either
+/// dds.naming. Granting both gives an identity no other data: the same topic,
+/// under the name the naming option gives it.
+std::vector<std::string> SecuredTopicNames(const std::string& registry_name);
+
 /// Governance for every domain 0..232: unauthenticated participants refused,
 /// join access control on, discovery and liveliness traffic encrypted, and one
-/// topic rule per registered topic with read and write access control, data
+/// topic rule per secured name of every registered topic with read and write access control, data
 /// encrypted and submessages signed (MetadataProtection). Topics outside the
 /// registry match no rule, so no secured participant can create them.
 std::string GovernanceXml();
@@ -31,7 +38,8 @@ struct Validity {
 };
 
 /// The permissions document of one identity: its subject (SubjectName), the
-/// validity, an allow rule with exactly the grant's topics on domains 0..232,
+/// validity, an allow rule with exactly the grant's topics (both their secured
+/// names) on domains 0..232,
 /// default DENY.
 std::string PermissionsXml(const SecurityGrant& grant, const std::string& subject_name,
                            const Validity& validity);

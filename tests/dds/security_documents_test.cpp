@@ -82,8 +82,9 @@ TEST(SecurityDocumentsTest, GovernanceProtectsEveryRegisteredTopicAndRefusesOuts
        t = t->NextSiblingElement("topic_rule")) {
     const std::string name = t->FirstChildElement("topic_expression")->GetText();
     protected_topics.insert(name);
+    const std::string registry_name = name.rfind("rt/", 0) == 0 ? name.substr(3) : name;
     EXPECT_STREQ(t->FirstChildElement("metadata_protection_kind")->GetText(),
-                 FindTopic(name).type_name == "mapunc::msg::CameraImage" ? "NONE" : "SIGN")
+                 FindTopic(registry_name).type_name == "mapunc::msg::CameraImage" ? "NONE" : "SIGN")
         << name;
     EXPECT_STREQ(t->FirstChildElement("data_protection_kind")->GetText(), "ENCRYPT");
     EXPECT_STREQ(t->FirstChildElement("enable_read_access_control")->GetText(), "true");
@@ -91,8 +92,9 @@ TEST(SecurityDocumentsTest, GovernanceProtectsEveryRegisteredTopicAndRefusesOuts
     EXPECT_STREQ(t->FirstChildElement("enable_discovery_protection")->GetText(), "true");
   }
   std::set<std::string> registry;
-  for (const auto& t : AllTopics()) registry.insert(t.name);
-  EXPECT_EQ(protected_topics, registry);  // and nothing else: no wildcard rule
+  for (const auto& t : AllTopics()) registry.insert({t.name, "rt/" + t.name});
+  // Both namings (native and ROS 2's rt/) and nothing else: no wildcard rule.
+  EXPECT_EQ(protected_topics, registry);
 }
 
 TEST(SecurityDocumentsTest, PermissionsListExactlyTheGrantWithDefaultDeny) {
@@ -111,10 +113,16 @@ TEST(SecurityDocumentsTest, PermissionsListExactlyTheGrantWithDefaultDeny) {
   EXPECT_STREQ(grant->FirstChildElement("default")->GetText(), "DENY");
   auto* allow = grant->FirstChildElement("allow_rule");
   ASSERT_NE(allow, nullptr);
+  // Each granted topic under its native and its ROS 2 name.
+  auto both = [](const std::vector<std::string>& topics) {
+    std::vector<std::string> out;
+    for (const auto& t : topics) out.insert(out.end(), {t, "rt/" + t});
+    return out;
+  };
   EXPECT_EQ(Texts(allow->FirstChildElement("publish")->FirstChildElement("topics"), "topic"),
-            g.publish);
+            both(g.publish));
   EXPECT_EQ(Texts(allow->FirstChildElement("subscribe")->FirstChildElement("topics"), "topic"),
-            g.subscribe);
+            both(g.subscribe));
 
   // The observer's rule has no publish section at all.
   tinyxml2::XMLDocument obs;

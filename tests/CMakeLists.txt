@@ -11,7 +11,7 @@ function(mapunc_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(sub common dds drive synth mapping prediction metrics viz recording bridge mapper_service predictor_service tools deploy run)
+foreach(sub common dds drive synth mapping prediction metrics viz recording bridge mapper_service predictor_service tools deploy run ros2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

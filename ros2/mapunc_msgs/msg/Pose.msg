@@ -1,0 +1,2 @@
+Vector3 position_m
+Quaternion orientation

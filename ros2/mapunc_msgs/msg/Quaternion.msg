@@ -1,0 +1,5 @@
+# Unit quaternion.
+float64 w
+float64 x
+float64 y
+float64 z

@@ -1,0 +1,2 @@
+MessageHeader header  # frame_id "global"
+TrackedObject[<=1024] objects

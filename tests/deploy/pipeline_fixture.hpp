@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -34,6 +35,15 @@ namespace fs = std::filesystem;
 inline const std::string kBin = MAPUNC_BIN_DIR;
 inline const std::string kSource = MAPUNC_SOURCE_DIR;
 
+/// A further reader of the pipeline (e.g. another DDS vendor's), started with
+/// the recorder and stopped the same way (SIGINT once the bridge is done and
+/// the last outputs are out); its output goes to <dir>/<name>.log.
+struct ExtraObserver {
+  std::string name;
+  std::vector<std::string> argv;
+  std::vector<std::string> env;  // "NAME=value"
+};
+
 struct PipelineSetup {
   std::string dir;    // scratch directory (logs, configs, the recording)
   std::string drive;  // a `mapunc synth` drive
@@ -44,6 +54,8 @@ struct PipelineSetup {
   std::string participant_profile = "mapunc_localhost";
   std::vector<std::string> bridge_prefix, consumer_prefix;  // e.g. ip netns exec NS
   double settle_s = 10.0;  // consumers and recorder up (and authenticated) before the bridge
+  std::string naming;      // --dds-naming for every process ("": the configs', native)
+  std::vector<ExtraObserver> observers;
 };
 
 struct TopicFigures {
@@ -113,6 +125,7 @@ inline std::vector<std::string> DdsFlags(const PipelineSetup& s, const std::stri
   std::vector<std::string> f = {"--domain-id", std::to_string(s.domain),    "--dds-profiles",
                                 profiles,      "--dds-participant-profile", s.participant_profile};
   if (!s.security_dir.empty()) f.insert(f.end(), {"--security", s.security_dir});
+  if (!s.naming.empty()) f.insert(f.end(), {"--dds-naming", s.naming});
   return f;
 }
 
@@ -136,6 +149,10 @@ inline PipelineResult RunPipeline(const PipelineSetup& s) {
       Cat(s.consumer_prefix,
           Cat({kBin + "/mapunc", "record", "--topics", "all", "--out", bag}, consumer)),
       s.dir + "/record.log");
+  std::vector<std::unique_ptr<ChildProcess>> observers;
+  for (const auto& o : s.observers)
+    observers.push_back(
+        std::make_unique<ChildProcess>(o.name, o.argv, s.dir + "/" + o.name + ".log", o.env));
   auto predictor = std::make_unique<ChildProcess>(
       "predictor",
       Cat(s.consumer_prefix,
@@ -162,8 +179,10 @@ inline PipelineResult RunPipeline(const PipelineSetup& s) {
   mapper->Stop();
   predictor->Stop();
   recorder->Signal(SIGINT);
+  for (auto& o : observers) o->Signal(SIGINT);
   recorder->WaitFor(std::chrono::seconds(20));
   recorder->Stop();
+  for (auto& o : observers) o->Stop();
   if (!bridge_status || !bridge_status->Success()) {
     r.failure = "bridge: " + r.bridge_exit + "; log " + s.dir + "/bridge.log:\n" +
                 Slurp(s.dir + "/bridge.log");

@@ -4,7 +4,8 @@
 # Ctrl-C (or SIGTERM) stops them all (SIGTERM, then SIGKILL after a timeout).
 #
 #   deploy/launch.sh [--env FILE] [--domain-id N] [--profiles FILE]
-#                    [--participant-profile NAME] [--dataroot DIR] [--version V]
+#                    [--participant-profile NAME] [--dds-naming native|ros2]
+#                    [--dataroot DIR] [--version V]
 #                    [--config-dir DIR] [--bin-dir DIR] [--log-dir DIR]
 #                    [--only SERVICE[,SERVICE]] [-- EXTRA BRIDGE ARGS]
 #
@@ -15,9 +16,9 @@ set -euo pipefail
 
 here=$(cd "$(dirname "$(readlink -f "$0")")" && pwd)
 root=$(cd "$here/.." && pwd)
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
-env_file=""; domain=""; profiles=""; participant=""; dataroot=""; version=""
+env_file=""; domain=""; profiles=""; participant=""; naming=""; dataroot=""; version=""
 config_dir=""; bin_dir=""; log_dir=""; only="bridge,mapper,predictor"; extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -26,6 +27,7 @@ while [ $# -gt 0 ]; do
     --domain-id) domain=$2; shift 2 ;;
     --profiles) profiles=$2; shift 2 ;;
     --participant-profile) participant=$2; shift 2 ;;
+    --dds-naming) naming=$2; shift 2 ;;  # else each service's dds.naming
     --dataroot) dataroot=$2; shift 2 ;;
     --version) version=$2; shift 2 ;;
     --config-dir) config_dir=$2; shift 2 ;;
@@ -80,7 +82,8 @@ start() {  # start NAME ARGS...
   local exe="$bin_dir/mapunc-$name"
   [ -x "$exe" ] || { echo "launch.sh: $exe is missing (build first: scripts/build)" >&2; stop_all; exit 1; }
   "$exe" --config "$config_dir/$name.yaml" --domain-id "$domain" --dds-profiles "$profiles" \
-    --dds-participant-profile "$participant" "$@" >"$log_dir/$name.log" 2>&1 &
+    --dds-participant-profile "$participant" ${naming:+--dds-naming "$naming"} "$@" \
+    >"$log_dir/$name.log" 2>&1 &
   pids+=($!); names+=("$name")
   echo "launch.sh: mapunc-$name pid $! (log $log_dir/$name.log)"
 }

@@ -1,5 +1,6 @@
 #include "dds/adapters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -59,6 +60,8 @@ Status CheckFrame(const msg::MessageHeader& h, const char* want) {
 
 Status CheckHeader(const msg::MessageHeader& h, const char* frame) {
   MAPUNC_RETURN_IF_ERROR(CheckFrame(h, frame));
+  MAPUNC_REQUIRE(h.stamp_ns() >= 0 && h.stamp_ns() <= kMaxStampNs, "header.stamp_ns",
+                 std::to_string(h.stamp_ns()) + " is before 1970 or after 2100");
   MAPUNC_RETURN_IF_ERROR(
       CheckCount(h.input_stamps_ns().size(), kMaxInputStamps, "header.input_stamps_ns"));
   return Status::Ok();
@@ -303,6 +306,15 @@ Status CheckIntrinsics(int w, int h, double fx, double fy, double cx, double cy,
   MAPUNC_REQUIRE(fy > 0.0, Sub(base, "fy_px"), "must be positive");
   MAPUNC_RETURN_IF_ERROR(CheckFinite(cx, Sub(base, "cx_px")));
   MAPUNC_RETURN_IF_ERROR(CheckFinite(cy, Sub(base, "cy_px")));
+  const double side = std::max(w, h);
+  for (const auto& [f, name] : {std::pair<double, const char*>{fx, "fx_px"}, {fy, "fy_px"}})
+    MAPUNC_REQUIRE(f >= side / kMaxFocalRatio && f <= side * kMaxFocalRatio, Sub(base, name),
+                   std::to_string(f) + " is no focal length for a " + std::to_string(w) + "x" +
+                       std::to_string(h) + " image");
+  MAPUNC_REQUIRE(cx >= 0.0 && cx <= w, Sub(base, "cx_px"),
+                 std::to_string(cx) + " lies outside the image width " + std::to_string(w));
+  MAPUNC_REQUIRE(cy >= 0.0 && cy <= h, Sub(base, "cy_px"),
+                 std::to_string(cy) + " lies outside the image height " + std::to_string(h));
   return Status::Ok();
 }
 

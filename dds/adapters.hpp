@@ -52,11 +52,22 @@ constexpr size_t kMaxModes = 10;
 constexpr size_t kMaxTrajectoryPoints = 80;
 constexpr size_t kMaxHealthInputs = 16;
 constexpr size_t kMaxHealthTopicLength = 64;
+constexpr size_t kMaxRejectionReasons = 16;
 constexpr size_t kMaxLastErrorLength = 256;
 // No coordinate (m), speed, acceleration or Laplace scale the contracts carry
 // is larger in magnitude (a map frame's northings are < 1e7 m); larger
 // finite values are refused like NaN.
 constexpr double kMaxMagnitude = 1e7;
+
+// A header stamp outside [0, kMaxStampNs] (before 1970, or after 2100-01-01)
+// is no time a drive was recorded or replayed at: refused like NaN. Jumps
+// within the range are judged by the stream's stamp guard, not here.
+constexpr int64_t kMaxStampNs = 4'102'444'800'000'000'000LL;
+
+// A camera's focal lengths lie within [size / kMaxFocalRatio, size *
+// kMaxFocalRatio] of its larger image side (fields of view of ~1 to ~179
+// degrees) and its principal point within the image.
+constexpr double kMaxFocalRatio = 100.0;
 
 // Frames the contracts promise (header.frame_id).
 inline const char* const kEgoFrame = "ego";

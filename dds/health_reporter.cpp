@@ -7,6 +7,7 @@
 #include "common/log.hpp"
 #include "common/time.hpp"
 #include "dds/adapters.hpp"
+#include "dds/rejection_reason.hpp"
 
 namespace mapunc::dds {
 namespace {
@@ -100,8 +101,17 @@ void HealthReporter::NoteError(const std::string& error) {
 
 void HealthReporter::CountRejected(const std::string& topic, const std::string& why) {
   std::lock_guard<std::mutex> lock(mu_);
-  for (auto& in : inputs_)
-    if (in.topic == topic) ++in.rejected;
+  const std::string reason = RejectionReason(why);
+  for (auto& in : inputs_) {
+    if (in.topic != topic) continue;
+    ++in.rejected;
+    // At most the IDL's 16 keys per input; a 17th kind is counted as "other".
+    if (in.rejected_by_reason.count(reason) == 0 &&
+        in.rejected_by_reason.size() + 1 >= kMaxRejectionReasons)
+      ++in.rejected_by_reason["other"];
+    else
+      ++in.rejected_by_reason[reason];
+  }
   NoteError(topic + ": " + why);
 }
 
@@ -148,6 +158,12 @@ msg::ServiceHealth HealthReporter::BuildReport() {
     r.deadline_misses(s.deadline_misses);
     r.samples_lost(s.samples_lost + s.dropped_queue_full);
     r.rejected(in.rejected);
+    for (const auto& [reason, n] : in.rejected_by_reason) {
+      msg::RejectionCount rc;
+      rc.reason(reason);
+      rc.count(n);
+      r.rejected_by_reason().push_back(rc);
+    }
     h.inputs().push_back(r);
     if (in.nominal_rate_hz > 0.0 && got == 0) {
       state = Worse(state, HealthState::kDegraded);
@@ -204,7 +220,13 @@ void HealthReporter::LogLine(const msg::ServiceHealth& h) {
     os << " | " << in.topic().c_str() << " " << rate << " Hz";
     if (in.deadline_misses() > 0) os << " miss " << in.deadline_misses();
     if (in.samples_lost() > 0) os << " lost " << in.samples_lost();
-    if (in.rejected() > 0) os << " rejected " << in.rejected();
+    if (in.rejected() > 0) {
+      os << " rejected " << in.rejected() << " (";
+      for (size_t k = 0; k < in.rejected_by_reason().size(); ++k)
+        os << (k ? ", " : "") << in.rejected_by_reason()[k].reason().c_str() << " "
+           << in.rejected_by_reason()[k].count();
+      os << ")";
+    }
   }
   char lat[64];
   std::snprintf(lat, sizeof(lat), " | out %llu, p50 %.1f ms, p99 %.1f ms",

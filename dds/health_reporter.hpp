@@ -16,6 +16,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -64,7 +65,8 @@ class HealthReporter {
     SetOutput([&writer] { return writer.Stats(); }, writer.topic().nominal_rate_hz);
   }
 
-  /// A sample from `topic` was malformed or unusable and skipped; `why` becomes last_error.
+  /// A sample from `topic` was malformed or unusable and skipped; `why` becomes
+  /// last_error and is counted under its key (RejectionReason) in rejected_by_reason.
   void CountRejected(const std::string& topic, const std::string& why);
   /// Processing time of one cycle.
   void RecordLatency(std::chrono::nanoseconds cycle_time);
@@ -85,6 +87,7 @@ class HealthReporter {
     uint64_t last_received = 0;
     int64_t last_mono_ns = 0;
     uint64_t rejected = 0;
+    std::map<std::string, uint64_t> rejected_by_reason;
   };
   void NoteError(const std::string& error);  // with mu_ held
   void Run();

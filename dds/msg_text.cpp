@@ -160,7 +160,13 @@ std::string ToText(const msg::ServiceHealth& m) {
   for (const auto& in : m.inputs())
     os << "  - {topic: " << in.topic().c_str() << ", rate_hz: " << Num(in.rate_hz())
        << ", received: " << in.received() << ", deadline_misses: " << in.deadline_misses()
-       << ", samples_lost: " << in.samples_lost() << ", rejected: " << in.rejected() << "}\n";
+       << ", samples_lost: " << in.samples_lost() << ", rejected: " << in.rejected()
+       << ", rejected_by_reason: "
+       << List(in.rejected_by_reason(),
+               [](const msg::RejectionCount& r) {
+                 return std::string(r.reason().c_str()) + ": " + std::to_string(r.count());
+               })
+       << "}\n";
   os << "outputs_published: " << m.outputs_published()
      << "\ndeadline_misses: " << m.deadline_misses()
      << "\nlatency_ms: {p50: " << Num(m.latency_p50_ms()) << ", p99: " << Num(m.latency_p99_ms())

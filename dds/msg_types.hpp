@@ -47,6 +47,7 @@ MAPUNC_DDS_PUBSUB(TrajectoryPoint)
 MAPUNC_DDS_PUBSUB(TrajectoryMode)
 MAPUNC_DDS_PUBSUB(AgentPrediction)
 MAPUNC_DDS_PUBSUB(PredictedTrajectories)
+MAPUNC_DDS_PUBSUB(RejectionCount)
 MAPUNC_DDS_PUBSUB(InputRate)
 MAPUNC_DDS_PUBSUB(ServiceHealth)
 #undef MAPUNC_DDS_PUBSUB

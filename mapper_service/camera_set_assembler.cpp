@@ -46,6 +46,14 @@ bool CameraSetAssembler::AddImage(const std::string& channel, int64_t stamp_ns, 
       return true;
     }
   }
+  // A repeat (or an older frame) of what the open round holds for this camera.
+  if (open_) {
+    const auto held = open_->frames.find(channel);
+    if (held != open_->frames.end() && stamp_ns <= held->second.stamp_ns) {
+      ++counters_.frames_late;
+      return true;
+    }
+  }
   // A straggler of the round just closed (its sweep is already mapped).
   if (!closed_.empty() && stamp_ns - closed_.back().first_stamp_ns <= max_skew_ns_) {
     ++counters_.frames_late;
@@ -88,14 +96,11 @@ std::optional<int64_t> CameraSetAssembler::OpenSetDeadline() const {
   return open_->opened_wall_ns + set_wait_ns_;
 }
 
-void CameraSetAssembler::AddEgoPose(int64_t stamp_ns, const Pose2& pose) {
+bool CameraSetAssembler::AddEgoPose(int64_t stamp_ns, const Pose2& pose) {
   if (!ego_.empty()) {
-    if (stamp_ns == ego_.back().first) {
-      ego_.back().second = pose;
-      return;
-    }
+    if (stamp_ns == ego_.back().first) return false;  // repeated
     if (stamp_ns < ego_.back().first) {
-      if (ego_.back().first - stamp_ns < kReplayRestartNs) return;  // reordered: ignore
+      if (ego_.back().first - stamp_ns < kReplayRestartNs) return false;  // reordered
       ego_.clear();  // time jumped back (replay restarted)
       Reset();
     }
@@ -103,6 +108,7 @@ void CameraSetAssembler::AddEgoPose(int64_t stamp_ns, const Pose2& pose) {
   ego_.emplace_back(stamp_ns, pose);
   while (ego_.size() > 2 && ego_.back().first - ego_.front().first > 3'000'000'000LL)
     ego_.pop_front();
+  return true;
 }
 
 std::optional<Pose2> CameraSetAssembler::EgoPoseAt(int64_t t) const {

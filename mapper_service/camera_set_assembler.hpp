@@ -73,7 +73,9 @@ class CameraSetAssembler {
   /// received at wall time `wall_ns`. False when the channel is not in the rig.
   bool AddImage(const std::string& channel, int64_t stamp_ns, int64_t wall_ns,
                 mapping::CameraFrame frame, double decode_ms = 0.0);
-  void AddEgoPose(int64_t stamp_ns, const Pose2& pose);
+  /// False when the pose is dropped: stamped at or (less than a replay
+  /// restart) before the newest one.
+  bool AddEgoPose(int64_t stamp_ns, const Pose2& pose);
 
   /// The newest closed set not yet taken whose rate slot is free, if any.
   /// Closes the open set first when set_wait has passed at `wall_now_ns`.

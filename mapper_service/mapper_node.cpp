@@ -65,9 +65,21 @@ void MapperNode::Drain() {
       health_->CountRejected(dds::kCameraRigTopic, st.error());
       continue;
     }
-    if (SameRig(rig, assembler_.rig())) continue;  // re-sent (bridge: every rig_period_s)
-    assembler_.SetRig(rig);
-    LOG_INFO(kComponent, "camera rig with " << rig.size() << " cameras");
+    std::string why;
+    switch (rig_gate_.Judge(assembler_.rig(), rig, &why)) {
+      case RigGate::Verdict::kSame:  // re-sent (bridge: every rig_period_s)
+        break;
+      case RigGate::Verdict::kRefuse:
+        ++rejected_;
+        health_->CountRejected(dds::kCameraRigTopic, why);
+        break;
+      case RigGate::Verdict::kAdopt:
+        if (!why.empty()) LOG_WARN(kComponent, why << "; adopted: it came "
+                                                   << RigGate::kConfirmations << " times in a row");
+        assembler_.SetRig(rig);
+        LOG_INFO(kComponent, "camera rig with " << rig.size() << " cameras");
+        break;
+    }
   }
   while (auto m = ego_->Take()) {
     EgoState ego;
@@ -76,7 +88,11 @@ void MapperNode::Drain() {
       health_->CountRejected(dds::kEgoStateTopic, st.error());
       continue;
     }
-    assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar());
+    if (!assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar())) {
+      ++rejected_;
+      health_->CountRejected(dds::kEgoStateTopic,
+                             "ego state late or repeated (stamp at or before the last one)");
+    }
   }
   // In exposure order across the cameras, so a set is never closed early by
   // a newer frame of one camera that happened to be taken first.
@@ -99,6 +115,9 @@ std::string MapperNode::AddCameraImage(const std::string& channel, msg::CameraIm
   const std::string id = m.camera_id().c_str();
   const std::string enc = m.encoding().c_str();
   if (id != channel) return "camera_id '" + id + "' on the topic of " + channel;
+  const int64_t stamp = m.header().stamp_ns();
+  if (stamp < 0 || stamp > dds::kMaxStampNs)
+    return "header.stamp_ns: " + std::to_string(stamp) + " is before 1970 or after 2100";
   if (!assembler_.HasRig()) return "";  // nothing can be mapped before the rig: not an error
   const CameraCalibration* cal = assembler_.Calibration(channel);
   if (cal == nullptr) return "channel not in the camera rig";
@@ -130,7 +149,11 @@ std::string MapperNode::AddCameraImage(const std::string& channel, msg::CameraIm
   if (frame.image.data == raw.data) frame.image = frame.image.clone();  // raw aliases the message
   const double decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  assembler_.AddImage(channel, m.header().stamp_ns(), MonoNowNs(), std::move(frame), decode_ms);
+  const uint64_t late_before = assembler_.counters().frames_late;
+  assembler_.AddImage(channel, stamp, MonoNowNs(), std::move(frame), decode_ms);
+  if (assembler_.counters().frames_late > late_before)
+    return "frame late or repeated (stamp at or before its camera's last one, or its set is "
+           "already mapped)";
   return "";
 }
 
@@ -167,6 +190,9 @@ void MapperNode::MapReadySet() {
   const int expected = 6;
   if (!ok) {
     health_->SetState(dds::HealthState::kError, "no camera of the set was usable");
+  } else if (rig_gate_.pending()) {
+    ++degraded_;
+    health_->SetState(dds::HealthState::kDegraded, rig_gate_.pending_reason());
   } else if (used < expected || !a->ego_ok) {
     ++degraded_;
     std::ostringstream why;

@@ -17,6 +17,7 @@
 #include "dds/health_reporter.hpp"
 #include "dds/participant.hpp"
 #include "mapper_service/camera_set_assembler.hpp"
+#include "mapper_service/rig_change.hpp"
 #include "mapper_service/service_options.hpp"
 #include "mapping/mapper_interface.hpp"
 
@@ -56,6 +57,7 @@ class MapperNode {
   std::unique_ptr<dds::HealthReporter> health_;
   std::unique_ptr<mapping::MapperInterface> mapper_;
   CameraSetAssembler assembler_;
+  RigGate rig_gate_;
   AssemblerCounters logged_;
   int64_t next_sync_log_ns_ = 0;
   std::atomic<bool> stop_{false};

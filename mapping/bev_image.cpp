@@ -1,9 +1,10 @@
 #include "mapping/bev_image.hpp"
 
+#include "mapping/jpeg_decoder.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace mapunc::mapping {
@@ -47,17 +48,8 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
         *error = "truncated JPEG (no end-of-image marker)";
         return {};
       }
-      int flag = cv::IMREAD_GRAYSCALE;
-      if (reduction == 2) flag = cv::IMREAD_REDUCED_GRAYSCALE_2;
-      if (reduction == 4) flag = cv::IMREAD_REDUCED_GRAYSCALE_4;
-      if (reduction == 8) flag = cv::IMREAD_REDUCED_GRAYSCALE_8;
-      const cv::Mat buf(1, static_cast<int>(jpeg.size()), CV_8UC1,
-                        const_cast<uint8_t*>(jpeg.data()));
-      gray = cv::imdecode(buf, flag);
-      if (gray.empty()) {
-        *error = "JPEG could not be decoded";
-        return {};
-      }
+      gray = DecodeJpegGray(jpeg.data(), jpeg.size(), reduction, error);
+      if (gray.empty()) return {};
       if (gray.cols != w || gray.rows != h) {
         *error = "decoded JPEG is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
                  " at 1/" + std::to_string(reduction) + ", expected " + std::to_string(w) + "x" +

@@ -3,10 +3,14 @@
 //
 // Durability: the database runs in WAL mode and messages are committed in
 // batches (every kBatchMessages messages or kBatchInterval, whichever comes
-// first, and on Flush()). A process killed mid-recording leaves the WAL beside
-// the file; SQLite replays its committed transactions on the next open, so
-// everything up to the last commit is readable. A clean close checkpoints and
-// returns to a single-file database that ROS 2 bag tooling opens directly.
+// first, and on Flush()). Every commit is followed by a passive checkpoint,
+// which copies the committed pages from the WAL into the .db3 itself: a
+// process killed mid-recording leaves a .db3 that, alone (copied without its
+// -wal, as a bag is when someone copies "the recording"), opens and holds
+// every batch committed before the last one, and with its WAL everything up
+// to the last commit. SQLite's own autocheckpoint (1000 pages, ~4 MB) left 41 %
+// of a killed recording's rows in the WAL only. A clean close also returns to
+// a single-file database that ROS 2 bag tooling opens directly.
 #include "recording/bag.hpp"
 
 #include <sqlite3.h>
@@ -93,6 +97,9 @@ struct BagWriter::Impl {
     if (!in_transaction) return;
     Exec(db, path, "COMMIT");
     in_transaction = false;
+    // PASSIVE never waits for readers (a reader open on the recording only
+    // holds back the frames it still needs; the next batch copies them).
+    sqlite3_wal_checkpoint_v2(db, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
     pending = 0;
     last_commit = std::chrono::steady_clock::now();
   }

@@ -3,12 +3,18 @@ include(GoogleTest)
 
 # mapunc_add_test(NAME SOURCES... LIBS ...): one gtest binary, each TEST a ctest entry.
 function(mapunc_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  # LOCK: a ctest resource lock; tests of one binary that share a DDS domain
+  # id take it so `ctest -j` never runs two of them at once.
+  cmake_parse_arguments(T "" "LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MAPUNC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MAPUNC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RESOURCE_LOCK ${T_LOCK})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 foreach(sub common dds drive synth mapping prediction metrics viz recording bridge mapper_service predictor_service tools deploy run)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -142,6 +143,46 @@ TEST(BagTest, RecordingKilledMidWayKeepsEverythingFlushed) {
   });
   EXPECT_EQ(seen, n);
   for (const char* suffix : {"", "-wal", "-shm"}) std::remove((path + suffix).c_str());
+}
+
+// The .db3 alone (copied without its -wal) holds every committed batch: each
+// commit is checkpointed into it. Before, with SQLite's default
+// autocheckpoint, a small recording lived in the WAL only and the copy was an
+// empty database (no tables).
+TEST(BagTest, KilledRecordingsDb3AloneHoldsEveryCommittedBatch) {
+  const std::string path = TempPath("crash_alone");
+  const std::string copy = TempPath("crash_alone_copy");
+  constexpr int kFlushed = 137;
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    BagWriter writer(path);
+    writer.AddTopic("mapunc/map", "mapunc::msg::ProbVectorMap");
+    for (int i = 0; i < kFlushed; ++i) {
+      BagMessage m{"mapunc/map", i, i, std::vector<uint8_t>(100, static_cast<uint8_t>(i))};
+      if (!writer.Write(m)) ::_exit(3);
+    }
+    writer.Flush();
+    BagMessage uncommitted{"mapunc/map", 999, 999, std::vector<uint8_t>(100, 1)};
+    if (!writer.Write(uncommitted)) ::_exit(3);
+    ::_exit(0);  // no destructor: like a SIGKILL
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  // The .db3 alone, as someone copying "the recording" would take it.
+  std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
+  BagReader reader(copy);
+  EXPECT_EQ(reader.Count("mapunc/map"), kFlushed);
+  int64_t seen = 0;
+  reader.ForEach("mapunc/map", [&](const BagMessage& m) {
+    EXPECT_EQ(m.data, std::vector<uint8_t>(100, static_cast<uint8_t>(seen)));
+    ++seen;
+  });
+  EXPECT_EQ(seen, kFlushed);
+  for (const std::string& p : {path, copy})
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
 }
 
 TEST(BagTest, OpeningSomethingElseFailsWithThePath) {

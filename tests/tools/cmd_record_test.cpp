@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "dds/bag_io.hpp"
@@ -128,6 +129,60 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   ASSERT_EQ(ego.size(), sent_ego.size());
   for (size_t k = 0; k < ego.size(); ++k) EXPECT_TRUE(ego[k] == sent_ego[k]) << "ego " << k;
   for (const char* suffix : {"", "-wal", "-shm", ".log"}) std::remove((bag_path + suffix).c_str());
+}
+
+// `mapunc record` killed with SIGKILL: the .db3 alone, copied without its
+// -wal, opens and holds every message committed before the kill (the recorder
+// commits at least every 2 s and checkpoints each commit into the .db3).
+TEST(RecordCommandTest, SigkilledRecordersDb3AloneHoldsEveryCommittedMessage) {
+  constexpr int kKillDomain = 130;
+  DdsOptions dds = TestDds();
+  dds.domain_id = kKillDomain;
+  const std::string bag_path =
+      ::testing::TempDir() + "/record_kill_" + std::to_string(::getpid()) + ".db3";
+  const std::string copy_path = bag_path + ".alone.db3";
+  const std::string log = bag_path + ".log";
+  run::ChildProcess recorder("record",
+                             {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics",
+                              "mapunc/tracks", "--out", bag_path, "--domain-id",
+                              std::to_string(kKillDomain), "--dds-profiles", dds.profiles_file},
+                             log);
+  Participant participant(dds, "record_kill_test");
+  auto writer = participant.CreateWriter<msg::TrackedObjects>(kTracksTopic);
+  ASSERT_TRUE(writer->WaitForMatch(1, std::chrono::seconds(30)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  for (int i = 0; i < 300; ++i) {
+    msg::TrackedObjects t;
+    t.header().stamp_ns(1'000'000'000LL + i);
+    t.header().frame_id("global");
+    ASSERT_TRUE(writer->Write(t));
+    if (i % 20 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  // Wait until the recorder has committed what it received (a reader sees
+  // committed rows only), then a little longer so nothing is mid-commit.
+  int64_t committed = 0;
+  for (int tries = 0; tries < 100; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    int64_t now = 0;
+    try {
+      BagReader peek(bag_path);
+      now = peek.Count(kTracksTopic);
+    } catch (const std::exception&) {
+    }
+    if (now > 0 && now == committed) break;  // stable over two polls (>= 2 s flush period below)
+    committed = now;
+    if (now > 0) std::this_thread::sleep_for(std::chrono::milliseconds(2200));
+  }
+  ASSERT_GT(committed, 0);
+  recorder.Signal(SIGKILL);
+  ASSERT_TRUE(recorder.WaitFor(std::chrono::seconds(10)).has_value());
+  // The .db3 alone, as someone copying "the recording" would take it.
+  std::filesystem::copy_file(bag_path, copy_path, std::filesystem::copy_options::overwrite_existing);
+  BagReader alone(copy_path);
+  EXPECT_EQ(alone.Count(kTracksTopic), committed);
+  for (const std::string& p : {bag_path, copy_path})
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
+  std::remove(log.c_str());
 }
 
 TEST(RecordCommandTest, UnknownTopicStopsWithItsName) {

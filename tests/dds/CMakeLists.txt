@@ -16,6 +16,7 @@ set(DDS_TEST_SRCS
     cdr_codec_test.cpp
     health_reporter_test.cpp
     participant_test.cpp
+    rejection_reason_test.cpp
     security_documents_test.cpp
     topic_registry_test.cpp
     two_process_test.cpp)

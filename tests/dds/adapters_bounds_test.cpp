@@ -53,6 +53,8 @@ TEST(AdapterBounds, EveryBoundedIdlFieldHasTheAdaptersBound) {
       {"MessageHeader.producer", kMaxIdLength},
       {"MessageHeader.input_stamps_ns", kMaxInputStamps},
       {"InputRate.topic", kMaxHealthTopicLength},
+      {"InputRate.rejected_by_reason", kMaxRejectionReasons},
+      {"RejectionCount.reason", kMaxIdLength},
       {"ServiceHealth.service", kMaxIdLength},
       {"ServiceHealth.inputs", kMaxHealthInputs},
       {"ServiceHealth.last_error", kMaxLastErrorLength},

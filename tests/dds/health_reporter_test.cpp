@@ -2,6 +2,8 @@
 // measures itself: input rates, counters, latency percentiles, state.
 #include "dds/health_reporter.hpp"
 
+#include "dds/adapters.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -54,6 +56,12 @@ TEST(HealthReporterTest, ReportCarriesRatesCountersAndPercentiles) {
   EXPECT_EQ(h.inputs()[0].deadline_misses(), 4u);
   EXPECT_EQ(h.inputs()[0].samples_lost(), 3u) << "lost in DDS + dropped from a full queue";
   EXPECT_EQ(h.inputs()[0].rejected(), 2u);
+  // Split by reason: "not a unit quaternion" is out of range, NaN non-finite.
+  ASSERT_EQ(h.inputs()[0].rejected_by_reason().size(), 2u);
+  EXPECT_EQ(std::string(h.inputs()[0].rejected_by_reason()[0].reason().c_str()), "non_finite");
+  EXPECT_EQ(h.inputs()[0].rejected_by_reason()[0].count(), 1u);
+  EXPECT_EQ(std::string(h.inputs()[0].rejected_by_reason()[1].reason().c_str()), "out_of_range");
+  EXPECT_EQ(h.inputs()[0].rejected_by_reason()[1].count(), 1u);
   EXPECT_EQ(h.outputs_published(), 33u);
   EXPECT_EQ(h.deadline_misses(), 5u);
   EXPECT_NEAR(h.latency_p50_ms(), 50.5, 1.0);
@@ -130,6 +138,28 @@ TEST(HealthReporterTest, ReportsArriveOnTheHealthTopic) {
   EXPECT_EQ(got->state(), msg::HEALTH_DEGRADED);
   EXPECT_EQ(std::string(got->last_error().c_str()), "no map yet");
   EXPECT_GE(got->header().seq(), 3u);
+}
+
+TEST(HealthReporterTest, MoreReasonsThanTheBoundAreCountedAsOther) {
+  Participant participant(Domain(17), "health_test");
+  HealthReporterOptions opts;
+  opts.period = std::chrono::hours(1);
+  opts.log_every = std::chrono::milliseconds(0);
+  HealthReporter reporter(participant, "mapper", opts);
+  reporter.AddInput("mapunc/tracks", 0.0, [] { return EndpointStats{}; });
+  const char* texts[] = {"is NaN", "implausibly large", "exceed the bound", "unknown object class",
+                         "frame_id", "appears twice", "on the topic of", "unsupported encoding",
+                         "not a JPEG", "JPEG header says", "corrupt JPEG", "x_px",
+                         "camera rig changed", "header.stamp_ns: -1", "late or repeated",
+                         "needs at least", "is outside [", "who knows"};
+  for (const char* t : texts) reporter.CountRejected("mapunc/tracks", t);
+  const msg::ServiceHealth h = reporter.BuildReport();
+  ASSERT_EQ(h.inputs().size(), 1u);
+  EXPECT_EQ(h.inputs()[0].rejected(), 18u);
+  EXPECT_EQ(h.inputs()[0].rejected_by_reason().size(), kMaxRejectionReasons);
+  uint64_t sum = 0;
+  for (const auto& r : h.inputs()[0].rejected_by_reason()) sum += r.count();
+  EXPECT_EQ(sum, 18u);
 }
 
 TEST(HealthReporterTest, OverlongServiceNameIsAStartupError) {

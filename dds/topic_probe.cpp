@@ -83,7 +83,9 @@ void SetYaw(msg::Pose& p, double yaw) {
   p.orientation().z(std::sin(yaw / 2));
 }
 
-void Fill(msg::CameraRig& m, uint32_t, const std::string&) {
+}  // namespace
+
+void FillSynthetic(msg::CameraRig& m, uint32_t, const std::string&) {
   Stamp(m.header(), "ego");
   m.cameras().clear();
   for (int i = 0; i < kNumCameras; ++i) {
@@ -110,7 +112,7 @@ void Fill(msg::CameraRig& m, uint32_t, const std::string&) {
   }
 }
 
-void Fill(msg::CameraImage& m, uint32_t i, const std::string& topic) {
+void FillSynthetic(msg::CameraImage& m, uint32_t i, const std::string& topic) {
   Stamp(m.header(), "");
   // "mapunc/camera/<CH>/image" -> <CH>
   const size_t a = topic.find("/camera/"), b = topic.rfind("/image");
@@ -131,7 +133,7 @@ void Fill(msg::CameraImage& m, uint32_t i, const std::string& topic) {
   for (size_t k = 0; k < 1600u * 3u; ++k) m.data()[row + k] = static_cast<uint8_t>(i);
 }
 
-void Fill(msg::EgoState& m, uint32_t i, const std::string&) {
+void FillSynthetic(msg::EgoState& m, uint32_t i, const std::string&) {
   Stamp(m.header(), "global");
   m.pose_global().position_m().x(1.0 * i);
   m.pose_global().position_m().y(0.0);
@@ -140,7 +142,7 @@ void Fill(msg::EgoState& m, uint32_t i, const std::string&) {
   m.yaw_rate_rps(0.0);
 }
 
-void Fill(msg::TrackedObjects& m, uint32_t i, const std::string&) {
+void FillSynthetic(msg::TrackedObjects& m, uint32_t i, const std::string&) {
   Stamp(m.header(), "global");
   m.objects().clear();
   for (uint32_t k = 0; k < 5; ++k) {
@@ -158,7 +160,7 @@ void Fill(msg::TrackedObjects& m, uint32_t i, const std::string&) {
   }
 }
 
-void Fill(msg::ProbVectorMap& m, uint32_t i, const std::string&) {
+void FillSynthetic(msg::ProbVectorMap& m, uint32_t i, const std::string&) {
   Stamp(m.header(), "ego");
   m.ego_pose().position_m().x(1.0 * i);
   SetYaw(m.ego_pose(), 0.0);
@@ -185,7 +187,7 @@ void Fill(msg::ProbVectorMap& m, uint32_t i, const std::string&) {
   m.valid(true);
 }
 
-void Fill(msg::PredictedTrajectories& m, uint32_t i, const std::string&) {
+void FillSynthetic(msg::PredictedTrajectories& m, uint32_t i, const std::string&) {
   Stamp(m.header(), "global");
   m.header().input_stamps_ns({m.header().stamp_ns() - 50'000'000, m.header().stamp_ns()});
   m.step_ns(100'000'000);
@@ -213,12 +215,14 @@ void Fill(msg::PredictedTrajectories& m, uint32_t i, const std::string&) {
   }
 }
 
-void Fill(msg::ServiceHealth& m, uint32_t i, const std::string&) {
+void FillSynthetic(msg::ServiceHealth& m, uint32_t i, const std::string&) {
   Stamp(m.header(), "");
   m.service("pub_test");
   m.state(msg::HEALTH_OK);
   m.outputs_published(i);
 }
+
+namespace {
 
 template <class T>
 class TypedPublisher : public SyntheticPublisher {
@@ -226,7 +230,7 @@ class TypedPublisher : public SyntheticPublisher {
   TypedPublisher(Participant& p, const std::string& topic)
       : topic_(topic), writer_(p.CreateWriter<T>(topic)) {}
   bool Publish(uint32_t index) override {
-    Fill(sample_, index, topic_);
+    FillSynthetic(sample_, index, topic_);
     return writer_->Write(sample_);
   }
   EndpointStats Stats() const override { return writer_->Stats(); }

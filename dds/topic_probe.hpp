@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "dds/msg_types.hpp"
 #include "dds/participant.hpp"
 
 namespace mapunc::dds {
@@ -46,5 +47,15 @@ class SyntheticPublisher {
   virtual EndpointStats Stats() const = 0;
   virtual size_t Matched() const = 0;
 };
+
+/// Made-up valid samples (what SyntheticPublisher sends), number `index`, of
+/// `topic` (camera images take their channel from it); stamped now.
+void FillSynthetic(msg::CameraRig& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::CameraImage& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::EgoState& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::TrackedObjects& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::ProbVectorMap& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::PredictedTrajectories& m, uint32_t index, const std::string& topic);
+void FillSynthetic(msg::ServiceHealth& m, uint32_t index, const std::string& topic);
 
 }  // namespace mapunc::dds

@@ -1,5 +1,6 @@
-// `mapunc topic list|hz|echo|pub-test`: look at the live DDS graph, like
-// `ros2 topic`, for the topics of the registry (dds/topic_registry.cpp).
+// `mapunc topic list|hz|echo|pub-test|pub-bad`: look at the live DDS graph,
+// like `ros2 topic`, for the topics of the registry (dds/topic_registry.cpp),
+// and send malformed samples (dds/bad_samples.hpp) to see a service refuse them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,8 +11,14 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <thread>
+#include <type_traits>
+
 #include "common/args.hpp"
 #include "common/time.hpp"
+#include "dds/bad_samples.hpp"
 #include "dds/dds_options.hpp"
 #include "dds/participant.hpp"
 #include "dds/shutdown.hpp"
@@ -27,7 +34,7 @@ using std::chrono::milliseconds;
 using std::chrono::nanoseconds;
 
 const char* const kUsage =
-    "usage: mapunc topic <list|hz|echo|pub-test> [TOPIC] [options]\n"
+    "usage: mapunc topic <list|hz|echo|pub-test|pub-bad> [TOPIC] [options]\n"
     "\n"
     "  list                 registered topics and the participants publishing them now\n"
     "      --wait-s S         discovery time before printing (default 2)\n"
@@ -41,11 +48,38 @@ const char* const kUsage =
     "      --rate HZ          publishing rate (required)\n"
     "      --count N          stop after N samples (default: run)\n"
     "      --duration-s S     stop after S seconds (default: run)\n"
+    "  pub-bad              publish malformed samples, one case (each is counted by the\n"
+    "                       subscribing service under the reason key shown in brackets)\n"
+    "      --topic T          input topic (camera images, camera_rig, ego_state, tracks, map)\n"
+    "      --case C           what is wrong (below)\n"
+    "      --count N          bad samples to send (default 1), each after a good one\n"
+    "      --rate HZ          good + bad pairs per second (default 10)\n"
+    "      --width W --height H  camera image size (default 1600x900, the rig's)\n"
     "\n"
     "common options:\n";
 
+std::string BadCasesHelp() {
+  std::string out = "\npub-bad cases:\n";
+  const char* const kTopics[] = {"mapunc/camera/<CH>/image", "mapunc/camera_rig",
+                                 "mapunc/ego_state", "mapunc/tracks", "mapunc/map"};
+  const dds::BadTarget kTargets[] = {dds::BadTarget::kCameraImage, dds::BadTarget::kCameraRig,
+                                     dds::BadTarget::kEgoState, dds::BadTarget::kTrackedObjects,
+                                     dds::BadTarget::kMap};
+  for (int t = 0; t < 5; ++t) {
+    out += std::string("  ") + kTopics[t] + "\n";
+    for (const auto& c : dds::AllBadCases()) {
+      if (c.target != kTargets[t]) continue;
+      char line[160];
+      std::snprintf(line, sizeof(line), "    %-18s %s [%s]\n", c.name, c.what, c.reason);
+      out += line;
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> ValueFlags() {
-  std::vector<std::string> f = {"wait-s", "window-s", "duration-s", "count", "timeout-s", "rate"};
+  std::vector<std::string> f = {"wait-s",    "window-s", "duration-s", "count", "timeout-s",
+                                "rate",      "topic",    "case",       "width", "height"};
   f.insert(f.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
   return f;
 }
@@ -54,6 +88,84 @@ dds::DdsOptions Options(const Args& args) {
   dds::DdsOptions o;  // configs/dds/localhost.xml, found from the cwd or the executable
   dds::ApplyDdsArgs(o, args);
   return o;
+}
+
+// --- pub-bad ---------------------------------------------------------------------------
+
+// A good camera frame as the bridge sends it: a textured JPEG of the rig's size.
+void GoodJpegFrame(msg::CameraImage& m, uint32_t i, int width, int height) {
+  cv::Mat img(height, width, CV_8UC3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uint8_t>((x * 7 + i) % 251),
+                                          static_cast<uint8_t>((y * 5) % 241),
+                                          static_cast<uint8_t>(((x ^ y) * 3) % 239));
+  std::vector<uint8_t> jpeg;
+  cv::imencode(".jpg", img, jpeg, {cv::IMWRITE_JPEG_QUALITY, 85});
+  m.encoding("jpeg");
+  m.width_px(static_cast<uint32_t>(width));
+  m.height_px(static_cast<uint32_t>(height));
+  m.data(std::move(jpeg));
+}
+
+template <class T>
+int PublishBad(dds::Participant& participant, const std::string& topic, const dds::BadCase& c,
+               int count, double rate, int width, int height) {
+  auto writer = participant.CreateWriter<T>(topic);
+  writer->WaitForMatch(1, std::chrono::seconds(5));  // a late subscriber still gets later pairs
+  const auto period = std::chrono::duration<double>(1.0 / rate);
+  int refused = 0;
+  for (int i = 0; i < count && !dds::ShutdownRequested(); ++i) {
+    T good;
+    dds::FillSynthetic(good, static_cast<uint32_t>(i), topic);
+    if constexpr (std::is_same_v<T, msg::CameraImage>)
+      GoodJpegFrame(good, static_cast<uint32_t>(i), width, height);
+    // The good sample first: stamp cases are bad against the stream, and a
+    // subscriber sees the bad one among good ones, as it would on a vehicle.
+    if (!writer->Write(good)) ++refused;
+    T bad = good;
+    dds::Spoil(c, good.header().stamp_ns(), &bad);
+    if (!writer->Write(bad)) ++refused;
+    dds::SleepUnlessShutdown(std::chrono::duration_cast<nanoseconds>(period));
+  }
+  std::this_thread::sleep_for(milliseconds(500));  // reliable topics: let the last pair out
+  std::printf("%s: %d bad sample(s) of case %s sent, each after a good one (%d refused); a "
+              "subscriber counts them as \"%s\"\n",
+              topic.c_str(), count, c.name, refused, c.reason);
+  return refused == 0 ? 0 : 1;
+}
+
+int RunPubBad(const Args& args) {
+  const std::string topic = args.Required("topic");
+  dds::FindTopic(topic);  // unknown topic: stop now, naming it
+  const dds::BadCase* c = nullptr;
+  try {
+    c = &dds::FindBadCase(topic, args.Required("case"));
+  } catch (const std::invalid_argument& e) {
+    throw ArgError(e.what());
+  }
+  const int count = args.Int("count", 1);
+  const double rate = args.Double("rate", 10.0);
+  const int width = args.Int("width", 1600), height = args.Int("height", 900);
+  if (count < 1) throw ArgError("--count must be >= 1");
+  if (!(rate > 0 && rate <= 1000)) throw ArgError("--rate must be in (0, 1000]");
+  if (width < 16 || height < 16 || width > 1600 || height > 900)
+    throw ArgError("--width/--height must be within 16x16..1600x900");
+  dds::Participant participant(Options(args), "mapunc_topic_pub_bad");
+  dds::InstallShutdownHandlers();
+  switch (c->target) {
+    case dds::BadTarget::kCameraImage:
+      return PublishBad<msg::CameraImage>(participant, topic, *c, count, rate, width, height);
+    case dds::BadTarget::kCameraRig:
+      return PublishBad<msg::CameraRig>(participant, topic, *c, count, rate, width, height);
+    case dds::BadTarget::kEgoState:
+      return PublishBad<msg::EgoState>(participant, topic, *c, count, rate, width, height);
+    case dds::BadTarget::kTrackedObjects:
+      return PublishBad<msg::TrackedObjects>(participant, topic, *c, count, rate, width, height);
+    case dds::BadTarget::kMap:
+      break;
+  }
+  return PublishBad<msg::ProbVectorMap>(participant, topic, *c, count, rate, width, height);
 }
 
 std::string TopicArg(const Args& args) {
@@ -268,6 +380,7 @@ int Run(int argc, char** argv) {
   if (args.Help() || args.Positional().empty()) {
     std::fputs(kUsage, args.Help() ? stdout : stderr);
     std::fputs(dds::kDdsFlagsHelp, args.Help() ? stdout : stderr);
+    std::fputs(BadCasesHelp().c_str(), args.Help() ? stdout : stderr);
     return args.Help() ? 0 : 2;
   }
   const std::string sub = args.Positional()[0];
@@ -275,7 +388,8 @@ int Run(int argc, char** argv) {
   if (sub == "hz") return RunHz(args);
   if (sub == "echo") return RunEcho(args);
   if (sub == "pub-test") return RunPubTest(args);
-  throw ArgError("unknown topic command '" + sub + "' (list, hz, echo, pub-test)");
+  if (sub == "pub-bad") return RunPubBad(args);
+  throw ArgError("unknown topic command '" + sub + "' (list, hz, echo, pub-test, pub-bad)");
 }
 
 RegisterCommand reg("topic", "list topics and publishers, measure rates, echo, publish test data",

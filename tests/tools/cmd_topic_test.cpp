@@ -7,6 +7,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "dds/adapters.hpp"
+#include "dds/participant.hpp"
+#include "dds/rejection_reason.hpp"
+#include "dds/topic_registry.hpp"
 #include "tests/dds/subprocess.hpp"
 
 namespace mapunc::dds {
@@ -81,6 +85,52 @@ TEST(TopicToolTest, EchoSummarisesACameraFrameFromAnotherProcess) {
   EXPECT_TRUE(camera_id);
   EXPECT_LT(chars, 4000u) << "the byte payload must be summarised, not printed";
   pub.Stop();
+}
+
+// `pub-bad` sends each bad sample after a good one; a subscriber's adapter
+// refuses the bad ones for the reason the case names.
+TEST(TopicToolTest, PubBadSendsTheCaseAfterAGoodSample) {
+  constexpr int kDomain = 133;
+  DdsOptions o;
+  o.domain_id = kDomain;
+  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
+  Participant p(o, "pub_bad_test");
+  Inbox inbox;
+  auto reader = p.CreateReader<msg::TrackedObjects>(kTracksTopic, &inbox, 64);
+  Subprocess pub(kMapunc, Cmd({"pub-bad", "--topic", "mapunc/tracks", "--case", "huge",
+                               "--count", "3", "--rate", "2"},
+                              kDomain));
+  ASSERT_TRUE(pub.started());
+  int good = 0, bad = 0;
+  std::string reason;
+  for (auto end = std::chrono::steady_clock::now() + seconds(60);
+       good + bad < 6 && std::chrono::steady_clock::now() < end;) {
+    inbox.WaitFor(milliseconds(100));
+    while (auto m = reader->Take()) {
+      TrackedObjects t;
+      const Status st = FromMsg(*m, &t);
+      if (st.ok()) {
+        ++good;
+      } else {
+        ++bad;
+        reason = RejectionReason(st.error());
+      }
+    }
+  }
+  EXPECT_EQ(pub.Wait(seconds(30)), 0);
+  EXPECT_EQ(good, 3);
+  EXPECT_EQ(bad, 3);
+  EXPECT_EQ(reason, "implausible");
+}
+
+TEST(TopicToolTest, PubBadHelpListsTheCasesAndACaseOfAnotherTopicIsRefused) {
+  Subprocess help(kMapunc, {"topic", "--help"});
+  ASSERT_TRUE(help.WaitForLine("pub-bad cases:", seconds(30)));
+  ASSERT_TRUE(help.WaitForLine("corrupt_middle", seconds(30)));
+  EXPECT_NE(help.matched_line().find("[corrupt_jpeg]"), std::string::npos) << help.matched_line();
+  EXPECT_EQ(help.Wait(seconds(30)), 0);
+  Subprocess bad(kMapunc, Cmd({"pub-bad", "--topic", "mapunc/map", "--case", "bomb"}, 133));
+  EXPECT_NE(bad.Wait(seconds(30)), 0) << "a case of another topic is refused";
 }
 
 }  // namespace

@@ -1,5 +1,10 @@
 #include "dds/participant.hpp"
 
+#include <mutex>
+
+#include "common/log.hpp"
+#include "dds/shm_cleanup.hpp"
+
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
 
 #include <algorithm>
@@ -235,6 +240,7 @@ EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
   if (e->writer == nullptr)
     throw DdsError("cannot create a writer on '" + topic.name + "' with profile '" + profile + "'" +
                    core->PermissionHint("publish") + " in " + core->Where());
+  RestrictOwnShmFiles();  // its data-sharing pool was made 0644
   return e;
 }
 
@@ -256,6 +262,7 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
   if (e->reader == nullptr)
     throw DdsError("cannot create a reader on '" + topic.name + "' with profile '" + profile + "'" +
                    core->PermissionHint("subscribe to") + " in " + core->Where());
+  RestrictOwnShmFiles();
   return e;
 }
 
@@ -388,6 +395,16 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
     throw DdsError("domain id " + std::to_string(opts.domain_id) + " is outside 0.." +
                    std::to_string(kMaxDomainId));
   LoadProfilesOnce(core_->profiles_file);
+  // Once per process, before Fast DDS creates its segments: restrict their
+  // mode and reclaim what dead processes left (dds/shm_cleanup.hpp).
+  static std::once_flag shm_once;
+  std::call_once(shm_once, [] {
+    RestrictNewFilesToUserAndGroup();
+    const ShmCleanup c = RemoveStaleShmFiles();
+    if (c.files_removed > 0)
+      LOG_INFO("dds", "removed " << c.files_removed << " stale Fast DDS file(s) from /dev/shm ("
+                                 << c.bytes_removed / 1000000.0 << " MB) of dead processes");
+  });
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -411,6 +428,7 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
   core_->subscriber = core_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (core_->publisher == nullptr || core_->subscriber == nullptr)
     throw DdsError("cannot create publisher/subscriber of " + core_->Where());
+  RestrictOwnShmFiles();  // the SHM transport's segment and ports
 }
 
 Participant::~Participant() = default;

@@ -18,6 +18,7 @@ set(DDS_TEST_SRCS
     participant_test.cpp
     rejection_reason_test.cpp
     security_documents_test.cpp
+    shm_cleanup_test.cpp
     topic_registry_test.cpp
     two_process_test.cpp)
 list(TRANSFORM DDS_TEST_SRCS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -17,7 +17,7 @@ function(mapunc_add_test name)
   endif()
 endfunction()
 
-foreach(sub common dds drive synth mapping prediction metrics viz recording bridge mapper_service predictor_service tools deploy run)
+foreach(sub common dds drive synth mapping prediction metrics viz recording bridge mapper_service predictor_service tools deploy run fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

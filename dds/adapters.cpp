@@ -139,12 +139,15 @@ Pose3 FromPose2(const Pose2& p) {
 
 // --- Laplace points (map vertices, trajectory points) ----------------------------
 
+// Plausible (not only finite) on the way in, as on the way out: a map vertex
+// at 1.6e19 m was taken in and then made every prediction unpublishable
+// (found by fuzz/adapters.cpp).
 template <class P>
 Status CheckLaplacePoint(const P& p, const std::string& field) {
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.x_m(), Sub(field, "x_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.y_m(), Sub(field, "y_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.b_x_m(), Sub(field, "b_x_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.b_y_m(), Sub(field, "b_y_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.x_m(), Sub(field, "x_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.y_m(), Sub(field, "y_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.b_x_m(), Sub(field, "b_x_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.b_y_m(), Sub(field, "b_y_m")));
   MAPUNC_REQUIRE(p.b_x_m() >= 0.0f, Sub(field, "b_x_m"), "is a negative Laplace scale");
   MAPUNC_REQUIRE(p.b_y_m() >= 0.0f, Sub(field, "b_y_m"), "is a negative Laplace scale");
   return Status::Ok();
@@ -511,7 +514,7 @@ Status FromMsg(const msg::TrackedObjects& in, TrackedObjects* out) {
     const std::string base = At("objects", i);
     MAPUNC_RETURN_IF_ERROR(CheckObjectClass(o.object_class(), Sub(base, "object_class")));
     MAPUNC_RETURN_IF_ERROR(CheckVector(o.position_m(), Sub(base, "position_m")));
-    MAPUNC_RETURN_IF_ERROR(CheckFinite(o.yaw_rad(), Sub(base, "yaw_rad")));
+    MAPUNC_RETURN_IF_ERROR(CheckPlausible(o.yaw_rad(), Sub(base, "yaw_rad")));  // as ToMsg
     MAPUNC_RETURN_IF_ERROR(CheckVector(o.velocity_mps(), Sub(base, "velocity_mps")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(o.size_m().x(), 0.0, 1e3, Sub(base, "size_m.x")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(o.size_m().y(), 0.0, 1e3, Sub(base, "size_m.y")));

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dds/cdr_bounds.hpp"
 #include "dds/msg_types.hpp"
 
 namespace mapunc::dds {
@@ -34,7 +35,7 @@ template <class T>
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
   std::copy(bytes, bytes + size, payload.data);
   payload.length = static_cast<uint32_t>(size);
-  typename PubSubTypeOf<T>::type type;
+  CheckedPubSubType<T> type;  // the IDL bounds first (dds/cdr_bounds.hpp)
   try {
     return type.deserialize(&payload, &out);
   } catch (...) {  // Fast CDR throws on bad lengths/values; the caller counts and skips

@@ -26,6 +26,7 @@
 
 #include "common/time.hpp"
 #include "dds/dds_options.hpp"
+#include "dds/cdr_bounds.hpp"
 #include "dds/msg_types.hpp"
 #include "dds/topic_registry.hpp"
 
@@ -245,7 +246,7 @@ class Reader {
         inbox_(inbox),
         capacity_(capacity == 0 ? 1 : capacity) {
     endpoint_ = detail::CreateReaderEndpoint(
-        core_, topic_, new typename PubSubTypeOf<T>::type(), &counters_, &match_,
+        core_, topic_, new CheckedPubSubType<T>(), &counters_, &match_,
         [this](detail::NativeReader* r) { OnDataAvailable(r); });
   }
 

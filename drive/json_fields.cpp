@@ -13,7 +13,7 @@ Json ReadJsonFile(const std::string& path) {
   ss << in.rdbuf();
   try {
     return Json::parse(ss.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number overflow
     throw DriveError(path + ": malformed JSON: " + e.what());
   }
 }

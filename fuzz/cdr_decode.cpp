@@ -1,6 +1,8 @@
 // The CDR decoders of every top-level IDL type (what a reader does with bytes
 // off the wire or out of a bag). Byte 0 picks the type, the rest is the
-// payload. A decoded sample must serialize again and decode to itself.
+// payload. A decoded sample must serialize again, and its bytes decode to a
+// sample that serializes to the same bytes (bytes, not ==: a NaN field is
+// itself on the wire but not equal to itself).
 #include <cstddef>
 #include <cstdint>
 
@@ -17,7 +19,7 @@ void RoundTrip(const uint8_t* data, size_t size) {
   MAPUNC_FUZZ_CHECK(!again.empty(), "a decoded sample serializes");
   T back;
   MAPUNC_FUZZ_CHECK(mapunc::dds::DeserializeCdr(again, back), "its bytes decode");
-  MAPUNC_FUZZ_CHECK(back == sample, "to the same sample");
+  MAPUNC_FUZZ_CHECK(mapunc::dds::SerializeCdr(back) == again, "to the same sample");
 }
 
 }  // namespace

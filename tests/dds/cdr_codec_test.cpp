@@ -1,6 +1,9 @@
 // Round trip of every IDL type through plain CDR, at its bounds.
 #include "dds/cdr_codec.hpp"
 
+#include "dds/topic_probe.hpp"
+#include "dds/topic_registry.hpp"
+
 #include <gtest/gtest.h>
 
 #include "tests/dds/full_samples.hpp"
@@ -119,6 +122,55 @@ TEST(CdrCodecTest, TruncatedOrForeignBytesAreRejected) {
   hb[seq_len_at + 3] = 0x7f;
   msg::MessageHeader hout;
   EXPECT_FALSE(DeserializeCdr(hb, hout));
+}
+
+// Every synthetic sample of every type passes the bound walk (the walk
+// mirrors the IDL field by field); a sequence length beyond its bound or the
+// bytes is refused before the generated decoder allocates for it.
+template <class T>
+void WalkAccepts(const std::string& topic) {
+  T sample;
+  FillSynthetic(sample, 5, topic);
+  const std::vector<uint8_t> bytes = SerializeCdr(sample);
+  EXPECT_TRUE(CdrWithinBounds<T>(bytes.data(), bytes.size())) << topic;
+  T back;
+  EXPECT_TRUE(DeserializeCdr(bytes, back)) << topic;
+  EXPECT_FALSE(CdrWithinBounds<T>(bytes.data(), 9)) << topic << ": a header cut short";
+}
+
+TEST(CdrBounds, EverySyntheticSampleOfEveryTypePasses) {
+  WalkAccepts<msg::CameraRig>(kCameraRigTopic);
+  WalkAccepts<msg::CameraImage>(CameraImageTopic("CAM_FRONT"));
+  WalkAccepts<msg::EgoState>(kEgoStateTopic);
+  WalkAccepts<msg::TrackedObjects>(kTracksTopic);
+  WalkAccepts<msg::ProbVectorMap>(kMapTopic);
+  WalkAccepts<msg::PredictedTrajectories>(kPredictionsTopic);
+  WalkAccepts<msg::ServiceHealth>(kHealthTopic);
+}
+
+TEST(CdrBounds, ASequenceClaimingBillionsIsRefusedBeforeDecoding) {
+  msg::ProbVectorMap m;
+  FillSynthetic(m, 1, kMapTopic);
+  m.elements().clear();
+  m.class_names().clear();
+  std::vector<uint8_t> bytes = SerializeCdr(m);
+  // The class_names length is the first uint32 after the header and the pose
+  // (and the two floats): find it as the 4 zero bytes written for size 0.
+  msg::ProbVectorMap one = m;
+  one.class_names().push_back("divider");
+  const std::vector<uint8_t> with_one = SerializeCdr(one);
+  size_t at = 0;
+  while (at + 4 <= bytes.size() && bytes[at] == with_one[at]) ++at;
+  ASSERT_LT(at + 4, bytes.size());
+  bytes[at] = 0x00, bytes[at + 1] = 0x00, bytes[at + 2] = 0x00, bytes[at + 3] = 0xB0;  // ~2.9e9
+  EXPECT_FALSE(CdrWithinBounds<msg::ProbVectorMap>(bytes.data(), bytes.size()));
+  msg::ProbVectorMap out;
+  EXPECT_FALSE(DeserializeCdr(bytes, out));
+  msg::TrackedObjects t;
+  FillSynthetic(t, 1, kTracksTopic);
+  t.objects().resize(1025, t.objects()[0]);
+  const std::vector<uint8_t> over = SerializeCdr(t);
+  EXPECT_FALSE(CdrWithinBounds<msg::TrackedObjects>(over.data(), over.size()));
 }
 
 }  // namespace

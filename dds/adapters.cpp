@@ -1,5 +1,6 @@
 #include "dds/adapters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -59,6 +60,8 @@ Status CheckFrame(const msg::MessageHeader& h, const char* want) {
 
 Status CheckHeader(const msg::MessageHeader& h, const char* frame) {
   MAPUNC_RETURN_IF_ERROR(CheckFrame(h, frame));
+  MAPUNC_REQUIRE(h.stamp_ns() >= 0 && h.stamp_ns() <= kMaxStampNs, "header.stamp_ns",
+                 std::to_string(h.stamp_ns()) + " is before 1970 or after 2100");
   MAPUNC_RETURN_IF_ERROR(
       CheckCount(h.input_stamps_ns().size(), kMaxInputStamps, "header.input_stamps_ns"));
   return Status::Ok();
@@ -136,12 +139,15 @@ Pose3 FromPose2(const Pose2& p) {
 
 // --- Laplace points (map vertices, trajectory points) ----------------------------
 
+// Plausible (not only finite) on the way in, as on the way out: a map vertex
+// at 1.6e19 m was taken in and then made every prediction unpublishable
+// (found by fuzz/adapters.cpp).
 template <class P>
 Status CheckLaplacePoint(const P& p, const std::string& field) {
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.x_m(), Sub(field, "x_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.y_m(), Sub(field, "y_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.b_x_m(), Sub(field, "b_x_m")));
-  MAPUNC_RETURN_IF_ERROR(CheckFinite(p.b_y_m(), Sub(field, "b_y_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.x_m(), Sub(field, "x_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.y_m(), Sub(field, "y_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.b_x_m(), Sub(field, "b_x_m")));
+  MAPUNC_RETURN_IF_ERROR(CheckPlausible(p.b_y_m(), Sub(field, "b_y_m")));
   MAPUNC_REQUIRE(p.b_x_m() >= 0.0f, Sub(field, "b_x_m"), "is a negative Laplace scale");
   MAPUNC_REQUIRE(p.b_y_m() >= 0.0f, Sub(field, "b_y_m"), "is a negative Laplace scale");
   return Status::Ok();
@@ -303,6 +309,15 @@ Status CheckIntrinsics(int w, int h, double fx, double fy, double cx, double cy,
   MAPUNC_REQUIRE(fy > 0.0, Sub(base, "fy_px"), "must be positive");
   MAPUNC_RETURN_IF_ERROR(CheckFinite(cx, Sub(base, "cx_px")));
   MAPUNC_RETURN_IF_ERROR(CheckFinite(cy, Sub(base, "cy_px")));
+  const double side = std::max(w, h);
+  for (const auto& [f, name] : {std::pair<double, const char*>{fx, "fx_px"}, {fy, "fy_px"}})
+    MAPUNC_REQUIRE(f >= side / kMaxFocalRatio && f <= side * kMaxFocalRatio, Sub(base, name),
+                   std::to_string(f) + " is no focal length for a " + std::to_string(w) + "x" +
+                       std::to_string(h) + " image");
+  MAPUNC_REQUIRE(cx >= 0.0 && cx <= w, Sub(base, "cx_px"),
+                 std::to_string(cx) + " lies outside the image width " + std::to_string(w));
+  MAPUNC_REQUIRE(cy >= 0.0 && cy <= h, Sub(base, "cy_px"),
+                 std::to_string(cy) + " lies outside the image height " + std::to_string(h));
   return Status::Ok();
 }
 
@@ -499,7 +514,7 @@ Status FromMsg(const msg::TrackedObjects& in, TrackedObjects* out) {
     const std::string base = At("objects", i);
     MAPUNC_RETURN_IF_ERROR(CheckObjectClass(o.object_class(), Sub(base, "object_class")));
     MAPUNC_RETURN_IF_ERROR(CheckVector(o.position_m(), Sub(base, "position_m")));
-    MAPUNC_RETURN_IF_ERROR(CheckFinite(o.yaw_rad(), Sub(base, "yaw_rad")));
+    MAPUNC_RETURN_IF_ERROR(CheckPlausible(o.yaw_rad(), Sub(base, "yaw_rad")));  // as ToMsg
     MAPUNC_RETURN_IF_ERROR(CheckVector(o.velocity_mps(), Sub(base, "velocity_mps")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(o.size_m().x(), 0.0, 1e3, Sub(base, "size_m.x")));
     MAPUNC_RETURN_IF_ERROR(CheckRange(o.size_m().y(), 0.0, 1e3, Sub(base, "size_m.y")));

@@ -1,1 +1,2 @@
-mapunc_add_test(recording_tests SOURCES bag_test.cpp LIBS mapunc_recording)
+mapunc_add_test(recording_tests SOURCES bag_test.cpp mcap_writer_test.cpp recording_file_test.cpp
+                LIBS mapunc_recording)

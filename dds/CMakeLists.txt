@@ -29,3 +29,17 @@ target_include_directories(mapunc_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_dds PUBLIC mapunc_msgs mapunc_common)
 # dds/bag_io.cpp records topics into recording/bag.hpp bags.
 target_link_libraries(mapunc_dds PUBLIC mapunc_recording)
+
+# The IDL text of every idl/ file, self-contained, for MCAP and Foxglove
+# WebSocket schemas (dds/idl_schemas.cpp includes it).
+set(IDL_TEXT_HEADER ${CMAKE_BINARY_DIR}/generated/idl_text/mapunc_idl_text.hpp)
+add_custom_command(
+  OUTPUT ${IDL_TEXT_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${PROJECT_SOURCE_DIR}/idl "-DIDL_NAMES=${MAPUNC_IDLS}"
+          -DOUT=${IDL_TEXT_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/FlattenIdl.cmake
+  DEPENDS ${IDL_FILES} ${PROJECT_SOURCE_DIR}/cmake/FlattenIdl.cmake
+  COMMENT "flattening idl/ into schema texts"
+  VERBATIM)
+add_custom_target(mapunc_idl_text DEPENDS ${IDL_TEXT_HEADER})
+add_dependencies(mapunc_dds mapunc_idl_text)
+target_include_directories(mapunc_dds PRIVATE ${CMAKE_BINARY_DIR}/generated/idl_text)

@@ -5,6 +5,7 @@
 #include "common/log.hpp"
 #include "common/time.hpp"
 #include "dds/topic_registry.hpp"
+#include "dds/type_dispatch.hpp"
 
 namespace mapunc::dds {
 
@@ -13,10 +14,10 @@ void AddRegisteredTopic(BagWriter& bag, const std::string& topic) {
   bag.AddTopic(info.name, info.type_name);
 }
 
-// One subscription: drains its reader into the bag.
+// One subscription: drains its reader into the bag (and the MCAP file).
 struct BagRecorder::Channel {
   virtual ~Channel() = default;
-  virtual size_t Drain(BagWriter& bag, int64_t mono_to_wall_ns) = 0;
+  virtual size_t Drain(BagWriter& bag, McapRecording* mcap, int64_t mono_to_wall_ns) = 0;
   virtual EndpointStats ReaderStats() const = 0;
   std::string topic;
   uint64_t written = 0;
@@ -35,12 +36,20 @@ template <class T>
 struct TypedChannel : BagRecorder::Channel {
   std::unique_ptr<Reader<T>> reader;
 
-  size_t Drain(BagWriter& bag, int64_t mono_to_wall_ns) override {
+  size_t Drain(BagWriter& bag, McapRecording* mcap, int64_t mono_to_wall_ns) override {
     size_t n = 0;
+    BagMessage m;
+    m.topic = topic;
     while (auto r = reader->TakeReceived()) {
-      const int64_t t = r->receive_mono_ns + mono_to_wall_ns;
-      if (WriteSample(bag, topic, r->sample, t)) {
-        Stored(t);
+      m.receive_time_ns = r->receive_mono_ns + mono_to_wall_ns;
+      m.source_stamp_ns = SourceStampOf(r->sample);
+      m.data = SerializeSample(r->sample);
+      // The bag is the project's own record (evaluation reads it): it decides what was stored.
+      const bool stored = !m.data.empty() && bag.Write(m);
+      if (stored && mcap && !mcap->Write(topic, m.receive_time_ns, r->source_timestamp_ns, m.data))
+        ++write_failures;
+      if (stored) {
+        Stored(m.receive_time_ns);
         ++n;
       } else {
         ++write_failures;
@@ -51,58 +60,43 @@ struct TypedChannel : BagRecorder::Channel {
   EndpointStats ReaderStats() const override { return reader->Stats(); }
 };
 
-template <class T>
-std::unique_ptr<BagRecorder::Channel> MakeChannel(Participant& p, const std::string& topic,
-                                                  Inbox* inbox, size_t capacity) {
-  auto c = std::make_unique<TypedChannel<T>>();
-  c->topic = topic;
-  c->reader = p.CreateReader<T>(topic, inbox, capacity);
-  return c;
-}
-
 std::unique_ptr<BagRecorder::Channel> ChannelFor(Participant& p, const TopicInfo& info,
                                                  Inbox* inbox, size_t capacity) {
-  const std::string& t = info.type_name;
-  if (t == "mapunc::msg::CameraImage")
-    return MakeChannel<msg::CameraImage>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::CameraRig")
-    return MakeChannel<msg::CameraRig>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::EgoState")
-    return MakeChannel<msg::EgoState>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::TrackedObjects")
-    return MakeChannel<msg::TrackedObjects>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::ProbVectorMap")
-    return MakeChannel<msg::ProbVectorMap>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::PredictedTrajectories")
-    return MakeChannel<msg::PredictedTrajectories>(p, info.name, inbox, capacity);
-  if (t == "mapunc::msg::ServiceHealth")
-    return MakeChannel<msg::ServiceHealth>(p, info.name, inbox, capacity);
-  throw DdsError("recorder: topic '" + info.name + "' has type '" + t +
-                 "' that the recorder does not know");
+  return WithTopicType(info.type_name, [&](auto tag) -> std::unique_ptr<BagRecorder::Channel> {
+    using T = typename decltype(tag)::type;
+    auto c = std::make_unique<TypedChannel<T>>();
+    c->topic = info.name;
+    c->reader = p.CreateReader<T>(info.name, inbox, capacity);
+    return c;
+  });
 }
 
 }  // namespace
 
 BagRecorder::BagRecorder(Participant& participant, BagWriter& bag,
-                         const std::vector<std::string>& topics, size_t queue_capacity)
-    : bag_(bag), mono_to_wall_ns_(WallNowNs() - MonoNowNs()) {
+                         const std::vector<std::string>& topics, size_t queue_capacity,
+                         McapRecording* mcap)
+    : bag_(bag), mcap_(mcap), mono_to_wall_ns_(WallNowNs() - MonoNowNs()) {
   for (const auto& name : topics) {
     const TopicInfo& info = FindTopic(name);
-    bag_.AddTopic(info.name, info.type_name);
+    const OfferedQos qos = DescribeOfferedQos(participant, info);
+    bag_.AddTopic(info.name, info.type_name, qos.yaml);
+    if (mcap_) mcap_->AddTopic(info, qos);
     channels_.push_back(ChannelFor(participant, info, &inbox_, queue_capacity));
   }
 }
 
 BagRecorder::~BagRecorder() {
   // Keep what is still queued.
-  for (auto& c : channels_) c->Drain(bag_, mono_to_wall_ns_);
+  for (auto& c : channels_) c->Drain(bag_, mcap_, mono_to_wall_ns_);
   bag_.Flush();
+  if (mcap_) mcap_->Flush();
 }
 
 size_t BagRecorder::Poll(std::chrono::milliseconds timeout) {
   inbox_.WaitFor(timeout);
   size_t n = 0;
-  for (auto& c : channels_) n += c->Drain(bag_, mono_to_wall_ns_);
+  for (auto& c : channels_) n += c->Drain(bag_, mcap_, mono_to_wall_ns_);
   return n;
 }
 

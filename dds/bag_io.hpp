@@ -15,6 +15,7 @@
 #include "common/map_types.hpp"
 #include "dds/adapters.hpp"
 #include "dds/cdr_codec.hpp"
+#include "dds/mcap_recording.hpp"
 #include "dds/msg_types.hpp"
 #include "dds/participant.hpp"
 #include "dds/topic_registry.hpp"
@@ -187,14 +188,15 @@ struct RecordedTopicStats {
 };
 
 /// Subscribes to registered topics and stores every sample into a bag with
-/// its topic, type, receive time (wall clock) and header stamp. Poll() from
-/// the recording thread drains what arrived; nothing is written in Fast DDS
-/// threads. Throws DdsError / std::out_of_range at construction for an
+/// its topic, type, writer QoS, receive time (wall clock) and header stamp,
+/// and, when `mcap` is given, the same bytes into that MCAP file too. Poll()
+/// from the recording thread drains what arrived; nothing is written in Fast
+/// DDS threads. Throws DdsError / std::out_of_range at construction for an
 /// unknown topic.
 class BagRecorder {
  public:
   BagRecorder(Participant& participant, BagWriter& bag, const std::vector<std::string>& topics,
-              size_t queue_capacity = 512);
+              size_t queue_capacity = 512, McapRecording* mcap = nullptr);
   ~BagRecorder();
   BagRecorder(const BagRecorder&) = delete;
   BagRecorder& operator=(const BagRecorder&) = delete;
@@ -208,6 +210,7 @@ class BagRecorder {
 
  private:
   BagWriter& bag_;
+  McapRecording* mcap_;
   Inbox inbox_;
   std::vector<std::unique_ptr<Channel>> channels_;
   int64_t mono_to_wall_ns_ = 0;  // wall = mono + offset, fixed at start

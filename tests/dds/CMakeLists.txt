@@ -37,3 +37,9 @@ target_link_libraries(security_forger PRIVATE mapunc_dds)
 mapunc_add_test(dds_security_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/security_loopback_test.cpp
                 LIBS mapunc_dds)
 add_dependencies(dds_security_tests security_forger mapunc)
+
+# MCAP recordings decoded by Foxglove's own npm libraries under node (the
+# foxglove_npm fixture installs them): domain id 182.
+mapunc_add_test(dds_foxglove_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mcap_recording_test.cpp
+                LIBS mapunc_dds nlohmann_json::nlohmann_json
+                PROPERTIES FIXTURES_REQUIRED foxglove_npm)

@@ -26,13 +26,14 @@ dds::DdsOptions RunDds(const RunOptions& o) {
 
 LiveRecorder::LiveRecorder(const RunOptions& o, const std::string& bag_path)
     : bag_(bag_path),
+      mcap_(dds::McapPathBeside(bag_path)),
       participant_(RunDds(o), "mapunc_run"),
       mono_to_wall_(WallNowNs() - MonoNowNs()) {
   recorder_ = std::make_unique<dds::BagRecorder>(
       participant_, bag_,
       std::vector<std::string>{dds::kMapTopic, dds::kPredictionsTopic, dds::kHealthTopic,
                                dds::kTracksTopic, dds::kEgoStateTopic},
-      1024);
+      1024, &mcap_);
   for (int c = 0; c < kNumCameras; ++c)
     cameras_.push_back(participant_.CreateReader<msg::CameraImage>(
         dds::CameraImageTopic(kCameraChannels[c]), nullptr, 64));
@@ -89,6 +90,7 @@ void LiveRecorder::Finish() {
   Poll(std::chrono::milliseconds(0));
   recorder_.reset();
   bag_.Flush();
+  mcap_.Close();
 }
 
 }  // namespace mapunc::run

@@ -1,7 +1,9 @@
 // The recorder inside `mapunc run`: one DDS participant on the run's domain
 // (loopback profile) that stores the map, predictions, health, tracks and ego
-// state into the run's bag, and watches the cameras (stamps, publish times,
-// arrivals; no images) and the services' health while the drive plays.
+// state into the run's bag and, the same bytes, into an MCAP file beside it
+// (RUN_DIR/recording.mcap, for Foxglove and other MCAP tools), and watches
+// the cameras (stamps, publish times, arrivals; no images) and the services'
+// health while the drive plays.
 #pragma once
 
 #include <chrono>
@@ -30,7 +32,8 @@ struct LatestHealth {
 class LiveRecorder {
  public:
   /// Creates the participant (domain o.domain_id, configs/dds/localhost.xml)
-  /// and its readers; the bag is created at `bag_path`.
+  /// and its readers; the bag is created at `bag_path`, the MCAP file beside
+  /// it (dds::McapPathBeside).
   LiveRecorder(const RunOptions& o, const std::string& bag_path);
 
   /// Stores what arrived, waiting up to `timeout` for the recorded topics.
@@ -42,11 +45,12 @@ class LiveRecorder {
   const std::vector<CameraArrival>& cameras() const { return camera_arrivals_; }
   /// Per recorded and camera topic: what the readers dropped or lost so far.
   std::map<std::string, uint64_t> Dropped() const;
-  /// Stores what is still queued and flushes the recording.
+  /// Stores what is still queued, flushes the bag and completes the MCAP file.
   void Finish();
 
  private:
   BagWriter bag_;
+  dds::McapRecording mcap_;
   dds::Participant participant_;
   int64_t mono_to_wall_;
   std::unique_ptr<dds::BagRecorder> recorder_;

@@ -1,16 +1,20 @@
 // `mapunc record` as a separate process, against writers in this process:
 // every sample arrives in the bag byte-identical, with its header stamp, and
-// SIGINT stops the recorder cleanly with the file flushed.
+// in the MCAP file beside it; SIGINT stops the recorder cleanly with both
+// files flushed and complete.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <map>
 #include <thread>
 
 #include "dds/bag_io.hpp"
+#include "dds/mcap_recording.hpp"
 #include "dds/participant.hpp"
 #include "dds/topic_registry.hpp"
+#include "recording/mcap_reader.hpp"
 #include "run/child_process.hpp"
 
 namespace mapunc::dds {
@@ -127,6 +131,21 @@ TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
     if (const_cast<msg::EgoState&>(e).header().stamp_ns() >= 5'000'000'000LL) ego.push_back(e);
   ASSERT_EQ(ego.size(), sent_ego.size());
   for (size_t k = 0; k < ego.size(); ++k) EXPECT_TRUE(ego[k] == sent_ego[k]) << "ego " << k;
+
+  // The MCAP copy beside it holds the same messages, byte for byte, complete.
+  const std::string mcap_path = McapPathBeside(bag_path);
+  McapReader mcap(mcap_path);
+  std::map<std::string, std::vector<std::vector<uint8_t>>> in_mcap, in_bag;
+  mcap.ForEach([&](const McapChannel& c, const McapMessage& m) {
+    in_mcap[c.topic].emplace_back(m.data, m.data + m.size);
+  });
+  bag.ForEach("", [&](const BagMessage& m) { in_bag[m.topic].push_back(m.data); });
+  EXPECT_TRUE(mcap.complete());
+  EXPECT_EQ(in_mcap, in_bag);
+  EXPECT_EQ(in_mcap[kTracksTopic].size(), static_cast<size_t>(bag.Count(kTracksTopic)));
+  for (const auto& [id, c] : mcap.channels())
+    EXPECT_EQ(c.metadata.at(kMcapQosRoleKey), FindTopic(c.topic).qos_profile) << c.topic;
+  std::remove(mcap_path.c_str());
   for (const char* suffix : {"", "-wal", "-shm", ".log"}) std::remove((bag_path + suffix).c_str());
 }
 

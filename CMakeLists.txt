@@ -47,6 +47,7 @@ add_subdirectory(bridge)
 add_subdirectory(mapper_service)
 add_subdirectory(predictor_service)
 # The pieces of `mapunc run` (uses the DDS layer).
+add_subdirectory(viewer)
 add_subdirectory(run)
 add_subdirectory(tools)
 add_subdirectory(bench)

@@ -12,7 +12,7 @@ add_library(mapunc_tools OBJECT ${MAPUNC_TOOLS_SRCS})
 target_include_directories(mapunc_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_tools PUBLIC mapunc_common mapunc_dds mapunc_drive mapunc_synth
                       mapunc_mapping mapunc_prediction mapunc_metrics mapunc_recording mapunc_run
-                      mapunc_viz mapunc_predictor_service mapunc_bridge)
+                      mapunc_viz mapunc_predictor_service mapunc_bridge mapunc_viewer)
 
 add_executable(mapunc mapunc_main.cpp)
 target_link_libraries(mapunc PRIVATE mapunc_tools)

@@ -19,4 +19,12 @@ inline int64_t MonoNowNs() {
       .count();
 }
 
+/// Mean rate of n events from the first at first_ns to the last at last_ns:
+/// (n - 1) / (last - first) in Hz, 0 with fewer than two events or no span.
+inline double MeanRateHz(uint64_t n, int64_t first_ns, int64_t last_ns) {
+  return n >= 2 && last_ns > first_ns
+             ? static_cast<double>(n - 1) * 1e9 / static_cast<double>(last_ns - first_ns)
+             : 0.0;
+}
+
 }  // namespace mapunc

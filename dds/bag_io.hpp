@@ -13,6 +13,7 @@
 
 #include "common/agent_types.hpp"
 #include "common/map_types.hpp"
+#include "common/time.hpp"
 #include "dds/adapters.hpp"
 #include "dds/cdr_codec.hpp"
 #include "dds/mcap_recording.hpp"
@@ -180,11 +181,7 @@ struct RecordedTopicStats {
   int64_t first_receive_ns = 0;  // wall clock of the first and last stored sample
   int64_t last_receive_ns = 0;
   /// (n - 1) / (last - first), 0 with fewer than two samples.
-  double RateHz() const {
-    return written >= 2 && last_receive_ns > first_receive_ns
-               ? (written - 1) * 1e9 / static_cast<double>(last_receive_ns - first_receive_ns)
-               : 0.0;
-  }
+  double RateHz() const { return MeanRateHz(written, first_receive_ns, last_receive_ns); }
 };
 
 /// Subscribes to registered topics and stores every sample into a bag with

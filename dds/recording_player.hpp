@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/time.hpp"
 #include "dds/participant.hpp"
 
 namespace mapunc::dds {
@@ -23,11 +24,7 @@ struct PlayedTopicStats {
   uint64_t write_failures = 0;  // DDS refused the write
   uint64_t matched = 0;         // readers matched now
   int64_t first_mono_ns = 0, last_mono_ns = 0;
-  double RateHz() const {
-    return published >= 2 && last_mono_ns > first_mono_ns
-               ? (published - 1) * 1e9 / static_cast<double>(last_mono_ns - first_mono_ns)
-               : 0.0;
-  }
+  double RateHz() const { return MeanRateHz(published, first_mono_ns, last_mono_ns); }
 };
 
 class RecordingPlayer {

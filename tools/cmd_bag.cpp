@@ -57,9 +57,7 @@ std::string UtcTime(int64_t ns) {
 }
 
 double RateHz(const RecordedTopic& t) {
-  return t.messages >= 2 && t.last_ns > t.first_ns
-             ? (t.messages - 1) * 1e9 / static_cast<double>(t.last_ns - t.first_ns)
-             : 0.0;
+  return MeanRateHz(static_cast<uint64_t>(t.messages), t.first_ns, t.last_ns);
 }
 
 // The QoS a topic was recorded with: the MCAP channel's, else its registry role.

@@ -71,25 +71,22 @@ struct TypedViewChannel : ViewChannel {
       const std::vector<uint8_t> cdr = dds::SerializeCdr(r->sample);
       server.Publish(channel, t, cdr.data(), cdr.size());
       ++n;
-      if constexpr (std::is_same_v<T, msg::ProbVectorMap>) {
-        VectorMap map;
-        if (dds::FromMsg(r->sample, &map).ok())
-          Scene(server, t, viewer::MapSceneUpdate(map));
-        else
-          ++rejected;
-      }
-      if constexpr (std::is_same_v<T, msg::PredictedTrajectories>) {
-        PredictionSet set;
-        if (dds::FromMsg(r->sample, &set).ok())
-          Scene(server, t, viewer::PredictionsSceneUpdate(set));
-        else
-          ++rejected;
-      }
+      if constexpr (std::is_same_v<T, msg::ProbVectorMap>)
+        Scene<VectorMap>(server, t, r->sample, &viewer::MapSceneUpdate);
+      if constexpr (std::is_same_v<T, msg::PredictedTrajectories>)
+        Scene<PredictionSet>(server, t, r->sample, &viewer::PredictionsSceneUpdate);
     }
     return n;
   }
-  void Scene(viewer::FoxgloveServer& server, uint64_t t, const nlohmann::json& update) {
-    const std::string text = update.dump();
+  // The sample converted to its core type (the adapters' checks) and drawn.
+  template <class Core, class Draw>
+  void Scene(viewer::FoxgloveServer& server, uint64_t t, const T& sample, Draw draw) {
+    Core core;
+    if (!dds::FromMsg(sample, &core).ok()) {
+      ++rejected;
+      return;
+    }
+    const std::string text = draw(core).dump();
     server.Publish(scene, t, text.data(), text.size());
   }
 };
@@ -155,10 +152,13 @@ int RunView(int argc, char** argv) {
     for (auto& c : channels) forwarded += c->Forward(server);
     if (MonoNowNs() >= next_report) {
       const viewer::ServerStats s = server.Stats();
+      uint64_t rejected = 0;
+      for (const auto& c : channels) rejected += c->rejected;
       std::fprintf(stderr,
-                   "mapunc view: %llu samples forwarded, %llu client(s), %llu sent, %llu dropped "
-                   "(slow clients)\n",
+                   "mapunc view: %llu samples forwarded (%llu not drawn: rejected by the "
+                   "adapters), %llu client(s), %llu sent, %llu dropped (slow clients)\n",
                    static_cast<unsigned long long>(forwarded),
+                   static_cast<unsigned long long>(rejected),
                    static_cast<unsigned long long>(s.clients),
                    static_cast<unsigned long long>(s.messages_sent),
                    static_cast<unsigned long long>(s.messages_dropped));

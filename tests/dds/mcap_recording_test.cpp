@@ -20,6 +20,7 @@
 #include "dds/participant.hpp"
 #include "dds/topic_registry.hpp"
 #include "full_samples.hpp"
+#include "tests/support/localhost_dds.hpp"
 #include "tests/support/node_script.hpp"
 
 namespace mapunc::dds {
@@ -30,13 +31,7 @@ using namespace mapunc::dds::testing;
 
 constexpr int kDomain = 182;
 
-DdsOptions TestDds() {
-  DdsOptions o;
-  o.domain_id = kDomain;
-  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
-  o.participant_profile = "mapunc_localhost";
-  return o;
-}
+DdsOptions TestDds() { return mapunc::testing::LocalhostDds(kDomain); }
 
 // MaxString runs past '~' into bytes that are not UTF-8 text, which a
 // JavaScript decoder turns into U+FFFD: text fields here stay printable ASCII.

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "random_bytes.hpp"
+
 namespace mapunc {
 namespace {
 
@@ -17,12 +19,7 @@ std::string TempPath(const std::string& name) {
   return ::testing::TempDir() + "/mapunc_bag_" + std::to_string(::getpid()) + "_" + name + ".db3";
 }
 
-std::vector<uint8_t> RandomBytes(std::mt19937& rng, size_t n) {
-  std::uniform_int_distribution<int> byte(0, 255);
-  std::vector<uint8_t> v(n);
-  for (auto& b : v) b = static_cast<uint8_t>(byte(rng));
-  return v;
-}
+using testing::RandomBytes;
 
 TEST(BagTest, RoundTripIsByteIdenticalAndOrderedByReceiveTime) {
   const std::string path = TempPath("roundtrip");

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "random_bytes.hpp"
 #include "recording/crc32.hpp"
 #include "recording/mcap_reader.hpp"
 
@@ -32,12 +33,7 @@ struct Sent {
   std::vector<uint8_t> data;
 };
 
-std::vector<uint8_t> RandomBytes(std::mt19937& rng, size_t n) {
-  std::uniform_int_distribution<int> byte(0, 255);
-  std::vector<uint8_t> v(n);
-  for (auto& b : v) b = static_cast<uint8_t>(byte(rng));
-  return v;
-}
+using testing::RandomBytes;
 
 TEST(Crc32Test, MatchesTheZlibCheckValue) {
   const std::string s = "123456789";

@@ -25,6 +25,7 @@
 #include "dds/topic_registry.hpp"
 #include "recording/bag.hpp"
 #include "run/child_process.hpp"
+#include "tests/support/localhost_dds.hpp"
 #include "tests/support/node_script.hpp"
 
 namespace mapunc {
@@ -163,11 +164,7 @@ TEST_F(BagPipelineTest, BagInfoReportsBothFormatsAlike) {
 }
 
 TEST_F(BagPipelineTest, PlayedRecordingFeedsAFreshPredictorOnePredictionPerTracksMessage) {
-  dds::DdsOptions o;
-  o.domain_id = kPlayDomain;
-  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
-  o.participant_profile = "mapunc_localhost";
-  dds::Participant participant(o, "bag_play_test");
+  dds::Participant participant(testing::LocalhostDds(kPlayDomain), "bag_play_test");
   auto predictions =
       participant.CreateReader<msg::PredictedTrajectories>(dds::kPredictionsTopic, nullptr, 4096);
   run::ChildProcess predictor("predictor",

@@ -13,8 +13,10 @@
 
 #include "common/agent_types.hpp"
 #include "common/map_types.hpp"
+#include "common/time.hpp"
 #include "dds/adapters.hpp"
 #include "dds/cdr_codec.hpp"
+#include "dds/mcap_recording.hpp"
 #include "dds/msg_types.hpp"
 #include "dds/participant.hpp"
 #include "dds/topic_registry.hpp"
@@ -179,22 +181,19 @@ struct RecordedTopicStats {
   int64_t first_receive_ns = 0;  // wall clock of the first and last stored sample
   int64_t last_receive_ns = 0;
   /// (n - 1) / (last - first), 0 with fewer than two samples.
-  double RateHz() const {
-    return written >= 2 && last_receive_ns > first_receive_ns
-               ? (written - 1) * 1e9 / static_cast<double>(last_receive_ns - first_receive_ns)
-               : 0.0;
-  }
+  double RateHz() const { return MeanRateHz(written, first_receive_ns, last_receive_ns); }
 };
 
 /// Subscribes to registered topics and stores every sample into a bag with
-/// its topic, type, receive time (wall clock) and header stamp. Poll() from
-/// the recording thread drains what arrived; nothing is written in Fast DDS
-/// threads. Throws DdsError / std::out_of_range at construction for an
+/// its topic, type, writer QoS, receive time (wall clock) and header stamp,
+/// and, when `mcap` is given, the same bytes into that MCAP file too. Poll()
+/// from the recording thread drains what arrived; nothing is written in Fast
+/// DDS threads. Throws DdsError / std::out_of_range at construction for an
 /// unknown topic.
 class BagRecorder {
  public:
   BagRecorder(Participant& participant, BagWriter& bag, const std::vector<std::string>& topics,
-              size_t queue_capacity = 512);
+              size_t queue_capacity = 512, McapRecording* mcap = nullptr);
   ~BagRecorder();
   BagRecorder(const BagRecorder&) = delete;
   BagRecorder& operator=(const BagRecorder&) = delete;
@@ -208,6 +207,7 @@ class BagRecorder {
 
  private:
   BagWriter& bag_;
+  McapRecording* mcap_;
   Inbox inbox_;
   std::vector<std::unique_ptr<Channel>> channels_;
   int64_t mono_to_wall_ns_ = 0;  // wall = mono + offset, fixed at start

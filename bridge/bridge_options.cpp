@@ -64,7 +64,8 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
 
 const std::vector<std::string>& BridgeValueFlags() {
   static const std::vector<std::string> f = [] {
-    std::vector<std::string> v = {"config", "dataroot", "version", "scene", "rate", "summary-json"};
+    std::vector<std::string> v = {"config", "dataroot", "version", "scene", "rate", "summary-json",
+                                  "fault-control"};
     v.insert(v.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
     return v;
   }();
@@ -87,6 +88,7 @@ void ApplyBridgeArgs(BridgeOptions& o, const Args& args) {
   if (args.Has("lockstep")) o.lockstep.enabled = true;
   if (args.Has("loop")) o.loop = true;
   if (args.Has("summary-json")) o.summary_json = args.Get("summary-json");
+  if (args.Has("fault-control")) o.fault_control = args.Get("fault-control");
   dds::ApplyDdsArgs(o.dds, args);
 }
 
@@ -98,7 +100,7 @@ std::string BridgeUsage() {
   return "usage: mapunc-bridge --config configs/bridge.yaml [--dataroot DIR] [--version "
          "v1.0-mini]\n"
          "                     [--scene NAME ...] [--rate R] [--lockstep] [--loop]\n"
-         "                     [--summary-json OUT] [--domain-id N]\n"
+         "                     [--summary-json OUT] [--domain-id N] [--fault-control FILE]\n"
          "Replays a drive in the nuScenes v1.0 layout onto DDS: the camera rig (once, "
          "transient-local),\n"
          "each camera's images at their recorded times, ego state and tracks at 10 Hz and, with\n"
@@ -111,7 +113,9 @@ std::string BridgeUsage() {
          "  --lockstep           publish the next 10 Hz cycle only when downstream answered the "
          "last\n"
          "  --loop               start again after the last scene (stamps keep increasing)\n"
-         "  --summary-json OUT   write the final summary as JSON\n" +
+         "  --summary-json OUT   write the final summary as JSON\n"
+         "  --fault-control FILE play the faults this YAML file names while it says so\n"
+         "                       (re-read when replaced; written by `mapunc soak`)\n" +
          std::string(dds::kDdsFlagsHelp);
 }
 

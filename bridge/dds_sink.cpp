@@ -108,6 +108,7 @@ ImageResult DdsSink::PublishImage(const drive::CameraFrame& f, int64_t stamp_ns)
   const bool recorded_jpeg = f.fileformat == "jpg" || f.fileformat == "jpeg";
   if (options_.encoding == ImageEncoding::kJpeg && recorded_jpeg) {
     r = ReadImageFile(f.image_path, f.fileformat, dds::kMaxImageBytes, payload);
+    if (r.ok() && tamper_) tamper_(payload);
     m.encoding("jpeg");
   } else {
     // bgr8 on request, or a recording that is not JPEG (the contract carries jpeg or bgr8).

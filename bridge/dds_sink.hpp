@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -34,6 +35,11 @@ class DdsSink : public ReplaySink {
   bool WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
                      std::chrono::nanoseconds timeout) override;
   void Poll(const ReplaySummary& summary) override;
+  /// Called with each recorded JPEG's bytes just before they are written (the
+  /// soak's corrupt fault, bridge/faulting_sink.hpp).
+  void SetImageTamper(std::function<void(std::vector<uint8_t>&)> tamper) {
+    tamper_ = std::move(tamper);
+  }
 
  private:
   bool Answers(const msg::MessageHeader& h, int64_t tick_ns, int64_t last_image_ns) const;
@@ -52,6 +58,7 @@ class DdsSink : public ReplaySink {
   std::unique_ptr<dds::Reader<msg::ProbVectorMap>> map_reader_;
   std::unique_ptr<dds::HealthReporter> health_;
   int64_t last_health_error_count_ = 0;
+  std::function<void(std::vector<uint8_t>&)> tamper_;
 };
 
 }  // namespace mapunc::bridge

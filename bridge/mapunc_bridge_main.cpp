@@ -4,6 +4,8 @@
 
 #include "bridge/bridge_options.hpp"
 #include "bridge/dds_sink.hpp"
+#include "bridge/fault_control.hpp"
+#include "bridge/faulting_sink.hpp"
 #include "bridge/replay_runner.hpp"
 #include "common/log.hpp"
 #include "common/sd_notify.hpp"
@@ -27,7 +29,11 @@ int main(int argc, char** argv) {
     LOG_INFO("bridge", "loading " << options.dataroot << "/" << options.version);
     const drive::NuScenesDrive drive =
         drive::NuScenesDrive::Load(options.dataroot, options.version);
-    bridge::DdsSink sink(options);
+    bridge::DdsSink dds_sink(options);
+    // Faults on request (mapunc soak); without --fault-control it passes all through.
+    bridge::FaultControl faults(options.fault_control);
+    bridge::FaultingSink sink(dds_sink, faults);
+    dds_sink.SetImageTamper([&sink](std::vector<uint8_t>& jpeg) { sink.TamperImage(jpeg); });
     // The runner asks "stop?" between publications: that is where the
     // systemd watchdog is fed (a replay loop that stalls stops feeding it).
     sd::Watchdog watchdog;
@@ -35,7 +41,7 @@ int main(int argc, char** argv) {
       watchdog.Feed();
       return dds::ShutdownRequested();
     });
-    if (!sink.WaitForSubscribers(options.wait_for_subscribers_s))
+    if (!dds_sink.WaitForSubscribers(options.wait_for_subscribers_s))
       LOG_WARN("bridge", "not every camera topic has a subscriber after "
                              << options.wait_for_subscribers_s << " s; replaying anyway");
 

@@ -5,6 +5,7 @@ add_library(mapunc_common
   sd_notify.cpp
   nuscenes_rig.cpp
   jpeg_header.cpp
+  bad_samples.cpp
 )
 target_include_directories(mapunc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)

@@ -62,6 +62,20 @@ ConfigReader ConfigReader::Child(const std::string& key) {
   return child;
 }
 
+std::vector<ConfigReader> ConfigReader::ChildList(const std::string& key) {
+  YAML::Node n = Required(key);
+  if (!n.IsSequence()) throw Error(key, "must be a list");
+  std::vector<ConfigReader> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw Error(k, "must be a mapping");
+    ConfigReader child(state_, n[i], PathOf(k));
+    children_->push_back(child);
+    out.push_back(child);
+  }
+  return out;
+}
+
 std::string ConfigReader::String(const std::string& key) {
   YAML::Node n = Required(key);
   if (!n.IsScalar()) throw Error(key, "must be a string");

@@ -31,6 +31,8 @@ class ConfigReader {
 
   bool Has(const std::string& key) const;
   ConfigReader Child(const std::string& key);  // a required nested mapping
+  /// A required list of mappings ("key[2].name" in messages).
+  std::vector<ConfigReader> ChildList(const std::string& key);
   std::string String(const std::string& key);
   std::string Enum(const std::string& key, const std::vector<std::string>& allowed);
   bool Bool(const std::string& key);

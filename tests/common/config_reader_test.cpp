@@ -157,5 +157,22 @@ TEST(ConfigReaderTest, KeyWithoutValueIsReported) {
             "empty.yaml: svc.rate_hz: has no value");
 }
 
+TEST(ConfigReaderTest, AListOfMappingsNamesEachItemByIndex) {
+  ConfigReader cfg = ConfigReader::FromString(
+      "items:\n  - {name: a, n: 1}\n  - {name: b, n: 2, typo: 3}\n", "list.yaml");
+  std::vector<ConfigReader> items = cfg.ChildList("items");
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0].String("name"), "a");
+  EXPECT_EQ(items[1].Int("n", 0, 9), 2);
+  EXPECT_EQ(ConfigErrorOf([&] { items[1].Int("m", 0, 9); }),
+            "list.yaml: items[1].m: missing required key");
+  items[0].Int("n", 0, 9);
+  items[1].String("name");
+  EXPECT_EQ(ConfigErrorOf([&] { cfg.Finish(); }), "list.yaml: items[1].typo: unknown key");
+  ConfigReader bad = ConfigReader::FromString("items: [1, 2]\nflat: 3\n", "bad.yaml");
+  EXPECT_EQ(ConfigErrorOf([&] { bad.ChildList("items"); }), "bad.yaml: items[0]: must be a mapping");
+  EXPECT_EQ(ConfigErrorOf([&] { bad.ChildList("flat"); }), "bad.yaml: flat: must be a list");
+}
+
 }  // namespace
 }  // namespace mapunc

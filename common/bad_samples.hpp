@@ -1,0 +1,41 @@
+// Named malformed inputs: each case is one way a sample on the wire breaks
+// the contract (docs/robustness.md). The bridge plays them during a soak's
+// `corrupt` fault; a publisher of bad samples (`mapunc topic pub-bad --case C`)
+// can send the same cases. Plain data in, plain data out: no DDS here.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/agent_types.hpp"
+
+namespace mapunc {
+
+enum class BadImageCase {
+  kNotJpeg,        // bytes that are no JPEG at all
+  kTruncated,      // the first half of the file: no end-of-image marker
+  kHugeHeader,     // the frame header claims 30000 x 30000 pixels (a decompression bomb)
+  kCorruptMiddle,  // entropy-coded data overwritten, every marker intact
+};
+
+enum class BadTracksCase {
+  kNanPosition,    // every agent's x is NaN
+  kInfVelocity,    // every agent's vx is +inf
+  kHugePosition,   // every agent at x = 1e300 (finite, implausible)
+  kTooManyAgents,  // more agents than the IDL bound (1024)
+};
+
+/// Case names as plans and commands spell them ("not_jpeg", "truncated", ...).
+const std::vector<std::string>& BadImageCaseNames();
+const std::vector<std::string>& BadTracksCaseNames();
+std::optional<BadImageCase> ParseBadImageCase(const std::string& name);
+std::optional<BadTracksCase> ParseBadTracksCase(const std::string& name);
+
+/// Turns a valid JPEG (the recorded bytes) into the case, in place.
+void MakeBadJpeg(BadImageCase c, std::vector<uint8_t>& jpeg);
+/// Turns valid tracks into the case, in place (an empty list gets one agent).
+void MakeBadTracks(BadTracksCase c, TrackedObjects& tracks);
+
+}  // namespace mapunc

@@ -4,29 +4,14 @@
 
 #include "common/camera_model.hpp"
 #include "common/time.hpp"
-#include "dds/dds_options.hpp"
 #include "dds/msg_text.hpp"
 #include "dds/topic_registry.hpp"
 
 namespace mapunc::run {
-namespace {
-
-dds::DdsOptions RunDds(const RunOptions& o) {
-  dds::DdsOptions d;
-  d.domain_id = o.domain_id;
-  d.profiles_file = dds::ResolveProfilesFile(
-      o.security_dir.empty() ? "configs/dds/localhost.xml" : "configs/dds/localhost-secure.xml");
-  d.participant_profile = "mapunc_localhost";
-  d.security_dir = o.security_dir;
-  d.security_identity = o.security_dir.empty() ? "" : "observer";
-  return d;
-}
-
-}  // namespace
 
 LiveRecorder::LiveRecorder(const RunOptions& o, const std::string& bag_path)
     : bag_(bag_path),
-      participant_(RunDds(o), "mapunc_run"),
+      participant_(RunParticipantOptions(o), "mapunc_run"),
       mono_to_wall_(WallNowNs() - MonoNowNs()) {
   recorder_ = std::make_unique<dds::BagRecorder>(
       participant_, bag_,

@@ -15,6 +15,7 @@
 #include "dds/participant.hpp"
 #include "recording/bag.hpp"
 #include "run/run_options.hpp"
+#include "run/service_launch.hpp"
 #include "run/supervision_outcome.hpp"
 
 namespace mapunc::run {
@@ -27,17 +28,17 @@ struct LatestHealth {
   std::string last_error;
 };
 
-class LiveRecorder {
+class LiveRecorder : public TopicWatch {
  public:
   /// Creates the participant (domain o.domain_id, configs/dds/localhost.xml)
   /// and its readers; the bag is created at `bag_path`.
   LiveRecorder(const RunOptions& o, const std::string& bag_path);
 
   /// Stores what arrived, waiting up to `timeout` for the recorded topics.
-  void Poll(std::chrono::milliseconds timeout);
+  void Poll(std::chrono::milliseconds timeout) override;
 
   uint64_t Written(const std::string& topic) const;  // stored in the bag so far
-  uint64_t Matched(const std::string& topic) const;  // writers matched now
+  uint64_t Matched(const std::string& topic) const override;  // writers matched now
   const std::map<std::string, LatestHealth>& health() const { return health_by_service_; }
   const std::vector<CameraArrival>& cameras() const { return camera_arrivals_; }
   /// Per recorded and camera topic: what the readers dropped or lost so far.

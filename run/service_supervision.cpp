@@ -8,27 +8,14 @@
 #include <stdexcept>
 
 #include "common/time.hpp"
-#include "dds/dds_options.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
 #include "run/child_process.hpp"
-#include "run/config_override.hpp"
 #include "run/format_double.hpp"
 #include "run/live_recorder.hpp"
+#include "run/service_launch.hpp"
 
 namespace mapunc::run {
-
-std::vector<std::string> ServiceArgv(const RunOptions& o, const std::string& svc) {
-  std::string config = o.config_dir + "/" + svc + ".yaml";
-  if (svc == "bridge") config = WriteRunBridgeConfig(o);
-  if (svc == "predictor" && o.lockstep) config = WriteLockstepPredictorConfig(o);
-  std::vector<std::string> argv = {o.bin_dir + "/mapunc-" + svc, "--config", config, "--domain-id",
-                                   std::to_string(o.domain_id)};
-  if (!o.security_dir.empty())  // each service presents its own identity
-    argv.insert(argv.end(), {"--security", o.security_dir, "--dds-profiles",
-                             dds::ResolveProfilesFile("configs/dds/localhost-secure.xml")});
-  return argv;
-}
 
 namespace {
 
@@ -40,47 +27,21 @@ class Supervisor {
       : o_(o), logs_(o.out + "/logs"), live_(o, bag_path), out_(out) {}
 
   ChildProcess* Start(const std::string& svc, const std::vector<std::string>& extra) {
-    std::vector<std::string> argv = ServiceArgv(o_, svc);
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    std::fprintf(stderr, "mapunc run: starting mapunc-%s (log %s/%s.log)\n", svc.c_str(),
-                 logs_.c_str(), svc.c_str());
-    children_.push_back(std::make_unique<ChildProcess>(svc, argv, logs_ + "/" + svc + ".log"));
+    children_.push_back(StartService(o_, svc, extra, "mapunc run"));
     return children_.back().get();
   }
 
   /// Ready when both services' writers are matched by the recorder; throws
   /// when one ends or the start-up timeout passes.
   void WaitUntilMapperAndPredictorAreUp(int64_t t0) {
-    const int64_t deadline = t0 + static_cast<int64_t>(o_.startup_timeout_s * 1e9);
-    while (!(live_.Matched(dds::kMapTopic) > 0 && live_.Matched(dds::kPredictionsTopic) > 0)) {
-      live_.Poll(std::chrono::milliseconds(50));
-      if (dds::ShutdownRequested()) break;
-      if (ChildProcess* c = FailedService())
-        throw std::runtime_error("mapunc-" + c->name() + " ended during start-up (" +
-                                 c->status()->Describe() + "); see " + logs_ + "/" + c->name() +
-                                 ".log");
-      if (MonoNowNs() > deadline)
-        throw std::runtime_error("mapper and predictor did not come up within " +
-                                 FormatDouble("%.0f", o_.startup_timeout_s) + " s; see " + logs_);
-    }
-    // Let their readers finish discovery of each other before images flow.
-    for (int i = 0; i < 10 && !dds::ShutdownRequested(); ++i)
-      live_.Poll(std::chrono::milliseconds(50));
+    std::vector<ChildProcess*> services;
+    for (auto& c : children_) services.push_back(c.get());
+    run::WaitUntilMapperAndPredictorAreUp(o_, t0, live_, services);
   }
 
   /// nullptr when the run was interrupted before.
   ChildProcess* StartBridge() {
-    std::vector<std::string> args = {"--dataroot",     o_.drive,
-                                     "--version",      o_.version,
-                                     "--summary-json", o_.out + "/bridge_summary.json"};
-    if (o_.lockstep) {
-      args.push_back("--lockstep");
-    } else {
-      args.push_back("--rate");
-      args.push_back(FormatDouble("%g", o_.rate));
-    }
-    for (const auto& s : o_.scenes) args.insert(args.end(), {"--scene", s});
-    return dds::ShutdownRequested() ? nullptr : Start("bridge", args);
+    return dds::ShutdownRequested() ? nullptr : Start("bridge", BridgeReplayArgs(o_));
   }
 
   /// Records until the bridge ends, a service fails (out->failed), Ctrl-C or

@@ -7,17 +7,11 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "run/run_options.hpp"
 #include "run/supervision_outcome.hpp"
 
 namespace mapunc::run {
-
-/// The command line of service `svc` ("bridge", "mapper", "predictor"): its
-/// executable in o.bin_dir, its config (the bridge's and, in lockstep, the
-/// predictor's rewritten into o.out, see config_override.hpp) and the domain.
-std::vector<std::string> ServiceArgv(const RunOptions& o, const std::string& svc);
 
 /// Runs the services over the drive, recording into `bag_path`; logs in o.out/logs.
 /// Never throws for a service's failure: the outcome says what happened.

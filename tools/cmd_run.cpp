@@ -11,20 +11,16 @@
 //                                    \___________ recorder (this process) ___________/
 //
 // This file parses the options and calls the pieces in run/ in order.
-#include <unistd.h>
 
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/args.hpp"
-#include "dds/dds_options.hpp"
 #include "dds/shutdown.hpp"
 #include "recording/bag.hpp"
-#include "run/child_process.hpp"
 #include "run/format_double.hpp"
 #include "run/json_file.hpp"
 #include "run/recording_readback.hpp"
@@ -35,6 +31,7 @@
 #include "run/run_summary.hpp"
 #include "run/service_supervision.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/run_args.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -74,40 +71,12 @@ constexpr const char* kHelp =
     "                          `mapunc security init --out DIR`: each service its own, the\n"
     "                          recorder the read-only observer; profile localhost-secure.xml\n";
 
-std::string UtcStamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y%m%d-%H%M%S", &tm);
-  return buf;
-}
-
 run::RunOptions ParseOptions(const Args& args) {
-  run::RunOptions o;
-  // Subcommands run this very executable (the same build even if the file is
-  // replaced while the run goes on).
-  o.self = "/proc/self/exe";
-  o.drive = fs::absolute(args.Required("drive")).lexically_normal().string();
-  o.version = args.Get("version");
-  o.out = fs::absolute(args.Get("out", "runs/" + UtcStamp())).lexically_normal().string();
-  o.bin_dir = args.Get("bin-dir", run::ExecutableDir());
-  std::string repo = fs::weakly_canonical(fs::path(run::ExecutableDir()) / ".." / "..").string();
-  std::string config_default = repo + "/configs";
-  if (!fs::exists(config_default + "/mapper.yaml") && fs::exists("configs/mapper.yaml"))
-    config_default = fs::absolute("configs").string();
-  o.config_dir = args.Get("config-dir", config_default);
+  if (args.Has("lockstep") && args.Has("rate"))
+    throw ArgError("--rate and --lockstep exclude each other");
+  run::RunOptions o = ParseRunBasics(args, "runs/" + UtcStamp());
   o.scenes = args.All("scene");
   o.lockstep = args.Has("lockstep");
-  if (o.lockstep && args.Has("rate")) throw ArgError("--rate and --lockstep exclude each other");
-  o.rate = args.Double("rate", 1.0);
-  if (!(o.rate >= 0.0)) throw ArgError("--rate must be >= 0");
-  o.domain_id =
-      args.Has("domain-id") ? args.Int("domain-id", 0) : 150 + static_cast<int>(::getpid() % 80);
-  if (o.domain_id < 0 || o.domain_id > dds::kMaxDomainId)
-    throw ArgError("--domain-id must be in 0.." + std::to_string(dds::kMaxDomainId));
-  o.startup_timeout_s = args.Double("startup-timeout-s", 60.0);
-  o.stop_timeout_s = args.Double("stop-timeout-s", 10.0);
   o.max_duration_s = args.Double("max-duration-s", 0.0);
   if (args.Has("security")) {
     o.security_dir = fs::absolute(args.Get("security")).lexically_normal().string();
@@ -140,10 +109,9 @@ int ExitCode(const run::SupervisionOutcome& live, const std::string& bag_path) {
 }
 
 int RunCommand(int argc, char** argv) {
-  Args args(argc, argv,
-            {"drive", "version", "out", "rate", "domain-id", "config-dir", "bin-dir", "scene",
-             "startup-timeout-s", "stop-timeout-s", "max-duration-s", "security"},
-            {"lockstep", "no-figures", "no-ablation"});
+  std::vector<std::string> flags = RunBasicFlags();
+  flags.insert(flags.end(), {"scene", "max-duration-s", "security"});
+  Args args(argc, argv, flags, {"lockstep", "no-figures", "no-ablation"});
   if (args.Help()) {
     std::printf("%s", kHelp);
     return 0;

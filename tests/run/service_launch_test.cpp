@@ -1,6 +1,6 @@
-// How a run starts its services: the command line of each (the supervision
+// How a run (and a soak) starts its services: the command line of each (the supervision
 // itself runs processes and is tested end to end in tests/tools/cmd_run_test.cpp).
-#include "run/service_supervision.hpp"
+#include "run/service_launch.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -43,6 +43,20 @@ TEST_F(ServiceLaunch, ServiceArgvUsesTheRewrittenConfigsOnlyWhereTheRunNeedsThem
   o_.lockstep = true;
   EXPECT_EQ(ServiceArgv(o_, "predictor")[2], out_ + "/predictor.yaml");
   EXPECT_TRUE(fs::exists(out_ + "/predictor.yaml"));
+}
+
+TEST_F(ServiceLaunch, TheBridgeReplaysAtTheRateOrInLockstepAndOnlyTheScenesAsked) {
+  o_.drive = "/d";
+  o_.version = "v1.0-x";
+  o_.rate = 2.0;
+  o_.scenes = {"scene-1"};
+  using Argv = std::vector<std::string>;
+  EXPECT_EQ(BridgeReplayArgs(o_),
+            (Argv{"--dataroot", "/d", "--version", "v1.0-x", "--summary-json",
+                  out_ + "/bridge_summary.json", "--rate", "2", "--scene", "scene-1"}));
+  o_.lockstep = true;
+  o_.scenes.clear();
+  EXPECT_EQ(BridgeReplayArgs(o_).back(), "--lockstep");
 }
 
 }  // namespace

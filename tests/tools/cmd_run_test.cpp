@@ -22,6 +22,7 @@
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
 #include "recording/bag.hpp"
+#include "tests/tools/service_processes.hpp"
 #include "tools/command_registry.hpp"
 
 namespace mapunc {
@@ -30,45 +31,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kMapunc = std::string(MAPUNC_BIN_DIR) + "/mapunc";
+using testing::kMapunc;
+using testing::MissingService;
+using testing::ProcessesWith;
+using testing::Shell;
 
-// The services are build dependencies of this test (tests/tools/CMakeLists.txt):
-// one that is missing is a failure, not a reason to skip.
-std::string MissingService() {
-  for (const char* s : {"mapunc", "mapunc-bridge", "mapunc-mapper", "mapunc-predictor"})
-    if (::access((std::string(MAPUNC_BIN_DIR) + "/" + s).c_str(), X_OK) != 0) return s;
-  return "";
-}
-
-int Shell(const std::string& cmd) { return std::system(cmd.c_str()); }
-
-// Processes (other than us) whose command line mentions `needle`.
-std::vector<std::string> ProcessesWith(const std::string& needle) {
-  std::vector<std::string> found;
-  DIR* d = ::opendir("/proc");
-  if (!d) return found;
-  while (dirent* e = ::readdir(d)) {
-    const std::string pid = e->d_name;
-    if (pid.empty() || !std::isdigit(static_cast<unsigned char>(pid[0]))) continue;
-    if (std::stoi(pid) == ::getpid()) continue;
-    std::ifstream f("/proc/" + pid + "/cmdline");
-    std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    for (auto& c : cmd)
-      if (c == '\0') c = ' ';
-    if (cmd.find(needle) != std::string::npos) found.push_back(pid + ": " + cmd);
-  }
-  ::closedir(d);
-  return found;
-}
-
-// `mapunc run ARGS...` in this process (the registered command).
-int RunInProcess(std::vector<std::string> args) {
-  args.insert(args.begin(), "run");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  return tools::Commands().at("run").run(static_cast<int>(args.size()), argv.data());
-}
+int RunInProcess(std::vector<std::string> args) { return testing::CommandInProcess("run", args); }
 
 TEST(RunCommandOptions, HelpNamesEveryOptionAndStartsNothing) {
   ::testing::internal::CaptureStdout();

@@ -64,8 +64,8 @@ BridgeOptions ParseBridgeOptions(ConfigReader& root) {
 
 const std::vector<std::string>& BridgeValueFlags() {
   static const std::vector<std::string> f = [] {
-    std::vector<std::string> v = {"config", "dataroot", "version", "scene", "rate", "summary-json",
-                                  "fault-control"};
+    std::vector<std::string> v = {"config", "dataroot",     "version",      "scene",
+                                  "rate",   "summary-json", "fault-control"};
     v.insert(v.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
     return v;
   }();

@@ -40,8 +40,8 @@ struct BridgeOptions {
   double log_interval_s{};
   double wait_for_subscribers_s{};  // wait up to this long for a matched image reader
   double health_period_s{};
-  double rig_period_s{};     // the camera rig again this often (replay time); 0: on change only
-  std::string summary_json;  // "" : none
+  double rig_period_s{};      // the camera rig again this often (replay time); 0: on change only
+  std::string summary_json;   // "" : none
   std::string fault_control;  // --fault-control FILE (mapunc soak); "" : none
   dds::DdsOptions dds;
 };

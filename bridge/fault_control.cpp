@@ -41,7 +41,8 @@ BridgeFaults ParseBridgeFaults(ConfigReader& root) {
   BridgeFaults f;
   f.drop_cameras = root.StringList("drop_cameras");
   for (const auto& c : f.drop_cameras)
-    if (!IsCameraChannel(c)) throw root.Error("drop_cameras", "'" + c + "' is not a camera channel");
+    if (!IsCameraChannel(c))
+      throw root.Error("drop_cameras", "'" + c + "' is not a camera channel");
   f.corrupt_images = root.Enum("corrupt_images", WithNone(BadImageCaseNames()));
   f.corrupt_tracks = root.Enum("corrupt_tracks", WithNone(BadTracksCaseNames()));
   f.stamp_offset_s = root.Double("stamp_offset_s", -1e7, 1e7);
@@ -88,11 +89,11 @@ const BridgeFaults& FaultControl::Current() {
   try {
     ConfigReader r = ConfigReader::FromFile(path_);
     current_ = ParseBridgeFaults(r);
-    LOG_INFO("bridge", "fault control " << path_ << " now: corrupt images "
-                                        << current_.corrupt_images << ", tracks "
-                                        << current_.corrupt_tracks << ", stamps +"
-                                        << current_.stamp_offset_s << " s, "
-                                        << current_.drop_cameras.size() << " camera(s) dropped");
+    LOG_INFO("bridge", "fault control "
+                           << path_ << " now: corrupt images " << current_.corrupt_images
+                           << ", tracks " << current_.corrupt_tracks << ", stamps +"
+                           << current_.stamp_offset_s << " s, " << current_.drop_cameras.size()
+                           << " camera(s) dropped");
   } catch (const ConfigError& e) {
     LOG_WARN("bridge", "fault control ignored: " << e.what());
   }

@@ -37,7 +37,7 @@ class LiveRecorder : public TopicWatch {
   /// Stores what arrived, waiting up to `timeout` for the recorded topics.
   void Poll(std::chrono::milliseconds timeout) override;
 
-  uint64_t Written(const std::string& topic) const;  // stored in the bag so far
+  uint64_t Written(const std::string& topic) const;           // stored in the bag so far
   uint64_t Matched(const std::string& topic) const override;  // writers matched now
   const std::map<std::string, LatestHealth>& health() const { return health_by_service_; }
   const std::vector<CameraArrival>& cameras() const { return camera_arrivals_; }

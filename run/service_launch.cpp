@@ -36,8 +36,8 @@ std::vector<std::string> ServiceArgv(const RunOptions& o, const std::string& svc
 }
 
 std::vector<std::string> BridgeReplayArgs(const RunOptions& o) {
-  std::vector<std::string> args = {"--dataroot", o.drive, "--version", o.version, "--summary-json",
-                                   o.out + "/bridge_summary.json"};
+  std::vector<std::string> args = {"--dataroot", o.drive,          "--version",
+                                   o.version,    "--summary-json", o.out + "/bridge_summary.json"};
   if (o.lockstep) {
     args.push_back("--lockstep");
   } else {

@@ -16,9 +16,18 @@ double ParseDuration(const std::string& text) {
   double unit = 1.0;
   std::string number = text;
   switch (text.back()) {
-    case 's': unit = 1.0; number.pop_back(); break;
-    case 'm': unit = 60.0; number.pop_back(); break;
-    case 'h': unit = 3600.0; number.pop_back(); break;
+    case 's':
+      unit = 1.0;
+      number.pop_back();
+      break;
+    case 'm':
+      unit = 60.0;
+      number.pop_back();
+      break;
+    case 'h':
+      unit = 3600.0;
+      number.pop_back();
+      break;
     default:
       if (!std::isdigit(static_cast<unsigned char>(text.back()))) throw bad("unknown unit");
   }

@@ -40,12 +40,13 @@ SoakObserver::SoakObserver(const RunOptions& o, SoakRecord* record)
   ch_->ego = participant_.CreateReader<msg::EgoState>(dds::kEgoStateTopic, &inbox_, kQueue);
   ch_->tracks = participant_.CreateReader<msg::TrackedObjects>(dds::kTracksTopic, &inbox_, kQueue);
   ch_->map = participant_.CreateReader<msg::ProbVectorMap>(dds::kMapTopic, &inbox_, kQueue);
-  ch_->predictions = participant_.CreateReader<msg::PredictedTrajectories>(
-      dds::kPredictionsTopic, &inbox_, kQueue);
+  ch_->predictions = participant_.CreateReader<msg::PredictedTrajectories>(dds::kPredictionsTopic,
+                                                                           &inbox_, kQueue);
   ch_->health = participant_.CreateReader<msg::ServiceHealth>(dds::kHealthTopic, &inbox_, kQueue);
   // Camera readers are best effort (configs/dds/localhost.xml): a gap there
   // is the profile working, not a loss. Every other reader is reliable.
-  for (const auto& t : dds::AllTopics()) record_->topics[t.name].reliable = t.qos_profile != "camera_image";
+  for (const auto& t : dds::AllTopics())
+    record_->topics[t.name].reliable = t.qos_profile != "camera_image";
 }
 
 SoakObserver::~SoakObserver() = default;
@@ -76,7 +77,8 @@ void SoakObserver::Poll(std::chrono::milliseconds timeout) {
   Drain(*ch_->ego, dds::kEgoStateTopic, nothing);
   Drain(*ch_->tracks, dds::kTracksTopic, [this](const msg::TrackedObjects& m, double, int64_t) {
     tracks_published_[m.header().stamp_ns()] = m.header().publish_time_ns();
-    while (tracks_published_.size() > kTracksKept) tracks_published_.erase(tracks_published_.begin());
+    while (tracks_published_.size() > kTracksKept)
+      tracks_published_.erase(tracks_published_.begin());
   });
   Drain(*ch_->map, dds::kMapTopic, [this](const msg::ProbVectorMap& m, double, int64_t) {
     VectorMap map;

@@ -38,8 +38,8 @@ PlannedFault ParseFault(ConfigReader& f) {
       p.target = "bridge";
       break;
     case FaultKind::kDropCamera:
-      p.target = f.Enum(
-          "target", std::vector<std::string>(std::begin(kCameraChannels), std::end(kCameraChannels)));
+      p.target = f.Enum("target", std::vector<std::string>(std::begin(kCameraChannels),
+                                                           std::end(kCameraChannels)));
       p.length_s = f.Double("duration_s", 0.1, 3600.0);
       break;
     case FaultKind::kCorrupt:
@@ -100,9 +100,8 @@ FaultPlan ScaleFaultPlan(const FaultPlan& plan, double duration_s) {
           plan.origin + ": the plan does not fit in " + FormatDouble("%g", duration_s) +
           " s: faults[" + std::to_string(i) + "] (" + FaultKindName(f.kind) + ", at " +
           FormatDouble("%.1f", f.at_s) + " s after scaling) ends at " +
-          FormatDouble("%.1f", f.ends_s()) + " s, less than " +
-          FormatDouble("%g", kFaultSettleS) + " s before " +
-          (i + 1 < out.faults.size() ? "the next fault" : "the end"));
+          FormatDouble("%.1f", f.ends_s()) + " s, less than " + FormatDouble("%g", kFaultSettleS) +
+          " s before " + (i + 1 < out.faults.size() ? "the next fault" : "the end"));
   }
   return out;
 }

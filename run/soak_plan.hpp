@@ -31,8 +31,8 @@ struct PlannedFault {
 };
 
 struct FaultPlan {
-  std::string origin;  // the file, for messages
-  double span_s{};     // the soak length the times are written for
+  std::string origin;                // the file, for messages
+  double span_s{};                   // the soak length the times are written for
   std::vector<PlannedFault> faults;  // by at_s
 };
 

@@ -49,8 +49,8 @@ std::vector<std::string> DrawSoakPlots(const SoakRecord& r, const std::string& o
   }
   Write(out_dir + "/rss.png", rss, &written);
 
-  viz::TimeChart lat{"end-to-end latency, tracks written -> predictions received", "ms", {},
-                     FaultSpans(r)};
+  viz::TimeChart lat{
+      "end-to-end latency, tracks written -> predictions received", "ms", {}, FaultSpans(r)};
   viz::TimeSeries p50{"p50 per second", {}, {}}, mx{"max per second", {}, {}};
   for (size_t i = 0; i < r.latency.size();) {  // per second: the line stays readable for hours
     const double sec = std::floor(r.latency[i].t_s);

@@ -63,7 +63,7 @@ struct SoakRecord {
   std::vector<PredictionEvent> predictions;
   std::vector<FaultRecord> faults;
   std::map<std::string, int> restarts;  // by service: after a kill or a crash
-  int crashes = 0;                       // services that ended without being told to
+  int crashes = 0;                      // services that ended without being told to
   /// Maps and predictions received that break the contract (dds/adapters.hpp), by topic.
   std::map<std::string, uint64_t> violations;
 };

@@ -34,9 +34,12 @@ size_t CountIn(const TopicSeries& s, const Window& w) {
                        [&w](const TopicEvent& e) { return w.Contains(e.t_s); });
 }
 
+// Every minute; the last one however long it was, unless it is a sliver
+// (under 1 s: its rates would be noise).
 std::vector<Window> CsvRows(double duration_s) {
   std::vector<Window> rows;
-  for (double t = 0; t < duration_s; t += 60.0) rows.push_back({t, std::min(t + 60.0, duration_s)});
+  for (double t = 0; t < duration_s; t += 60.0)
+    if (t == 0 || duration_s - t >= 1.0) rows.push_back({t, std::min(t + 60.0, duration_s)});
   return rows;
 }
 
@@ -55,6 +58,32 @@ std::optional<double> RecoveredAt(const SoakRecord& r, const FaultRecord& f) {
   for (const auto& p : r.predictions)
     if (p.map_used && p.t_s >= *f.ends_s) return p.t_s;
   return std::nullopt;
+}
+
+std::string DescribeFaults(const SoakRecord& r) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(2);
+  const auto it = r.topics.find("mapunc/map");
+  for (const auto& f : r.faults) {
+    os << f.kind << " " << f.target << ":";
+    if (!f.at_s || !f.ends_s) {
+      os << " not carried out to its end\n";
+      continue;
+    }
+    os << " at " << *f.at_s << " s, ends " << *f.ends_s << " s";
+    if (const auto d = DetectedAt(r, f)) os << ", detected +" << *d - *f.at_s << " s";
+    if (it != r.topics.end())
+      for (const auto& e : it->second.events)
+        if (e.t_s >= *f.ends_s) {
+          os << ", first map +" << e.t_s - *f.ends_s << " s";
+          break;
+        }
+    if (const auto rec = RecoveredAt(r, f))
+      os << ", first map-based prediction +" << *rec - *f.ends_s << " s";
+    os << "\n";
+  }
+  return os.str();
 }
 
 json BuildSoakJson(const SoakRecord& r) {
@@ -106,8 +135,8 @@ json BuildSoakJson(const SoakRecord& r) {
     std::vector<double> cpu;
     double max_rss = 0;
     for (const auto& x : p) cpu.push_back(x.cpu_pct), max_rss = std::max(max_rss, x.rss_mb);
-    j["rss_mb"][s] = {{"start", Num(p.front().rss_mb)}, {"end", Num(p.back().rss_mb)},
-                      {"max", Num(max_rss)}};
+    j["rss_mb"][s] = {
+        {"start", Num(p.front().rss_mb)}, {"end", Num(p.back().rss_mb)}, {"max", Num(max_rss)}};
     j["rss_growth_mb_per_h"][s] = Num(GrowthMbPerHour(p, 60.0));
     j["cpu_pct"][s] = {{"p50", Num(Quantile(cpu, 0.5))}};
   }
@@ -156,7 +185,7 @@ std::string BuildSoakCsv(const SoakRecord& r) {
     for (const auto& f : r.faults)
       if (f.at_s && *f.at_s < w.to_s && (f.ends_s ? *f.ends_s : r.duration_s) >= w.from_s)
         active += (active.empty() ? "" : ";") + f.kind + ":" + f.target;
-    os << active;
+    os << '"' << active << '"';  // quoted: a target may hold a comma
     for (const auto& [topic, s] : r.topics) cell(CountIn(s, w) / (w.to_s - w.from_s));
     for (const auto& [topic, s] : r.topics) {
       if (!s.reliable) continue;
@@ -166,8 +195,9 @@ std::string BuildSoakCsv(const SoakRecord& r) {
       cell(static_cast<double>(lost));
     }
     for (const auto& [topic, s] : r.topics)
-      cell(static_cast<double>(std::count_if(s.events.begin(), s.events.end(),
-                                             [&w](const TopicEvent& e) { return e.late && w.Contains(e.t_s); })));
+      cell(static_cast<double>(
+          std::count_if(s.events.begin(), s.events.end(),
+                        [&w](const TopicEvent& e) { return e.late && w.Contains(e.t_s); })));
     std::vector<double> lat;
     for (const auto& l : r.latency)
       if (w.Contains(l.t_s)) lat.push_back(l.ms);
@@ -183,7 +213,8 @@ std::string BuildSoakCsv(const SoakRecord& r) {
             cpu += x.cpu_pct, n += 1;
             threads = std::max(threads, x.threads), files = std::max(files, x.open_files);
           }
-      cell(rss), cell(n > 0 ? cpu / n : NAN), cell(n > 0 ? threads : NAN), cell(n > 0 ? files : NAN);
+      cell(rss), cell(n > 0 ? cpu / n : NAN), cell(n > 0 ? threads : NAN),
+          cell(n > 0 ? files : NAN);
     }
     os << "\n";
   }

@@ -21,6 +21,10 @@ std::optional<double> DetectedAt(const SoakRecord& r, const FaultRecord& f);
 /// First prediction with map_used at or after the fault's end.
 std::optional<double> RecoveredAt(const SoakRecord& r, const FaultRecord& f);
 
+/// One line per fault for the log: when it was detected, the first map and
+/// the first map-based prediction after its end, relative to its start/end.
+std::string DescribeFaults(const SoakRecord& r);
+
 /// soak.json: duration_s, crashes, restarts.<service>, lost.<topic>,
 /// lost_in_faults.<topic>, rate_hz.<topic>.{min,p50},
 /// latency_ms.end_to_end.{p50,p99,max}, rss_mb.<service>.{start,end,max},

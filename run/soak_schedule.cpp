@@ -7,7 +7,8 @@ namespace mapunc::run {
 bridge::BridgeFaults BridgeFaultsOf(const PlannedFault& f) {
   bridge::BridgeFaults b = bridge::NoBridgeFaults();
   if (f.kind == FaultKind::kDropCamera) b.drop_cameras = {f.target};
-  if (f.kind == FaultKind::kCorrupt) b.corrupt_images = f.images_case, b.corrupt_tracks = f.tracks_case;
+  if (f.kind == FaultKind::kCorrupt)
+    b.corrupt_images = f.images_case, b.corrupt_tracks = f.tracks_case;
   if (f.kind == FaultKind::kClockJump) b.stamp_offset_s = f.jump_s;
   return b;
 }

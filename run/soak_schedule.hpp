@@ -13,11 +13,11 @@ namespace mapunc::run {
 
 struct SoakAction {
   enum Type { kKill, kStart, kStop, kContinue, kBridgeFaults } type{};
-  double t_s{};  // since the soak began
-  int fault{};   // index into the plan
-  std::string service{};       // kKill, kStart, kStop, kContinue
+  double t_s{};                   // since the soak began
+  int fault{};                    // index into the plan
+  std::string service{};          // kKill, kStart, kStop, kContinue
   bridge::BridgeFaults faults{};  // kBridgeFaults: what the bridge plays from now on
-  bool begins{}, ends{};       // the fault's at_s / ends_s is this action's time
+  bool begins{}, ends{};          // the fault's at_s / ends_s is this action's time
 };
 
 /// What the bridge plays during fault `f` (none for kinds it has no part in).

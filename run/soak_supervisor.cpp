@@ -36,9 +36,13 @@ struct Service {
 class Soak {
  public:
   Soak(const SoakOptions& o, const FaultPlan& plan, SoakRecord* rec)
-      : o_(o), plan_(plan), rec_(rec), observer_(o.run, rec),
+      : o_(o),
+        plan_(plan),
+        rec_(rec),
+        observer_(o.run, rec),
         control_path_(o.run.out + "/bridge_faults.yaml") {
-    for (const auto& f : plan.faults) rec->faults.push_back({FaultKindName(f.kind), f.target, {}, {}});
+    for (const auto& f : plan.faults)
+      rec->faults.push_back({FaultKindName(f.kind), f.target, {}, {}});
     for (const char* s : {"bridge", "mapper", "predictor"}) rec->restarts[s] = 0;
   }
 
@@ -46,8 +50,8 @@ class Soak {
     const int64_t t0 = MonoNowNs();
     Start("predictor");
     Start("mapper");
-    WaitUntilMapperAndPredictorAreUp(o_.run, t0, observer_,
-                                     {services_["predictor"].proc.get(), services_["mapper"].proc.get()});
+    WaitUntilMapperAndPredictorAreUp(
+        o_.run, t0, observer_, {services_["predictor"].proc.get(), services_["mapper"].proc.get()});
     if (!bridge::WriteBridgeFaults(control_path_, bridge::NoBridgeFaults()))
       throw std::runtime_error("cannot write " + control_path_);
   }
@@ -150,8 +154,8 @@ class Soak {
       if (!s.proc || s.down || s.proc->Running()) continue;
       ++rec_->crashes;
       std::fprintf(stderr, "%s: %7.1f s  CRASH: mapunc-%s %s; restarting it (see %s/logs/%s.log)\n",
-                   kWho, t, name.c_str(), s.proc->status()->Describe().c_str(),
-                   o_.run.out.c_str(), name.c_str());
+                   kWho, t, name.c_str(), s.proc->status()->Describe().c_str(), o_.run.out.c_str(),
+                   name.c_str());
       Start(name);
       ++rec_->restarts[name];
     }
@@ -166,7 +170,8 @@ class Soak {
       p.t_s = t;
       p.incarnation = s.incarnation;
       p.rss_mb = u->rss_mb;
-      p.cpu_pct = s.last_sample_s < 0 ? 0.0 : CpuPercent(s.last_ticks, u->cpu_ticks, t - s.last_sample_s);
+      p.cpu_pct =
+          s.last_sample_s < 0 ? 0.0 : CpuPercent(s.last_ticks, u->cpu_ticks, t - s.last_sample_s);
       p.threads = u->threads;
       p.open_files = u->open_files;
       if (s.last_sample_s >= 0) rec_->processes[name].push_back(p);  // the first has no CPU share
@@ -185,12 +190,13 @@ class Soak {
                        FormatDouble("%.0f", o_.duration_s) + " s  maps " +
                        std::to_string(count(dds::kMapTopic)) + "  predictions " +
                        std::to_string(count(dds::kPredictionsTopic)) + " (map-based " +
-                       std::to_string(map_used) + ")  lost " + std::to_string(lost) +
-                       "  crashes " + std::to_string(rec_->crashes) + "  |";
+                       std::to_string(map_used) + ")  lost " + std::to_string(lost) + "  crashes " +
+                       std::to_string(rec_->crashes) + "  |";
     for (const auto& [svc, state] : observer_.health()) line += " " + svc + " " + state;
     line += "  | RSS";
     for (const auto& [svc, samples] : rec_->processes)
-      if (!samples.empty()) line += " " + svc + " " + FormatDouble("%.0f", samples.back().rss_mb) + " MB";
+      if (!samples.empty())
+        line += " " + svc + " " + FormatDouble("%.0f", samples.back().rss_mb) + " MB";
     std::fprintf(stderr, "%s\n", line.c_str());
   }
 
@@ -216,7 +222,8 @@ bool SuperviseSoak(const SoakOptions& o, const FaultPlan& plan, SoakRecord* reco
     ok = false;
     *error = e.what();
   }
-  if (dds::ShutdownRequested()) std::fprintf(stderr, "%s: interrupted: stopping every process\n", kWho);
+  if (dds::ShutdownRequested())
+    std::fprintf(stderr, "%s: interrupted: stopping every process\n", kWho);
   soak.StopAll();
   record->violations = soak.violations();
   return ok;

@@ -9,6 +9,7 @@
 
 #include "common/args.hpp"
 #include "dds/shutdown.hpp"
+#include "run/format_double.hpp"
 #include "run/run_drive.hpp"
 #include "run/soak_duration.hpp"
 #include "run/soak_options.hpp"
@@ -75,12 +76,15 @@ std::string Verdict(const nlohmann::json& j) {
   int slow = 0;
   std::string slow_list;
   for (const auto& f : j["faults"]) {
-    const bool ok = !f["recovered_s"].is_null() && !f["ends_s"].is_null() &&
-                    f["recovered_s"].get<double>() - f["ends_s"].get<double>() <= run::kRecoveryLimitS;
-    if (!ok) ++slow, slow_list += " " + f["kind"].get<std::string>() + ":" + f["target"].get<std::string>();
+    const bool ok =
+        !f["recovered_s"].is_null() && !f["ends_s"].is_null() &&
+        f["recovered_s"].get<double>() - f["ends_s"].get<double>() <= run::kRecoveryLimitS;
+    if (!ok)
+      ++slow,
+          slow_list += " " + f["kind"].get<std::string>() + ":" + f["target"].get<std::string>();
   }
   return std::string("ok ") + (j["ok"].get<bool>() ? "true" : "false") + ": " +
-         std::to_string(j["duration_s"].get<double>()) + " s, crashes " +
+         run::FormatDouble("%.1f", j["duration_s"].get<double>()) + " s, crashes " +
          std::to_string(j["crashes"].get<int>()) + ", lost outside faults " + std::to_string(lost) +
          ", faults " + std::to_string(j["faults"].size()) + ", not recovered within 2 s " +
          std::to_string(slow) + slow_list;
@@ -99,9 +103,11 @@ int SoakCommand(int argc, char** argv) {
   dds::InstallShutdownHandlers();
   run::EnsureDrive(&o.run);
   fs::create_directories(o.run.out + "/logs");
-  std::fprintf(stderr, "mapunc soak: drive %s (%s), %g s at rate %g, %zu faults from %s, domain %d, results in %s\n",
-               o.run.drive.c_str(), o.run.version.c_str(), o.duration_s, o.run.rate,
-               plan.faults.size(), o.plan_path.c_str(), o.run.domain_id, o.run.out.c_str());
+  std::fprintf(
+      stderr,
+      "mapunc soak: drive %s (%s), %g s at rate %g, %zu faults from %s, domain %d, results in %s\n",
+      o.run.drive.c_str(), o.run.version.c_str(), o.duration_s, o.run.rate, plan.faults.size(),
+      o.plan_path.c_str(), o.run.domain_id, o.run.out.c_str());
 
   run::SoakRecord record;
   std::string error;
@@ -109,12 +115,14 @@ int SoakCommand(int argc, char** argv) {
   const nlohmann::json j = run::BuildSoakJson(record);
   WriteText(o.run.out + "/soak.json", j.dump(2) + "\n");
   WriteText(o.run.out + "/soak.csv", run::BuildSoakCsv(record));
-  for (const auto& p : run::DrawSoakPlots(record, o.run.out)) std::fprintf(stderr, "mapunc soak: wrote %s\n", p.c_str());
+  for (const auto& p : run::DrawSoakPlots(record, o.run.out))
+    std::fprintf(stderr, "mapunc soak: wrote %s\n", p.c_str());
   std::fprintf(stderr, "mapunc soak: wrote %s/soak.json and soak.csv\n", o.run.out.c_str());
   if (!ran) {
     std::fprintf(stderr, "mapunc soak: %s\n", error.c_str());
     return 1;
   }
+  std::fprintf(stderr, "%s", run::DescribeFaults(record).c_str());
   std::fprintf(stderr, "mapunc soak: %s\n", Verdict(j).c_str());
   if (dds::ShutdownRequested()) return 130;
   return j["ok"].get<bool>() ? 0 : 1;

@@ -22,10 +22,9 @@ std::string UtcStamp() {
 }
 
 const std::vector<std::string>& RunBasicFlags() {
-  static const std::vector<std::string> f = {"drive",      "version", "out",
-                                             "rate",       "domain-id", "config-dir",
-                                             "bin-dir",    "startup-timeout-s",
-                                             "stop-timeout-s"};
+  static const std::vector<std::string> f = {"drive",   "version",           "out",
+                                             "rate",    "domain-id",         "config-dir",
+                                             "bin-dir", "startup-timeout-s", "stop-timeout-s"};
   return f;
 }
 

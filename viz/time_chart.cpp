@@ -27,9 +27,9 @@ double NiceStep(double range, int n) {
 }  // namespace
 
 cv::Scalar SeriesColour(size_t i) {
-  static const int kBgr[][3] = {{180, 119, 31},  {14, 127, 255},  {44, 160, 44},  {40, 39, 214},
-                                {189, 103, 148}, {75, 86, 140},   {194, 119, 227}, {127, 127, 127},
-                                {34, 189, 188},  {207, 190, 23},  {0, 0, 0},       {120, 200, 120}};
+  static const int kBgr[][3] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                                {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                                {34, 189, 188},  {207, 190, 23}, {0, 0, 0},       {120, 200, 120}};
   const int* c = kBgr[i % (sizeof(kBgr) / sizeof(kBgr[0]))];
   return cv::Scalar(c[0], c[1], c[2]);
 }
@@ -69,8 +69,8 @@ cv::Mat DrawTimeChart(const TimeChart& c) {
     cv::putText(img, Tick(t), cv::Point(px(t, y_min).x - 8, kTop + h + 16),
                 cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   const cv::Scalar ink(30, 30, 30);
-  cv::rectangle(img, cv::Point(kLeft, kTop), cv::Point(kLeft + w, kTop + h),
-                cv::Scalar(90, 90, 90), 1);
+  cv::rectangle(img, cv::Point(kLeft, kTop), cv::Point(kLeft + w, kTop + h), cv::Scalar(90, 90, 90),
+                1);
   cv::putText(img, c.title, cv::Point(kLeft, 22), cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1,
               cv::LINE_AA);
   cv::putText(img, "time since the soak began (s)", cv::Point(kLeft + w / 2 - 100, c.height_px - 8),

@@ -82,8 +82,9 @@ TEST(FaultControl, ABadFileNamesItsKeyAndKeepsThePreviousFaults) {
       "drop_cameras: []\ncorrupt_images: none\ncorrupt_tracks: none\nstamp_offset_s: 0\n";
   EXPECT_NO_THROW(parse(good));
   try {
-    parse("drop_cameras: [CAM_TOP]\ncorrupt_images: none\ncorrupt_tracks: none\n"
-          "stamp_offset_s: 0\n");
+    parse(
+        "drop_cameras: [CAM_TOP]\ncorrupt_images: none\ncorrupt_tracks: none\n"
+        "stamp_offset_s: 0\n");
     FAIL() << "an unknown camera was accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("ctl.yaml: drop_cameras"), std::string::npos) << e.what();

@@ -170,7 +170,8 @@ TEST(ConfigReaderTest, AListOfMappingsNamesEachItemByIndex) {
   items[1].String("name");
   EXPECT_EQ(ConfigErrorOf([&] { cfg.Finish(); }), "list.yaml: items[1].typo: unknown key");
   ConfigReader bad = ConfigReader::FromString("items: [1, 2]\nflat: 3\n", "bad.yaml");
-  EXPECT_EQ(ConfigErrorOf([&] { bad.ChildList("items"); }), "bad.yaml: items[0]: must be a mapping");
+  EXPECT_EQ(ConfigErrorOf([&] { bad.ChildList("items"); }),
+            "bad.yaml: items[0]: must be a mapping");
   EXPECT_EQ(ConfigErrorOf([&] { bad.ChildList("flat"); }), "bad.yaml: flat: must be a list");
 }
 

@@ -18,7 +18,8 @@ TEST(SoakDuration, SecondsMinutesAndHours) {
 }
 
 TEST(SoakDuration, RefusesWhatIsNoDurationNamingTheText) {
-  for (const char* bad : {"", "h", "10d", "1hh", "-5m", "0s", "abc", " 5s", "5 s", "inf", "1e400s"}) {
+  for (const char* bad :
+       {"", "h", "10d", "1hh", "-5m", "0s", "abc", " 5s", "5 s", "inf", "1e400s"}) {
     try {
       ParseDuration(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

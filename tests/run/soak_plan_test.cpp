@@ -3,11 +3,12 @@
 // value names the file and the key path); the times scale to --duration and
 // a plan that cannot fit is refused naming the fault. The schedule turns a
 // plan into begin/end actions in time order.
+#include "run/soak_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "run/soak_plan.hpp"
 #include "run/soak_schedule.hpp"
 
 namespace mapunc::run {
@@ -73,7 +74,8 @@ TEST(SoakPlan, ABadKeyOrValueNamesTheFileAndTheKey) {
        "plan.yaml: faults[0].restart_after_s: missing required key"},
       {head + "  - {kind: kill, target: mapper, at_s: 10, restart_after_s: 2, duration_s: 2}\n",
        "plan.yaml: faults[0].duration_s: unknown key"},
-      {head + "  - {kind: explode, at_s: 10}\n", "plan.yaml: faults[0].kind: 'explode' is not one of"},
+      {head + "  - {kind: explode, at_s: 10}\n",
+       "plan.yaml: faults[0].kind: 'explode' is not one of"},
       {head + "  - {kind: stop, target: recorder, at_s: 10, duration_s: 2}\n",
        "plan.yaml: faults[0].target: 'recorder'"},
       {head + "  - {kind: drop_camera, target: CAM_TOP, at_s: 10, duration_s: 2}\n",

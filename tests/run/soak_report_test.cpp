@@ -51,9 +51,8 @@ TEST(SoakReport, HasExactlyTheIssuesKeys) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"cpu_pct", "crashes", "duration_s", "faults",
-                                            "latency_ms", "lost", "lost_in_faults", "ok",
-                                            "rate_hz", "restarts", "rss_growth_mb_per_h",
-                                            "rss_mb"}));
+                                            "latency_ms", "lost", "lost_in_faults", "ok", "rate_hz",
+                                            "restarts", "rss_growth_mb_per_h", "rss_mb"}));
   for (const char* s : {"bridge", "mapper", "predictor"}) {
     EXPECT_TRUE(j["restarts"].contains(s)) << s;
     EXPECT_TRUE(j["rss_mb"][s].contains("start") && j["rss_mb"][s].contains("end") &&
@@ -106,6 +105,17 @@ TEST(SoakReport, RatesAreOverMinuteWindowsDetectionAndRecoveryPerFault) {
   EXPECT_EQ(j["restarts"]["mapper"], 1);
 }
 
+TEST(SoakReport, DescribesEachFaultsDetectionFirstMapAndRecovery) {
+  SoakRecord r = Record();
+  r.faults.push_back({"stop", "bridge", 170.0, {}});
+  const std::string d = DescribeFaults(r);
+  EXPECT_NE(d.find("kill mapper: at 40.00 s, ends 43.00 s, detected +1.00 s, first map +0.00 s, "
+                   "first map-based prediction +0.30 s\n"),
+            std::string::npos)
+      << d;
+  EXPECT_NE(d.find("stop bridge: not carried out to its end"), std::string::npos) << d;
+}
+
 TEST(SoakReport, NotOkForACrashASlowRecoveryOrAContractViolation) {
   SoakRecord r = Record();
   r.topics["mapunc/map"].events[1500].lost = 0;
@@ -136,9 +146,27 @@ TEST(SoakReport, TheCsvHasARowPerMinuteWithItsFaults) {
   std::vector<std::string> rows;
   while (std::getline(is, line)) rows.push_back(line);
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0].rfind("0,0,60,kill:mapper,", 0), 0u) << rows[0];
-  EXPECT_EQ(rows[1].rfind("1,60,120,drop_camera:CAM_FRONT,", 0), 0u) << rows[1];
-  EXPECT_EQ(rows[2].rfind("2,120,180,,", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[0].rfind("0,0,60,\"kill:mapper\",", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("1,60,120,\"drop_camera:CAM_FRONT\",", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("2,120,180,\"\",", 0), 0u) << rows[2];
+  // As many cells as columns in every row, also with a comma in a target.
+  auto cells = [](const std::string& line) {
+    size_t n = 1;
+    bool quoted = false;
+    for (char c : line) quoted ^= c == '"', n += c == ',' && !quoted;
+    return n;
+  };
+  SoakRecord r = Record();
+  r.faults[1].target = "images,tracks";
+  r.duration_s = 180.4;  // a sliver of a minute at the end: no row
+  std::istringstream again(BuildSoakCsv(r));
+  std::getline(again, header);
+  int n = 0;
+  while (std::getline(again, line)) {
+    EXPECT_EQ(cells(line), cells(header)) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 3);
 }
 
 TEST(SoakPlots, WritesTheThreePngs) {

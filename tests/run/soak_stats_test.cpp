@@ -4,7 +4,6 @@
 #include "run/soak_stats.hpp"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -39,8 +38,8 @@ TEST(SoakStats, FullMinutesAreTheWindowsAndAShortSoakIsOne) {
 }
 
 TEST(SoakStats, AFaultWindowRunsFromItsStartToTheAllowanceAfterItsEnd) {
-  std::vector<FaultRecord> f = {{"kill", "mapper", 10.0, 12.0}, {"stop", "bridge", 30.0, {}},
-                                {"corrupt", "images", {}, {}}};
+  std::vector<FaultRecord> f = {
+      {"kill", "mapper", 10.0, 12.0}, {"stop", "bridge", 30.0, {}}, {"corrupt", "images", {}, {}}};
   const auto w = FaultWindows(f, 100);
   ASSERT_EQ(w.size(), 2u);  // the fault never begun has no window
   EXPECT_TRUE(InAny(w, 10.0));

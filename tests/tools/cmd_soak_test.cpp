@@ -76,9 +76,9 @@ class MapuncSoakTest : public ::testing::Test {
                             "  - {kind: kill, target: mapper, at_s: 12, restart_after_s: 1}\n"
                             "  - {kind: drop_camera, target: CAM_FRONT, at_s: 24, duration_s: 3}\n";
     if (!testing::MissingService().empty()) return;
-    drive_ok_ = testing::Shell(testing::kMapunc + " synth --out " + drive_ +
-                               " --seed 7 --scenes 1 --duration-s 6 > " + root_ +
-                               "/synth.log 2>&1") == 0;
+    drive_ok_ =
+        testing::Shell(testing::kMapunc + " synth --out " + drive_ +
+                       " --seed 7 --scenes 1 --duration-s 6 > " + root_ + "/synth.log 2>&1") == 0;
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   void SetUp() override {
@@ -154,7 +154,7 @@ TEST_F(MapuncSoakTest, ASoakWithAKillAndADroppedCameraWritesSaneFigures) {
   std::getline(csv, header);
   std::getline(csv, row);
   EXPECT_EQ(row.rfind("0,0,", 0), 0u) << row;
-  EXPECT_NE(row.find("kill:mapper;drop_camera:CAM_FRONT"), std::string::npos) << row;
+  EXPECT_NE(row.find("\"kill:mapper;drop_camera:CAM_FRONT\""), std::string::npos) << row;
   for (const char* png : {"rss.png", "latency.png", "rates.png"})
     EXPECT_GT(fs::file_size(out + "/" + png), 1000u) << png;
 }

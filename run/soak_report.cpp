@@ -45,11 +45,26 @@ std::vector<Window> CsvRows(double duration_s) {
 
 }  // namespace
 
+std::vector<std::string> Dependants(const FaultRecord& f) {
+  const std::string m = "mapunc-mapper", p = "mapunc-predictor";
+  if (f.kind == "drop_camera") return {m};
+  if (f.kind == "corrupt")
+    return f.target == "images"   ? std::vector<std::string>{m}
+           : f.target == "tracks" ? std::vector<std::string>{p}
+                                  : std::vector<std::string>{m, p};
+  if (f.target == "mapper") return {p};
+  if (f.target == "predictor") return {};  // no service reads predictions
+  return {m, p};                           // the bridge: everything downstream
+}
+
 std::optional<double> DetectedAt(const SoakRecord& r, const FaultRecord& f) {
   if (!f.at_s) return std::nullopt;
   const double until = (f.ends_s ? *f.ends_s : r.duration_s) + kRecoveryAllowanceS;
+  const std::vector<std::string> dependants = Dependants(f);
   for (const auto& h : r.health)
-    if (h.level != HealthLevel::kOk && h.t_s >= *f.at_s && h.t_s <= until) return h.t_s;
+    if (h.level != HealthLevel::kOk && h.t_s >= *f.at_s && h.t_s <= until &&
+        std::find(dependants.begin(), dependants.end(), h.service) != dependants.end())
+      return h.t_s;
   return std::nullopt;
 }
 

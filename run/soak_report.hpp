@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "run/soak_record.hpp"
 
@@ -15,7 +16,12 @@ namespace mapunc::run {
 /// after its end.
 constexpr double kRecoveryLimitS = 2.0;
 
-/// First non-OK health report (any service) from the fault's start to
+/// The services (health names, "mapunc-mapper") whose input a fault takes
+/// away or spoils: the mapper's images (drop_camera, corrupt images), the
+/// predictor's map (mapper killed or stopped) or tracks (corrupt tracks),
+/// both for a bridge fault; none for the predictor, which no service reads.
+std::vector<std::string> Dependants(const FaultRecord& f);
+/// First non-OK health report of a dependant from the fault's start to
 /// kRecoveryAllowanceS after its end.
 std::optional<double> DetectedAt(const SoakRecord& r, const FaultRecord& f);
 /// First prediction with map_used at or after the fault's end.

@@ -105,6 +105,24 @@ TEST(SoakReport, RatesAreOverMinuteWindowsDetectionAndRecoveryPerFault) {
   EXPECT_EQ(j["restarts"]["mapper"], 1);
 }
 
+TEST(SoakReport, DetectionCountsOnlyTheFaultsDependants) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(Dependants({"kill", "mapper", {}, {}}), V{"mapunc-predictor"});
+  EXPECT_EQ(Dependants({"stop", "predictor", {}, {}}), V{});
+  EXPECT_EQ(Dependants({"drop_camera", "CAM_BACK", {}, {}}), V{"mapunc-mapper"});
+  EXPECT_EQ(Dependants({"corrupt", "tracks", {}, {}}), V{"mapunc-predictor"});
+  EXPECT_EQ(Dependants({"clock_jump", "bridge", {}, {}}), (V{"mapunc-mapper", "mapunc-predictor"}));
+  SoakRecord r = Record();
+  // The mapper was DEGRADED too (for its own reasons): the kill's dependant is the predictor.
+  r.health.insert(r.health.begin(), {40.5, "mapunc-mapper", HealthLevel::kDegraded});
+  EXPECT_DOUBLE_EQ(*DetectedAt(r, r.faults[0]), 41.0);
+  // The dropped camera: the mapper's report counts for it.
+  r.health.push_back({101.0, "mapunc-predictor", HealthLevel::kDegraded});
+  EXPECT_FALSE(DetectedAt(r, r.faults[1]));
+  r.health.push_back({102.0, "mapunc-mapper", HealthLevel::kDegraded});
+  EXPECT_DOUBLE_EQ(*DetectedAt(r, r.faults[1]), 102.0);
+}
+
 TEST(SoakReport, DescribesEachFaultsDetectionFirstMapAndRecovery) {
   SoakRecord r = Record();
   r.faults.push_back({"stop", "bridge", 170.0, {}});

@@ -28,9 +28,21 @@ struct SoakObserver::Channels {
   std::unique_ptr<dds::Reader<msg::ServiceHealth>> health;
 };
 
+namespace {
+
+// The run's participant settings, without shared memory (the profile's
+// comment in configs/dds/localhost.xml says why).
+dds::DdsOptions ObserverDds(const RunOptions& o) {
+  dds::DdsOptions d = RunParticipantOptions(o);
+  d.participant_profile = "mapunc_localhost_udp";
+  return d;
+}
+
+}  // namespace
+
 SoakObserver::SoakObserver(const RunOptions& o, SoakRecord* record)
     : record_(record),
-      participant_(RunParticipantOptions(o), "mapunc_soak"),
+      participant_(ObserverDds(o), "mapunc_soak"),
       ch_(std::make_unique<Channels>()),
       mono_to_wall_ns_(WallNowNs() - MonoNowNs()) {
   for (int c = 0; c < kNumCameras; ++c)

@@ -71,11 +71,11 @@ cv::Mat DrawTimeChart(const TimeChart& c) {
   const cv::Scalar ink(30, 30, 30);
   cv::rectangle(img, cv::Point(kLeft, kTop), cv::Point(kLeft + w, kTop + h), cv::Scalar(90, 90, 90),
                 1);
-  cv::putText(img, c.title, cv::Point(kLeft, 22), cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1,
+  cv::putText(img, c.title, cv::Point(kLeft, 16), cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1,
               cv::LINE_AA);
   cv::putText(img, "time since the soak began (s)", cv::Point(kLeft + w / 2 - 100, c.height_px - 8),
               cv::FONT_HERSHEY_SIMPLEX, 0.45, ink, 1, cv::LINE_AA);
-  cv::putText(img, c.y_label, cv::Point(8, kTop - 8), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1,
+  cv::putText(img, c.y_label, cv::Point(8, kTop - 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1,
               cv::LINE_AA);
   for (size_t k = 0; k < c.series.size(); ++k) {
     const TimeSeries& s = c.series[k];

@@ -88,6 +88,48 @@
       </rtps>
     </participant>
 
+    <!-- mapunc_localhost without shared memory: for a participant that
+         watches processes it kills (the observer of `mapunc soak`). A peer
+         killed while holding the lock of its shared-memory port leaves it
+         locked; whoever sends to that port next times out in Fast DDS 2.9
+         and aborts (boost::interprocess "owner died without unlocking?"):
+         seen once in a 15-minute soak, the observer died at the mapper's kill. -->
+    <participant profile_name="mapunc_localhost_udp">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>mapunc_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <!-- A crashed peer is noticed within 5 s (default 20 s): 50
+                 periods at 10 Hz is already long for a vehicle pipeline. -->
+            <leaseDuration>
+              <sec>5</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+          <avoid_builtin_multicast>true</avoid_builtin_multicast>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- camera_image: one unkeyed, bounded topic per camera (~12 Hz, up to
          4.3 MB), so Fast DDS moves frames by data-sharing without copies.
          Writer RELIABLE so a reliable reader (e.g. a recorder) could match;

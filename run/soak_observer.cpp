@@ -88,9 +88,15 @@ void SoakObserver::Poll(std::chrono::milliseconds timeout) {
   Drain(*ch_->rig, dds::kCameraRigTopic, nothing);
   Drain(*ch_->ego, dds::kEgoStateTopic, nothing);
   Drain(*ch_->tracks, dds::kTracksTopic, [this](const msg::TrackedObjects& m, double, int64_t) {
-    tracks_published_[m.header().stamp_ns()] = m.header().publish_time_ns();
-    while (tracks_published_.size() > kTracksKept)
-      tracks_published_.erase(tracks_published_.begin());
+    // The oldest by arrival goes, not the smallest stamp: after a restarted
+    // bridge the new stamps are the smallest and would go at once.
+    const int64_t stamp = m.header().stamp_ns();
+    if (tracks_published_.count(stamp) == 0) tracks_order_.push_back(stamp);
+    tracks_published_[stamp] = m.header().publish_time_ns();
+    while (tracks_order_.size() > kTracksKept) {
+      tracks_published_.erase(tracks_order_.front());
+      tracks_order_.pop_front();
+    }
   });
   Drain(*ch_->map, dds::kMapTopic, [this](const msg::ProbVectorMap& m, double, int64_t) {
     VectorMap map;

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -50,6 +51,7 @@ class SoakObserver : public TopicWatch {
   int64_t mono_to_wall_ns_;
   std::map<std::string, SeqTracker> seq_;
   std::map<int64_t, int64_t> tracks_published_;  // tracks stamp -> publish time (wall ns)
+  std::deque<int64_t> tracks_order_;             // its stamps by arrival
   std::map<std::string, uint64_t> violations_;
   std::map<std::string, std::string> health_state_;
 };

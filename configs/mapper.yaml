@@ -13,6 +13,10 @@ mapper:
     exposure_alignment: true  # cameras brought to one exposure from their overlaps (docs/mapper.md)
     exposure_tolerance: 0.05  # gains all within 5 % of 1: nothing to correct
     max_exposure_gain: 2.0
+    object_mask: true         # tracked boxes (tracks topic / the drive's annotations) masked in
+                              # the images: parked cars and buses make no lines (docs/mapper.md)
+    object_mask_margin_m: 0.3 # each box grown by this on every side (pose, size, motion)
+    object_mask_reach_m: 45.0 # boxes farther than this from the ego cannot reach the range
   extraction:
     marking_contrast: 28.0
     marking_max_width_m: 0.6    # a double centre line (0.3 m) blurs to ~0.5 m
@@ -113,6 +117,9 @@ mapper:
     piece_cut_decay: 0.9     # a remembered cut's evidence x this per frame, +1 when found again
     piece_cut_min_evidence: 3.0  # a cut is made while its evidence is at least this
     piece_cut_match_m: 2.0   # findings this close along the road are the same cut
+  score:                     # the score says how much of an element was seen (docs/mapper.md)
+    seen_gap_m: 3.0          # interpolated farther than this from evidence: unseen (a dash gap's middle is not)
+    seen_exponent: 1.0       # score = quality x seen fraction ^ this (0: quality alone)
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as
@@ -120,6 +127,7 @@ service:
   max_skew_ms: 60.0          # cameras of one set lie within this of its first camera
   set_wait_ms: 100.0         # an incomplete set is mapped this long (wall) after its first frame
   ego_max_age_ms: 200.0      # ego state older than the set by more than this: DEGRADED
+  tracks_max_age_ms: 300.0   # tracks farther from the set than this are not masked (object_mask)
   health_period_s: 1.0
 
 dds:

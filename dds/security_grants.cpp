@@ -38,9 +38,11 @@ SecurityGrant GrantFor(const std::string& identity) {
     g.subscribe = TopicsWithRoles(
         {FindTopic(kMapTopic).qos_profile, FindTopic(kPredictionsTopic).qos_profile});
   } else if (identity == "mapper") {
+    // Tracks: their boxes are masked (mapper.bev.object_mask).
     g.subscribe = TopicsWithRoles({FindTopic(CameraImageTopic("CAM_FRONT")).qos_profile,
                                    FindTopic(kCameraRigTopic).qos_profile,
-                                   FindTopic(kEgoStateTopic).qos_profile});
+                                   FindTopic(kEgoStateTopic).qos_profile,
+                                   FindTopic(kTracksTopic).qos_profile});
     g.publish = TopicsWithRoles({FindTopic(kMapTopic).qos_profile, health});
   } else if (identity == "predictor") {
     g.subscribe =

@@ -3,6 +3,7 @@ add_library(mapunc_mapper_service
   service_options.cpp
   camera_set_assembler.cpp
   image_checks.cpp
+  tracked_objects.cpp
   mapper_node.cpp
 )
 target_include_directories(mapunc_mapper_service PUBLIC ${PROJECT_SOURCE_DIR})

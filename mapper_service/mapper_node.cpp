@@ -11,6 +11,7 @@
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
 #include "mapper_service/image_checks.hpp"
+#include "mapper_service/tracked_objects.hpp"
 #include "mapping/bev_image.hpp"
 
 namespace mapunc::mapper_service {
@@ -38,6 +39,8 @@ MapperNode::MapperNode(const MapperServiceConfig& config)
         dds::CameraImageTopic(kCameraChannels[c]), &inbox_, 2);
   rig_ = participant_->CreateReader<msg::CameraRig>(dds::kCameraRigTopic, &inbox_, 2);
   ego_ = participant_->CreateReader<msg::EgoState>(dds::kEgoStateTopic, &inbox_, 64);
+  if (config_.mapper.bev.object_mask)
+    tracks_ = participant_->CreateReader<msg::TrackedObjects>(dds::kTracksTopic, &inbox_, 4);
   map_writer_ = participant_->CreateWriter<msg::ProbVectorMap>(dds::kMapTopic);
   dds::HealthReporterOptions ho;
   ho.period =
@@ -46,6 +49,7 @@ MapperNode::MapperNode(const MapperServiceConfig& config)
   for (const auto& r : images_) health_->AddInput(*r);
   health_->AddInput(*rig_);
   health_->AddInput(*ego_);
+  if (tracks_) health_->AddInput(*tracks_);
   health_->SetOutput(*map_writer_);
   health_->SetState(dds::HealthState::kDegraded, "waiting for the camera rig");
   mapper_ = mapping::CreateMapper(config_.mapper);
@@ -77,6 +81,17 @@ void MapperNode::Drain() {
       continue;
     }
     assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar());
+  }
+  if (tracks_) {
+    while (auto m = tracks_->Take()) {
+      TrackedObjects t;
+      const dds::Status st = dds::FromMsg(*m, &t);
+      if (!st.ok()) {
+        health_->CountRejected(dds::kTracksTopic, st.error());
+        continue;
+      }
+      if (t.stamp_ns >= last_tracks_.stamp_ns) last_tracks_ = std::move(t);
+    }
   }
   // In exposure order across the cameras, so a set is never closed early by
   // a newer frame of one camera that happened to be taken first.
@@ -141,6 +156,8 @@ void MapperNode::MapReadySet() {
   }
   std::optional<AssembledSet> a = assembler_.TakeReady(MonoNowNs());
   if (!a) return;  // no set closed since the last map (or its rate slot was taken)
+  a->set.tracked_objects = TracksAt(last_tracks_, a->set.stamp_ns,
+                                    config_.service.tracks_max_age_ms);
   const auto t0 = std::chrono::steady_clock::now();
   VectorMap map;
   mapping::MapReport report;

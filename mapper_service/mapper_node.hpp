@@ -1,5 +1,5 @@
 // mapunc-mapper's DDS side: readers for the six camera image topics, the
-// camera rig and the ego state; a writer for mapunc/map; health at 1 Hz.
+// camera rig, the ego state and the tracks (their boxes masked: object_mask.hpp); a writer for mapunc/map; health at 1 Hz.
 // The loop runs on the caller's thread: it drains what the readers queued,
 // decoding every image as it arrives, and maps a synchronised set the moment
 // it is complete (CameraSetAssembler: at most one set per 1/rate slot), then
@@ -52,6 +52,8 @@ class MapperNode {
   std::array<std::unique_ptr<dds::Reader<msg::CameraImage>>, kNumCameras> images_;
   std::unique_ptr<dds::Reader<msg::CameraRig>> rig_;
   std::unique_ptr<dds::Reader<msg::EgoState>> ego_;
+  std::unique_ptr<dds::Reader<msg::TrackedObjects>> tracks_;
+  TrackedObjects last_tracks_;  // the newest tracks message (object mask)
   std::unique_ptr<dds::Writer<msg::ProbVectorMap>> map_writer_;
   std::unique_ptr<dds::HealthReporter> health_;
   std::unique_ptr<mapping::MapperInterface> mapper_;

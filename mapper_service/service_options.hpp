@@ -15,6 +15,10 @@ struct ServiceOptions {
   double max_skew_ms{};     // cameras of a set lie within this of its first camera
   double set_wait_ms{};     // wall time an incomplete set waits for its missing cameras
   double ego_max_age_ms{};  // ego state farther than this from the set: DEGRADED
+  // Tracks (mapunc/tracks) farther than this from the set are not used for the
+  // object mask (mapper.bev.object_mask); nearer ones are moved to the set's
+  // stamp by their velocity.
+  double tracks_max_age_ms{};
   double health_period_s{};
 };
 

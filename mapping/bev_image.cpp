@@ -75,7 +75,7 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
                    const std::vector<std::optional<Pose2>>& motion,
-                   const std::vector<double>& gains) {
+                   const std::vector<double>& gains, const std::vector<cv::Mat>& masks) {
   const BevGrid& grid = lookup.grid();
   BevImage bev;
   bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
@@ -103,15 +103,27 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
                             : static_cast<uint8_t>(std::min<long>(255, std::lround(gi * v)));
   }
   const auto& cells = lookup.cells();
+  // Per camera its object mask's pixels (nullptr: nothing masked); a mask of
+  // another size than the camera's working-scale image is not used.
+  std::vector<const uint8_t*> mask(n, nullptr);
+  for (int i = 0; i < n && i < static_cast<int>(masks.size()); ++i)
+    if (!masks[i].empty() && !images[i].empty() && masks[i].size == images[i].size &&
+        masks[i].type() == CV_8UC1 && masks[i].isContinuous())
+      mask[i] = masks[i].ptr<uint8_t>();
   // Pixel of camera `cam` for cell `idx` at (r, c); -1 when not seen.
   auto pixel = [&](const CellView& v, int idx, int r, int c) -> int32_t {
     if (v.camera < 0 || v.camera >= n || images[v.camera].empty()) return -1;
-    if (!moved[v.camera]) return v.pixel;
-    const Eigen::Vector2d g = inv[v.camera].ToParent(grid.CellCentre(r, c));
-    const Eigen::Vector2d rc = grid.ToGrid(g);
-    const int rr = static_cast<int>(std::floor(rc.x())), cc = static_cast<int>(std::floor(rc.y()));
-    if (rr < 0 || cc < 0 || rr >= grid.rows || cc >= grid.cols) return -1;
-    return lookup.PixelOf(v.camera, rr * grid.cols + cc);
+    int32_t p = v.pixel;
+    if (moved[v.camera]) {
+      const Eigen::Vector2d g = inv[v.camera].ToParent(grid.CellCentre(r, c));
+      const Eigen::Vector2d rc = grid.ToGrid(g);
+      const int rr = static_cast<int>(std::floor(rc.x())),
+                cc = static_cast<int>(std::floor(rc.y()));
+      if (rr < 0 || cc < 0 || rr >= grid.rows || cc >= grid.cols) return -1;
+      p = lookup.PixelOf(v.camera, rr * grid.cols + cc);
+    }
+    if (p >= 0 && mask[v.camera] && mask[v.camera][p]) return -1;
+    return p;
   };
   uint8_t* g = bev.gray.ptr<uint8_t>();
   uint8_t* o = bev.observed.ptr<uint8_t>();

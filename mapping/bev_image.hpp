@@ -30,9 +30,13 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 /// pose at camera i's exposure expressed in the ego frame of the map's stamp:
 /// the cell is then looked up where it was at that exposure (ego-motion
 /// compensation for cameras exposed at different times). `gains[i]`, when
-/// given, multiplies camera i's brightness (exposure alignment).
+/// given, multiplies camera i's brightness (exposure alignment). `masks[i]`,
+/// when given (working scale, 255 = covered by a tracked object: ObjectMasks),
+/// keeps camera i from being sampled there: the cell takes its other view or
+/// stays unobserved.
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
                    const std::vector<std::optional<Pose2>>& motion = {},
-                   const std::vector<double>& gains = {});
+                   const std::vector<double>& gains = {},
+                   const std::vector<cv::Mat>& masks = {});
 
 }  // namespace mapunc::mapping

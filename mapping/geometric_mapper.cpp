@@ -4,7 +4,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "mapping/evidence_score.hpp"
 #include "mapping/exposure_gains.hpp"
+#include "mapping/object_mask.hpp"
 
 namespace mapunc::mapping {
 namespace {
@@ -135,7 +137,15 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     gains = EstimateExposureGains(lookup, images, opt_.bev.exposure_tolerance,
                                   opt_.bev.max_exposure_gain)
                 .gain;
-  last_bev_ = SampleBev(lookup, images, motion, gains);
+  std::vector<cv::Mat> masks;
+  if (opt_.bev.object_mask && !set.tracked_objects.empty()) {
+    ObjectMaskOptions mask_options;
+    mask_options.margin_m = opt_.bev.object_mask_margin_m;
+    mask_options.reach_m = opt_.bev.object_mask_reach_m;
+    masks = ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options,
+                        &rep.objects_masked);
+  }
+  last_bev_ = SampleBev(lookup, images, motion, gains, masks);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)
     last_bev_ = bev_memory_.Fuse(last_bev_, lookup, set.ego_pose, set.stamp_ns);
   rep.observed_fraction = last_bev_.observed_fraction;
@@ -154,9 +164,13 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   t0 = Clock::now();
   std::vector<VectorElement> elements;
   elements.reserve(raw.size());
-  for (const RawElement& r : raw)
-    if (r.quality >= opt_.extraction.min_quality)
-      elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
+  for (const RawElement& r : raw) {
+    if (r.quality < opt_.extraction.min_quality) continue;
+    elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
+    // The score also says how much of the element was seen (quality: how well).
+    elements.back().element.score =
+        EvidenceScore(r, opt_.score, opt_.uncertainty.crossing_grown_free_m);
+  }
   rep.vectorize_ms = MsSince(t0);
 
   t0 = Clock::now();

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "common/agent_types.hpp"
 #include "common/camera_model.hpp"
 #include "common/geometry.hpp"
 #include "common/map_types.hpp"
@@ -58,6 +59,11 @@ struct CameraSet {
   // guess): a memory over frames cannot follow the ego and starts over.
   bool has_ego_pose = true;
   int64_t stamp_ns = 0;  // the map's stamp (e.g. the reference camera's)
+  // Objects tracked near stamp_ns (global frame: position, yaw, box size), e.g.
+  // from the tracks topic or a recorded drive's annotations. With
+  // bev.object_mask on, the image regions their boxes cover are not taken for
+  // ground (a parked car's or a bus's edges make no lines). Empty: no mask.
+  std::vector<AgentState> tracked_objects;
 };
 
 /// What one Map() call did, for health reporting and the benchmark.
@@ -67,6 +73,7 @@ struct MapReport {
   int cameras_rejected = 0;                   // corrupt/undecodable image or size mismatch: skipped
   std::vector<std::string> rejected_reasons;  // one line per rejected camera, with its channel
   double observed_fraction = 0.0;             // share of BEV cells seen by at least one camera
+  int objects_masked = 0;                     // tracked objects whose boxes were masked
   // Per-stage wall time of this call, milliseconds.
   double decode_ms = 0.0;
   double bev_ms = 0.0;

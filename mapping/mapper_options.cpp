@@ -15,6 +15,9 @@ BevOptions ParseBev(ConfigReader c) {
   o.exposure_alignment = c.Bool("exposure_alignment");
   o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
   o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
+  o.object_mask = c.Bool("object_mask");
+  o.object_mask_margin_m = c.Double("object_mask_margin_m", 0.0, 5.0);
+  o.object_mask_reach_m = c.Double("object_mask_reach_m", 0.0, 200.0);
   return o;
 }
 
@@ -141,6 +144,13 @@ StreamingOptions ParseStreaming(ConfigReader c) {
 
 }  // namespace
 
+ScoreOptions ParseScore(ConfigReader c) {
+  ScoreOptions o;
+  o.seen_gap_m = c.Double("seen_gap_m", 0.0, 60.0);
+  o.seen_exponent = c.Double("seen_exponent", 0.0, 10.0);
+  return o;
+}
+
 MapperOptions ParseMapperOptions(ConfigReader cfg) {
   MapperOptions o;
   o.backend = cfg.Enum("backend", {"geometric"});
@@ -151,6 +161,7 @@ MapperOptions ParseMapperOptions(ConfigReader cfg) {
   o.extraction = ParseExtraction(cfg.Child("extraction"));
   o.uncertainty = ParseUncertainty(cfg.Child("uncertainty"));
   o.streaming = ParseStreaming(cfg.Child("streaming"));
+  o.score = ParseScore(cfg.Child("score"));
   return o;
 }
 

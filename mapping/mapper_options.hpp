@@ -21,6 +21,11 @@ struct BevOptions {
   bool exposure_alignment{};
   double exposure_tolerance{};
   double max_exposure_gain{};
+  // Tracked objects' boxes (CameraSet::tracked_objects) masked in the images
+  // (object_mask.hpp): grown by object_mask_margin_m, within object_mask_reach_m.
+  bool object_mask{};
+  double object_mask_margin_m{};
+  double object_mask_reach_m{};
 };
 
 // What makes a chain of dashes a regular dash pattern, and which of its
@@ -164,6 +169,12 @@ struct StreamingOptions {
   double piece_cut_match_m{};
 };
 
+// How the score follows the evidence (evidence_score.hpp).
+struct ScoreOptions {
+  double seen_gap_m{};     // an interpolated point farther than this from evidence is unseen
+  double seen_exponent{};  // score = quality x seen fraction ^ this (0: quality alone)
+};
+
 struct MapperOptions {
   std::string backend{};
   double range_x_m{};  // longitudinal extent, centred on the ego
@@ -173,6 +184,7 @@ struct MapperOptions {
   ExtractionOptions extraction;
   UncertaintyOptions uncertainty;
   StreamingOptions streaming;
+  ScoreOptions score;
 };
 
 /// Parses the `mapper:` mapping; throws ConfigError naming file and key path

@@ -70,15 +70,17 @@ double PieceScale(const RawElement& e, double t, const UncertaintyOptions& o) {
 
 }  // namespace
 
-Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
-                                 const RawElement& element, const VertexContext& v,
-                                 const UncertaintyOptions& o) {
+VertexCovarianceParts VertexCovarianceSplit(const GroundLookup& lookup, const BevImage& bev,
+                                            const RawElement& element, const VertexContext& v,
+                                            const UncertaintyOptions& o) {
   const BevGrid& grid = lookup.grid();
   const Eigen::Vector2d g = grid.ToGrid(v.position);
   const int r = std::clamp(static_cast<int>(g.x()), 0, grid.rows - 1);
   const int c = std::clamp(static_cast<int>(g.y()), 0, grid.cols - 1);
   const CellGeometry& cell = lookup.Cell(r, c);
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  VertexCovarianceParts parts;
+  Eigen::Matrix2d& cov = parts.measured;
+  Eigen::Matrix2d& missing = parts.missing;
   const Eigen::Vector2d n(-v.tangent.y(), v.tangent.x());
 
   const bool seen = bev.observed.at<uint8_t>(r, c) != 0;
@@ -89,7 +91,7 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
     // along-line term, 3.)
     const Eigen::Matrix2d shape =
         element.closed ? Eigen::Matrix2d::Identity() : Eigen::Matrix2d(0.0625 * across);
-    cov += 2.0 * o.unobserved_b_m * o.unobserved_b_m * shape;
+    missing += 2.0 * o.unobserved_b_m * o.unobserved_b_m * shape;
   } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
     const double s_px = o.pixel_noise_px * lookup.reduction() * DimFactor(element, o);
@@ -141,12 +143,27 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
   // (curvature, heading error) in proportion to how far it went; between
   // evidence on both sides a quarter of that. Along an open line the ends
   // (3.) already say where its vertices fall.
+  // Not scaled by the calibration factors, which say how well what was seen
+  // is localised: a line interpolated across 10 m of nothing is no surer for
+  // its paint being sharp where it was seen.
   const double b_gap = (v.extrapolated ? 1.0 : 0.25) * o.gap_b_per_m * v.gap_m;
   if (element.closed)
-    cov += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
+    missing += 2.0 * b_gap * b_gap * Eigen::Matrix2d::Identity();
   else
-    cov += 2.0 * b_gap * b_gap * across;
-  return cov;
+    missing += 2.0 * b_gap * b_gap * across;
+  return parts;
+}
+
+Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
+                                 const RawElement& element, const VertexContext& v,
+                                 const UncertaintyOptions& o) {
+  const VertexCovarianceParts p = VertexCovarianceSplit(lookup, bev, element, v, o);
+  return p.measured + p.missing;
+}
+
+Eigen::Matrix2d CalibratedCovariance(const VertexCovarianceParts& parts,
+                                     const Eigen::Matrix2d& scale) {
+  return scale * parts.measured * scale + parts.missing;
 }
 
 Eigen::Matrix2d CalibrationScale(const RawElement& element, const Eigen::Vector2d& tangent,

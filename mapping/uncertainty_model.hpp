@@ -26,12 +26,16 @@
 //     nearest evidence where the line is extrapolated beyond its last
 //     evidence, and by a quarter of that where it is interpolated between
 //     evidence on both sides (a smooth line deviates from its chord ~ L^2);
-//     an extrapolated vertex in ground no camera saw gets at least
-//     unobserved_b_m. Both act along the line; across it a quarter of the
-//     scale (the heading of a line is known better than where it ends).
-//  The result is scaled by calibration factors (CalibrationScale: along open
-//  lines, across dividers, across boundaries, crossings) fitted on drives other
-//  than the one scored (docs/mapper.md).
+//     an extrapolated vertex in ground no camera saw gets a quarter of
+//     unobserved_b_m. Both act across the line only (along it the ends, 3.,
+//     say where its vertices fall).
+//  The measured part (1-3) is scaled by calibration factors (CalibrationScale:
+//  along open lines, across dividers, across boundaries, crossings) fitted on
+//  drives other than the one scored (docs/mapper.md); the missing-evidence
+//  part (4) is not: the factors say how well what was seen is localised, and
+//  a line carried across metres of nothing is no surer for sharp paint
+//  elsewhere (a factor of 0.042 once made a vertex interpolated over 10 m as
+//  sure as a measured one).
 #pragma once
 
 #include <Eigen/Core>
@@ -52,7 +56,18 @@ struct VertexContext {
   Eigen::Vector2d long_axis{1, 0};  // closed elements: the long axis (AxesOf: longest edge)
 };
 
-/// Covariance (m^2, ego axes, before kappa) of one vertex.
+/// A vertex's covariance (m^2, ego axes, before calibration) in two parts:
+/// what the evidence's localisation says (1-3: calibrated) and what missing
+/// evidence adds (4: gaps, unobserved ground; not calibrated).
+struct VertexCovarianceParts {
+  Eigen::Matrix2d measured = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d missing = Eigen::Matrix2d::Zero();
+};
+VertexCovarianceParts VertexCovarianceSplit(const GroundLookup& lookup, const BevImage& bev,
+                                            const RawElement& element, const VertexContext& vertex,
+                                            const UncertaintyOptions& options);
+
+/// Covariance (m^2, ego axes, before calibration) of one vertex: both parts summed.
 Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev,
                                  const RawElement& element, const VertexContext& vertex,
                                  const UncertaintyOptions& options);
@@ -62,6 +77,10 @@ Eigen::Matrix2d VertexCovariance(const GroundLookup& lookup, const BevImage& bev
 /// localises differently from paint), isotropic for closed polygons.
 Eigen::Matrix2d CalibrationScale(const RawElement& element, const Eigen::Vector2d& tangent,
                                  const UncertaintyOptions& options);
+
+/// S measured S + missing: the calibration scales the measured part only.
+Eigen::Matrix2d CalibratedCovariance(const VertexCovarianceParts& parts,
+                                     const Eigen::Matrix2d& scale);
 
 /// b per axis from a (calibrated) covariance, clamped to [min_b_m, max_b_m].
 Eigen::Vector2d ScaleFromCovariance(const Eigen::Matrix2d& cov, const UncertaintyOptions& options);

@@ -72,9 +72,11 @@ VectorElement Vectorize(const RawElement& raw, int num_vertices, const GroundLoo
     v.extrapolated =
         !raw.closed && (s < raw.extrap_start_m - 1e-6 || s > total - raw.extrap_end_m + 1e-6);
     // Calibration: the along-line part of the error (where ends fall) and the
-    // across-line part (where the line lies) have their own factors.
+    // across-line part (where the line lies) have their own factors; they
+    // scale what the evidence measured, not what missing evidence adds.
     const Eigen::Matrix2d scale = CalibrationScale(raw, v.tangent, o);
-    const Eigen::Matrix2d cov = scale * VertexCovariance(lookup, bev, raw, v, o) * scale;
+    const Eigen::Matrix2d cov =
+        CalibratedCovariance(VertexCovarianceSplit(lookup, bev, raw, v, o), scale);
     out.cov.push_back(cov);
     MapVertex mv;
     mv.x = v.position.x();

@@ -105,10 +105,11 @@ const char* const kRows[kNumRows] = {
 constexpr int kNumEngineRows = kConstantVelocity;
 
 // The online map at one tick, or none when no camera could be used.
-bool MapTick(const drive::SceneInfo& scene, int64_t t, mapping::MapperInterface* mapper,
-             VectorMap* map, int64_t* unreadable) {
-  const mapping::CameraSet set =
+bool MapTick(const drive::SceneInfo& scene, const drive::TrackResampler& tracks, int64_t t,
+             mapping::MapperInterface* mapper, VectorMap* map, int64_t* unreadable) {
+  mapping::CameraSet set =
       tools::CameraSetAt(scene, t, [unreadable](const std::string&) { ++*unreadable; });
+  set.tracked_objects = tools::TrackedObjectsAt(tracks, t);  // the vehicle's tracks topic
   if (set.cameras.empty()) return false;
   mapping::MapReport report;
   return mapper->Map(set, map, &report);
@@ -357,7 +358,7 @@ int RunUncertainty(int argc, char** argv) {
               it != recorded.begin() && (--it)->second.valid && ticks[i] - it->first <= 100'000'000;
           if (online_ok[i]) online[i] = it->second.map;
         } else {
-          online_ok[i] = MapTick(scene, ticks[i], mapper.get(), &online[i], &unreadable);
+          online_ok[i] = MapTick(scene, rs, ticks[i], mapper.get(), &online[i], &unreadable);
         }
         online_ok[i] ? ++maps_made : ++maps_missing;
       }

@@ -52,7 +52,7 @@ cv::Mat DrawMapOnBev(const cv::Mat& gray, const VectorMap& map, double range_x_m
 
 constexpr const char* kHelp =
     "usage: mapunc map --drive DIR [--version V] --out FILE [--config FILE] [--scene NAME]\n"
-    "                  [--rate-hz R] [--no-streaming]\n"
+    "                  [--rate-hz R] [--no-streaming] [--no-object-mask]\n"
     "\n"
     "Runs the mapper on every scene of a drive in the nuScenes layout, without DDS, at\n"
     "R Hz ticks (default 10): each tick takes the nearest frame of each camera (within\n"
@@ -67,12 +67,14 @@ constexpr const char* kHelp =
     "  --scene NAME     only this scene (repeatable)\n"
     "  --rate-hz R      tick rate (default 10)\n"
     "  --no-streaming   turn the streaming memory off\n"
+    "  --no-object-mask do not give the mapper the drive's annotated boxes (with\n"
+    "                   bev.object_mask on it masks them as it would the tracks topic's)\n"
     "  --bev-png DIR    also write the BEV image of every 20th map as PNG, the map drawn on\n"
     "                   it (x forward is up; divider yellow, crossing blue, boundary green)\n";
 
 int RunMap(int argc, char** argv) {
   Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png"},
-            {"no-streaming"});
+            {"no-streaming", "no-object-mask"});
   if (args.Help()) {
     std::printf("%s", kHelp);
     return 0;
@@ -106,14 +108,17 @@ int RunMap(int argc, char** argv) {
     ++scene_no;
     if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
     mapper->Reset();
+    const drive::TrackResampler tracks(scene);
     int64_t scene_maps = 0;
     const auto t_scene = std::chrono::steady_clock::now();
     for (int64_t t = scene.start_ns(); t <= scene.end_ns(); t += step_ns) {
-      const mapping::CameraSet set = tools::CameraSetAt(scene, t, [&](const std::string& path) {
+      mapping::CameraSet set = tools::CameraSetAt(scene, t, [&](const std::string& path) {
         ++unreadable;
         std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
                      path.c_str());
       });
+      // The drive's annotations stand in for the vehicle's tracks topic.
+      if (!args.Has("no-object-mask")) set.tracked_objects = tools::TrackedObjectsAt(tracks, t);
       if (set.cameras.empty()) {
         ++empty_ticks;
         continue;

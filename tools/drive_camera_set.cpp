@@ -1,5 +1,6 @@
 #include "tools/drive_camera_set.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "common/file_io.hpp"
@@ -27,6 +28,12 @@ mapping::CameraSet CameraSetAt(const drive::SceneInfo& scene, int64_t t,
     set.cameras.push_back(std::move(cf));
   }
   return set;
+}
+
+std::vector<AgentState> TrackedObjectsAt(const drive::TrackResampler& tracks, int64_t t) {
+  const std::vector<int64_t>& ticks = tracks.TickStamps();
+  if (ticks.empty()) return {};
+  return tracks.TracksAt(std::clamp(t, ticks.front(), ticks.back())).agents;
 }
 
 }  // namespace mapunc::tools

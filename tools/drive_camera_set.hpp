@@ -8,6 +8,7 @@
 #include <string>
 
 #include "drive/nuscenes_drive.hpp"
+#include "drive/track_resampler.hpp"
 #include "mapping/mapper_interface.hpp"
 
 namespace mapunc::tools {
@@ -16,5 +17,11 @@ namespace mapunc::tools {
 /// and reported through `on_unreadable` (its path).
 mapping::CameraSet CameraSetAt(const drive::SceneInfo& scene, int64_t t,
                                const std::function<void(const std::string&)>& on_unreadable);
+
+/// The drive's annotated objects at time t, for the mapper's object mask (the
+/// tracks topic's stand-in offline): interpolated between keyframes; before
+/// the first keyframe or after the last, those of the nearest one (a drive of
+/// one keyframe has its boxes at every tick).
+std::vector<AgentState> TrackedObjectsAt(const drive::TrackResampler& tracks, int64_t t);
 
 }  // namespace mapunc::tools

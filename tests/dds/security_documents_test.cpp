@@ -40,7 +40,8 @@ TEST(SecurityGrantsTest, EachServiceMayPublishOnlyItsOutputsAndHealth) {
 
   const SecurityGrant mapper = GrantFor("mapper");
   EXPECT_EQ(Set(mapper.publish), (std::set<std::string>{kMapTopic, kHealthTopic}));
-  EXPECT_EQ(Set(mapper.subscribe), Union(Cameras(), {kCameraRigTopic, kEgoStateTopic}));
+  EXPECT_EQ(Set(mapper.subscribe),
+            Union(Cameras(), {kCameraRigTopic, kEgoStateTopic, kTracksTopic}));
 
   const SecurityGrant predictor = GrantFor("predictor");
   EXPECT_EQ(Set(predictor.publish), (std::set<std::string>{kPredictionsTopic, kHealthTopic}));

@@ -212,5 +212,36 @@ TEST(GeometricMapper, WithoutAnEgoPoseTheMapIsTheFramesAlone) {
   EXPECT_TRUE(differs);
 }
 
+// A car parked on the road: its sill, lit, is a bright line on the asphalt as
+// the BEV sees it. With its tracked box masked it makes no divider; the
+// painted lane line beside it is still found.
+TEST(GeometricMapper, ATrackedBoxMakesNoLinesWhereItStands) {
+  GroundScene scene = StraightRoad(7.0, {3.5}, false, 0.0);
+  scene.polygons.push_back(Stripe({14.0, -4.5}, {1.0, 0.0}, 4.0, 0.2, 235));
+  CameraSet set = RenderSet(scene, {0, 0, 0}, true);
+  AgentState car;
+  car.x_m = 14.0;
+  car.y_m = -4.2;
+  car.length_m = 4.6;
+  car.width_m = 1.9;
+  car.height_m = 1.5;
+  set.tracked_objects = {car};
+  auto lines_near = [](const VectorMap& m, double y) {
+    double d;
+    return Nearest(m, MapClass::kDivider, y, &d) != nullptr && d < 0.5;
+  };
+  for (bool mask : {false, true}) {
+    MapperOptions o = ShippedMapperOptions();
+    o.bev.object_mask = mask;
+    auto mapper = CreateMapper(o);
+    VectorMap map;
+    MapReport rep;
+    ASSERT_TRUE(mapper->Map(set, &map, &rep));
+    EXPECT_EQ(rep.objects_masked, mask ? 1 : 0);
+    EXPECT_EQ(lines_near(map, -4.5), !mask) << "object mask " << mask;
+    EXPECT_TRUE(lines_near(map, 3.5)) << "object mask " << mask;
+  }
+}
+
 }  // namespace
 }  // namespace mapunc::mapping

@@ -53,13 +53,12 @@ double MeanB(const VectorElement& e, double x0, double x1) {
   return n ? s / n : -1.0;
 }
 
-// The model before calibration (factors 1): the shipped across-divider
-// factor (0.042) scales the gap term down with the pixel terms, so that in
-// the shipped mapper a vertex interpolated over a 10 m gap comes out no less
-// sure than a measured one (docs/mapper.md, "Known limits").
+// With the shipped calibration: the factors scale how well what was seen is
+// localised (the across-divider factor is ~0.04), not what missing evidence
+// adds, so a vertex interpolated across 10 m without paint is far less sure
+// than the same vertex on a line seen throughout.
 TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   Fixture full, cut;
-  for (Fixture* f : {&full, &cut}) f->opt.uncertainty.calibration_factor = 1.0;
   full.Paint(-28, 28, 1.75, 220);
   cut.Paint(-28, 10, 1.75, 220);
   cut.Paint(20, 28, 1.75, 220);  // 10 m without paint, still joined as one line
@@ -74,10 +73,36 @@ TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   const double in_gap_full = MeanB(vf, 12.0, 18.0), in_gap_cut = MeanB(vc, 12.0, 18.0);
   ASSERT_GT(in_gap_full, 0);
   ASSERT_GT(in_gap_cut, 0);
-  EXPECT_GT(in_gap_cut, in_gap_full + 0.02);  // interpolated over 10 m: b grows (in quadrature)
+  // Between 12 and 18 m the nearest paint is 2-5 m away: interpolated, a
+  // quarter of gap_b_per_m per metre, at least 2 m, in quadrature.
+  const double gap_b = 0.25 * full.opt.uncertainty.gap_b_per_m * 2.0;
+  EXPECT_GT(in_gap_cut * in_gap_cut - in_gap_full * in_gap_full, gap_b * gap_b);
+  EXPECT_GT(in_gap_cut, 2.0 * in_gap_full);
   // Away from the gap the evidence is the same, and so is b (within 30 %).
   const double away_full = MeanB(vf, -20.0, -5.0), away_cut = MeanB(vc, -20.0, -5.0);
   EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);
+}
+
+TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kDivider;
+  for (double x = 0; x <= 20 + 1e-9; x += 0.5) e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+  e.start = e.end = EndKind::kRangeEdge;
+  VertexContext v;
+  v.position = {12.0, 1.75};
+  v.t = 0.6;
+  v.gap_m = 8.0;
+  v.extrapolated = true;
+  const UncertaintyOptions& o = f.opt.uncertainty;
+  const VertexCovarianceParts parts = VertexCovarianceSplit(f.lookup, f.bev, e, v, o);
+  const double gap_var = 2.0 * std::pow(o.gap_b_per_m * 8.0, 2);
+  EXPECT_NEAR(parts.missing(1, 1), gap_var, 1e-9);  // y: across the line
+  const Eigen::Matrix2d scale = CalibrationScale(e, v.tangent, o);
+  const Eigen::Matrix2d cal = CalibratedCovariance(parts, scale);
+  EXPECT_NEAR(cal(1, 1), o.calibration_factor * o.calibration_factor * parts.measured(1, 1) +
+                             gap_var, 1e-9);
+  EXPECT_TRUE((parts.measured + parts.missing).isApprox(VertexCovariance(f.lookup, f.bev, e, v, o)));
 }
 
 TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {

@@ -7,7 +7,8 @@
 //
 // Input: a keyframe of a recorded drive with that drive's own calibration and
 // ego poses (--drive DIR [--sample TOKEN]: the named sample, else the first
-// one with all six cameras), six JPEGs with the synthetic rig (--images DIR),
+// one with all six cameras; its annotated boxes are given as tracked objects),
+// six JPEGs with the synthetic rig (--images DIR),
 // else a synthetic road rendered through the nuScenes rig and JPEG-encoded (q 90).
 #include <algorithm>
 #include <chrono>
@@ -86,8 +87,23 @@ CameraSet DriveSet(const std::string& dataroot, const std::string& version,
         }
         set.cameras.push_back(std::move(cf));
       }
+      // The keyframe's annotated boxes stand in for the tracks topic (object mask).
+      for (const auto& a : s.annotations) {
+        mapunc::AgentState o;
+        o.id = a.instance_id;
+        o.cls = a.cls;
+        o.x_m = a.translation.x();
+        o.y_m = a.translation.y();
+        o.z_m = a.translation.z();
+        o.yaw_rad = a.yaw();
+        o.length_m = a.length_m();
+        o.width_m = a.width_m();
+        o.height_m = a.height_m();
+        set.tracked_objects.push_back(o);
+      }
       *input = "drive " + dataroot + ", " + scene.name + ", sample " + s.token + " (" +
-               std::to_string(set.cameras.size()) + " cameras, the drive's calibration)";
+               std::to_string(set.cameras.size()) + " cameras, the drive's calibration, " +
+               std::to_string(set.tracked_objects.size()) + " annotated boxes)";
       return set;
     }
   }

@@ -79,7 +79,7 @@ mapper:
     pitch_sigma_rad: 0.004
     yaw_sigma_rad: 0.003
     height_sigma_m: 0.02
-    gap_b_per_m: 0.25
+    gap_b_per_m: 0.1        # across, per metre from evidence (extrapolated; interpolated a quarter); not calibrated
     end_b_m: 1.0
     extended_end_b_m: 0.3
     visible_end_b_m: 2.0     # a solid line's paint stops in seen ground
@@ -101,7 +101,7 @@ mapper:
     # Scale factors on b, fitted on drives other than the ones scored (docs/mapper.md):
     calibration_factor: 0.042         # across dividers (and centerlines)
     boundary_calibration_factor: 0.54 # across boundaries
-    along_calibration_factor: 1.12    # along open lines
+    along_calibration_factor: 0.95    # along open lines
     closed_calibration_factor: 0.26   # crossings (isotropic)
   streaming:
     enabled: true
@@ -120,6 +120,8 @@ mapper:
   score:                     # the score says how much of an element was seen (docs/mapper.md)
     seen_gap_m: 3.0          # interpolated farther than this from evidence: unseen (a dash gap's middle is not)
     seen_exponent: 1.0       # score = quality x seen fraction ^ this (0: quality alone)
+    full_length_m: 10.0      # ... x min(1, length / this), open elements: short paint is often no
+                             # lane line (arrows, stop lines, fragments; fitted on a calibration drive)
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as

@@ -2,7 +2,8 @@
 // strong the evidence was where they did: a line continued 40 m from 10 m of
 // paint, or bridged across a long hole, is a guess along most of its length.
 // The extraction's quality (length and contrast of the evidence, two-sided
-// paint, confirmation over frames later) is scaled by the seen fraction.
+// paint, confirmation over frames later) is scaled by the seen fraction, and
+// short open elements score less (short paint is often no lane line).
 #pragma once
 
 #include "mapping/element_extraction.hpp"
@@ -16,7 +17,8 @@ namespace mapunc::mapping {
 /// share of their long extent grown to the kerbs beyond the usual gap.
 double SeenFraction(const RawElement& element, double seen_gap_m, double grown_free_m);
 
-/// The element's score in [0, 1]: quality x seen fraction ^ seen_exponent.
+/// The element's score in [0, 1]: quality x seen fraction ^ seen_exponent,
+/// x min(1, length / full_length_m) for open elements.
 double EvidenceScore(const RawElement& element, const ScoreOptions& options,
                      double grown_free_m);
 

@@ -148,6 +148,7 @@ ScoreOptions ParseScore(ConfigReader c) {
   ScoreOptions o;
   o.seen_gap_m = c.Double("seen_gap_m", 0.0, 60.0);
   o.seen_exponent = c.Double("seen_exponent", 0.0, 10.0);
+  o.full_length_m = c.Double("full_length_m", 0.0, 100.0);
   return o;
 }
 

@@ -173,6 +173,7 @@ struct StreamingOptions {
 struct ScoreOptions {
   double seen_gap_m{};     // an interpolated point farther than this from evidence is unseen
   double seen_exponent{};  // score = quality x seen fraction ^ this (0: quality alone)
+  double full_length_m{};  // ... x min(1, length / this) for open elements (0: off)
 };
 
 struct MapperOptions {

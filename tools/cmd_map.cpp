@@ -2,6 +2,7 @@
 // 10 Hz ticks per scene, writing the maps as a recording of mapunc/map (the
 // same CDR bytes the service publishes), for fast offline evaluation.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -99,7 +100,9 @@ int RunMap(int argc, char** argv) {
   dds::AddRegisteredTopic(bag, dds::kMapTopic);
 
   const int64_t step_ns = static_cast<int64_t>(1e9 / rate_hz);
-  int64_t maps = 0, empty_ticks = 0, unreadable = 0, rejected = 0, elements = 0, write_fail = 0;
+  int64_t maps = 0, empty_ticks = 0, unreadable = 0, rejected = 0, elements = 0, write_fail = 0,
+          masked = 0;
+  std::array<int64_t, kNumMapClasses> by_class{};
   double map_ms = 0;
   uint32_t seq = 0;
   const auto t_all = std::chrono::steady_clock::now();
@@ -127,6 +130,7 @@ int RunMap(int argc, char** argv) {
       mapping::MapReport report;
       const bool ok = mapper->Map(set, &map, &report);
       rejected += report.cameras_rejected;
+      masked += report.objects_masked;
       for (const auto& r : report.rejected_reasons)
         std::fprintf(stderr, "warning: %s t=%lld: %s\n", scene.name.c_str(),
                      static_cast<long long>(t), r.c_str());
@@ -152,6 +156,7 @@ int RunMap(int argc, char** argv) {
       ++maps;
       ++scene_maps;
       elements += static_cast<int64_t>(map.elements.size());
+      for (const MapElement& e : map.elements) ++by_class[static_cast<int>(e.Label())];
     }
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
@@ -163,12 +168,18 @@ int RunMap(int argc, char** argv) {
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
   std::printf(
-      "wrote %lld maps (%.1f elements/map, %.1f ms/map) to %s in %.1f s; ticks without "
-      "cameras %lld, unreadable images %lld, rejected images %lld, write failures %lld\n",
+      "wrote %lld maps (%.1f elements/map, %.1f ms/map, %.1f tracked objects masked/map) to %s "
+      "in %.1f s; ticks without cameras %lld, unreadable images %lld, rejected images %lld, "
+      "write failures %lld\n",
       static_cast<long long>(maps), maps ? static_cast<double>(elements) / maps : 0.0,
-      maps ? map_ms / maps : 0.0, out_path.c_str(), total_s, static_cast<long long>(empty_ticks),
+      maps ? map_ms / maps : 0.0, maps ? static_cast<double>(masked) / maps : 0.0,
+      out_path.c_str(), total_s, static_cast<long long>(empty_ticks),
       static_cast<long long>(unreadable), static_cast<long long>(rejected),
       static_cast<long long>(write_fail));
+  std::printf("elements/map by class:");
+  for (int c = 0; c < kNumMapClasses; ++c)
+    std::printf(" %s %.2f", kMapClassNames[c], maps ? static_cast<double>(by_class[c]) / maps : 0.0);
+  std::printf("\n");
   return write_fail == 0 && maps > 0 ? 0 : 1;
 }
 

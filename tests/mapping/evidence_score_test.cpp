@@ -24,6 +24,7 @@ ScoreOptions Options(double exponent) {
   ScoreOptions o;
   o.seen_gap_m = 3.0;
   o.seen_exponent = exponent;
+  o.full_length_m = 0.0;
   return o;
 }
 
@@ -59,6 +60,13 @@ TEST(EvidenceScore, ACrossingGrownFarToTheKerbsIsPartlyUnseen) {
   EXPECT_NEAR(SeenFraction(c, 3.0, 1.0), 1.0, 1e-9);
   c.grown_m = 7.0;  // 6 m of stripes hidden
   EXPECT_NEAR(SeenFraction(c, 3.0, 1.0), 0.5, 1e-9);
+}
+
+TEST(EvidenceScore, ShortLinesScoreInProportionToTheirLength) {
+  ScoreOptions o = Options(1.0);
+  o.full_length_m = 10.0;
+  EXPECT_NEAR(EvidenceScore(Line(0, 4, 0, 4), o, 1.0), 0.4, 0.01);
+  EXPECT_NEAR(EvidenceScore(Line(0, 20, 0, 20), o, 1.0), 1.0, 1e-9);
 }
 
 }  // namespace

@@ -73,11 +73,11 @@ TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   const double in_gap_full = MeanB(vf, 12.0, 18.0), in_gap_cut = MeanB(vc, 12.0, 18.0);
   ASSERT_GT(in_gap_full, 0);
   ASSERT_GT(in_gap_cut, 0);
-  // Between 12 and 18 m the nearest paint is 2-5 m away: interpolated, a
-  // quarter of gap_b_per_m per metre, at least 2 m, in quadrature.
-  const double gap_b = 0.25 * full.opt.uncertainty.gap_b_per_m * 2.0;
+  // Between 12 and 18 m the nearest paint is 2-5 m away (1-4 m beyond its
+  // 1 m bin): interpolated, a quarter of gap_b_per_m per metre, in quadrature.
+  const double gap_b = 0.25 * full.opt.uncertainty.gap_b_per_m * 1.0;
   EXPECT_GT(in_gap_cut * in_gap_cut - in_gap_full * in_gap_full, gap_b * gap_b);
-  EXPECT_GT(in_gap_cut, 2.0 * in_gap_full);
+  EXPECT_GT(in_gap_cut, 1.3 * in_gap_full);
   // Away from the gap the evidence is the same, and so is b (within 30 %).
   const double away_full = MeanB(vf, -20.0, -5.0), away_cut = MeanB(vc, -20.0, -5.0);
   EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);

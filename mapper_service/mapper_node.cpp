@@ -49,7 +49,7 @@ MapperNode::MapperNode(const MapperServiceConfig& config)
   for (const auto& r : images_) health_->AddInput(*r);
   health_->AddInput(*rig_);
   health_->AddInput(*ego_);
-  if (tracks_) health_->AddInput(*tracks_);
+  // Not a health input: the map needs no tracks (without them nothing is masked).
   health_->SetOutput(*map_writer_);
   health_->SetState(dds::HealthState::kDegraded, "waiting for the camera rig");
   mapper_ = mapping::CreateMapper(config_.mapper);

@@ -156,8 +156,8 @@ void MapperNode::MapReadySet() {
   }
   std::optional<AssembledSet> a = assembler_.TakeReady(MonoNowNs());
   if (!a) return;  // no set closed since the last map (or its rate slot was taken)
-  a->set.tracked_objects = TracksAt(last_tracks_, a->set.stamp_ns,
-                                    config_.service.tracks_max_age_ms);
+  a->set.tracked_objects =
+      TracksAt(last_tracks_, a->set.stamp_ns, config_.service.tracks_max_age_ms);
   const auto t0 = std::chrono::steady_clock::now();
   VectorMap map;
   mapping::MapReport report;

@@ -1,5 +1,6 @@
 // mapunc-mapper's DDS side: readers for the six camera image topics, the
-// camera rig, the ego state and the tracks (their boxes masked: object_mask.hpp); a writer for mapunc/map; health at 1 Hz.
+// camera rig, the ego state and the tracks (their boxes are masked:
+// mapping/object_mask.hpp); a writer for mapunc/map; health at 1 Hz.
 // The loop runs on the caller's thread: it drains what the readers queued,
 // decoding every image as it arrives, and maps a synchronised set the moment
 // it is complete (CameraSetAssembler: at most one set per 1/rate slot), then

@@ -13,7 +13,6 @@ namespace mapunc::mapper_service {
 /// `tracks` moved there by their velocity (the tracker runs at its own rate),
 /// none when the tracks are farther than `max_age_ms` from it (a stale box
 /// would mask ground the object has left) or none were received (stamp 0).
-std::vector<AgentState> TracksAt(const TrackedObjects& tracks, int64_t stamp_ns,
-                                 double max_age_ms);
+std::vector<AgentState> TracksAt(const TrackedObjects& tracks, int64_t stamp_ns, double max_age_ms);
 
 }  // namespace mapunc::mapper_service

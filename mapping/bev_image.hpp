@@ -36,7 +36,6 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 /// stays unobserved.
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
                    const std::vector<std::optional<Pose2>>& motion = {},
-                   const std::vector<double>& gains = {},
-                   const std::vector<cv::Mat>& masks = {});
+                   const std::vector<double>& gains = {}, const std::vector<cv::Mat>& masks = {});
 
 }  // namespace mapunc::mapping

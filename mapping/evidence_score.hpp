@@ -19,7 +19,6 @@ double SeenFraction(const RawElement& element, double seen_gap_m, double grown_f
 
 /// The element's score in [0, 1]: quality x seen fraction ^ seen_exponent,
 /// x min(1, length / full_length_m) for open elements.
-double EvidenceScore(const RawElement& element, const ScoreOptions& options,
-                     double grown_free_m);
+double EvidenceScore(const RawElement& element, const ScoreOptions& options, double grown_free_m);
 
 }  // namespace mapunc::mapping

@@ -142,8 +142,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     ObjectMaskOptions mask_options;
     mask_options.margin_m = opt_.bev.object_mask_margin_m;
     mask_options.reach_m = opt_.bev.object_mask_reach_m;
-    masks = ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options,
-                        &rep.objects_masked);
+    masks =
+        ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options, &rep.objects_masked);
   }
   last_bev_ = SampleBev(lookup, images, motion, gains, masks);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)

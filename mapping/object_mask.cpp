@@ -27,8 +27,8 @@ std::array<Eigen::Vector3d, 8> Corners(const AgentState& a, const Pose2& ego_pos
 
 // The image region a box covers in one camera: the convex hull of its edges
 // clipped to the space in front of the camera, projected (working-scale pixels).
-std::vector<cv::Point> Outline(const CameraCalibration& cam, const std::array<Eigen::Vector3d, 8>& c,
-                               double scale) {
+std::vector<cv::Point> Outline(const CameraCalibration& cam,
+                               const std::array<Eigen::Vector3d, 8>& c, double scale) {
   static constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                         {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   std::array<Eigen::Vector3d, 8> p;
@@ -60,9 +60,8 @@ std::vector<cv::Point> Outline(const CameraCalibration& cam, const std::array<Ei
 
 }  // namespace
 
-std::vector<cv::Mat> ObjectMasks(const GroundLookup& lookup,
-                                 const std::vector<AgentState>& objects, const Pose2& ego_pose,
-                                 const ObjectMaskOptions& o, int* masked) {
+std::vector<cv::Mat> ObjectMasks(const GroundLookup& lookup, const std::vector<AgentState>& objects,
+                                 const Pose2& ego_pose, const ObjectMaskOptions& o, int* masked) {
   const auto& rig = lookup.rig();
   std::vector<cv::Mat> masks(rig.size());
   const double scale = 1.0 / lookup.reduction();

@@ -18,7 +18,7 @@ namespace mapunc::mapping {
 
 struct ObjectMaskOptions {
   double margin_m{};  // each box grown by this on every side (pose and size errors)
-  double reach_m{};     // boxes farther than this from the ego are not masked
+  double reach_m{};   // boxes farther than this from the ego are not masked
 };
 
 /// Per rig camera a CV_8UC1 mask at the working scale (255: covered by a
@@ -26,8 +26,8 @@ struct ObjectMaskOptions {
 /// global frame (AgentState x, y, yaw, length, width, height; a box stands on
 /// the ground, z is ignored); `ego_pose` is the ego's global pose at the
 /// map's stamp.
-std::vector<cv::Mat> ObjectMasks(const GroundLookup& lookup,
-                                 const std::vector<AgentState>& objects, const Pose2& ego_pose,
-                                 const ObjectMaskOptions& options, int* masked = nullptr);
+std::vector<cv::Mat> ObjectMasks(const GroundLookup& lookup, const std::vector<AgentState>& objects,
+                                 const Pose2& ego_pose, const ObjectMaskOptions& options,
+                                 int* masked = nullptr);
 
 }  // namespace mapunc::mapping

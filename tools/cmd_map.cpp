@@ -172,13 +172,13 @@ int RunMap(int argc, char** argv) {
       "in %.1f s; ticks without cameras %lld, unreadable images %lld, rejected images %lld, "
       "write failures %lld\n",
       static_cast<long long>(maps), maps ? static_cast<double>(elements) / maps : 0.0,
-      maps ? map_ms / maps : 0.0, maps ? static_cast<double>(masked) / maps : 0.0,
-      out_path.c_str(), total_s, static_cast<long long>(empty_ticks),
-      static_cast<long long>(unreadable), static_cast<long long>(rejected),
-      static_cast<long long>(write_fail));
+      maps ? map_ms / maps : 0.0, maps ? static_cast<double>(masked) / maps : 0.0, out_path.c_str(),
+      total_s, static_cast<long long>(empty_ticks), static_cast<long long>(unreadable),
+      static_cast<long long>(rejected), static_cast<long long>(write_fail));
   std::printf("elements/map by class:");
   for (int c = 0; c < kNumMapClasses; ++c)
-    std::printf(" %s %.2f", kMapClassNames[c], maps ? static_cast<double>(by_class[c]) / maps : 0.0);
+    std::printf(" %s %.2f", kMapClassNames[c],
+                maps ? static_cast<double>(by_class[c]) / maps : 0.0);
   std::printf("\n");
   return write_fail == 0 && maps > 0 ? 0 : 1;
 }

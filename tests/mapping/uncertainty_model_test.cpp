@@ -100,9 +100,10 @@ TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
   EXPECT_NEAR(parts.missing(1, 1), gap_var, 1e-9);  // y: across the line
   const Eigen::Matrix2d scale = CalibrationScale(e, v.tangent, o);
   const Eigen::Matrix2d cal = CalibratedCovariance(parts, scale);
-  EXPECT_NEAR(cal(1, 1), o.calibration_factor * o.calibration_factor * parts.measured(1, 1) +
-                             gap_var, 1e-9);
-  EXPECT_TRUE((parts.measured + parts.missing).isApprox(VertexCovariance(f.lookup, f.bev, e, v, o)));
+  EXPECT_NEAR(cal(1, 1),
+              o.calibration_factor * o.calibration_factor * parts.measured(1, 1) + gap_var, 1e-9);
+  EXPECT_TRUE(
+      (parts.measured + parts.missing).isApprox(VertexCovariance(f.lookup, f.bev, e, v, o)));
 }
 
 TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {

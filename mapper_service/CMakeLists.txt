@@ -4,6 +4,7 @@ add_library(mapunc_mapper_service
   camera_set_assembler.cpp
   image_checks.cpp
   rig_change.cpp
+  tracked_objects.cpp
   mapper_node.cpp
 )
 target_include_directories(mapunc_mapper_service PUBLIC ${PROJECT_SOURCE_DIR})

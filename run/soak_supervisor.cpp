@@ -56,14 +56,14 @@ class Soak {
       throw std::runtime_error("cannot write " + control_path_);
   }
 
-  void Run() {
+  void Run(const std::function<void(const SoakRecord&)>& checkpoint) {
     if (dds::ShutdownRequested()) return;
     t0_ = MonoNowNs();
     observer_.Begin(t0_);
     Start("bridge");
     const std::vector<SoakAction> actions = ScheduleOf(plan_);
     size_t next = 0;
-    double next_sample = 0, next_progress = o_.progress_period_s;
+    double next_sample = 0, next_progress = o_.progress_period_s, next_checkpoint = 60;
     while (!dds::ShutdownRequested()) {
       observer_.Poll(std::chrono::milliseconds(20));
       const double t = Now();
@@ -72,6 +72,12 @@ class Soak {
       CatchCrashes(t);
       if (t >= next_sample) next_sample += 1.0, SampleProcesses(t);
       if (t >= next_progress) next_progress += o_.progress_period_s, Progress(t);
+      if (t >= next_checkpoint && checkpoint) {
+        next_checkpoint += 60;
+        rec_->duration_s = t;
+        rec_->violations = observer_.violations();
+        checkpoint(*rec_);
+      }
     }
     rec_->duration_s = Now();
   }
@@ -212,12 +218,12 @@ class Soak {
 }  // namespace
 
 bool SuperviseSoak(const SoakOptions& o, const FaultPlan& plan, SoakRecord* record,
-                   std::string* error) {
+                   std::string* error, const std::function<void(const SoakRecord&)>& checkpoint) {
   bool ok = true;
   Soak soak(o, plan, record);
   try {
     soak.StartUp();
-    soak.Run();
+    soak.Run(checkpoint);
   } catch (const std::exception& e) {
     ok = false;
     *error = e.what();

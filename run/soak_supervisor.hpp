@@ -8,6 +8,9 @@
 // every process, SIGCONT first for a stopped one.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "run/soak_options.hpp"
 #include "run/soak_plan.hpp"
 #include "run/soak_record.hpp"
@@ -17,7 +20,9 @@ namespace mapunc::run {
 /// Runs the soak; what it saw goes to *record (also when interrupted or a
 /// service did not come up: then *error says why and the record is short).
 /// Returns false on such a failure.
+/// `checkpoint` is called with the record so far once a minute: a soak that
+/// dies (see docs/robustness.md, "What the soak found") leaves its figures.
 bool SuperviseSoak(const SoakOptions& o, const FaultPlan& plan, SoakRecord* record,
-                   std::string* error);
+                   std::string* error, const std::function<void(const SoakRecord&)>& checkpoint);
 
 }  // namespace mapunc::run

@@ -111,10 +111,13 @@ int SoakCommand(int argc, char** argv) {
 
   run::SoakRecord record;
   std::string error;
-  const bool ran = run::SuperviseSoak(o, plan, &record, &error);
+  const auto write = [&o](const run::SoakRecord& r) {
+    WriteText(o.run.out + "/soak.json", run::BuildSoakJson(r).dump(2) + "\n");
+    WriteText(o.run.out + "/soak.csv", run::BuildSoakCsv(r));
+  };
+  const bool ran = run::SuperviseSoak(o, plan, &record, &error, write);
   const nlohmann::json j = run::BuildSoakJson(record);
-  WriteText(o.run.out + "/soak.json", j.dump(2) + "\n");
-  WriteText(o.run.out + "/soak.csv", run::BuildSoakCsv(record));
+  write(record);
   for (const auto& p : run::DrawSoakPlots(record, o.run.out))
     std::fprintf(stderr, "mapunc soak: wrote %s\n", p.c_str());
   std::fprintf(stderr, "mapunc soak: wrote %s/soak.json and soak.csv\n", o.run.out.c_str());

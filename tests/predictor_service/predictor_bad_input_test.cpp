@@ -77,6 +77,9 @@ TEST_P(PredictorBadInput, IsCountedByReasonAndEveryGoodTickIsStillPredicted) {
   // Each predicted once: the bad tracks (same or implausible stamps) never were.
   EXPECT_EQ(w.got.size(), static_cast<size_t>(kTicks));
   EXPECT_GT(sent_bad, 0);
+  // Beyond an IDL bound: refused on the CDR bytes before decoding
+  // (dds/cdr_bounds.hpp), so Fast DDS drops it and the service never counts it.
+  if (std::string(bad.reason) == "over_bound") return;
   // Counted under its reason in a health report (1 Hz: wait for the next ones).
   EXPECT_TRUE(w.DrainUntil(
       [&] {

@@ -1,61 +1,84 @@
 #include "dds/msg_text.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
-#include <sstream>
+#include <string>
 
 namespace mapunc::dds {
 namespace {
 
-// Sequences longer than this show their first kHead and last entry only.
+// Sequences longer than this are shown by their first kHead entries, their last and their
+// size ({size, first, last}), so a 100-vertex line stays one screen; still valid YAML.
 constexpr size_t kShowAll = 8;
 constexpr size_t kHead = 3;
 
-std::string Num(double v) {
+YAML::Node Flow(YAML::Node n) {
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+// Floats as the shortest text that reads back to the same float (yaml-cpp would print 17
+// digits of the double).
+YAML::Node Num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
-  return buf;
+  std::snprintf(buf, sizeof(buf), "%.7g", v);
+  return YAML::Node(std::string(buf));
 }
 
 template <class Seq, class F>
-std::string List(const Seq& seq, F item) {
-  std::ostringstream os;
-  os << "[";
+YAML::Node List(const Seq& seq, F item) {
   const size_t n = seq.size();
-  for (size_t i = 0; i < n; ++i) {
-    if (n > kShowAll && i == kHead) {
-      os << ", ... (" << n << " in all)";
-      i = n - 1;
-    }
-    if (i > 0) os << ", ";
-    os << item(seq[i]);
+  YAML::Node out(YAML::NodeType::Sequence);
+  if (n <= kShowAll) {
+    for (size_t i = 0; i < n; ++i) out.push_back(item(seq[i]));
+    return Flow(out);
   }
-  os << "]";
-  return os.str();
+  for (size_t i = 0; i < kHead; ++i) out.push_back(item(seq[i]));
+  YAML::Node elided;
+  elided["size"] = n;
+  elided["first"] = Flow(out);
+  elided["last"] = item(seq[n - 1]);
+  return Flow(elided);
 }
 
-std::string Header(const msg::MessageHeader& h) {
-  std::ostringstream os;
-  os << "header:\n  stamp_ns: " << h.stamp_ns() << "\n  publish_time_ns: " << h.publish_time_ns()
-     << "\n  seq: " << h.seq() << "\n  frame_id: \"" << h.frame_id().c_str() << "\"\n  producer: \""
-     << h.producer().c_str() << "\"\n  input_stamps_ns: "
-     << List(h.input_stamps_ns(), [](int64_t v) { return std::to_string(v); }) << "\n";
-  return os.str();
+YAML::Node Header(const msg::MessageHeader& h) {
+  YAML::Node n;
+  n["stamp_ns"] = h.stamp_ns();
+  n["publish_time_ns"] = h.publish_time_ns();
+  n["seq"] = h.seq();
+  n["frame_id"] = std::string(h.frame_id().c_str());
+  n["producer"] = std::string(h.producer().c_str());
+  n["input_stamps_ns"] = List(h.input_stamps_ns(), [](int64_t v) { return YAML::Node(v); });
+  return n;
 }
 
-std::string Vec(const msg::Vector3& v) {
-  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
+YAML::Node Vec(const msg::Vector3& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.push_back(Num(v.x()));
+  n.push_back(Num(v.y()));
+  n.push_back(Num(v.z()));
+  return Flow(n);
 }
 
-std::string Pose(const msg::Pose& p) {
+YAML::Node Pose(const msg::Pose& p) {
   const auto& q = p.orientation();
-  return "{position_m: " + Vec(p.position_m()) + ", orientation_wxyz: [" + Num(q.w()) + ", " +
-         Num(q.x()) + ", " + Num(q.y()) + ", " + Num(q.z()) + "]}";
+  YAML::Node quat(YAML::NodeType::Sequence);
+  for (double c : {q.w(), q.x(), q.y(), q.z()}) quat.push_back(Num(c));
+  YAML::Node n;
+  n["position_m"] = Vec(p.position_m());
+  n["orientation_wxyz"] = Flow(quat);
+  return Flow(n);
 }
 
 template <class P>
-std::string Laplace(const P& p) {
-  return "(" + Num(p.x_m()) + ", " + Num(p.y_m()) + " | b " + Num(p.b_x_m()) + ", " +
-         Num(p.b_y_m()) + ")";
+YAML::Node Laplace(const P& p) {
+  YAML::Node n;
+  n["x_m"] = Num(p.x_m());
+  n["y_m"] = Num(p.y_m());
+  n["b_x_m"] = Num(p.b_x_m());
+  n["b_y_m"] = Num(p.b_y_m());
+  return Flow(n);
 }
 
 const char* ClassName(msg::ObjectClass c) {
@@ -72,106 +95,155 @@ const char* ClassName(msg::ObjectClass c) {
   return "unknown";
 }
 
+std::string Emit(const YAML::Node& n) {
+  YAML::Emitter out;
+  out << n;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace
 
 std::string ToText(const msg::CameraRig& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "cameras: " << m.cameras().size() << "\n";
-  for (const auto& c : m.cameras())
-    os << "  - camera_id: " << c.camera_id().c_str() << "\n    size_px: " << c.width_px() << "x"
-       << c.height_px() << "\n    f_px: [" << Num(c.fx_px()) << ", " << Num(c.fy_px())
-       << "]\n    c_px: [" << Num(c.cx_px()) << ", " << Num(c.cy_px())
-       << "]\n    sensor_to_ego: " << Pose(c.sensor_to_ego()) << "\n";
-  return os.str();
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["cameras"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& c : m.cameras()) {
+    YAML::Node cam;
+    cam["camera_id"] = std::string(c.camera_id().c_str());
+    cam["width_px"] = c.width_px();
+    cam["height_px"] = c.height_px();
+    cam["fx_px"] = Num(c.fx_px());
+    cam["fy_px"] = Num(c.fy_px());
+    cam["cx_px"] = Num(c.cx_px());
+    cam["cy_px"] = Num(c.cy_px());
+    cam["sensor_to_ego"] = Pose(c.sensor_to_ego());
+    n["cameras"].push_back(cam);
+  }
+  return Emit(n);
 }
 
 std::string ToText(const msg::CameraImage& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "camera_id: " << m.camera_id().c_str()
-     << "\nencoding: " << m.encoding().c_str() << "\nsize_px: " << m.width_px() << "x"
-     << m.height_px() << "\ndata: <" << m.data().size() << " bytes";
-  if (!m.data().empty()) {
-    os << ", first:";
-    char buf[8];
-    for (size_t i = 0; i < std::min<size_t>(8, m.data().size()); ++i) {
-      std::snprintf(buf, sizeof(buf), " %02x", m.data()[i]);
-      os << buf;
-    }
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["camera_id"] = std::string(m.camera_id().c_str());
+  n["encoding"] = std::string(m.encoding().c_str());
+  n["width_px"] = m.width_px();
+  n["height_px"] = m.height_px();
+  // Pixels are not text: their size and first bytes (a JPEG starts ff d8).
+  YAML::Node data;
+  data["size_bytes"] = m.data().size();
+  std::string first;
+  char buf[4];
+  for (size_t i = 0; i < std::min<size_t>(8, m.data().size()); ++i) {
+    std::snprintf(buf, sizeof(buf), "%s%02x", i ? " " : "", m.data()[i]);
+    first += buf;
   }
-  os << ">\n";
-  return os.str();
+  data["first_bytes"] = first;
+  n["data"] = Flow(data);
+  return Emit(n);
 }
 
 std::string ToText(const msg::EgoState& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "pose_global: " << Pose(m.pose_global())
-     << "\nvelocity_mps: " << Vec(m.velocity_mps()) << "\nyaw_rate_rps: " << Num(m.yaw_rate_rps())
-     << "\nacceleration_mps2: " << Vec(m.acceleration_mps2()) << "\n";
-  return os.str();
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["pose_global"] = Pose(m.pose_global());
+  n["velocity_mps"] = Vec(m.velocity_mps());
+  n["yaw_rate_rps"] = Num(m.yaw_rate_rps());
+  n["acceleration_mps2"] = Vec(m.acceleration_mps2());
+  return Emit(n);
 }
 
 std::string ToText(const msg::TrackedObjects& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "objects: " << m.objects().size() << "\n";
-  for (const auto& o : m.objects())
-    os << "  - {track_id: " << o.track_id() << ", class: " << ClassName(o.object_class())
-       << ", position_m: " << Vec(o.position_m()) << ", yaw_rad: " << Num(o.yaw_rad())
-       << ", velocity_mps: " << Vec(o.velocity_mps()) << ", size_m: " << Vec(o.size_m())
-       << ", existence: " << Num(o.existence_probability()) << "}\n";
-  return os.str();
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["objects"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& o : m.objects()) {
+    YAML::Node t;
+    t["track_id"] = o.track_id();
+    t["class"] = ClassName(o.object_class());
+    t["position_m"] = Vec(o.position_m());
+    t["yaw_rad"] = Num(o.yaw_rad());
+    t["velocity_mps"] = Vec(o.velocity_mps());
+    t["size_m"] = Vec(o.size_m());
+    t["existence_probability"] = Num(o.existence_probability());
+    n["objects"].push_back(Flow(t));
+  }
+  return Emit(n);
 }
 
 std::string ToText(const msg::ProbVectorMap& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "ego_pose: " << Pose(m.ego_pose()) << "\nrange_m: ["
-     << Num(m.range_x_m()) << ", " << Num(m.range_y_m()) << "]\nclass_names: "
-     << List(m.class_names(), [](const auto& s) { return std::string(s.c_str()); })
-     << "\nvalid: " << (m.valid() ? "true" : "false") << "\nelements: " << m.elements().size()
-     << "\n";
-  for (const auto& e : m.elements())
-    os << "  - {element_id: " << e.element_id()
-       << ", class_probabilities: " << List(e.class_probabilities(), [](float p) { return Num(p); })
-       << ", score: " << Num(e.score()) << ", closed: " << (e.closed() ? "true" : "false")
-       << ", vertices (x, y | b_x, b_y): "
-       << List(e.vertices(), [](const msg::MapVertex& v) { return Laplace(v); }) << "}\n";
-  return os.str();
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["ego_pose"] = Pose(m.ego_pose());
+  n["range_x_m"] = Num(m.range_x_m());
+  n["range_y_m"] = Num(m.range_y_m());
+  n["class_names"] =
+      List(m.class_names(), [](const auto& s) { return YAML::Node(std::string(s.c_str())); });
+  n["valid"] = static_cast<bool>(m.valid());
+  n["elements"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& e : m.elements()) {
+    YAML::Node el;
+    el["element_id"] = e.element_id();
+    el["class_probabilities"] = List(e.class_probabilities(), [](float p) { return Num(p); });
+    el["score"] = Num(e.score());
+    el["closed"] = static_cast<bool>(e.closed());
+    el["vertices"] = List(e.vertices(), [](const msg::MapVertex& v) { return Laplace(v); });
+    n["elements"].push_back(el);
+  }
+  return Emit(n);
 }
 
 std::string ToText(const msg::PredictedTrajectories& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "step_ns: " << m.step_ns()
-     << "\nmap_used: " << (m.map_used() ? "true" : "false")
-     << "\nmap_uncertainty_used: " << (m.map_uncertainty_used() ? "true" : "false")
-     << "\nagents: " << m.agents().size() << "\n";
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["step_ns"] = m.step_ns();
+  n["map_used"] = static_cast<bool>(m.map_used());
+  n["map_uncertainty_used"] = static_cast<bool>(m.map_uncertainty_used());
+  n["agents"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& a : m.agents()) {
-    os << "  - track_id: " << a.track_id() << "\n    class: " << ClassName(a.object_class())
-       << "\n    modes:\n";
-    for (const auto& mode : a.modes())
-      os << "      - {probability: " << Num(mode.probability()) << ", points: "
-         << List(mode.points(), [](const msg::TrajectoryPoint& p) { return Laplace(p); }) << "}\n";
+    YAML::Node agent;
+    agent["track_id"] = a.track_id();
+    agent["class"] = ClassName(a.object_class());
+    agent["modes"] = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& mode : a.modes()) {
+      YAML::Node md;
+      md["probability"] = Num(mode.probability());
+      md["points"] = List(mode.points(), [](const msg::TrajectoryPoint& p) { return Laplace(p); });
+      agent["modes"].push_back(md);
+    }
+    n["agents"].push_back(agent);
   }
-  return os.str();
+  return Emit(n);
 }
 
 std::string ToText(const msg::ServiceHealth& m) {
-  std::ostringstream os;
-  os << Header(m.header()) << "service: " << m.service().c_str()
-     << "\nstate: " << HealthStateName(m.state()) << "\ninputs:\n";
-  for (const auto& in : m.inputs())
-    os << "  - {topic: " << in.topic().c_str() << ", rate_hz: " << Num(in.rate_hz())
-       << ", received: " << in.received() << ", deadline_misses: " << in.deadline_misses()
-       << ", samples_lost: " << in.samples_lost() << ", rejected: " << in.rejected()
-       << ", rejected_by_reason: "
-       << List(in.rejected_by_reason(),
-               [](const msg::RejectionCount& r) {
-                 return std::string(r.reason().c_str()) + ": " + std::to_string(r.count());
-               })
-       << "}\n";
-  os << "outputs_published: " << m.outputs_published()
-     << "\ndeadline_misses: " << m.deadline_misses()
-     << "\nlatency_ms: {p50: " << Num(m.latency_p50_ms()) << ", p99: " << Num(m.latency_p99_ms())
-     << "}\nlast_error: \"" << m.last_error().c_str() << "\"\n";
-  return os.str();
+  YAML::Node n;
+  n["header"] = Header(m.header());
+  n["service"] = std::string(m.service().c_str());
+  n["state"] = HealthStateName(m.state());
+  n["inputs"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& in : m.inputs()) {
+    YAML::Node i;
+    i["topic"] = std::string(in.topic().c_str());
+    i["rate_hz"] = Num(in.rate_hz());
+    i["received"] = in.received();
+    i["deadline_misses"] = in.deadline_misses();
+    i["samples_lost"] = in.samples_lost();
+    i["rejected"] = in.rejected();
+    YAML::Node reasons(YAML::NodeType::Map);
+    for (const auto& r : in.rejected_by_reason())
+      reasons[std::string(r.reason().c_str())] = r.count();
+    i["rejected_by_reason"] = Flow(reasons);
+    n["inputs"].push_back(Flow(i));
+  }
+  n["outputs_published"] = m.outputs_published();
+  n["deadline_misses"] = m.deadline_misses();
+  YAML::Node latency;
+  latency["p50"] = Num(m.latency_p50_ms());
+  latency["p99"] = Num(m.latency_p99_ms());
+  n["latency_ms"] = Flow(latency);
+  n["last_error"] = std::string(m.last_error().c_str());
+  return Emit(n);
 }
 
 const char* HealthStateName(msg::HealthState s) {

@@ -1,6 +1,6 @@
-// Human-readable text of mapunc messages (for `mapunc topic echo`): YAML-like,
-// one field per line; long sequences are shown by their ends and size, and
-// byte payloads only by size and first bytes.
+// Mapunc messages as YAML documents (for `mapunc topic echo`): one field per IDL field, valid
+// YAML (yaml-cpp's emitter quotes what needs it); a sequence longer than 8 is shown as
+// {size, first: its first 3, last}, and byte payloads only by size and first bytes.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// `mapunc topic list|hz|echo|pub-test|pub-bad`: look at the live DDS graph,
+// `mapunc topic list|info|hz|bw|echo|pub-test|pub-bad`: look at the live DDS graph,
 // like `ros2 topic`, for the topics of the registry (dds/topic_registry.cpp),
 // and send malformed samples (dds/bad_samples.hpp) to see a service refuse them.
 #include <algorithm>
@@ -7,14 +7,13 @@
 #include <cstdio>
 #include <deque>
 #include <map>
-#include <set>
-#include <string>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <type_traits>
+#include <vector>
 
 #include "common/args.hpp"
 #include "common/time.hpp"
@@ -26,6 +25,7 @@
 #include "dds/topic_probe.hpp"
 #include "dds/topic_registry.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/topic_inspect.hpp"
 
 namespace mapunc::tools {
 namespace {
@@ -34,14 +34,23 @@ using std::chrono::milliseconds;
 using std::chrono::nanoseconds;
 
 const char* const kUsage =
-    "usage: mapunc topic <list|hz|echo|pub-test|pub-bad> [TOPIC] [options]\n"
+    "usage: mapunc topic <list|info|hz|bw|echo|pub-test|pub-bad> [TOPIC] [options]\n"
+    "(TOPIC as in `mapunc topic list`; a leading '/' as ROS 2 writes it is accepted)\n"
     "\n"
     "  list                 registered topics and the participants publishing them now\n"
+    "      --wait-s S         discovery time before printing (default 2)\n"
+    "  info TOPIC           type, names on the wire, rate, QoS profiles, publishers now\n"
     "      --wait-s S         discovery time before printing (default 2)\n"
     "  hz TOPIC             measured receive rate, printed every second\n"
     "      --window-s S       sliding window the rate is measured over (default 10)\n"
     "      --duration-s S     stop after S seconds and print the final figure (default: run)\n"
-    "  echo TOPIC           samples as readable text (byte payloads summarised)\n"
+    "  bw TOPIC             measured bandwidth (serialized bytes per second), every second\n"
+    "      --window-s S       sliding window (default 10)\n"
+    "      --duration-s S     stop after S seconds and print the final figure (default: run)\n"
+    "  echo TOPIC           samples as a YAML stream (one document per sample, '---'\n"
+    "                       between; sequences over 8 as {size, first, last}, bytes by size)\n"
+    "      --field PATH       print only this field (header.stamp_ns, elements.0.score)\n"
+    "      --once             stop after one sample (as --count 1)\n"
     "      --count N          stop after N samples (default: run)\n"
     "      --timeout-s S      fail if no sample arrives within S seconds (default: wait)\n"
     "  pub-test TOPIC       publish synthetic samples of the topic's type\n"
@@ -78,8 +87,8 @@ std::string BadCasesHelp() {
 }
 
 std::vector<std::string> ValueFlags() {
-  std::vector<std::string> f = {"wait-s",    "window-s", "duration-s", "count", "timeout-s",
-                                "rate",      "topic",    "case",       "width", "height"};
+  std::vector<std::string> f = {"wait-s", "window-s", "duration-s", "count",  "timeout-s", "rate",
+                                "topic",  "case",     "width",      "height", "field"};
   f.insert(f.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
   return f;
 }
@@ -97,9 +106,9 @@ void GoodJpegFrame(msg::CameraImage& m, uint32_t i, int width, int height) {
   cv::Mat img(height, width, CV_8UC3);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uint8_t>((x * 7 + i) % 251),
-                                          static_cast<uint8_t>((y * 5) % 241),
-                                          static_cast<uint8_t>(((x ^ y) * 3) % 239));
+      img.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(static_cast<uint8_t>((x * 7 + i) % 251), static_cast<uint8_t>((y * 5) % 241),
+                    static_cast<uint8_t>(((x ^ y) * 3) % 239));
   std::vector<uint8_t> jpeg;
   cv::imencode(".jpg", img, jpeg, {cv::IMWRITE_JPEG_QUALITY, 85});
   m.encoding("jpeg");
@@ -129,9 +138,10 @@ int PublishBad(dds::Participant& participant, const std::string& topic, const dd
     dds::SleepUnlessShutdown(std::chrono::duration_cast<nanoseconds>(period));
   }
   std::this_thread::sleep_for(milliseconds(500));  // reliable topics: let the last pair out
-  std::printf("%s: %d bad sample(s) of case %s sent, each after a good one (%d refused); a "
-              "subscriber counts them as \"%s\"\n",
-              topic.c_str(), count, c.name, refused, c.reason);
+  std::printf(
+      "%s: %d bad sample(s) of case %s sent, each after a good one (%d refused); a "
+      "subscriber counts them as \"%s\"\n",
+      topic.c_str(), count, c.name, refused, c.reason);
   return refused == 0 ? 0 : 1;
 }
 
@@ -170,7 +180,7 @@ int RunPubBad(const Args& args) {
 
 std::string TopicArg(const Args& args) {
   if (args.Positional().size() < 2) throw ArgError("missing TOPIC (see `mapunc topic list`)");
-  return args.Positional()[1];
+  return NormalizeTopic(args.Positional()[1]);
 }
 
 // Converts a monotonic receive time to wall-clock ns (source timestamps are wall clock).
@@ -307,22 +317,25 @@ int RunHz(const Args& args) {
 
 int RunEcho(const Args& args) {
   const std::string topic = TopicArg(args);
-  const int count = args.Int("count", 0);
+  const int count = args.Has("once") ? 1 : args.Int("count", 0);
   const double timeout_s = args.Double("timeout-s", 0.0);
+  const std::string field = args.Get("field");
   dds::Participant participant(Options(args), "mapunc_topic_echo");
   dds::Inbox inbox;
   auto probe = dds::TopicProbe::Create(participant, topic, &inbox, true);
   dds::InstallShutdownHandlers();
   const int64_t start = MonoNowNs();
   int shown = 0;
+  // A YAML stream: a comment saying where the sample came from, the sample, "---".
   while (!dds::ShutdownRequested() && (count <= 0 || shown < count)) {
     inbox.WaitFor(milliseconds(100));
     while (auto s = probe->Take()) {
       const double latency_ms =
           static_cast<double>(MonoToWall(s->receive_mono_ns) - s->source_timestamp_ns) * 1e-6;
+      const std::string body = field.empty() ? s->text : SelectYamlField(s->text, field);
       std::printf("# %s seq %u from %s, %zu bytes CDR, %.3f ms after writing\n%s---\n",
                   topic.c_str(), s->seq, s->producer.c_str(), s->cdr_bytes, latency_ms,
-                  s->text.c_str());
+                  body.c_str());
       std::fflush(stdout);
       if (count > 0 && ++shown >= count) break;
       if (count <= 0) ++shown;
@@ -378,7 +391,7 @@ int RunPubTest(const Args& args) {
 }
 
 int Run(int argc, char** argv) {
-  Args args(argc, argv, ValueFlags(), {});
+  Args args(argc, argv, ValueFlags(), {"once"});
   if (args.Help() || args.Positional().empty()) {
     std::fputs(kUsage, args.Help() ? stdout : stderr);
     std::fputs(dds::kDdsFlagsHelp, args.Help() ? stdout : stderr);
@@ -389,9 +402,12 @@ int Run(int argc, char** argv) {
   if (sub == "list") return RunList(args);
   if (sub == "hz") return RunHz(args);
   if (sub == "echo") return RunEcho(args);
+  if (sub == "info") return RunTopicInfo(TopicArg(args), args, Options(args));
+  if (sub == "bw") return RunTopicBw(TopicArg(args), args, Options(args));
   if (sub == "pub-test") return RunPubTest(args);
   if (sub == "pub-bad") return RunPubBad(args);
-  throw ArgError("unknown topic command '" + sub + "' (list, hz, echo, pub-test, pub-bad)");
+  throw ArgError("unknown topic command '" + sub +
+                 "' (list, info, hz, bw, echo, pub-test, pub-bad)");
 }
 
 RegisterCommand reg("topic", "list topics and publishers, measure rates, echo, publish test data",

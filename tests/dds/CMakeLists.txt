@@ -16,6 +16,7 @@ set(DDS_TEST_SRCS
     bag_io_test.cpp
     cdr_codec_test.cpp
     health_reporter_test.cpp
+    msg_text_test.cpp
     participant_test.cpp
     rejection_reason_test.cpp
     security_documents_test.cpp

@@ -2,7 +2,7 @@
 # mapunc_tools library where the logic allows, else the built `mapunc` (and,
 # for `mapunc run`, the three services) run as child processes. The build
 # dependencies below make sure they exist: a test never skips for them.
-# DDS domain ids 50..59 (52: record, 55-56: run; topic: 15, 16, 18; 130: record killed; 133: pub-bad;
+# DDS domain ids 50..59 (52: record, 55-56: run; topic: 15, 16, 18, 21; 130: record killed; 133: pub-bad;
 # bag: 180, 181; soak: 120, 121).
 file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM SRCS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bag_test.cpp

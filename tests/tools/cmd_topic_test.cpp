@@ -2,10 +2,12 @@
 // private domains. Rates are checked only loosely: timing figures belong to
 // measurements, not to tests.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "dds/adapters.hpp"
 #include "dds/participant.hpp"
@@ -73,17 +75,42 @@ TEST(TopicToolTest, EchoSummarisesACameraFrameFromAnotherProcess) {
       kMapunc,
       Cmd({"echo", "mapunc/camera/CAM_BACK/image", "--count", "1", "--timeout-s", "60"}, kDomain));
   // The full 4.32 MB bgr8 frame crossed processes; echo shows only its size.
-  ASSERT_TRUE(echo.WaitForLine("data: <4320000 bytes", seconds(90)));
+  ASSERT_TRUE(echo.WaitForLine("data: {size_bytes: 4320000", seconds(90)));
   ASSERT_TRUE(echo.WaitForLine("---", seconds(30)));
   EXPECT_EQ(echo.Wait(seconds(30)), 0);
-  size_t chars = 0;
-  bool camera_id = false;
-  for (const auto& l : echo.lines()) {
-    chars += l.size();
-    camera_id |= l == "camera_id: CAM_BACK";
-  }
-  EXPECT_TRUE(camera_id);
-  EXPECT_LT(chars, 4000u) << "the byte payload must be summarised, not printed";
+  std::string text;
+  for (const auto& l : echo.lines()) text += l + "\n";
+  EXPECT_LT(text.size(), 4000u) << "the byte payload must be summarised, not printed";
+  // What echo prints is a YAML stream a program can read.
+  const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+  ASSERT_GE(docs.size(), 1u) << text;
+  EXPECT_EQ(docs[0]["camera_id"].as<std::string>(), "CAM_BACK") << text;
+  EXPECT_EQ(docs[0]["data"]["size_bytes"].as<size_t>(), 4320000u) << text;
+  EXPECT_EQ(docs[0]["header"]["frame_id"].as<std::string>(), "camera:CAM_BACK") << text;
+  pub.Stop();
+}
+
+TEST(TopicToolTest, EchoOnceAFieldOfATopicWrittenWithASlashAndInfoNamesThePublisher) {
+  constexpr int kDomain = 21;
+  Subprocess pub(
+      kMapunc,
+      Cmd({"pub-test", "mapunc/ego_state", "--rate", "10", "--duration-s", "120"}, kDomain));
+  ASSERT_TRUE(pub.started());
+  Subprocess echo(kMapunc, Cmd({"echo", "/mapunc/ego_state", "--once", "--field", "header.frame_id",
+                                "--timeout-s", "60"},
+                               kDomain));
+  ASSERT_TRUE(echo.WaitForLine("---", seconds(90)));
+  EXPECT_EQ(echo.Wait(seconds(30)), 0);
+  std::vector<std::string> body;
+  for (const auto& l : echo.lines())
+    if (!l.empty() && l[0] != '#' && l != "---") body.push_back(l);
+  EXPECT_EQ(body, std::vector<std::string>{"global"});
+  Subprocess info(kMapunc, Cmd({"info", "/mapunc/ego_state", "--wait-s", "3"}, kDomain));
+  EXPECT_EQ(info.Wait(seconds(60)), 0);
+  std::string text;
+  for (const auto& l : info.lines()) text += l + "\n";
+  EXPECT_NE(text.find("type: mapunc::msg::EgoState"), std::string::npos) << text;
+  EXPECT_NE(text.find("publishers: 1"), std::string::npos) << text;
   pub.Stop();
 }
 
@@ -97,8 +124,8 @@ TEST(TopicToolTest, PubBadSendsTheCaseAfterAGoodSample) {
   Participant p(o, "pub_bad_test");
   Inbox inbox;
   auto reader = p.CreateReader<msg::TrackedObjects>(kTracksTopic, &inbox, 64);
-  Subprocess pub(kMapunc, Cmd({"pub-bad", "--topic", "mapunc/tracks", "--case", "huge",
-                               "--count", "3", "--rate", "2"},
+  Subprocess pub(kMapunc, Cmd({"pub-bad", "--topic", "mapunc/tracks", "--case", "huge", "--count",
+                               "3", "--rate", "2"},
                               kDomain));
   ASSERT_TRUE(pub.started());
   int good = 0, bad = 0;

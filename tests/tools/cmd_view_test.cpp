@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <string>
 #include <thread>
 
+#include "recording/bag.hpp"
 #include "run/child_process.hpp"
 #include "tests/support/node_script.hpp"
 
@@ -58,14 +60,21 @@ TEST(ViewCommandTest, FoxgloveClientSubscribesReceivesAndDecodesEveryLiveTopic) 
   EXPECT_EQ(m[1].str(), "127.0.0.1") << "the viewer listens on this machine only by default";
   const std::string url = "ws://127.0.0.1:" + m[2].str();
 
-  // The client runs while the recording is played onto the viewer's domain.
+  // The client runs while the recording is played onto the viewer's domain,
+  // until it has half of what the recording holds of each topic (a loaded
+  // machine's run has fewer maps; reliable depth-1 topics may skip some).
+  BagReader bag(kRun + "/recording.db3");
+  auto half = [&](const char* topic) { return std::max<int64_t>(1, bag.Count(topic) / 2); };
+  const std::string need =
+      "mapunc/map:" + std::to_string(half("mapunc/map")) +
+      ",mapunc/predictions:" + std::to_string(half("mapunc/predictions")) +
+      ",mapunc/tracks:" + std::to_string(half("mapunc/tracks")) +
+      ",mapunc/ego_state:" + std::to_string(half("mapunc/ego_state")) +
+      ",mapunc/scene:" + std::to_string(half("mapunc/map") + half("mapunc/predictions"));
   testing::NodeResult client;
   std::thread client_thread([&] {
     client = testing::RunNode(testing::NodeScript("ws_client.js"),
-                              {url, "--need",
-                               "mapunc/map:20,mapunc/predictions:20,mapunc/tracks:20,"
-                               "mapunc/ego_state:20,mapunc/scene:40",
-                               "--timeout-s", "120", "--modes", "6"});
+                              {url, "--need", need, "--timeout-s", "120", "--modes", "6"});
   });
   std::this_thread::sleep_for(std::chrono::seconds(2));  // connected and subscribed
   run::ChildProcess play("play",

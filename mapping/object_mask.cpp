@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <utility>
+#include <vector>
 
 namespace mapunc::mapping {
 namespace {
@@ -25,22 +27,51 @@ std::array<Eigen::Vector3d, 8> Corners(const AgentState& a, const Pose2& ego_pos
   return out;
 }
 
+// Sutherland-Hodgman: the part of a convex polygon inside the rectangle [x0, x1] x [y0, y1].
+// Clipping before rounding keeps the shape exact; clamping each coordinate on its own (as a
+// first version did) bent the hull of a box reaching behind a camera away from pixels it covers.
+std::vector<cv::Point2d> ClipToRect(std::vector<cv::Point2d> poly, double x0, double y0, double x1,
+                                    double y1) {
+  auto clip = [&poly](auto inside, auto cross) {
+    std::vector<cv::Point2d> out;
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const cv::Point2d& a = poly[i];
+      const cv::Point2d& b = poly[(i + 1) % poly.size()];
+      if (inside(a)) out.push_back(a);
+      if (inside(a) != inside(b)) out.push_back(cross(a, b));
+    }
+    poly = std::move(out);
+  };
+  auto at_x = [](double x) {
+    return [x](const cv::Point2d& a, const cv::Point2d& b) {
+      return cv::Point2d(x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x));
+    };
+  };
+  auto at_y = [](double y) {
+    return [y](const cv::Point2d& a, const cv::Point2d& b) {
+      return cv::Point2d(a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y);
+    };
+  };
+  clip([x0](const cv::Point2d& q) { return q.x >= x0; }, at_x(x0));
+  clip([x1](const cv::Point2d& q) { return q.x <= x1; }, at_x(x1));
+  clip([y0](const cv::Point2d& q) { return q.y >= y0; }, at_y(y0));
+  clip([y1](const cv::Point2d& q) { return q.y <= y1; }, at_y(y1));
+  return poly;
+}
+
 // The image region a box covers in one camera: the convex hull of its edges
-// clipped to the space in front of the camera, projected (working-scale pixels).
+// clipped to the space in front of the camera, projected (working-scale pixels)
+// and clipped to the image.
 std::vector<cv::Point> Outline(const CameraCalibration& cam,
                                const std::array<Eigen::Vector3d, 8>& c, double scale) {
   static constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                         {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   std::array<Eigen::Vector3d, 8> p;
   for (int i = 0; i < 8; ++i) p[i] = cam.sensor_to_ego.FromParent(c[i]);
-  // Projected coordinates are bounded so that a box reaching behind the camera
-  // (its hull then fills the image side it is on) stays in int range.
-  const double lim_x = 4.0 * cam.width * scale, lim_y = 4.0 * cam.height * scale;
-  std::vector<cv::Point2f> pts;
+  std::vector<cv::Point2f> pts;  // convexHull takes float points; the clip below is exact
   auto project = [&](const Eigen::Vector3d& q) {
-    const double u = std::clamp((cam.fx * q.x() / q.z() + cam.cx) * scale, -lim_x, 2.0 * lim_x);
-    const double v = std::clamp((cam.fy * q.y() / q.z() + cam.cy) * scale, -lim_y, 2.0 * lim_y);
-    pts.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    pts.emplace_back(static_cast<float>((cam.fx * q.x() / q.z() + cam.cx) * scale),
+                     static_cast<float>((cam.fy * q.y() / q.z() + cam.cy) * scale));
   };
   for (const auto& e : kEdges) {
     Eigen::Vector3d a = p[e[0]], b = p[e[1]];
@@ -54,7 +85,9 @@ std::vector<cv::Point> Outline(const CameraCalibration& cam,
   if (pts.size() < 3) return hull;
   std::vector<cv::Point2f> h;
   cv::convexHull(pts, h);
-  for (const auto& q : h) hull.emplace_back(cvRound(q.x), cvRound(q.y));
+  const double w = cam.width * scale, ht = cam.height * scale;
+  for (const auto& q : ClipToRect({h.begin(), h.end()}, -1.0, -1.0, w + 1.0, ht + 1.0))
+    hull.emplace_back(cvRound(q.x), cvRound(q.y));
   return hull;
 }
 

@@ -77,7 +77,13 @@ TEST(ObjectMask, ABoxBesideTheRigReachingBehindACameraStillMasksWhatTheCameraSee
   const auto masks = ObjectMasks(r.lookup, {bus}, {0, 0, 0}, r.mask);
   const int fl = Channel("CAM_FRONT_LEFT");
   ASSERT_FALSE(masks[fl].empty());
-  EXPECT_EQ(masks[fl].at<uint8_t>(PixelOf(r, fl, {5.0, 2.0, 0.0})), 255);
+  // The bus's side as the camera sees it, 1 m and 2 m up (points the camera does see: a
+  // pixel outside the image would read past the mask).
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(5.0, 3.0, 1.0), Eigen::Vector3d(4.0, 3.0, 2.0)}) {
+    const cv::Point px = PixelOf(r, fl, p);
+    ASSERT_TRUE(cv::Rect(0, 0, masks[fl].cols, masks[fl].rows).contains(px)) << p.transpose();
+    EXPECT_EQ(masks[fl].at<uint8_t>(px), 255) << p.transpose();
+  }
 }
 
 TEST(ObjectMask, FarBoxesAndBoxesWithoutASizeAreNotMasked) {

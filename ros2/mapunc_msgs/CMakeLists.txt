@@ -27,6 +27,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/TrajectoryMode.msg"
   "msg/AgentPrediction.msg"
   "msg/PredictedTrajectories.msg"
+  "msg/RejectionCount.msg"
   "msg/InputRate.msg"
   "msg/ServiceHealth.msg"
 )

@@ -240,7 +240,8 @@ TEST(BridgeLoopback, MissingTableStopsWithTheFileNamed) {
       {"--config", std::string(MAPUNC_SOURCE_DIR) + "/configs/bridge.yaml", "--dataroot", root,
        "--version", "v1.0-fixture", "--rate", "0", "--domain-id", "25"});
   ASSERT_TRUE(bridge.started());
-  EXPECT_EQ(bridge.Wait(std::chrono::seconds(60)), 2);
+  // A bad drive is not a usage error: status 1 (2 is for usage errors).
+  EXPECT_EQ(bridge.Wait(std::chrono::seconds(60)), 1);
 }
 
 }  // namespace

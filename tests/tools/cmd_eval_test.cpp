@@ -21,6 +21,7 @@
 #include "drive/track_resampler.hpp"
 #include "recording/bag.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
+#include "viz/figure_frame.hpp"
 
 namespace mapunc {
 namespace {
@@ -222,10 +223,14 @@ TEST_F(EvalCommand, WithoutMapExpansionVizDrawsThePredictionAndCamerasWithoutATr
   const cv::Mat without = figure("without");
   ASSERT_FALSE(with_truth.empty());
   ASSERT_FALSE(without.empty());
-  // One BEV panel fewer: 30 m at the default 12 px/m (and a separator at most).
+  // One framed BEV panel fewer (30 m at the default 12 px/m with its axes and legend; a
+  // separator at most besides).
+  const int panel =
+      viz::FramePanel(viz::BevCanvas(viz::BevView{60.0, 30.0, 12.0}), "t", viz::MapClassLegend())
+          .cols;
   EXPECT_EQ(without.rows, with_truth.rows);
-  EXPECT_LE(without.cols, with_truth.cols - 30 * 12);
-  EXPECT_GE(without.cols, with_truth.cols - 30 * 12 - 16);
+  EXPECT_LE(without.cols, with_truth.cols - panel);
+  EXPECT_GE(without.cols, with_truth.cols - panel - 16);
 }
 
 TEST_F(EvalCommand, PredictionsNeedFullHistoryAndFuture) {

@@ -106,11 +106,12 @@ TEST(TopicToolTest, EchoOnceAFieldOfATopicWrittenWithASlashAndInfoNamesThePublis
     if (!l.empty() && l[0] != '#' && l != "---") body.push_back(l);
   EXPECT_EQ(body, std::vector<std::string>{"global"});
   Subprocess info(kMapunc, Cmd({"info", "/mapunc/ego_state", "--wait-s", "3"}, kDomain));
-  EXPECT_EQ(info.Wait(seconds(60)), 0);
+  ASSERT_TRUE(info.WaitForLine("publishers:", seconds(60)));
+  EXPECT_EQ(info.matched_line(), "publishers: 1");
+  EXPECT_EQ(info.Wait(seconds(30)), 0);
   std::string text;
   for (const auto& l : info.lines()) text += l + "\n";
   EXPECT_NE(text.find("type: mapunc::msg::EgoState"), std::string::npos) << text;
-  EXPECT_NE(text.find("publishers: 1"), std::string::npos) << text;
   pub.Stop();
 }
 

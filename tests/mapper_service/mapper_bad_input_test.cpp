@@ -7,6 +7,7 @@
 
 #include "dds/bad_samples.hpp"
 #include "tests/mapper_service/mapper_world.hpp"
+#include "tests/support/rejection_count.hpp"
 
 namespace mapunc::mapper_service {
 namespace {
@@ -26,15 +27,6 @@ std::string TopicOf(dds::BadTarget t) {
     default:
       return dds::kEgoStateTopic;
   }
-}
-
-uint64_t CountedAs(const msg::ServiceHealth& h, const std::string& topic,
-                   const std::string& reason) {
-  for (const auto& in : h.inputs())
-    if (std::string(in.topic().c_str()) == topic)
-      for (const auto& r : in.rejected_by_reason())
-        if (std::string(r.reason().c_str()) == reason) return r.count();
-  return 0;
 }
 
 class MapperBadInput : public ::testing::TestWithParam<dds::BadCase> {};
@@ -100,7 +92,7 @@ TEST_P(MapperBadInput, IsCountedByReasonAndMapsKeepComing) {
   EXPECT_EQ(sent_bad, 8);
   // Counted under its reason in a health report (1 Hz: wait for the next ones).
   const auto counted = [&] {
-    return !health.empty() && CountedAs(health.back(), topic, bad.reason) > 0;
+    return !health.empty() && mapunc::testing::RejectedAs(health.back(), topic, bad.reason) > 0;
   };
   for (auto end = std::chrono::steady_clock::now() + 5s;
        !counted() && std::chrono::steady_clock::now() < end;) {
@@ -111,8 +103,8 @@ TEST_P(MapperBadInput, IsCountedByReasonAndMapsKeepComing) {
   // (dds/cdr_bounds.hpp), so Fast DDS drops it and the service never counts it.
   if (std::string(bad.reason) != "over_bound")
     EXPECT_TRUE(counted()) << bad.name << " on " << topic << " not counted as " << bad.reason
-                         << "; last error: "
-                         << (health.empty() ? "(no health)" : health.back().last_error().c_str());
+                           << "; last error: "
+                           << (health.empty() ? "(no health)" : health.back().last_error().c_str());
   // Maps of the sets sent since the first bad sample: a third of the 24 ticks
   // at least (the other mapper node tests ask a fifth: a loaded machine maps
   // fewer sets, never because of the bad input).

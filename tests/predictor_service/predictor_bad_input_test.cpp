@@ -6,6 +6,7 @@
 
 #include "dds/bad_samples.hpp"
 #include "tests/predictor_service/predictor_world.hpp"
+#include "tests/support/rejection_count.hpp"
 
 namespace mapunc::predictor_service {
 namespace {
@@ -24,15 +25,6 @@ std::string TopicOf(dds::BadTarget t) {
     default:
       return dds::kMapTopic;
   }
-}
-
-uint64_t CountedAs(const msg::ServiceHealth& h, const std::string& topic,
-                   const std::string& reason) {
-  for (const auto& in : h.inputs())
-    if (std::string(in.topic().c_str()) == topic)
-      for (const auto& r : in.rejected_by_reason())
-        if (std::string(r.reason().c_str()) == reason) return r.count();
-  return 0;
 }
 
 class PredictorBadInput : public ::testing::TestWithParam<dds::BadCase> {};
@@ -83,7 +75,8 @@ TEST_P(PredictorBadInput, IsCountedByReasonAndEveryGoodTickIsStillPredicted) {
   // Counted under its reason in a health report (1 Hz: wait for the next ones).
   EXPECT_TRUE(w.DrainUntil(
       [&] {
-        return !w.got_health.empty() && CountedAs(w.got_health.back(), topic, bad.reason) > 0;
+        return !w.got_health.empty() &&
+               mapunc::testing::RejectedAs(w.got_health.back(), topic, bad.reason) > 0;
       },
       5s))
       << bad.name << " on " << topic << " not counted as " << bad.reason << "; last error: "

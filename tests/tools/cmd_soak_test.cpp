@@ -72,8 +72,11 @@ class MapuncSoakTest : public ::testing::Test {
     fs::create_directories(root_);
     drive_ = root_ + "/drive";
     plan_ = root_ + "/plan.yaml";
+    // The mapper stays down 3 s: longer than the predictor's map timeout plus one health
+    // period, so its DEGRADED report is certain (after a 1 s outage a quick restart can
+    // bring maps back before the predictor notices: nothing to detect).
     std::ofstream(plan_) << "span_s: 40\nfaults:\n"
-                            "  - {kind: kill, target: mapper, at_s: 12, restart_after_s: 1}\n"
+                            "  - {kind: kill, target: mapper, at_s: 12, restart_after_s: 3}\n"
                             "  - {kind: drop_camera, target: CAM_FRONT, at_s: 24, duration_s: 3}\n";
     if (!testing::MissingService().empty()) return;
     drive_ok_ =
@@ -136,7 +139,7 @@ TEST_F(MapuncSoakTest, ASoakWithAKillAndADroppedCameraWritesSaneFigures) {
   EXPECT_EQ(kill["kind"], "kill");
   EXPECT_EQ(kill["target"], "mapper");
   EXPECT_GE(kill["at_s"].get<double>(), 12.0);
-  EXPECT_GE(kill["ends_s"].get<double>(), 13.0);  // the plan's times: never early
+  EXPECT_GE(kill["ends_s"].get<double>(), 15.0);  // the plan's times: never early
   EXPECT_GT(kill["ends_s"].get<double>(), kill["at_s"].get<double>());
   ASSERT_FALSE(kill["recovered_s"].is_null()) << log;  // maps came back after the restart
   EXPECT_GE(kill["recovered_s"].get<double>(), kill["ends_s"].get<double>());

@@ -146,8 +146,12 @@ TEST(TopicToolTest, PubBadSendsTheCaseAfterAGoodSample) {
     }
   }
   EXPECT_EQ(pub.Wait(seconds(30)), 0);
-  EXPECT_EQ(good, 3);
-  EXPECT_EQ(bad, 3);
+  // Tracks are reliable with depth 1 (their contract) and each pair is written back to back:
+  // on a loaded machine one sample of the six can be replaced before a slow reader has it.
+  EXPECT_LE(good, 3);
+  EXPECT_LE(bad, 3);
+  EXPECT_GE(good + bad, 5) << good << " good, " << bad << " bad";
+  EXPECT_GE(bad, 2);
   EXPECT_EQ(reason, "implausible");
 }
 

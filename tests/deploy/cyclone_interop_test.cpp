@@ -122,19 +122,6 @@ int64_t SeqGaps(const std::vector<Line>& v) {
   return gaps;
 }
 
-struct Drive {
-  std::string root = ::testing::TempDir() + "/mapunc_cyclone_interop_" + std::to_string(::getpid());
-  std::string drive = root + "/drive";
-  bool ok = false;
-  Drive() {
-    fs::remove_all(root);
-    fs::create_directories(root);
-    ok = std::system((kBin + "/mapunc synth --out " + drive +
-                      " --seed 11 --scenes 1 --duration-s 12 > " + root + "/synth.log 2>&1")
-                         .c_str()) == 0;
-  }
-};
-
 ExtraObserver CycloneReader(const std::string& name, int domain, const std::string& naming) {
   return {name,
           {kBin + "/cyclone_reader", std::to_string(domain), naming},
@@ -142,7 +129,7 @@ ExtraObserver CycloneReader(const std::string& name, int domain, const std::stri
 }
 
 void RunAndCompare(const std::string& naming, int domain) {
-  Drive d;
+  GeneratedDrive d("cyclone_interop");
   ASSERT_TRUE(d.ok) << Slurp(d.root + "/synth.log");
   const std::string other = naming == "ros2" ? "native" : "ros2";
   PipelineSetup s;

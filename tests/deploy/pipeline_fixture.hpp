@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -34,6 +35,24 @@ namespace fs = std::filesystem;
 
 inline const std::string kBin = MAPUNC_BIN_DIR;
 inline const std::string kSource = MAPUNC_SOURCE_DIR;
+
+/// A 12 s `mapunc synth` drive (seed 11) in a fresh scratch directory named after the test
+/// (`name`), the drive the pipeline tests play; `ok` false when synth failed (see
+/// root/synth.log).
+struct GeneratedDrive {
+  std::string root;
+  std::string drive;
+  bool ok = false;
+  explicit GeneratedDrive(const std::string& name)
+      : root(::testing::TempDir() + "/mapunc_" + name + "_" + std::to_string(::getpid())),
+        drive(root + "/drive") {
+    fs::remove_all(root);
+    fs::create_directories(root);
+    ok = std::system((kBin + "/mapunc synth --out " + drive +
+                      " --seed 11 --scenes 1 --duration-s 12 > " + root + "/synth.log 2>&1")
+                         .c_str()) == 0;
+  }
+};
 
 /// A further reader of the pipeline (e.g. another DDS vendor's), started with
 /// the recorder and stopped the same way (SIGINT once the bridge is done and

@@ -14,21 +14,8 @@ namespace {
 
 using namespace testing;
 
-struct Drive {
-  std::string root = ::testing::TempDir() + "/mapunc_secure_pipeline_" + std::to_string(::getpid());
-  std::string drive = root + "/drive";
-  bool ok = false;
-  Drive() {
-    fs::remove_all(root);
-    fs::create_directories(root);
-    ok = std::system((kBin + "/mapunc synth --out " + drive +
-                      " --seed 11 --scenes 1 --duration-s 12 > " + root + "/synth.log 2>&1")
-                         .c_str()) == 0;
-  }
-};
-
 TEST(SecurePipeline, EveryTopicFlowsSecuredAndNothingIsLost) {
-  Drive d;
+  GeneratedDrive d("secure_pipeline");
   ASSERT_TRUE(d.ok) << Slurp(d.root + "/synth.log");
   const std::string sec = d.root + "/security";
   ASSERT_EQ(std::system((kBin + "/mapunc security init --out " + sec + " > " + d.root +
@@ -48,7 +35,7 @@ TEST(SecurePipeline, EveryTopicFlowsSecuredAndNothingIsLost) {
 }
 
 TEST(SecurePipeline, TheSameRunUnsecuredForComparison) {
-  Drive d;
+  GeneratedDrive d("secure_pipeline");
   ASSERT_TRUE(d.ok) << Slurp(d.root + "/synth.log");
   PipelineSetup s;
   s.dir = d.root + "/plain";

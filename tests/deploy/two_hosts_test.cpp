@@ -76,23 +76,9 @@ std::string NeedRoot() {
                             "root); it fails rather than skips elsewhere";
 }
 
-struct Drive {
-  std::string root;
-  std::string drive;
-  bool ok = false;
-  explicit Drive(const std::string& name) {
-    root = ::testing::TempDir() + "/mapunc_two_hosts_" + name + "_" + std::to_string(::getpid());
-    drive = root + "/drive";
-    fs::remove_all(root);
-    fs::create_directories(root);
-    ok = Sh(kBin + "/mapunc synth --out " + drive + " --seed 11 --scenes 1 --duration-s 12 > " +
-            root + "/synth.log 2>&1") == 0;
-  }
-};
-
 void PipelineAcrossTheLink(bool secured, int domain, int subnet) {
   ASSERT_EQ(NeedRoot(), "") << NeedRoot();
-  Drive d(secured ? "secured" : "plain");
+  GeneratedDrive d(std::string("two_hosts_") + (secured ? "secured" : "plain"));
   ASSERT_TRUE(d.ok) << Slurp(d.root + "/synth.log");
   TwoHosts hosts(subnet);
   ASSERT_TRUE(hosts.ok) << "could not create the namespaces and veth pair";

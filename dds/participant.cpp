@@ -1,11 +1,7 @@
 #include "dds/participant.hpp"
 
-#include <mutex>
-
-#include "common/log.hpp"
-#include "dds/shm_cleanup.hpp"
-
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -24,13 +20,16 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
+#include "common/log.hpp"
 #include "dds/fastdds_log.hpp"
 #include "dds/security_grants.hpp"
 #include "dds/security_pki.hpp"
 #include "dds/security_properties.hpp"
+#include "dds/shm_cleanup.hpp"
 
 namespace mapunc::dds {
 
@@ -49,6 +48,9 @@ struct ParticipantCore {
   int domain_id = 0;
   std::string security_identity;  // "" when DDS Security is off
   TopicNaming naming = TopicNaming::kNative;
+  // False when the participant profile has no shared-memory transport: its
+  // endpoints then stay off data-sharing too (see UsesSharedMemory).
+  bool shared_memory = true;
   std::mutex mu;
   std::map<std::string, fdds::Topic*> topics;
   std::unique_ptr<fdds::DomainParticipantListener> listener;
@@ -241,6 +243,7 @@ EndpointPtr CreateWriterEndpoint(const std::shared_ptr<ParticipantCore>& core,
   if (core->publisher->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no data writer profile '" + profile + "' (topic '" + topic.name + "') in " +
                    core->profiles_file);
+  if (!core->shared_memory) qos.data_sharing().off();
   EndpointPtr e(new Endpoint);
   e->core = core;
   e->writer_listener = std::make_unique<WriterListener>(counters, match);
@@ -263,6 +266,7 @@ EndpointPtr CreateReaderEndpoint(const std::shared_ptr<ParticipantCore>& core,
   if (core->subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no data reader profile '" + profile + "' (topic '" + topic.name + "') in " +
                    core->profiles_file);
+  if (!core->shared_memory) qos.data_sharing().off();
   EndpointPtr e(new Endpoint);
   e->core = core;
   e->reader_listener = std::make_unique<ReaderListener>(counters, match, std::move(on_data));
@@ -348,6 +352,22 @@ void LoadProfilesOnce(const std::string& file) {
   loaded.insert(file);
 }
 
+// Whether the participant profile puts it on shared memory. One without (the
+// soak's observer: mapunc_localhost_udp) must hold no interprocess lock at
+// all, so its endpoints are kept off data-sharing as well: a data-sharing
+// writer signals each reader under a mutex in the reader's segment, and a
+// writer SIGKILLed while holding it leaves it locked; Fast DDS 2.9 then
+// aborts the reader's process ("owner died without unlocking?") when it next
+// waits on it. Seen in a soak test: the observer died at the mapper's kill.
+bool UsesSharedMemory(const fdds::DomainParticipantQos& qos) {
+  if (qos.transport().use_builtin_transports) return true;
+  const auto& transports = qos.transport().user_transports;
+  return std::any_of(transports.begin(), transports.end(), [](const auto& t) {
+    return dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(t.get()) !=
+           nullptr;
+  });
+}
+
 // DDS Security on exactly when a security directory is given, and then only
 // with a profile that declares the plugins (its transports are sized for
 // security: no data-sharing, so large samples go through the SHM transport).
@@ -424,6 +444,7 @@ Participant::Participant(const DdsOptions& opts, const std::string& name,
     throw DdsError("no participant profile '" + opts.participant_profile + "' in " +
                    core_->profiles_file);
   qos.name(name);
+  core_->shared_memory = UsesSharedMemory(qos);
   core_->security_identity = ApplySecurity(opts, core_->profiles_file, qos);
   // StatusMask::none(): a participant listener with data statuses would take
   // samples before the readers' own listeners.

@@ -90,10 +90,14 @@
 
     <!-- mapunc_localhost without shared memory: for a participant that
          watches processes it kills (the observer of `mapunc soak`). A peer
-         killed while holding the lock of its shared-memory port leaves it
-         locked; whoever sends to that port next times out in Fast DDS 2.9
-         and aborts (boost::interprocess "owner died without unlocking?"):
-         seen once in a 15-minute soak, the observer died at the mapper's kill. -->
+         SIGKILLed while holding a lock in shared memory it shares with us (a
+         SHM transport port it was pushing to, or our data-sharing reader's
+         notification segment it was signalling) leaves it locked, and Fast
+         DDS 2.9 aborts our process when it next waits on it (boost
+         interprocess "owner died without unlocking?"): seen in soak tests,
+         the observer died at the mapper's kill. With this profile the
+         participant's endpoints are kept off data-sharing as well
+         (dds/participant.cpp), so it holds no interprocess lock at all. -->
     <participant profile_name="mapunc_localhost_udp">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>

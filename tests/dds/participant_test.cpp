@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -194,6 +196,64 @@ TEST(ParticipantTest, LocalhostProfileBindsLoopbackOnly) {
     EXPECT_EQ(a.substr(0, 8), "0100007F") << "UDP socket bound to " << a << ", not 127.0.0.1";
   EXPECT_TRUE(OwnLocalAddresses("/proc/net/udp6").empty()) << "an IPv6 UDP socket is open";
   EXPECT_TRUE(OwnLocalAddresses("/proc/net/tcp").empty()) << "a TCP socket is open";
+}
+
+// Data-sharing files of this process in /dev/shm (named by the GUID prefix,
+// whose bytes 4-5 are the low 16 bits of the pid).
+int OwnDataSharingFiles() {
+  char own[16];
+  const unsigned pid16 = static_cast<unsigned>(::getpid()) & 0xFFFF;
+  std::snprintf(own, sizeof(own), ".%02x.%02x.", pid16 & 0xFF, pid16 >> 8);
+  int n = 0;
+  if (DIR* d = ::opendir("/dev/shm")) {
+    while (dirent* e = ::readdir(d)) {
+      const std::string name = e->d_name;
+      n += name.rfind("fast_datasharing_", 0) == 0 && name.find(own) == 28;
+    }
+    ::closedir(d);
+  }
+  return n;
+}
+
+// The soak's observer must survive peers killed mid-write: a participant whose
+// profile has no shared-memory transport keeps off data-sharing too, so it
+// holds no segment (and no interprocess lock) a dead peer could leave locked.
+TEST(ParticipantTest, AProfileWithoutSharedMemoryHoldsNoSharedMemoryAndStillTalks) {
+  const int before = OwnDataSharingFiles();
+  {
+    // The control: on the default profile a reader of the bounded map topic
+    // makes its data-sharing segment.
+    Participant p(Domain(98), "on_shm");
+    auto reader = p.CreateReader<msg::ProbVectorMap>(kMapTopic, nullptr);
+    EXPECT_GT(OwnDataSharingFiles(), before) << "the control found no data-sharing file";
+  }
+  const int baseline = OwnDataSharingFiles();
+  DdsOptions udp = Domain(98);
+  udp.participant_profile = "mapunc_localhost_udp";
+  Participant observer(udp, "off_shm");
+  Inbox inbox;
+  auto reader = observer.CreateReader<msg::ProbVectorMap>(kMapTopic, &inbox);
+  auto camera_reader =
+      observer.CreateReader<msg::CameraImage>(CameraImageTopic("CAM_FRONT"), nullptr);
+  auto health_writer = observer.CreateWriter<msg::ServiceHealth>(kHealthTopic);
+  EXPECT_EQ(OwnDataSharingFiles(), baseline) << "an endpoint off shared memory uses data-sharing";
+
+  // It still hears a service on the default profile (by UDP on loopback).
+  Participant service(Domain(98), "service");
+  auto writer = service.CreateWriter<msg::ProbVectorMap>(kMapTopic);
+  ASSERT_TRUE(reader->WaitForMatch(1, std::chrono::seconds(30)));
+  ASSERT_TRUE(writer->WaitForMatch(1, std::chrono::seconds(30)));
+  msg::ProbVectorMap map;
+  map.header().stamp_ns(42);
+  ASSERT_TRUE(writer->Write(map));
+  std::optional<Received<msg::ProbVectorMap>> got;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!got && std::chrono::steady_clock::now() < end) {
+    inbox.WaitFor(std::chrono::milliseconds(100));
+    got = reader->TakeReceived();
+  }
+  ASSERT_TRUE(got.has_value()) << "the map did not reach the participant off shared memory";
+  EXPECT_EQ(got->sample.header().stamp_ns(), 42);
 }
 
 TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {

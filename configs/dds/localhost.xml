@@ -49,6 +49,21 @@
         </interfaceWhiteList>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
+      <!-- The same for a participant off shared memory (mapunc_localhost_udp):
+           every camera frame then reaches it by UDP, six ~200 KB JPEGs in one
+           burst at 12 Hz. The default 208 KiB receive buffer dropped most of
+           them (the soak observer saw 7 of 12 Hz and lost a reliable ego
+           state to the congestion); 4 MiB (net.core.rmem_max here; the
+           kernel caps a larger request silently) holds several bursts. -->
+      <transport_descriptor>
+        <transport_id>mapunc_udp_loopback_large</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <receiveBufferSize>4194304</receiveBufferSize>
+      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="mapunc_localhost">
@@ -102,7 +117,7 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>mapunc_udp_loopback</transport_id>
+          <transport_id>mapunc_udp_loopback_large</transport_id>
         </userTransports>
         <builtin>
           <discovery_config>

@@ -50,7 +50,10 @@ bool FaultingSink::WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
 }
 
 void FaultingSink::TamperImage(std::vector<uint8_t>& jpeg) {
-  if (auto c = ParseBadImageCase(control_.Current().corrupt_images)) MakeBadJpeg(*c, jpeg);
+  // A recorded file without the part the case rewrites is spoilt another way:
+  // a corrupt window never sends a good image.
+  if (auto c = ParseBadImageCase(control_.Current().corrupt_images))
+    if (!MakeBadJpeg(*c, jpeg)) MakeBadJpeg(BadImageCase::kNotJpeg, jpeg);
 }
 
 }  // namespace mapunc::bridge

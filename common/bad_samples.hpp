@@ -33,8 +33,13 @@ const std::vector<std::string>& BadTracksCaseNames();
 std::optional<BadImageCase> ParseBadImageCase(const std::string& name);
 std::optional<BadTracksCase> ParseBadTracksCase(const std::string& name);
 
-/// Turns a valid JPEG (the recorded bytes) into the case, in place.
-void MakeBadJpeg(BadImageCase c, std::vector<uint8_t>& jpeg);
+/// Turns a valid JPEG (the recorded bytes) into the case, in place; false (and
+/// `jpeg` unchanged) when it lacks what the case rewrites (a frame header, a scan).
+bool MakeBadJpeg(BadImageCase c, std::vector<uint8_t>& jpeg);
+
+/// Overwrites the size in a baseline or progressive JPEG's start-of-frame
+/// header (found by walking the markers); false if there is none.
+bool ClaimJpegFrameSize(std::vector<uint8_t>& jpeg, int width, int height);
 /// Turns valid tracks into the case, in place (an empty list gets one agent).
 void MakeBadTracks(BadTracksCase c, TrackedObjects& tracks);
 

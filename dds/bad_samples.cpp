@@ -4,6 +4,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "common/bad_samples.hpp"
 #include "dds/topic_registry.hpp"
 
 namespace mapunc::dds {
@@ -59,20 +60,6 @@ bool SpoilStamp(const BadCase& c, int64_t last_stamp_ns, msg::MessageHeader* h) 
     return false;
   }
   return true;
-}
-
-// Start and end of the entropy-coded data of the first scan (after SOS).
-bool ScanData(const std::vector<uint8_t>& j, size_t* begin, size_t* end) {
-  for (size_t i = 2; i + 4 <= j.size();) {
-    if (j[i] != 0xFF) return false;
-    if (j[i + 1] == 0xDA) {
-      *begin = i + 2 + ((j[i + 2] << 8) | j[i + 3]);
-      *end = j.size() >= 2 ? j.size() - 2 : 0;  // before EOI
-      return *begin < *end;
-    }
-    i += 2 + ((j[i + 2] << 8) | j[i + 3]);
-  }
-  return false;
 }
 
 }  // namespace
@@ -170,51 +157,28 @@ const BadCase& FindBadCase(const std::string& topic, const std::string& name) {
   throw std::invalid_argument("no case '" + name + "' for " + topic + " (" + names + ")");
 }
 
-bool PatchJpegFrameSize(std::vector<uint8_t>* jpeg, int width, int height) {
-  std::vector<uint8_t>& j = *jpeg;
-  for (size_t i = 2; i + 9 < j.size();) {
-    if (j[i] != 0xFF) return false;
-    const uint8_t m = j[i + 1];
-    if (m == 0xC0 || m == 0xC1 || m == 0xC2) {
-      j[i + 5] = static_cast<uint8_t>(height >> 8);
-      j[i + 6] = static_cast<uint8_t>(height & 255);
-      j[i + 7] = static_cast<uint8_t>(width >> 8);
-      j[i + 8] = static_cast<uint8_t>(width & 255);
-      return true;
-    }
-    if (m == 0xDA) return false;
-    i += 2 + ((j[i + 2] << 8) | j[i + 3]);
-  }
-  return false;
-}
-
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::CameraImage* m) {
   Check(c, T::kCameraImage);
   if (SpoilStamp(c, last_stamp_ns, &m->header())) return;
   std::vector<uint8_t>& d = m->data();
   if (Is(c, "not_jpeg")) {
     m->encoding("jpeg");
-    d.assign(20000, 0x5A);
+    MakeBadJpeg(BadImageCase::kNotJpeg, d);
   } else if (Is(c, "empty")) {
     m->encoding("jpeg");
     d.clear();
   } else if (Is(c, "bomb")) {
-    if (!PatchJpegFrameSize(&d, 30000, 30000))
+    if (!MakeBadJpeg(BadImageCase::kHugeHeader, d))
       throw std::invalid_argument("bomb: the good sample is not a baseline JPEG");
   } else if (Is(c, "wrong_size")) {
-    if (!PatchJpegFrameSize(&d, static_cast<int>(m->width_px() / 2),
+    if (!ClaimJpegFrameSize(d, static_cast<int>(m->width_px() / 2),
                             static_cast<int>(m->height_px() / 2)))
       throw std::invalid_argument("wrong_size: the good sample is not a baseline JPEG");
   } else if (Is(c, "truncated")) {
-    d.resize(d.size() / 2);
+    MakeBadJpeg(BadImageCase::kTruncated, d);
   } else if (Is(c, "corrupt_middle")) {
-    // Scan bytes from a third to two thirds of the scan replaced by a
-    // pattern that is no valid Huffman stream (no 0xFF, so no new markers).
-    size_t b = 0, e = 0;
-    if (!ScanData(d, &b, &e))
+    if (!MakeBadJpeg(BadImageCase::kCorruptMiddle, d))
       throw std::invalid_argument("corrupt_middle: the good sample has no scan");
-    const size_t from = b + (e - b) / 3, to = b + 2 * (e - b) / 3;
-    for (size_t i = from; i < to; ++i) d[i] = static_cast<uint8_t>(0xF0 | (i & 0x0E));
   } else if (Is(c, "bgr8_size")) {
     m->encoding("bgr8");
     // A third: neither the calibrated size nor a decode reduction of it.

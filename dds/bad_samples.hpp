@@ -17,7 +17,7 @@ namespace mapunc::dds {
 enum class BadTarget { kCameraImage, kCameraRig, kEgoState, kTrackedObjects, kMap };
 
 struct BadCase {
-  const char* name;    // --case value, e.g. "nan"
+  const char* name;  // --case value, e.g. "nan"
   BadTarget target;
   const char* reason;  // key it is counted under in health
   const char* what;    // one line for --help
@@ -44,9 +44,5 @@ void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::CameraRig* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::EgoState* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::TrackedObjects* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::ProbVectorMap* m);
-
-/// Overwrites the frame size in a baseline or progressive JPEG's start-of-frame
-/// marker; false if there is none.
-bool PatchJpegFrameSize(std::vector<uint8_t>* jpeg, int width, int height);
 
 }  // namespace mapunc::dds

@@ -127,7 +127,8 @@ std::string DiagnoseIdentity(const std::string& dir, const std::string& identity
   if (!OpensslSucceeds({"verify", "-CAfile", dir + "/identity_ca.pem", cert}))
     return "the certificate " + cert + " is not valid under " + dir +
            "/identity_ca.pem (not yet valid, or issued by another CA)";
-  for (const std::string doc : {dir + "/governance.p7s", dir + "/" + identity + "/permissions.p7s"})
+  for (const std::string& doc :
+       {dir + "/governance.p7s", dir + "/" + identity + "/permissions.p7s"})
     if (!OpensslSucceeds({"smime", "-verify", "-in", doc, "-CAfile", dir + "/permissions_ca.pem",
                           "-out", "/dev/null"}))
       return doc + " is not signed by " + dir + "/permissions_ca.pem";

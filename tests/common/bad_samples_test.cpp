@@ -41,19 +41,19 @@ TEST(BadSamples, ImageCasesBreakTheJpegAsNamed) {
 
   j = ValidJpeg();
   const size_t n = j.size();
-  MakeBadJpeg(BadImageCase::kTruncated, j);
+  EXPECT_TRUE(MakeBadJpeg(BadImageCase::kTruncated, j));
   EXPECT_EQ(j.size(), n / 2);
   EXPECT_FALSE(j[j.size() - 2] == 0xFF && j[j.size() - 1] == 0xD9);  // no end-of-image
 
   j = ValidJpeg();
-  MakeBadJpeg(BadImageCase::kHugeHeader, j);
+  EXPECT_TRUE(MakeBadJpeg(BadImageCase::kHugeHeader, j));
   ASSERT_TRUE(ReadJpegHeader(j.data(), j.size(), &h, &error)) << error;
   EXPECT_EQ(h.width, 30000);
   EXPECT_EQ(h.height, 30000);
 
   j = ValidJpeg();
   const std::vector<uint8_t> before = j;
-  MakeBadJpeg(BadImageCase::kCorruptMiddle, j);
+  EXPECT_TRUE(MakeBadJpeg(BadImageCase::kCorruptMiddle, j));
   ASSERT_TRUE(ReadJpegHeader(j.data(), j.size(), &h, &error)) << error;  // markers intact
   EXPECT_EQ(h.width, 160);
   EXPECT_NE(j, before);
@@ -62,6 +62,22 @@ TEST(BadSamples, ImageCasesBreakTheJpegAsNamed) {
   if (!bad.empty()) {
     EXPECT_GT(cv::norm(good, bad, cv::NORM_L1), 0.0);  // decodes, but to other pixels
   }
+}
+
+TEST(BadSamples, AFileWithoutAFrameHeaderOrScanIsLeftAsItWasAndSaysSo) {
+  std::vector<uint8_t> j = ValidJpeg();
+  ASSERT_TRUE(ClaimJpegFrameSize(j, 80, 45));
+  JpegHeader h;
+  std::string error;
+  ASSERT_TRUE(ReadJpegHeader(j.data(), j.size(), &h, &error)) << error;
+  EXPECT_EQ(h.width, 80);
+  EXPECT_EQ(h.height, 45);
+
+  const std::vector<uint8_t> markers_only = {0xFF, 0xD8, 0xFF, 0xD9};
+  j = markers_only;
+  EXPECT_FALSE(MakeBadJpeg(BadImageCase::kHugeHeader, j));
+  EXPECT_FALSE(MakeBadJpeg(BadImageCase::kCorruptMiddle, j));
+  EXPECT_EQ(j, markers_only);
 }
 
 TEST(BadSamples, TrackCasesBreakEveryAgent) {

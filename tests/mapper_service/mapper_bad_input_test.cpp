@@ -101,10 +101,11 @@ TEST_P(MapperBadInput, IsCountedByReasonAndMapsKeepComing) {
   }
   // Beyond an IDL bound: refused on the CDR bytes before decoding
   // (dds/cdr_bounds.hpp), so Fast DDS drops it and the service never counts it.
-  if (std::string(bad.reason) != "over_bound")
+  if (std::string(bad.reason) != "over_bound") {
     EXPECT_TRUE(counted()) << bad.name << " on " << topic << " not counted as " << bad.reason
                            << "; last error: "
                            << (health.empty() ? "(no health)" : health.back().last_error().c_str());
+  }
   // Maps of the sets sent since the first bad sample: a third of the 24 ticks
   // at least (the other mapper node tests ask a fifth: a loaded machine maps
   // fewer sets, never because of the bad input).

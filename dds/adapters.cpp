@@ -542,11 +542,18 @@ Status FromMsg(const msg::TrackedObjects& in, TrackedObjects* out) {
 
 // --- Predictions ----------------------------------------------------------------------------
 
+namespace {
+// The trajectory step, the same bound both ways: a step FromMsg takes in,
+// ToMsg must be able to put out (fuzzing found 1 ns accepted and refused).
+constexpr int64_t kMinStepNs = 1'000'000;       // 1 ms
+constexpr int64_t kMaxStepNs = 10'000'000'000;  // 10 s
+}  // namespace
+
 Status ToMsg(const PredictionSet& set, bool map_uncertainty_used, msg::PredictedTrajectories* out) {
   *out = msg::PredictedTrajectories();
   MAPUNC_RETURN_IF_ERROR(FillHeader(set.stamp_ns, {set.map_stamp_ns, set.tracks_stamp_ns}, "",
                                     kGlobalFrame, &out->header()));
-  MAPUNC_RETURN_IF_ERROR(CheckRange(set.step_s, 1e-3, 10.0, "step_s"));
+  MAPUNC_RETURN_IF_ERROR(CheckRange(set.step_s, kMinStepNs * 1e-9, kMaxStepNs * 1e-9, "step_s"));
   out->step_ns(static_cast<int64_t>(std::llround(set.step_s * 1e9)));
   out->map_used(set.map_stamp_ns != 0);
   out->map_uncertainty_used(map_uncertainty_used && set.map_stamp_ns != 0);
@@ -593,8 +600,8 @@ Status FromMsg(const msg::PredictedTrajectories& in, PredictionSet* out) {
   const auto& inputs = in.header().input_stamps_ns();
   MAPUNC_REQUIRE(inputs.size() == 2, "header.input_stamps_ns",
                  std::to_string(inputs.size()) + " stamps where [map, tracks] is expected");
-  MAPUNC_REQUIRE(in.step_ns() > 0 && in.step_ns() <= 10'000'000'000, "step_ns",
-                 std::to_string(in.step_ns()) + " is not a step duration");
+  MAPUNC_REQUIRE(in.step_ns() >= kMinStepNs && in.step_ns() <= kMaxStepNs, "step_ns",
+                 std::to_string(in.step_ns()) + " ns is outside [1 ms, 10 s]");
   MAPUNC_REQUIRE(in.map_used() == (inputs[0] != 0), "map_used",
                  "disagrees with the map stamp in header.input_stamps_ns");
   MAPUNC_RETURN_IF_ERROR(CheckCount(in.agents().size(), kMaxAgents, "agents"));

@@ -359,6 +359,18 @@ TEST(AdaptersTest, PredictionsRoundTripAndRejection) {
   bad = wire;
   bad.step_ns(0);
   EXPECT_FALSE(FromMsg(bad, &out).ok());
+  // What is taken in can be put out again: the step's bounds are one pair.
+  for (const int64_t step : {int64_t{1}, int64_t{999'999}, int64_t{10'000'000'001}}) {
+    bad.step_ns(step);
+    EXPECT_FALSE(FromMsg(bad, &out).ok()) << step << " ns accepted";
+  }
+  for (const int64_t step : {int64_t{1'000'000}, int64_t{10'000'000'000}}) {
+    bad.step_ns(step);
+    ASSERT_TRUE(FromMsg(bad, &out).ok()) << step << " ns refused";
+    msg::PredictedTrajectories again;
+    EXPECT_TRUE(ToMsg(out, true, &again).ok()) << step << " ns taken in, not put out";
+    EXPECT_EQ(again.step_ns(), step);
+  }
 
   PredictionSet no_map = in;
   no_map.map_stamp_ns = 0;

@@ -159,7 +159,9 @@ TEST(TopicRegistryTest, LocalhostProfileStaysOnLoopback) {
     }
     EXPECT_EQ(addresses, 1);
   }
-  EXPECT_EQ(udp, 1);
+  // mapunc_udp_loopback, and its twin with a 4 MiB receive buffer for the
+  // participant off shared memory: a new one must be added here knowingly.
+  EXPECT_EQ(udp, 2);
   const auto* builtin = rtps->FirstChildElement("builtin");
   ASSERT_NE(builtin, nullptr);
   EXPECT_EQ(builtin->FirstChildElement("metatrafficMulticastLocatorList"), nullptr);

@@ -217,7 +217,14 @@ std::vector<double> ConfigReader::DoubleList(const std::string& key, double min,
 
 void ConfigReader::Finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    // A key that is itself a list or a mapping ("? {a: 1}: x") is no name this
+    // reader could have asked for (found by fuzzing: it escaped as yaml-cpp's
+    // bad conversion instead of an error naming the file).
+    if (!it->first.IsScalar())
+      throw ConfigError(state_->origin + ": " + (path_.empty() ? "" : path_ + ": ") + "line " +
+                        std::to_string(it->first.Mark().line + 1) +
+                        ": a key must be a plain name, not a list or mapping");
+    const std::string key = it->first.Scalar();
     if (read_->count(key)) continue;
     // The nearest key this mapping knows, so a typo names its fix.
     std::string nearest;

@@ -112,6 +112,19 @@ TEST(ConfigReaderTest, AKeyWrittenTwiceIsAnErrorNamingBothLines) {
   EXPECT_NO_THROW(ConfigReader::FromString("m:\n  x: 1\nn:\n  x: 2\n", "d.yaml"));
 }
 
+TEST(ConfigReaderTest, AKeyThatIsAListOrMappingIsAnErrorNamingItsLine) {
+  // Found by fuzzing ("? o:\n9 "): it escaped as yaml-cpp's bad conversion.
+  ConfigReader top = ConfigReader::FromString("rate_hz: 10\n? {o: 1}\n: 9\n", "k.yaml");
+  (void)top.Double("rate_hz", 0.0, 100.0);
+  EXPECT_EQ(ConfigErrorOf([&] { top.Finish(); }),
+            "k.yaml: line 2: a key must be a plain name, not a list or mapping");
+  ConfigReader nested = ConfigReader::FromString("m:\n  x: 1\n  ? [a, b]\n  : 2\n", "k.yaml");
+  ConfigReader m = nested.Child("m");
+  (void)m.Int("x", 0, 10);
+  EXPECT_EQ(ConfigErrorOf([&] { nested.Finish(); }),
+            "k.yaml: m: line 3: a key must be a plain name, not a list or mapping");
+}
+
 TEST(ConfigReaderTest, WrongTypeNamesFileAndKeyPath) {
   const char* text = R"(svc:
   rate_hz: fast

@@ -41,6 +41,13 @@ int ParseDomainId(const std::string& text, const std::string& origin) {
 
 }  // namespace
 
+DdsOptions LocalDdsOptions() {
+  DdsOptions o;
+  o.profiles_file = "configs/dds/localhost.xml";
+  o.participant_profile = "mapunc_localhost";
+  return o;
+}
+
 DdsOptions ParseDdsOptions(ConfigReader cfg) {
   DdsOptions o;
   o.domain_id = cfg.Int("domain_id", 0, kMaxDomainId);

@@ -16,8 +16,8 @@ namespace mapunc::dds {
 
 struct DdsOptions {
   int domain_id = 0;  // 0..232 (RTPS port mapping limit)
-  std::string profiles_file = "configs/dds/localhost.xml";
-  std::string participant_profile = "mapunc_localhost";
+  std::string profiles_file;
+  std::string participant_profile;
   // DDS Security: a directory made by `mapunc security init` ("" = off). It
   // needs a secure participant profile (configs/dds/localhost-secure.xml,
   // deploy/dds/secure.xml), and a secure profile needs it.
@@ -28,11 +28,17 @@ struct DdsOptions {
   // Topic and type names on the wire: native ("mapunc/map") or as ROS 2 names
   // them ("rt/mapunc/map", "mapunc::msg::dds_::ProbVectorMap_"); see
   // dds/topic_naming.hpp. Every participant of one pipeline uses the same.
-  TopicNaming naming{};
+  TopicNaming naming = TopicNaming::kNative;
 };
 
 constexpr int kMaxDomainId = 232;
 constexpr const char* kDomainIdEnv = "MAPUNC_DOMAIN_ID";
+
+/// The set-up of a program that reads no service YAML (tools, tests): the
+/// loopback profiles (configs/dds/localhost.xml, found as ResolveProfilesFile
+/// says; participant profile mapunc_localhost), domain 0, native naming, no
+/// security. Command-line flags then override it (ApplyDdsArgs).
+DdsOptions LocalDdsOptions();
 
 /// Reads the `dds:` section of a service YAML (pass the child reader):
 ///   domain_id: 0..232, profiles_file: path, participant_profile: name,

@@ -13,7 +13,7 @@
 namespace mapunc::run {
 
 dds::DdsOptions RunParticipantOptions(const RunOptions& o) {
-  dds::DdsOptions d;
+  dds::DdsOptions d = dds::LocalDdsOptions();
   d.domain_id = o.domain_id;
   d.profiles_file = dds::ResolveProfilesFile(
       o.security_dir.empty() ? "configs/dds/localhost.xml" : "configs/dds/localhost-secure.xml");

@@ -157,7 +157,7 @@ int RunPlay(const std::string& path, const Args& args) {
   const std::vector<std::string> topics = TopicsToPlay(info, args, path);
   if (topics.empty()) throw std::runtime_error(path + ": no registered topic to play");
 
-  dds::DdsOptions opts;
+  dds::DdsOptions opts = dds::LocalDdsOptions();
   dds::ApplyDdsArgs(opts, args);
   dds::InstallShutdownHandlers();
   dds::Participant participant(opts, "mapunc_bag_play");

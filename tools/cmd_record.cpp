@@ -60,7 +60,7 @@ int RunRecord(int argc, char** argv) {
   if (duration_s < 0.0) throw ArgError("--duration-s must be >= 0");
   if (queue < 1) throw ArgError("--queue must be >= 1");
 
-  dds::DdsOptions opts;
+  dds::DdsOptions opts = dds::LocalDdsOptions();
   dds::ApplyDdsArgs(opts, args);
   dds::InstallShutdownHandlers();
 

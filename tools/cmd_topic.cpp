@@ -94,7 +94,7 @@ std::vector<std::string> ValueFlags() {
 }
 
 dds::DdsOptions Options(const Args& args) {
-  dds::DdsOptions o;  // configs/dds/localhost.xml, found from the cwd or the executable
+  dds::DdsOptions o = dds::LocalDdsOptions();  // found from the cwd or the executable
   dds::ApplyDdsArgs(o, args);
   return o;
 }

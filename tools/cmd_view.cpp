@@ -116,7 +116,7 @@ int RunView(int argc, char** argv) {
   if (topics.empty()) throw ArgError("--topics: no topic given");
   for (const auto& t : topics) dds::FindTopic(t);  // unknown topic: stop now, naming it
 
-  dds::DdsOptions opts;
+  dds::DdsOptions opts = dds::LocalDdsOptions();
   dds::ApplyDdsArgs(opts, args);
   dds::InstallShutdownHandlers();
   dds::Participant participant(opts, "mapunc_view");

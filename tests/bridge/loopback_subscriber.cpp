@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
         "mapunc/predictions, and writes what it got as JSON once nothing arrived for --idle-s.\n");
     return 0;
   }
-  dds::DdsOptions o;
+  dds::DdsOptions o = dds::LocalDdsOptions();
   o.domain_id = args.Int("domain-id", 20);
   const double idle_s = args.Double("idle-s", 3.0), max_s = args.Double("max-s", 120.0);
   dds::Participant p(o, "bridge-loopback-sub");

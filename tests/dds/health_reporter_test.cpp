@@ -2,18 +2,18 @@
 // measures itself: input rates, counters, latency percentiles, state.
 #include "dds/health_reporter.hpp"
 
-#include "dds/adapters.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 
+#include "dds/adapters.hpp"
+
 namespace mapunc::dds {
 namespace {
 
 DdsOptions Domain(int id) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = id;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   return o;
@@ -147,11 +147,24 @@ TEST(HealthReporterTest, MoreReasonsThanTheBoundAreCountedAsOther) {
   opts.log_every = std::chrono::milliseconds(0);
   HealthReporter reporter(participant, "mapper", opts);
   reporter.AddInput("mapunc/tracks", 0.0, [] { return EndpointStats{}; });
-  const char* texts[] = {"is NaN", "implausibly large", "exceed the bound", "unknown object class",
-                         "frame_id", "appears twice", "on the topic of", "unsupported encoding",
-                         "not a JPEG", "JPEG header says", "corrupt JPEG", "x_px",
-                         "camera rig changed", "header.stamp_ns: -1", "late or repeated",
-                         "needs at least", "is outside [", "who knows"};
+  const char* texts[] = {"is NaN",
+                         "implausibly large",
+                         "exceed the bound",
+                         "unknown object class",
+                         "frame_id",
+                         "appears twice",
+                         "on the topic of",
+                         "unsupported encoding",
+                         "not a JPEG",
+                         "JPEG header says",
+                         "corrupt JPEG",
+                         "x_px",
+                         "camera rig changed",
+                         "header.stamp_ns: -1",
+                         "late or repeated",
+                         "needs at least",
+                         "is outside [",
+                         "who knows"};
   for (const char* t : texts) reporter.CountRejected("mapunc/tracks", t);
   const msg::ServiceHealth h = reporter.BuildReport();
   ASSERT_EQ(h.inputs().size(), 1u);

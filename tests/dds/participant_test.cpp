@@ -20,7 +20,7 @@ namespace mapunc::dds {
 namespace {
 
 DdsOptions Domain(int id) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = id;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   return o;
@@ -257,7 +257,7 @@ TEST(ParticipantTest, AProfileWithoutSharedMemoryHoldsNoSharedMemoryAndStillTalk
 }
 
 TEST(DdsOptionsTest, DomainOverrideFromFlagThenEnvironment) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = 3;
   ::unsetenv(kDomainIdEnv);
   ApplyDomainOverride(o, -1);
@@ -325,7 +325,7 @@ TEST(DdsOptionsTest, ParsesTheDdsSectionAndNamesBadKeys) {
 TEST(DdsOptionsTest, DdsNamingFlagOverridesTheConfig) {
   const char* argv[] = {"prog", "--dds-naming", "ros2"};
   const Args args(3, const_cast<char**>(argv), kDdsValueFlags, {});
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   EXPECT_EQ(o.naming, TopicNaming::kNative) << "native unless asked";
   ApplyDdsArgs(o, args);
   EXPECT_EQ(o.naming, TopicNaming::kRos2);

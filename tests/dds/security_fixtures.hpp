@@ -49,7 +49,7 @@ inline std::string InitSecurity(const std::string& name, const std::string& extr
 }
 
 inline DdsOptions Secure(int domain, const std::string& dir, const std::string& identity) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = domain;
   o.profiles_file = kSecureProfiles;
   o.participant_profile = "mapunc_localhost";

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     flags.insert(flags.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
     const Args args(argc, argv, flags, {});
     dds::InstallShutdownHandlers();
-    dds::DdsOptions opts;
+    dds::DdsOptions opts = dds::LocalDdsOptions();
     dds::ApplyDdsArgs(opts, args);
     const std::string kind = args.Required("kind");
     const int64_t start = std::stoll(args.Get("start-wall-ns", std::to_string(WallNowNs())));

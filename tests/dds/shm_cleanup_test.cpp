@@ -25,9 +25,7 @@ namespace fs = std::filesystem;
 
 bool Exists(const std::string& p) { return ::access(p.c_str(), F_OK) == 0; }
 
-void Touch(const std::string& p, size_t bytes = 16) {
-  std::ofstream(p) << std::string(bytes, 'x');
-}
+void Touch(const std::string& p, size_t bytes = 16) { std::ofstream(p) << std::string(bytes, 'x'); }
 
 // A pid whose low 16 bits no live process has (a child that has exited).
 unsigned DeadPid16() {
@@ -48,8 +46,9 @@ unsigned DeadPid16() {
 
 std::string DataSharingName(unsigned pid16) {
   char name[96];
-  std::snprintf(name, sizeof(name), "fast_datasharing_01.0f.78.fd.%02x.%02x.12.34.00.00.00.00_0.0.1.3",
-                pid16 & 0xFF, pid16 >> 8);
+  std::snprintf(name, sizeof(name),
+                "fast_datasharing_01.0f.78.fd.%02x.%02x.12.34.00.00.00.00_0.0.1.3", pid16 & 0xFF,
+                pid16 >> 8);
   return name;
 }
 
@@ -100,7 +99,7 @@ TEST(ShmCleanup, AParticipantStartsByCleaningAndItsSegmentsAreNotWorldReadable) 
   const std::string stale = "/dev/shm/" + DataSharingName(DeadPid16());
   Touch(stale, 4096);
   ASSERT_TRUE(Exists(stale));
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = 134;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   Participant p(o, "shm_test");
@@ -114,7 +113,7 @@ TEST(ShmCleanup, AParticipantStartsByCleaningAndItsSegmentsAreNotWorldReadable) 
     char mine[16];
     std::snprintf(mine, sizeof(mine), ".%02x.%02x.", me & 0xFF, me >> 8);
     if (n.rfind("fast_datasharing_", 0) != 0 || n.find(mine) != 28) continue;  // not this process's
-    struct stat st{};
+    struct stat st {};
     ASSERT_EQ(::stat(e.path().c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0007, 0u) << n << " is accessible to other users";
     ++checked;

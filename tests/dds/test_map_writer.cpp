@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     dds::InstallShutdownHandlers();
-    dds::DdsOptions opts;
+    dds::DdsOptions opts = dds::LocalDdsOptions();
     dds::ApplyDdsArgs(opts, args);
     const int count = args.Int("count", 20);
     const double rate = args.Double("rate-hz", 10.0);

@@ -41,7 +41,7 @@ TEST(TopicNamingTest, Ros2NamesAreRtTopicsAndRosidlTypes) {
 }
 
 DdsOptions Options(TopicNaming naming) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = 142;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   o.naming = naming;

@@ -21,7 +21,7 @@ using testing::Subprocess;
 const std::string kWriter = std::string(MAPUNC_BIN_DIR) + "/test_map_writer";
 
 DdsOptions Domain(int id) {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = id;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   return o;

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     flags.insert(flags.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
     const Args args(argc, argv, flags, {});
     dds::InstallShutdownHandlers();
-    dds::DdsOptions opts;
+    dds::DdsOptions opts = dds::LocalDdsOptions();
     dds::ApplyDdsArgs(opts, args);
     dds::Participant participant(opts, "camera_link_probe");
     dds::Inbox inbox;

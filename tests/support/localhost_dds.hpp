@@ -9,7 +9,7 @@
 namespace mapunc::testing {
 
 inline dds::DdsOptions LocalhostDds(int domain_id) {
-  dds::DdsOptions o;
+  dds::DdsOptions o = dds::LocalDdsOptions();
   o.domain_id = domain_id;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   o.participant_profile = "mapunc_localhost";

@@ -24,7 +24,7 @@ namespace {
 constexpr int kDomain = 52;
 
 DdsOptions TestDds() {
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = kDomain;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   o.participant_profile = "mapunc_localhost";
@@ -161,11 +161,11 @@ TEST(RecordCommandTest, SigkilledRecordersDb3AloneHoldsEveryCommittedMessage) {
       ::testing::TempDir() + "/record_kill_" + std::to_string(::getpid()) + ".db3";
   const std::string copy_path = bag_path + ".alone.db3";
   const std::string log = bag_path + ".log";
-  run::ChildProcess recorder("record",
-                             {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics",
-                              "mapunc/tracks", "--out", bag_path, "--domain-id",
-                              std::to_string(kKillDomain), "--dds-profiles", dds.profiles_file},
-                             log);
+  run::ChildProcess recorder(
+      "record",
+      {std::string(MAPUNC_BIN_DIR) + "/mapunc", "record", "--topics", "mapunc/tracks", "--out",
+       bag_path, "--domain-id", std::to_string(kKillDomain), "--dds-profiles", dds.profiles_file},
+      log);
   Participant participant(dds, "record_kill_test");
   auto writer = participant.CreateWriter<msg::TrackedObjects>(kTracksTopic);
   ASSERT_TRUE(writer->WaitForMatch(1, std::chrono::seconds(30)));
@@ -196,7 +196,8 @@ TEST(RecordCommandTest, SigkilledRecordersDb3AloneHoldsEveryCommittedMessage) {
   recorder.Signal(SIGKILL);
   ASSERT_TRUE(recorder.WaitFor(std::chrono::seconds(10)).has_value());
   // The .db3 alone, as someone copying "the recording" would take it.
-  std::filesystem::copy_file(bag_path, copy_path, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(bag_path, copy_path,
+                             std::filesystem::copy_options::overwrite_existing);
   BagReader alone(copy_path);
   EXPECT_EQ(alone.Count(kTracksTopic), committed);
   for (const std::string& p : {bag_path, copy_path})

@@ -119,7 +119,7 @@ TEST(TopicToolTest, EchoOnceAFieldOfATopicWrittenWithASlashAndInfoNamesThePublis
 // refuses the bad ones for the reason the case names.
 TEST(TopicToolTest, PubBadSendsTheCaseAfterAGoodSample) {
   constexpr int kDomain = 133;
-  DdsOptions o;
+  DdsOptions o = LocalDdsOptions();
   o.domain_id = kDomain;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
   Participant p(o, "pub_bad_test");

@@ -150,6 +150,7 @@ bool DdsSink::PublishTracks(const TrackedObjects& tracks) {
     return false;
   }
   m.header().producer(kService);
+  if (tracks_tamper_) tracks_tamper_(m);
   return tracks_writer_->Write(m);
 }
 
@@ -199,11 +200,13 @@ bool DdsSink::WaitForAnswer(int64_t tick_ns, int64_t last_image_ns,
 void DdsSink::Poll(const ReplaySummary& summary) {
   // The reporter publishes on its own thread; here only the replay's own view.
   const int64_t problems = static_cast<int64_t>(summary.lockstep_timeouts() + summary.skipped());
-  if (problems != last_health_error_count_) {
-    last_health_error_count_ = problems;
+  const std::optional<bool> degraded = problem_hold_.Update(problems, MonoNowNs());
+  if (degraded == true) {
     health_->SetState(dds::HealthState::kDegraded,
                       std::to_string(summary.skipped()) + " items skipped, " +
                           std::to_string(summary.lockstep_timeouts()) + " lockstep timeouts");
+  } else if (degraded == false) {
+    health_->SetState(dds::HealthState::kOk);
   }
 }
 

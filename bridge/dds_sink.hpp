@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bridge/bridge_options.hpp"
+#include "bridge/problem_hold.hpp"
 #include "bridge/replay_sink.hpp"
 #include "dds/health_reporter.hpp"
 #include "dds/participant.hpp"
@@ -40,6 +41,11 @@ class DdsSink : public ReplaySink {
   void SetImageTamper(std::function<void(std::vector<uint8_t>&)> tamper) {
     tamper_ = std::move(tamper);
   }
+  /// Called on each tracks message after the contract check, before it is
+  /// written: a fault can send what the contract would refuse (NaN tracks).
+  void SetTracksTamper(std::function<void(msg::TrackedObjects&)> tamper) {
+    tracks_tamper_ = std::move(tamper);
+  }
 
  private:
   bool Answers(const msg::MessageHeader& h, int64_t tick_ns, int64_t last_image_ns) const;
@@ -57,8 +63,10 @@ class DdsSink : public ReplaySink {
   std::unique_ptr<dds::Reader<msg::PredictedTrajectories>> prediction_reader_;
   std::unique_ptr<dds::Reader<msg::ProbVectorMap>> map_reader_;
   std::unique_ptr<dds::HealthReporter> health_;
-  int64_t last_health_error_count_ = 0;
+  // DEGRADED for 5 s after the last skipped item or lockstep timeout.
+  ProblemHold problem_hold_{5'000'000'000};
   std::function<void(std::vector<uint8_t>&)> tamper_;
+  std::function<void(msg::TrackedObjects&)> tracks_tamper_;
 };
 
 }  // namespace mapunc::bridge

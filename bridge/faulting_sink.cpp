@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/bad_samples.hpp"
+#include "dds/bad_samples.hpp"
 
 namespace mapunc::bridge {
 
@@ -31,7 +32,6 @@ bool FaultingSink::PublishEgo(const EgoState& ego) {
 bool FaultingSink::PublishTracks(const TrackedObjects& tracks) {
   TrackedObjects t = tracks;
   t.stamp_ns += Offset();
-  if (auto c = ParseBadTracksCase(control_.Current().corrupt_tracks)) MakeBadTracks(*c, t);
   return inner_.PublishTracks(t);
 }
 
@@ -54,6 +54,11 @@ void FaultingSink::TamperImage(std::vector<uint8_t>& jpeg) {
   // a corrupt window never sends a good image.
   if (auto c = ParseBadImageCase(control_.Current().corrupt_images))
     if (!MakeBadJpeg(*c, jpeg)) MakeBadJpeg(BadImageCase::kNotJpeg, jpeg);
+}
+
+void FaultingSink::TamperTracks(msg::TrackedObjects& tracks) {
+  if (auto c = ParseBadTracksCase(control_.Current().corrupt_tracks))
+    dds::MakeBadTracks(*c, &tracks);
 }
 
 }  // namespace mapunc::bridge

@@ -1,10 +1,11 @@
 // A ReplaySink in front of the real one that plays the faults of a
 // FaultControl (bridge/fault_control.hpp): a dropped camera's images are not
-// sent, tracks are made bad, and every stamp (images, rig, ego, tracks, map)
-// is shifted by the same offset, as a jumping clock would. The replay itself
-// (order, pacing, loop offsets) is untouched, so turning a fault off restores
-// the stream exactly. JPEG bytes are only known inside the DDS sink: it asks
-// TamperImage before writing.
+// sent, images and tracks are made bad, and every stamp (images, rig, ego,
+// tracks, map) is shifted by the same offset, as a jumping clock would. The
+// replay itself (order, pacing, loop offsets) is untouched, so turning a fault
+// off restores the stream exactly. Bad samples are made where the DDS sink
+// writes them, after its contract check (which would refuse NaN tracks): it
+// asks TamperImage and TamperTracks.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 
 #include "bridge/fault_control.hpp"
 #include "bridge/replay_sink.hpp"
+#include "dds/msg_types.hpp"
 
 namespace mapunc::bridge {
 
@@ -30,6 +32,8 @@ class FaultingSink : public ReplaySink {
 
   /// Makes the JPEG about to be sent bad while a corrupt_images fault is on.
   void TamperImage(std::vector<uint8_t>& jpeg);
+  /// Makes the tracks about to be sent bad while a corrupt_tracks fault is on.
+  void TamperTracks(msg::TrackedObjects& tracks);
   uint64_t images_dropped() const { return images_dropped_; }
 
  private:

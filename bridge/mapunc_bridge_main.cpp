@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     bridge::FaultControl faults(options.fault_control);
     bridge::FaultingSink sink(dds_sink, faults);
     dds_sink.SetImageTamper([&sink](std::vector<uint8_t>& jpeg) { sink.TamperImage(jpeg); });
+    dds_sink.SetTracksTamper([&sink](msg::TrackedObjects& t) { sink.TamperTracks(t); });
     // The runner asks "stop?" between publications: that is where the
     // systemd watchdog is fed (a replay loop that stalls stops feeding it).
     sd::Watchdog watchdog;

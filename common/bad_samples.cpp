@@ -1,7 +1,6 @@
 #include "common/bad_samples.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace mapunc {
 namespace {
@@ -88,28 +87,6 @@ bool MakeBadJpeg(BadImageCase c, std::vector<uint8_t>& jpeg) {
     }
   }
   return false;
-}
-
-void MakeBadTracks(BadTracksCase c, TrackedObjects& tracks) {
-  if (tracks.agents.empty()) tracks.agents.push_back(AgentState{});
-  switch (c) {
-    case BadTracksCase::kNanPosition:
-      for (auto& a : tracks.agents) a.x_m = std::numeric_limits<double>::quiet_NaN();
-      break;
-    case BadTracksCase::kInfVelocity:
-      for (auto& a : tracks.agents) a.vx_mps = std::numeric_limits<double>::infinity();
-      break;
-    case BadTracksCase::kHugePosition:
-      for (auto& a : tracks.agents) a.x_m = 1e300;
-      break;
-    case BadTracksCase::kTooManyAgents: {
-      const AgentState first = tracks.agents.front();
-      tracks.agents.resize(1100, first);
-      for (size_t i = 0; i < tracks.agents.size(); ++i)
-        tracks.agents[i].id = static_cast<uint32_t>(100000 + i);
-      break;
-    }
-  }
 }
 
 }  // namespace mapunc

@@ -1,7 +1,8 @@
 // Named malformed inputs: each case is one way a sample on the wire breaks
 // the contract (docs/robustness.md). The bridge plays them during a soak's
-// `corrupt` fault; a publisher of bad samples (`mapunc topic pub-bad --case C`)
-// can send the same cases. Plain data in, plain data out: no DDS here.
+// `corrupt` fault, and `mapunc topic pub-bad` spoils images with the same
+// JPEG rewrites. Plain data in, plain data out: no DDS here (the tracks cases
+// spoil IDL messages: dds/bad_samples.hpp).
 #pragma once
 
 #include <cstdint>
@@ -40,7 +41,5 @@ bool MakeBadJpeg(BadImageCase c, std::vector<uint8_t>& jpeg);
 /// Overwrites the size in a baseline or progressive JPEG's start-of-frame
 /// header (found by walking the markers); false if there is none.
 bool ClaimJpegFrameSize(std::vector<uint8_t>& jpeg, int width, int height);
-/// Turns valid tracks into the case, in place (an empty list gets one agent).
-void MakeBadTracks(BadTracksCase c, TrackedObjects& tracks);
 
 }  // namespace mapunc

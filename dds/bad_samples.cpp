@@ -4,7 +4,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "common/bad_samples.hpp"
+#include "dds/adapters.hpp"
 #include "dds/topic_registry.hpp"
 
 namespace mapunc::dds {
@@ -301,6 +301,31 @@ void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::ProbVectorMap* m) {
 
 std::ostream& operator<<(std::ostream& os, const BadCase& c) {
   return os << TargetName(c.target) << " case " << c.name;
+}
+
+void MakeBadTracks(BadTracksCase c, msg::TrackedObjects* tracks) {
+  auto& objs = tracks->objects();
+  if (objs.empty()) objs.emplace_back();
+  switch (c) {
+    case BadTracksCase::kNanPosition:
+      for (auto& o : objs) o.position_m().x(kNaN);
+      break;
+    case BadTracksCase::kInfVelocity:
+      for (auto& o : objs) o.velocity_mps().x(kInf);
+      break;
+    case BadTracksCase::kHugePosition:
+      for (auto& o : objs) o.position_m().x(1e300);
+      break;
+    case BadTracksCase::kTooManyAgents: {
+      const msg::TrackedObject first = objs.front();
+      while (objs.size() < kMaxObjects) {
+        objs.push_back(first);
+        objs.back().track_id(static_cast<uint32_t>(100000 + objs.size()));
+        objs.back().position_m().y(first.position_m().y() + 0.01 * objs.size());
+      }
+      break;
+    }
+  }
 }
 
 }  // namespace mapunc::dds

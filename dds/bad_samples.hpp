@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/bad_samples.hpp"
 #include "dds/msg_types.hpp"
 
 namespace mapunc::dds {
@@ -44,5 +45,11 @@ void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::CameraRig* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::EgoState* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::TrackedObjects* m);
 void Spoil(const BadCase& c, int64_t last_stamp_ns, msg::ProbVectorMap* m);
+
+/// A soak's corrupt-tracks case (common/bad_samples.hpp) on every object of a
+/// tracks message that passed the contract, in place (an empty list gets one
+/// zero-filled object). too_many_agents fills it to the IDL bound (1024): the
+/// most the wire carries, one more than the predictions can hold with the ego.
+void MakeBadTracks(BadTracksCase c, msg::TrackedObjects* tracks);
 
 }  // namespace mapunc::dds

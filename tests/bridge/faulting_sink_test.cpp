@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "bridge/fault_control.hpp"
+#include "dds/adapters.hpp"
+#include "dds/bad_samples.hpp"
 #include "tests/common/scratch_dir.hpp"
 
 namespace mapunc::bridge {
@@ -123,6 +125,12 @@ TEST(FaultingSink, PassesEverythingThroughWithoutAControlFile) {
   const auto before = jpeg;
   sink.TamperImage(jpeg);
   EXPECT_EQ(jpeg, before);
+  msg::TrackedObjects wire;
+  wire.objects().resize(2);
+  wire.objects()[0].position_m().x(4.0);
+  sink.TamperTracks(wire);
+  EXPECT_EQ(wire.objects().size(), 2u);
+  EXPECT_EQ(wire.objects()[0].position_m().x(), 4.0);
 }
 
 TEST(FaultingSink, AppliesTheFaultsWhileOnAndRestoresTheStreamAfter) {
@@ -157,7 +165,13 @@ TEST(FaultingSink, AppliesTheFaultsWhileOnAndRestoresTheStreamAfter) {
   EXPECT_EQ(inner.ego, std::vector<int64_t>{120 + hour});
   EXPECT_EQ(inner.tracks, std::vector<int64_t>{130 + hour});
   EXPECT_EQ(inner.rig, std::vector<int64_t>{140 + hour});
-  for (const auto& a : inner.last_tracks.agents) EXPECT_TRUE(std::isnan(a.x_m));
+  // The tracks themselves pass unchanged: the DDS sink's contract check would
+  // refuse NaN ones, so they are spoilt on the wire message after it.
+  EXPECT_EQ(inner.last_tracks.agents[0].x_m, 0.0);
+  msg::TrackedObjects wire;
+  wire.objects().resize(3);
+  sink.TamperTracks(wire);
+  for (const auto& o : wire.objects()) EXPECT_TRUE(std::isnan(o.position_m().x()));
 
   ASSERT_TRUE(WriteBridgeFaults(path, NoBridgeFaults()));
   LetTheControlLook();
@@ -165,7 +179,25 @@ TEST(FaultingSink, AppliesTheFaultsWhileOnAndRestoresTheStreamAfter) {
   EXPECT_TRUE(sink.PublishTracks(t));
   EXPECT_EQ(inner.images.back(), 200);
   EXPECT_EQ(inner.tracks.back(), 130);
-  EXPECT_EQ(inner.last_tracks.agents[0].x_m, 0.0);
+  msg::TrackedObjects good;
+  good.objects().resize(3);
+  sink.TamperTracks(good);
+  for (const auto& o : good.objects()) EXPECT_EQ(o.position_m().x(), 0.0);
+}
+
+TEST(FaultingSink, EachTracksCaseSpoilsEveryObjectOfTheWireMessage) {
+  msg::TrackedObjects t;
+  t.objects().resize(3);
+  dds::MakeBadTracks(BadTracksCase::kNanPosition, &t);
+  for (const auto& o : t.objects()) EXPECT_TRUE(std::isnan(o.position_m().x()));
+  dds::MakeBadTracks(BadTracksCase::kInfVelocity, &t);
+  for (const auto& o : t.objects()) EXPECT_TRUE(std::isinf(o.velocity_mps().x()));
+  dds::MakeBadTracks(BadTracksCase::kHugePosition, &t);
+  for (const auto& o : t.objects()) EXPECT_EQ(o.position_m().x(), 1e300);
+  msg::TrackedObjects empty;
+  dds::MakeBadTracks(BadTracksCase::kTooManyAgents, &empty);
+  EXPECT_EQ(empty.objects().size(), dds::kMaxObjects);  // what the wire can carry
+  EXPECT_NE(empty.objects()[0].track_id(), empty.objects()[1].track_id());
 }
 
 }  // namespace

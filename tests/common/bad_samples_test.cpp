@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/jpeg_header.hpp"
@@ -78,21 +77,6 @@ TEST(BadSamples, AFileWithoutAFrameHeaderOrScanIsLeftAsItWasAndSaysSo) {
   EXPECT_FALSE(MakeBadJpeg(BadImageCase::kHugeHeader, j));
   EXPECT_FALSE(MakeBadJpeg(BadImageCase::kCorruptMiddle, j));
   EXPECT_EQ(j, markers_only);
-}
-
-TEST(BadSamples, TrackCasesBreakEveryAgent) {
-  TrackedObjects t;
-  t.agents.resize(3);
-  MakeBadTracks(BadTracksCase::kNanPosition, t);
-  for (const auto& a : t.agents) EXPECT_TRUE(std::isnan(a.x_m));
-  MakeBadTracks(BadTracksCase::kInfVelocity, t);
-  for (const auto& a : t.agents) EXPECT_TRUE(std::isinf(a.vx_mps));
-  MakeBadTracks(BadTracksCase::kHugePosition, t);
-  for (const auto& a : t.agents) EXPECT_EQ(a.x_m, 1e300);
-  TrackedObjects empty;
-  MakeBadTracks(BadTracksCase::kTooManyAgents, empty);
-  EXPECT_GT(empty.agents.size(), 1024u);
-  EXPECT_NE(empty.agents[0].id, empty.agents[1].id);
 }
 
 }  // namespace

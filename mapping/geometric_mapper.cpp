@@ -58,7 +58,14 @@ int GeometricMapper::RigIndex(const CameraCalibration& calib) {
 const GroundLookup& GeometricMapper::LookupFor(uint32_t mask) {
   auto it = lookups_.find(mask);
   if (it != lookups_.end()) return *it->second;
-  if (lookups_.size() >= 8) lookups_.clear();  // bounded: rigs rarely lose many cameras
+  // A lookup holds ~6.5 MB. Keep the whole rig's and the latest partial one: a camera that
+  // is gone stays gone for a while, but the masks of a stream that (re)starts or of a
+  // corrupt frame come once each, and keeping each of them (up to 8) grew the heap by a
+  // lookup at every bridge restart in a soak (docs/robustness.md).
+  const uint32_t whole_rig = (1u << rig_.size()) - 1u;
+  if (mask != whole_rig)
+    for (auto i = lookups_.begin(); i != lookups_.end();)
+      i = i->first == whole_rig ? std::next(i) : lookups_.erase(i);
   std::vector<CameraCalibration> rig = rig_;
   for (size_t i = 0; i < rig.size(); ++i)
     if (!(mask & (1u << i))) rig[i].width = rig[i].height = 0;  // sees nothing

@@ -29,6 +29,8 @@ class GeometricMapper : public MapperInterface {
   const BevImage& last_bev() const { return last_bev_; }
   /// The lookup used by the last Map() call (nullptr before the first).
   const GroundLookup* last_lookup() const { return last_lookup_; }
+  /// How many camera-to-ground lookups are kept (the whole rig's and the latest partial one).
+  size_t lookups_kept() const { return lookups_.size(); }
 
  private:
   int RigIndex(const CameraCalibration& calib);
@@ -37,7 +39,7 @@ class GeometricMapper : public MapperInterface {
   MapperOptions opt_;
   BevGrid grid_;
   std::vector<CameraCalibration> rig_;                         // by rig index
-  std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used
+  std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used, <= 2
   StreamingMemory memory_;
   RoadCutMemory cut_memory_;
   BevMemory bev_memory_;

@@ -123,6 +123,27 @@ TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
   EXPECT_GT(MeanBehindB(m_five), 1.5 * MeanBehindB(m_all));
 }
 
+TEST(GeometricMapper, KeepsTheWholeRigsLookupAndOnlyTheLatestPartialOne) {
+  // Each camera-to-ground lookup holds megabytes: a stream that keeps losing a different
+  // camera (restarts, corrupt frames) must not make the mapper keep one per mask.
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
+  const CameraSet all = RenderSet(scene, {0, 0, 0}, false);
+  GeometricMapper mapper(ShippedMapperOptions());
+  VectorMap map;
+  ASSERT_TRUE(mapper.Map(all, &map, nullptr));
+  const GroundLookup* whole = mapper.last_lookup();
+  for (size_t gone = 0; gone < all.cameras.size(); ++gone) {
+    CameraSet partial = all;
+    partial.cameras.erase(partial.cameras.begin() + static_cast<std::ptrdiff_t>(gone));
+    ASSERT_TRUE(mapper.Map(partial, &map, nullptr));
+    EXPECT_NE(mapper.last_lookup(), whole);
+    EXPECT_LE(mapper.lookups_kept(), 2u) << "after losing camera " << gone;
+  }
+  ASSERT_TRUE(mapper.Map(all, &map, nullptr));
+  EXPECT_EQ(mapper.last_lookup(), whole);  // the whole rig's was kept, not rebuilt
+  EXPECT_EQ(mapper.lookups_kept(), 2u);
+}
+
 TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
   CameraSet set = RenderSet(scene, {0, 0, 0}, true);

@@ -17,6 +17,9 @@ mapper:
                               # the images: parked cars and buses make no lines (docs/mapper.md)
     object_mask_margin_m: 0.3 # each box grown by this on every side (pose, size, motion)
     object_mask_reach_m: 45.0 # boxes farther than this from the ego cannot reach the range
+    own_body:                 # where a camera sees its own vehicle (docs/mapper.md): not ground
+      - channel: CAM_BACK     # nuScenes: the boot lid fills the bottom of the rear camera
+        from_row: 0.9         #   (from 0.91-0.97 of the height; both nuScenes cities, same car)
   extraction:
     marking_contrast: 28.0
     marking_max_width_m: 0.6    # a double centre line (0.3 m) blurs to ~0.5 m

@@ -53,16 +53,21 @@ GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevG
     Eigen::Vector2d px;
     Eigen::Matrix2d cov;
   };
+  // Pixels that show the vehicle itself see no ground.
+  std::vector<double> body_row;
+  for (const CameraCalibration& cam : rig_)
+    body_row.push_back(bev.OwnBodyFromRow(cam.channel) * cam.height);
   for (int r = 0; r < grid_.rows; ++r) {
     for (int c = 0; c < grid_.cols; ++c) {
       const Eigen::Vector2d g = grid_.CellCentre(r, c);
       Candidate best{-1, 1e9, {}, {}}, second{-1, 1e9, {}, {}};
       for (int i = 0; i < static_cast<int>(rig_.size()); ++i) {
         const CameraCalibration& cam = rig_[i];
+
         const Eigen::Vector3d p = cam.sensor_to_ego.FromParent(Eigen::Vector3d(g.x(), g.y(), 0));
         if (p.z() <= bev.min_depth_m) continue;
         const auto px = cam.Project(Eigen::Vector3d(g.x(), g.y(), 0.0), bev.min_depth_m);
-        if (!px || !cam.InImage(*px)) continue;
+        if (!px || !cam.InImage(*px) || px->y() >= body_row[i]) continue;
         const Eigen::Matrix2d j = GroundJacobian(cam, g);
         const Eigen::Matrix2d jtj = j.transpose() * j;
         if (std::abs(jtj.determinant()) < 1e-18) continue;

@@ -1,6 +1,13 @@
 #include "mapping/mapper_options.hpp"
 
 namespace mapunc::mapping {
+
+double BevOptions::OwnBodyFromRow(const std::string& channel) const {
+  for (const OwnBodyRows& b : own_body)
+    if (b.channel == channel) return b.from_row;
+  return 1.0;
+}
+
 namespace {
 
 BevOptions ParseBev(ConfigReader c) {
@@ -18,6 +25,12 @@ BevOptions ParseBev(ConfigReader c) {
   o.object_mask = c.Bool("object_mask");
   o.object_mask_margin_m = c.Double("object_mask_margin_m", 0.0, 5.0);
   o.object_mask_reach_m = c.Double("object_mask_reach_m", 0.0, 200.0);
+  for (ConfigReader b : c.ChildList("own_body")) {
+    OwnBodyRows rows;
+    rows.channel = b.String("channel");
+    rows.from_row = b.Double("from_row", 0.5, 1.0);
+    o.own_body.push_back(rows);
+  }
   return o;
 }
 

@@ -6,10 +6,19 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/config_reader.hpp"
 
 namespace mapunc::mapping {
+
+// Image rows where a camera sees the vehicle it is mounted on (a boot lid, a
+// bonnet): the BEV would take that paintwork for bright ground just beside the
+// ego, and a lateral line along it.
+struct OwnBodyRows {
+  std::string channel;  // camera channel, e.g. CAM_BACK
+  double from_row{};    // fraction of the image height from which rows show the vehicle
+};
 
 struct BevOptions {
   double cell_size_m{};    // BEV grid resolution
@@ -26,6 +35,9 @@ struct BevOptions {
   bool object_mask{};
   double object_mask_margin_m{};
   double object_mask_reach_m{};
+  std::vector<OwnBodyRows> own_body;  // cameras that see the vehicle itself; others see none
+  /// The first row (fraction of the height) of camera `channel` that shows the vehicle; 1 if none.
+  double OwnBodyFromRow(const std::string& channel) const;
 };
 
 // What makes a chain of dashes a regular dash pattern, and which of its

@@ -532,6 +532,7 @@ class Generator {
     RenderOptions ro;
     ro.threads = std::max(1, opt_.threads);
     ro.paint_wear = opt_.realism.paint_wear;
+    ro.boot_lid = opt_.realism.boot_lid;
     Rng gains(opt_.seed, "scene/" + std::to_string(s.index) + "/camera-gains");
     if (opt_.realism.exposure_ev > 0.0 || opt_.realism.white_balance > 0.0)
       ro.camera_gains = CameraGains(opt_.realism, gains, static_cast<int>(rig_.size()));

@@ -242,6 +242,7 @@ void RealismOptions::Validate() const {
   CheckRange("parked_large", parked_large, 0.0, 1.0);
   CheckRange("exposure_ev", exposure_ev, 0.0, 2.0);
   CheckRange("white_balance", white_balance, 0.0, 0.5);
+  CheckRange("boot_lid", boot_lid, 0.0, 0.3);
 }
 
 RealismOptions RealisticAmounts() {
@@ -258,6 +259,7 @@ RealismOptions RealisticAmounts() {
   o.parked_large = 0.3;
   o.exposure_ev = 0.35;
   o.white_balance = 0.06;
+  o.boot_lid = 0.08;
   return o;
 }
 

@@ -3,7 +3,8 @@
 // of trees and buildings across the road, worn paint and asphalt repairs,
 // kerbs without paint and road edges that are only a change of material, car
 // parks without lane lines, dense kerb-side parking, many large vehicles,
-// exposure and white balance that differ camera to camera). All amounts 0 (and
+// exposure and white balance that differ camera to camera, the ego's own boot
+// lid in the rear camera). All amounts 0 (and
 // the traffic shares at the plain world's values) give the plain world, byte
 // for byte. docs/synth.md describes each and the presets.
 #pragma once
@@ -32,6 +33,8 @@ struct RealismOptions {
   double parked_large = 0.15;      // [0, 1]: share of parked vehicles that are vans
   double exposure_ev = 0.0;        // per-camera exposure gain 2^u, u uniform in [-ev, ev]
   double white_balance = 0.0;      // per-camera blue and red gains 1 + u, u in [-wb, wb]
+  double boot_lid = 0.0;           // [0, 0.3]: share of CAM_BACK's height the ego's own boot
+                                   // lid covers at its centre (own_vehicle.hpp)
 
   /// Throws std::invalid_argument naming the first value out of range.
   void Validate() const;

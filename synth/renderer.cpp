@@ -20,6 +20,7 @@
 #include "synth/camera_layers.hpp"
 #include "synth/ground_texture.hpp"
 #include "synth/ground_warp.hpp"
+#include "synth/own_vehicle.hpp"
 #include "synth/render_style.hpp"
 #include "synth/sensor_effects.hpp"
 #include "synth/solids.hpp"
@@ -32,6 +33,11 @@ namespace {
 // overcast sky.
 constexpr double kDayShadowLight = 0.5;
 constexpr double kRainShadowLight = 0.85;
+
+// The boot lid's paint lit by the sky (day), an overcast sky, and street lights.
+double BootLidLight(Condition c) {
+  return c == Condition::kNight ? 0.25 : c == Condition::kRain ? 0.75 : 1.0;
+}
 
 }  // namespace
 
@@ -150,6 +156,7 @@ struct SceneRenderer::Impl {
     dyn.reserve(agents.size());
     for (const auto& b : agents) dyn.push_back(AgentSolid(b));
     SolidPainter(world, cond, opt.weather, style).DrawFarToNear(out, f, statics, dyn);
+    if (cam.channel == "CAM_BACK") DrawBootLid(opt.boot_lid, BootLidLight(cond), out);
     if (static_cast<size_t>(ci) < responses.size()) ApplyCameraResponse(responses[ci], out);
     // Weather and sensor, one pass: rain contrast and streaks, then noise.
     ApplySensorPass(assets->tiles, key, opt.weather && cond == Condition::kRain, opt.sensor_noise,

@@ -49,6 +49,7 @@ struct RenderOptions {
   // Per camera of the rig: gains [b, g, r] of its exposure and white balance (realism.hpp);
   // empty: every camera exposes alike.
   std::vector<std::array<double, 3>> camera_gains;
+  double boot_lid = 0.0;  // the ego's boot lid in CAM_BACK (own_vehicle.hpp); 0: none
 };
 
 class SceneRenderer {

@@ -43,7 +43,8 @@ constexpr const char* kHelp =
     "  --trucks F, --buses F  shares of moving vehicles (plain: 0.08, 0.04)\n"
     "  --parked-vans F      share of parked vehicles that are vans (plain: 0.15)\n"
     "  --exposure-ev F      per-camera exposure 2^u, u uniform in [-F, F] stops\n"
-    "  --white-balance F    per-camera blue and red gains 1 + u, u uniform in [-F, F]\n";
+    "  --white-balance F    per-camera blue and red gains 1 + u, u uniform in [-F, F]\n"
+    "  --boot-lid F         [0, 0.3] share of CAM_BACK's height the ego's boot lid covers\n";
 
 int RunSynth(int argc, char** argv) {
   mapunc::Args args(argc, argv, {"out",         "seed",           "scenes",
@@ -52,7 +53,7 @@ int RunSynth(int argc, char** argv) {
                                  "paint-wear",  "repairs",        "unpainted-edges",
                                  "car-parks",   "parked-fill",    "parking-shoulders",
                                  "trucks",      "buses",          "parked-vans",
-                                 "exposure-ev", "white-balance"},
+                                 "exposure-ev", "white-balance",  "boot-lid"},
                     {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
@@ -85,6 +86,7 @@ int RunSynth(int argc, char** argv) {
   r.parked_large = args.Double("parked-vans", r.parked_large);
   r.exposure_ev = args.Double("exposure-ev", r.exposure_ev);
   r.white_balance = args.Double("white-balance", r.white_balance);
+  r.boot_lid = args.Double("boot-lid", r.boot_lid);
   try {
     r.Validate();
   } catch (const std::invalid_argument& e) {

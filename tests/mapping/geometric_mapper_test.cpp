@@ -264,5 +264,49 @@ TEST(GeometricMapper, ATrackedBoxMakesNoLinesWhereItStands) {
   }
 }
 
+TEST(GeometricMapper, TheRearCamerasViewOfItsOwnBootLidIsNotTakenForGround) {
+  // The boot lid fills the bottom of the rear camera (as in nuScenes). Taken for ground it
+  // is a bright band just behind the ego that moves with it: on real frames a line across
+  // the road, and, remembered frame after frame, a ladder of bands read as a crossing.
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
+  CameraSet set = RenderSet(scene, {0, 0, 0}, false);
+  for (CameraFrame& f : set.cameras) {
+    if (f.calibration.channel != "CAM_BACK") continue;
+    // Its edge 10 % of the height high at the centre, a third of that at the sides.
+    for (int u = 0; u < f.image.cols; ++u) {
+      const double across = 2.0 * (u + 0.5) / f.image.cols - 1.0;
+      const int top = static_cast<int>(f.image.rows * (1.0 - 0.1 * (1.0 - across * across / 1.5)));
+      f.image.col(u).rowRange(top, f.image.rows).setTo(cv::Scalar::all(215));
+    }
+  }
+  // The brightest ground just behind the ego, between its lane's lines.
+  auto brightest_behind = [](const GeometricMapper& m) {
+    const BevImage& bev = m.last_bev();
+    const BevGrid& grid = m.last_lookup()->grid();
+    int brightest = 0;
+    for (int r = 0; r < grid.rows; ++r)
+      for (int c = 0; c < grid.cols; ++c) {
+        const Eigen::Vector2d p = grid.CellCentre(r, c);
+        if (p.x() < -8.0 || p.x() > 0.0 || std::abs(p.y()) > 2.5) continue;
+        if (bev.observed.at<uint8_t>(r, c)) brightest = std::max<int>(brightest, bev.gray.at<uint8_t>(r, c));
+      }
+    return brightest;
+  };
+  for (bool mask : {false, true}) {
+    MapperOptions o = ShippedMapperOptions();
+    if (!mask) o.bev.own_body.clear();
+    GeometricMapper mapper(o);
+    VectorMap map;
+    ASSERT_TRUE(mapper.Map(set, &map, nullptr));
+    if (mask)
+      EXPECT_LT(brightest_behind(mapper), 150);  // asphalt only
+    else
+      EXPECT_GT(brightest_behind(mapper), 200) << "the control: unmasked, the lid is ground";
+    double d = 0.0;  // the road's own lines are still found either way
+    EXPECT_NE(Nearest(map, MapClass::kDivider, 3.5, &d), nullptr);
+    EXPECT_LT(d, 0.5) << "own-body mask " << mask;
+  }
+}
+
 }  // namespace
 }  // namespace mapunc::mapping

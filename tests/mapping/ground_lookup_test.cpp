@@ -87,6 +87,31 @@ TEST(GroundLookup, JacobianAndGsdFollowTheDistanceSquaredLaw) {
   EXPECT_EQ(lookup.Cell(static_cast<int>(back.x()), static_cast<int>(back.y())).best.camera, -1);
 }
 
+TEST(GroundLookup, RowsThatShowTheVehicleItselfSeeNoGround) {
+  // Ground row v = cy + f h / x: x = 4.25 m is row 803, x = 5.25 m row 736. With the
+  // bottom tenth of the image (rows >= 810) the vehicle's own body, 4.25 m stays seen
+  // and 3.75 m (row 850, in the image) is not.
+  const CameraCalibration cam = LevelCamera(1.5, 1000.0);
+  BevOptions bev = ShippedMapperOptions().bev;
+  bev.decode_reduction = 1;
+  bev.max_gsd_m = 100.0;
+  const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
+  auto seen = [&](const GroundLookup& lookup, double x) {
+    const Eigen::Vector2d rc = grid.ToGrid({x, 0.25});
+    return lookup.Cell(static_cast<int>(rc.x()), static_cast<int>(rc.y())).best.camera == 0;
+  };
+  bev.own_body.clear();
+  const GroundLookup whole({cam}, grid, bev, ShippedMapperOptions().uncertainty);
+  EXPECT_TRUE(seen(whole, 3.75));
+  bev.own_body = {{"CAM_BACK", 0.5}};  // another camera's body rows change nothing here
+  EXPECT_TRUE(seen(GroundLookup({cam}, grid, bev, ShippedMapperOptions().uncertainty), 3.75));
+  bev.own_body = {{"CAM_FRONT", 0.9}};
+  const GroundLookup masked({cam}, grid, bev, ShippedMapperOptions().uncertainty);
+  EXPECT_FALSE(seen(masked, 3.75));
+  EXPECT_TRUE(seen(masked, 4.25));
+  EXPECT_TRUE(seen(masked, 5.25));
+}
+
 TEST(GroundLookup, GsdGrowsWithDistanceAndFinestCameraWins) {
   const CameraCalibration near_cam = LevelCamera(1.5, 1000.0);
   CameraCalibration tele = LevelCamera(1.5, 2000.0);

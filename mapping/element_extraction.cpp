@@ -16,6 +16,7 @@
 #include "mapping/line_suppression.hpp"
 #include "mapping/marking_pieces.hpp"
 #include "mapping/radial_lines.hpp"
+#include "mapping/texture_noise.hpp"
 
 namespace mapunc::mapping {
 
@@ -61,6 +62,17 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   std::vector<RoadCut> piece_cuts;
   std::vector<RawElement> dividers =
       FindDividers(pieces, gray, bev.observed, grid, o, noise, &piece_cuts);
+  if (o.texture_window_m > 0.0) {
+    const cv::Mat texture =
+        TextureNoise(tophat, bev.observed, threshold, o.texture_window_m / grid.cell_m);
+    for (RawElement& d : dividers) {
+      // The quality's SNR term again, with the noise of the ground around the line.
+      const double local = noise * std::max(1.0, MeanAlong(texture, d.line, grid));
+      const double global_term = std::min(1.0, d.snr / 8.0);
+      d.snr = d.contrast / local;
+      if (global_term > 0.0) d.quality *= std::min(1.0, d.snr / 8.0) / global_term;
+    }
+  }
   if (choose_cuts) {
     piece_cuts = choose_cuts(std::move(piece_cuts));
   } else {

@@ -74,6 +74,9 @@ struct ExtractionOptions {
   // A divider's quality x min(1, side contrast / top-hat contrast): paint as
   // bright above the asphalt on both sides as its top-hat says is full evidence.
   bool side_quality{};
+  // Dividers' SNR against the ground's own texture within this window (m; 0: the BEV-wide
+  // noise only): gravel, grass, cobbles and smeared facades are full of bright specks.
+  double texture_window_m{};
   double min_divider_length_m{};   // shorter line evidence is dropped
   double dash_join_gap_m{};        // dashes closer than this along a line join one divider
   double join_lateral_m{};         // max lateral offset of joined dash pieces

@@ -74,7 +74,9 @@ std::vector<msg::ServiceHealth> DriveWithOneBadCamera(World& w, const MapperServ
   std::vector<std::vector<int64_t>> sent;
   Drive(w, {0, 1, 2, 3, 4, 5}, 2, 2.5, &maps, &health, &sent);
   EXPECT_GE(maps.size(), 5u);
-  if (!maps.empty()) EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  if (!maps.empty()) {
+    EXPECT_EQ(maps.back().header().input_stamps_ns().size(), 5u);
+  }
   EXPECT_GT(run.node.counters().images_rejected, 3u);
   EXPECT_FALSE(health.empty());
   uint64_t rejected = 0;

@@ -370,5 +370,40 @@ TEST(ElementExtraction, AnUnpaintedKerbIsFound) {
   EXPECT_EQ(right, 1);
 }
 
+TEST(ElementExtraction, AFaintLineThroughRoughGroundScoresBelowTheSameLineOnAsphalt) {
+  // Two equal lines (+40 over the asphalt), one through a verge of gravel: specks below
+  // and above the marking threshold (the real frames' false dividers wiggle through such).
+  Patch p;
+  cv::Mat noise(p.bev.gray.size(), CV_16SC1);
+  cv::randn(noise, 0.0, 3.0);
+  cv::Mat gray16;
+  p.bev.gray.convertTo(gray16, CV_16SC1);
+  gray16 += noise;
+  gray16.convertTo(p.bev.gray, CV_8UC1);
+  cv::RNG rng(5);
+  for (int r = 0; r < p.grid.rows; ++r)
+    for (int c = 0; c < p.grid.cols; ++c) {
+      const Eigen::Vector2d g = p.grid.CellCentre(r, c);
+      if (g.y() > -5.0 && g.y() < -1.0 && rng.uniform(0.0, 1.0) < 0.3)
+        p.bev.gray.at<uint8_t>(r, c) += rng.uniform(0.0, 1.0) < 0.8 ? 12 : 30;
+    }
+  p.Line({-30, 3.0}, {30, 3.0}, 0.15, 100);
+  p.Line({-30, -3.0}, {30, -3.0}, 0.15, 100);
+  auto quality_near = [&](double window_m, double y) {
+    ExtractionOptions o = ShippedMapperOptions().extraction;
+    o.texture_window_m = window_m;
+    double best = 0.0;
+    for (const RawElement& e : ExtractElements(p.bev, p.grid, o))
+      if (e.cls == MapClass::kDivider && MeanAbsY(e, y) < 0.3) best = std::max(best, e.quality);
+    return best;
+  };
+  const double smooth = quality_near(3.0, 3.0), rough = quality_near(3.0, -3.0);
+  ASSERT_GT(smooth, 0.0);
+  EXPECT_LT(rough, 0.6 * smooth);
+  // The control: by the BEV-wide noise alone the two are alike.
+  EXPECT_NEAR(quality_near(0.0, 3.0), smooth, 0.05);
+  EXPECT_GT(quality_near(0.0, -3.0), 0.8 * quality_near(0.0, 3.0));
+}
+
 }  // namespace
 }  // namespace mapunc::mapping

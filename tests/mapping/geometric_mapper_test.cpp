@@ -288,7 +288,8 @@ TEST(GeometricMapper, TheRearCamerasViewOfItsOwnBootLidIsNotTakenForGround) {
       for (int c = 0; c < grid.cols; ++c) {
         const Eigen::Vector2d p = grid.CellCentre(r, c);
         if (p.x() < -8.0 || p.x() > 0.0 || std::abs(p.y()) > 2.5) continue;
-        if (bev.observed.at<uint8_t>(r, c)) brightest = std::max<int>(brightest, bev.gray.at<uint8_t>(r, c));
+        if (bev.observed.at<uint8_t>(r, c))
+          brightest = std::max<int>(brightest, bev.gray.at<uint8_t>(r, c));
       }
     return brightest;
   };
@@ -298,10 +299,11 @@ TEST(GeometricMapper, TheRearCamerasViewOfItsOwnBootLidIsNotTakenForGround) {
     GeometricMapper mapper(o);
     VectorMap map;
     ASSERT_TRUE(mapper.Map(set, &map, nullptr));
-    if (mask)
+    if (mask) {
       EXPECT_LT(brightest_behind(mapper), 150);  // asphalt only
-    else
+    } else {
       EXPECT_GT(brightest_behind(mapper), 200) << "the control: unmasked, the lid is ground";
+    }
     double d = 0.0;  // the road's own lines are still found either way
     EXPECT_NE(Nearest(map, MapClass::kDivider, 3.5, &d), nullptr);
     EXPECT_LT(d, 0.5) << "own-body mask " << mask;

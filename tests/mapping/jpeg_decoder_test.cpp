@@ -21,9 +21,8 @@ std::vector<uint8_t> TexturedJpeg(int width, int height) {
 }
 
 cv::Mat ImDecode(const std::vector<uint8_t>& jpeg, int flag) {
-  return cv::imdecode(cv::Mat(1, static_cast<int>(jpeg.size()), CV_8UC1,
-                              const_cast<uint8_t*>(jpeg.data())),
-                      flag);
+  return cv::imdecode(
+      cv::Mat(1, static_cast<int>(jpeg.size()), CV_8UC1, const_cast<uint8_t*>(jpeg.data())), flag);
 }
 
 TEST(JpegDecoder, DecodesAsImdecodeDoesAtEachReduction) {

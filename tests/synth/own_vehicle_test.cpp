@@ -18,7 +18,7 @@ TEST(DrawBootLid, CurvedEdgeHighestAtTheCentreAndLitByTheSky) {
   DrawBootLid(0.08, 1.0, image);
   // 8 % of 900 rows at the centre (72), a third of that at the sides (24).
   EXPECT_EQ(image.at<cv::Vec3b>(900 - 70, 800)[1], 215 - 1);  // just below its edge
-  EXPECT_EQ(image.at<cv::Vec3b>(900 - 74, 800)[1], 70);        // above it: the road
+  EXPECT_EQ(image.at<cv::Vec3b>(900 - 74, 800)[1], 70);       // above it: the road
   EXPECT_EQ(image.at<cv::Vec3b>(900 - 30, 0)[1], 70);
   EXPECT_GT(image.at<cv::Vec3b>(900 - 20, 0)[1], 150);
   EXPECT_LT(image.at<cv::Vec3b>(899, 800)[1], image.at<cv::Vec3b>(900 - 70, 800)[1]);

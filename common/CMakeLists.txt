@@ -6,6 +6,7 @@ add_library(mapunc_common
   nuscenes_rig.cpp
   jpeg_header.cpp
   bad_samples.cpp
+  repo_files.cpp
 )
 target_include_directories(mapunc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapunc_common PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)

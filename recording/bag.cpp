@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -122,6 +123,13 @@ struct BagWriter::Impl {
 
 BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  // A recording may be the first file of its directory (`mapunc map --out new/maps.db3`).
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec)
+    throw std::runtime_error("recording " + path + ": cannot create its directory " +
+                             parent.string() + ": " + ec.message());
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) ::unlink((path + suffix).c_str());
   if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
                       nullptr) != SQLITE_OK) {

@@ -31,7 +31,8 @@ struct BagMessage {
 
 class BagWriter {
  public:
-  /// Creates (or truncates) the recording at `path`; throws std::runtime_error naming it.
+  /// Creates (or truncates) the recording at `path`, and its directory if need be; throws
+  /// std::runtime_error naming it.
   explicit BagWriter(const std::string& path);
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;

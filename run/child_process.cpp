@@ -136,13 +136,4 @@ ExitStatus ChildProcess::Stop(std::chrono::milliseconds timeout, bool* killed) {
   return *status_;
 }
 
-std::string ExecutableDir() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0) return ".";
-  std::string exe(buf, static_cast<size_t>(n));
-  const size_t slash = exe.rfind('/');
-  return slash == std::string::npos ? "." : exe.substr(0, slash);
-}
-
 }  // namespace mapunc::run

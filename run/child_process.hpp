@@ -53,7 +53,4 @@ class ChildProcess {
   std::optional<ExitStatus> status_;
 };
 
-/// The directory of the running executable (/proc/self/exe), for siblings.
-std::string ExecutableDir();
-
 }  // namespace mapunc::run

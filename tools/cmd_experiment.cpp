@@ -29,6 +29,7 @@
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
 #include "common/log.hpp"
+#include "common/repo_files.hpp"
 #include "drive/ground_truth_map.hpp"
 #include "drive/map_expansion.hpp"
 #include "drive/nuscenes_drive.hpp"
@@ -74,8 +75,8 @@ constexpr const char* kHelp =
     "  --json OUT           rows.<row>.{minADE,minFDE,MR,count} (ego, the headline),\n"
     "                       agents.<row>.* (tracked agents), omitted.<row> (why a row is\n"
     "                       missing), plus counts\n"
-    "  --config FILE        predictor configuration (default configs/predictor.yaml)\n"
-    "  --mapper-config FILE mapper configuration (default configs/mapper.yaml)\n"
+    "  --config FILE        predictor configuration (default <repo>/configs/predictor.yaml)\n"
+    "  --mapper-config FILE mapper configuration (default <repo>/configs/mapper.yaml)\n"
     "  --perturbation-config FILE  the perturbed rows' errors (default\n"
     "                       configs/map_perturbation.yaml)\n"
     "  --scene NAME         only this scene (repeatable)\n"
@@ -262,7 +263,8 @@ int RunUncertainty(int argc, char** argv) {
       args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
   const std::vector<std::string> only = args.All("scene");
 
-  ConfigReader pcfg = ConfigReader::FromFile(args.Get("config", "configs/predictor.yaml"));
+  ConfigReader pcfg =
+      ConfigReader::FromFile(args.Get("config", ResolveRepoFile("configs/predictor.yaml")));
   ConfigReader psec = pcfg.Child("predictor");
   const prediction::PredictorOptions shipped = prediction::ParsePredictorOptions(psec);
   psec.Finish();
@@ -275,8 +277,8 @@ int RunUncertainty(int argc, char** argv) {
   prediction::EngineOptions engine_options = prediction::ParseEngineOptions(ssec);
   engine_options.predict_ego = true;
 
-  ConfigReader xcfg =
-      ConfigReader::FromFile(args.Get("perturbation-config", "configs/map_perturbation.yaml"));
+  ConfigReader xcfg = ConfigReader::FromFile(
+      args.Get("perturbation-config", ResolveRepoFile("configs/map_perturbation.yaml")));
   ConfigReader xsec = xcfg.Child("perturbation");
   const prediction::MapPerturbationOptions perturbation =
       prediction::ParseMapPerturbationOptions(xsec);
@@ -295,7 +297,8 @@ int RunUncertainty(int argc, char** argv) {
 
   std::unique_ptr<mapping::MapperInterface> mapper;
   if (want_online && !args.Has("maps")) {
-    ConfigReader mcfg = ConfigReader::FromFile(args.Get("mapper-config", "configs/mapper.yaml"));
+    ConfigReader mcfg =
+        ConfigReader::FromFile(args.Get("mapper-config", ResolveRepoFile("configs/mapper.yaml")));
     ConfigReader msec = mcfg.Child("mapper");
     const mapping::MapperOptions mopts = mapping::ParseMapperOptions(msec);
     msec.Finish();

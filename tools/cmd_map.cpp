@@ -14,6 +14,7 @@
 
 #include "common/args.hpp"
 #include "common/config_reader.hpp"
+#include "common/repo_files.hpp"
 #include "dds/adapters.hpp"
 #include "dds/bag_io.hpp"
 #include "dds/topic_registry.hpp"
@@ -64,7 +65,7 @@ constexpr const char* kHelp =
     "  --drive DIR      dataroot of the drive\n"
     "  --version V      table version directory (default: the single v1.0-* under DIR)\n"
     "  --out FILE       recording to write (overwritten)\n"
-    "  --config FILE    mapper configuration (default configs/mapper.yaml, section mapper:)\n"
+    "  --config FILE    mapper configuration (default <repo>/configs/mapper.yaml, section mapper:)\n"
     "  --scene NAME     only this scene (repeatable)\n"
     "  --rate-hz R      tick rate (default 10)\n"
     "  --no-streaming   turn the streaming memory off\n"
@@ -88,7 +89,8 @@ int RunMap(int argc, char** argv) {
   if (!(rate_hz > 0.0 && rate_hz <= 100.0)) throw ArgError("--rate-hz must be in (0, 100]");
   const std::vector<std::string> only = args.All("scene");
 
-  ConfigReader cfg = ConfigReader::FromFile(args.Get("config", "configs/mapper.yaml"));
+  ConfigReader cfg =
+      ConfigReader::FromFile(args.Get("config", ResolveRepoFile("configs/mapper.yaml")));
   ConfigReader section = cfg.Child("mapper");
   mapping::MapperOptions options = mapping::ParseMapperOptions(section);
   section.Finish();

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "common/repo_files.hpp"
 #include "dds/dds_options.hpp"
 #include "run/child_process.hpp"
 
@@ -36,8 +37,8 @@ run::RunOptions ParseRunBasics(const Args& args, const std::string& default_out)
   o.drive = fs::absolute(args.Required("drive")).lexically_normal().string();
   o.version = args.Get("version");
   o.out = fs::absolute(args.Get("out", default_out)).lexically_normal().string();
-  o.bin_dir = args.Get("bin-dir", run::ExecutableDir());
-  std::string repo = fs::weakly_canonical(fs::path(run::ExecutableDir()) / ".." / "..").string();
+  o.bin_dir = args.Get("bin-dir", ExecutableDir());
+  std::string repo = fs::weakly_canonical(fs::path(ExecutableDir()) / ".." / "..").string();
   std::string config_default = repo + "/configs";
   if (!fs::exists(config_default + "/mapper.yaml") && fs::exists("configs/mapper.yaml"))
     config_default = fs::absolute("configs").string();

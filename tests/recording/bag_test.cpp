@@ -95,6 +95,26 @@ TEST(BagTest, ReadsInReceiveTimeOrderWhateverTheWriteOrder) {
   std::remove(path.c_str());
 }
 
+TEST(BagTest, ARecordingMayBeTheFirstFileOfANewDirectory) {
+  const std::string dir = TempPath("newdir") + ".d";
+  const std::string path = dir + "/deeper/maps.db3";
+  {
+    BagWriter writer(path);
+    writer.AddTopic("mapunc/map", "mapunc::msg::ProbVectorMap");
+    EXPECT_TRUE(writer.Write({"mapunc/map", 1, 1, {1, 2, 3}}));
+  }
+  EXPECT_EQ(BagReader(path).Count("mapunc/map"), 1);
+  // Where no directory can be made the error says so.
+  try {
+    BagWriter bad(path + "/under/a/file.db3");
+    FAIL() << "a recording under a regular file was created";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create its directory"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BagTest, WriteToUnknownTopicIsRejected) {
   const std::string path = TempPath("unknown");
   BagWriter writer(path);

@@ -38,41 +38,48 @@ void GeometricMapper::Reset() {
   bev_memory_.Reset();
 }
 
+void GeometricMapper::ForgetLookups() {
+  whole_.reset();
+  partial_.reset();
+  last_lookup_ = nullptr;
+}
+
 int GeometricMapper::RigIndex(const CameraCalibration& calib) {
   for (size_t i = 0; i < rig_.size(); ++i) {
     if (rig_[i].channel != calib.channel) continue;
     if (!SameCalibration(rig_[i], calib)) {
       rig_[i] = calib;  // recalibrated: every lookup is stale
-      lookups_.clear();
-      last_lookup_ = nullptr;
+      ForgetLookups();
     }
     return static_cast<int>(i);
   }
   if (rig_.size() >= 32) return -1;
   rig_.push_back(calib);
-  lookups_.clear();
-  last_lookup_ = nullptr;
+  ForgetLookups();
   return static_cast<int>(rig_.size()) - 1;
 }
 
 const GroundLookup& GeometricMapper::LookupFor(uint32_t mask) {
-  auto it = lookups_.find(mask);
-  if (it != lookups_.end()) return *it->second;
-  // A lookup holds ~6.5 MB. Keep the whole rig's and the latest partial one: a camera that
-  // is gone stays gone for a while, but the masks of a stream that (re)starts or of a
-  // corrupt frame come once each, and keeping each of them (up to 8) grew the heap by a
-  // lookup at every bridge restart in a soak (docs/robustness.md).
-  const uint32_t whole_rig = (1u << rig_.size()) - 1u;
-  if (mask != whole_rig)
-    for (auto i = lookups_.begin(); i != lookups_.end();)
-      i = i->first == whole_rig ? std::next(i) : lookups_.erase(i);
-  std::vector<CameraCalibration> rig = rig_;
-  for (size_t i = 0; i < rig.size(); ++i)
-    if (!(mask & (1u << i))) rig[i].width = rig[i].height = 0;  // sees nothing
-  auto lookup = std::make_unique<GroundLookup>(rig, grid_, opt_.bev, opt_.uncertainty);
-  const GroundLookup& ref = *lookup;
-  lookups_[mask] = std::move(lookup);
-  return ref;
+  // Two lookups of ~6.5 MB each, built once: the whole rig's, and one rebuilt in place for
+  // whichever cameras a set lacks. A camera that is gone stays gone for a while, but a
+  // stream that (re)starts or a corrupt frame gives a new mask once; a lookup allocated per
+  // mask grew the heap by one at every bridge restart in a soak (docs/robustness.md). The
+  // partial one is made with the whole rig's, so the memory is taken at the first frame.
+  const uint32_t whole_rig = rig_.size() >= 32 ? ~0u : (1u << rig_.size()) - 1u;
+  if (!whole_) {
+    whole_ = std::make_unique<GroundLookup>(rig_, grid_, opt_.bev, opt_.uncertainty);
+    partial_ = std::make_unique<GroundLookup>(*whole_);
+    partial_mask_ = whole_rig;
+  }
+  if (mask == whole_rig) return *whole_;
+  if (mask != partial_mask_) {
+    std::vector<CameraCalibration> rig = rig_;
+    for (size_t i = 0; i < rig.size(); ++i)
+      if (!(mask & (1u << i))) rig[i].width = rig[i].height = 0;  // sees nothing
+    partial_->Rebuild(rig, grid_, opt_.bev, opt_.uncertainty);
+    partial_mask_ = mask;
+  }
+  return *partial_;
 }
 
 bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* report) {

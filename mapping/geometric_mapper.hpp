@@ -29,17 +29,18 @@ class GeometricMapper : public MapperInterface {
   const BevImage& last_bev() const { return last_bev_; }
   /// The lookup used by the last Map() call (nullptr before the first).
   const GroundLookup* last_lookup() const { return last_lookup_; }
-  /// How many camera-to-ground lookups are kept (the whole rig's and the latest partial one).
-  size_t lookups_kept() const { return lookups_.size(); }
 
  private:
   int RigIndex(const CameraCalibration& calib);
   const GroundLookup& LookupFor(uint32_t available_mask);
+  void ForgetLookups();
 
   MapperOptions opt_;
   BevGrid grid_;
-  std::vector<CameraCalibration> rig_;                         // by rig index
-  std::map<uint32_t, std::unique_ptr<GroundLookup>> lookups_;  // by mask of cameras used, <= 2
+  std::vector<CameraCalibration> rig_;     // by rig index
+  std::unique_ptr<GroundLookup> whole_;    // every camera of rig_
+  std::unique_ptr<GroundLookup> partial_;  // the cameras of partial_mask_
+  uint32_t partial_mask_ = 0;
   StreamingMemory memory_;
   RoadCutMemory cut_memory_;
   BevMemory bev_memory_;

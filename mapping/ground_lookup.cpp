@@ -43,10 +43,19 @@ Eigen::Matrix2d GroundLookup::GroundJacobian(const CameraCalibration& cam,
 }
 
 GroundLookup::GroundLookup(const std::vector<CameraCalibration>& rig, const BevGrid& grid,
-                           const BevOptions& bev, const UncertaintyOptions& unc)
-    : rig_(rig), grid_(grid), reduction_(bev.decode_reduction) {
+                           const BevOptions& bev, const UncertaintyOptions& unc) {
+  Rebuild(rig, grid, bev, unc);
+}
+
+void GroundLookup::Rebuild(const std::vector<CameraCalibration>& rig, const BevGrid& grid,
+                           const BevOptions& bev, const UncertaintyOptions& unc) {
+  rig_ = rig;
+  grid_ = grid;
+  reduction_ = bev.decode_reduction;
+  // assign() keeps the storage of a lookup of the same size.
   cells_.assign(grid_.size(), CellGeometry{});
-  camera_pixels_.assign(rig_.size(), std::vector<int32_t>(grid_.size(), -1));
+  camera_pixels_.resize(rig_.size());
+  for (std::vector<int32_t>& pixels : camera_pixels_) pixels.assign(grid_.size(), -1);
   struct Candidate {
     int cam;
     double gsd;

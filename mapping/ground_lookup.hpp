@@ -47,6 +47,10 @@ class GroundLookup {
   /// images will be sampled at 1/reduction of the calibrated size.
   GroundLookup(const std::vector<CameraCalibration>& rig, const BevGrid& grid,
                const BevOptions& bev, const UncertaintyOptions& unc);
+  /// Builds it again for another rig in the same storage (for the same grid and number of
+  /// cameras, no memory is allocated: the mapper rebuilds one for each partial camera set).
+  void Rebuild(const std::vector<CameraCalibration>& rig, const BevGrid& grid,
+               const BevOptions& bev, const UncertaintyOptions& unc);
 
   const BevGrid& grid() const { return grid_; }
   const std::vector<CameraCalibration>& rig() const { return rig_; }

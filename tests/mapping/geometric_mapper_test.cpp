@@ -1,6 +1,7 @@
 #include "mapping/geometric_mapper.hpp"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -33,6 +34,12 @@ CameraSet RenderSet(const GroundScene& scene, const Pose2& pose, bool jpeg, doub
     set.cameras.push_back(f);
   }
   return set;
+}
+
+// Bytes the process holds from malloc (the arenas' in-use blocks and mmapped ones).
+size_t HeapInUse() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
 }
 
 const MapElement* Nearest(const VectorMap& map, MapClass cls, double y, double* dist) {
@@ -123,25 +130,35 @@ TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
   EXPECT_GT(MeanBehindB(m_five), 1.5 * MeanBehindB(m_all));
 }
 
-TEST(GeometricMapper, KeepsTheWholeRigsLookupAndOnlyTheLatestPartialOne) {
+TEST(GeometricMapper, CameraSetsMissingACameraReuseOneLookupsMemory) {
   // Each camera-to-ground lookup holds megabytes: a stream that keeps losing a different
-  // camera (restarts, corrupt frames) must not make the mapper keep one per mask.
+  // camera (restarts, corrupt frames) must not make the mapper allocate one per mask.
   const GroundScene scene = StraightRoad(7.0, {-3.5, 3.5}, false, 0.0);
   const CameraSet all = RenderSet(scene, {0, 0, 0}, false);
   GeometricMapper mapper(ShippedMapperOptions());
   VectorMap map;
-  ASSERT_TRUE(mapper.Map(all, &map, nullptr));
+  MapReport rep;
+  ASSERT_TRUE(mapper.Map(all, &map, &rep));
   const GroundLookup* whole = mapper.last_lookup();
+  const double whole_observed = rep.observed_fraction;
+  const size_t heap_after_first = HeapInUse();
+  const GroundLookup* partial = nullptr;
   for (size_t gone = 0; gone < all.cameras.size(); ++gone) {
-    CameraSet partial = all;
-    partial.cameras.erase(partial.cameras.begin() + static_cast<std::ptrdiff_t>(gone));
-    ASSERT_TRUE(mapper.Map(partial, &map, nullptr));
+    CameraSet lacking = all;
+    lacking.cameras.erase(lacking.cameras.begin() + static_cast<std::ptrdiff_t>(gone));
+    ASSERT_TRUE(mapper.Map(lacking, &map, &rep));
+    if (!partial) partial = mapper.last_lookup();
     EXPECT_NE(mapper.last_lookup(), whole);
-    EXPECT_LE(mapper.lookups_kept(), 2u) << "after losing camera " << gone;
+    EXPECT_EQ(mapper.last_lookup(), partial) << "after losing camera " << gone;
+    // Rebuilt for this set: the lost camera's ground is not seen.
+    EXPECT_LT(rep.observed_fraction, whole_observed) << "after losing camera " << gone;
+    EXPECT_EQ(mapper.last_lookup()->cells().size(), whole->cells().size());
   }
-  ASSERT_TRUE(mapper.Map(all, &map, nullptr));
+  ASSERT_TRUE(mapper.Map(all, &map, &rep));
   EXPECT_EQ(mapper.last_lookup(), whole);  // the whole rig's was kept, not rebuilt
-  EXPECT_EQ(mapper.lookups_kept(), 2u);
+  EXPECT_DOUBLE_EQ(rep.observed_fraction, whole_observed);
+  // The partial sets took no lookup's worth of new memory (one is ~6.5 MB).
+  EXPECT_LT(HeapInUse(), heap_after_first + (2u << 20));
 }
 
 TEST(GeometricMapper, CorruptJpegIsCountedAndSkipped) {

@@ -78,7 +78,7 @@ constexpr const char* kHelp =
     "  --config FILE        predictor configuration (default <repo>/configs/predictor.yaml)\n"
     "  --mapper-config FILE mapper configuration (default <repo>/configs/mapper.yaml)\n"
     "  --perturbation-config FILE  the perturbed rows' errors (default\n"
-    "                       configs/map_perturbation.yaml)\n"
+    "                       <repo>/configs/map_perturbation.yaml)\n"
     "  --scene NAME         only this scene (repeatable)\n"
     "  --maps FILE          use maps recorded by `mapunc map` instead of mapping here (the\n"
     "                       newest map at or before each tick, within 100 ms): for quick\n"

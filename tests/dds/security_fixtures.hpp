@@ -52,7 +52,6 @@ inline DdsOptions Secure(int domain, const std::string& dir, const std::string& 
   DdsOptions o = LocalDdsOptions();
   o.domain_id = domain;
   o.profiles_file = kSecureProfiles;
-  o.participant_profile = "mapunc_localhost";
   o.security_dir = dir;
   o.security_identity = identity;
   return o;

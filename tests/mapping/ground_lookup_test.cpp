@@ -30,6 +30,14 @@ CameraCalibration LevelCamera(double h, double f) {
   return c;
 }
 
+// The shipped BEV options at full resolution, every camera's view taken however coarse.
+BevOptions FullResolutionBev() {
+  BevOptions bev = ShippedMapperOptions().bev;
+  bev.decode_reduction = 1;
+  bev.max_gsd_m = 100.0;
+  return bev;
+}
+
 TEST(GroundLookup, PixelOfAGroundPointMatchesHandGeometry) {
   const double h = 1.5, f = 1000.0;
   const CameraCalibration cam = LevelCamera(h, f);
@@ -56,9 +64,7 @@ TEST(GroundLookup, JacobianAndGsdFollowTheDistanceSquaredLaw) {
   EXPECT_NEAR(j(0, 0), 0.0, 1e-9);
   EXPECT_NEAR(j(1, 1), 0.0, 1e-9);
 
-  BevOptions bev = ShippedMapperOptions().bev;
-  bev.decode_reduction = 1;
-  bev.max_gsd_m = 100.0;
+  BevOptions bev = FullResolutionBev();
   UncertaintyOptions unc = ShippedMapperOptions().uncertainty;
   unc.pitch_sigma_rad = 0.01;
   unc.yaw_sigma_rad = 0.0;
@@ -92,9 +98,7 @@ TEST(GroundLookup, RowsThatShowTheVehicleItselfSeeNoGround) {
   // bottom tenth of the image (rows >= 810) the vehicle's own body, 4.25 m stays seen
   // and 3.75 m (row 850, in the image) is not.
   const CameraCalibration cam = LevelCamera(1.5, 1000.0);
-  BevOptions bev = ShippedMapperOptions().bev;
-  bev.decode_reduction = 1;
-  bev.max_gsd_m = 100.0;
+  BevOptions bev = FullResolutionBev();
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
   auto seen = [&](const GroundLookup& lookup, double x) {
     const Eigen::Vector2d rc = grid.ToGrid({x, 0.25});
@@ -137,9 +141,7 @@ TEST(SampleBev, ReadsTheLookedUpPixelsAndFallsBackWhenACameraIsMissing) {
   const CameraCalibration a = LevelCamera(1.5, 1000.0);
   CameraCalibration b = LevelCamera(1.5, 1000.0);
   b.channel = "CAM_OTHER";
-  BevOptions bev = ShippedMapperOptions().bev;
-  bev.decode_reduction = 1;
-  bev.max_gsd_m = 100.0;
+  BevOptions bev = FullResolutionBev();
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
   const GroundLookup lookup({a, b}, grid, bev, ShippedMapperOptions().uncertainty);
   cv::Mat ia(900, 1600, CV_8UC1, cv::Scalar(100)), ib(900, 1600, CV_8UC1, cv::Scalar(200));
@@ -157,9 +159,7 @@ TEST(SampleBev, ReadsTheLookedUpPixelsAndFallsBackWhenACameraIsMissing) {
 
 TEST(SampleBev, CompensatesEgoMotionBetweenExposureAndMapStamp) {
   const CameraCalibration a = LevelCamera(1.5, 1000.0);
-  BevOptions bev = ShippedMapperOptions().bev;
-  bev.decode_reduction = 1;
-  bev.max_gsd_m = 100.0;
+  BevOptions bev = FullResolutionBev();
   const BevGrid grid = BevGrid::Make(60.0, 30.0, 0.5);
   const GroundLookup lookup({a}, grid, bev, ShippedMapperOptions().uncertainty);
   // An image where ground row x = 15.25 m (exposure frame) is bright.

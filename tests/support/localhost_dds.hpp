@@ -12,7 +12,6 @@ inline dds::DdsOptions LocalhostDds(int domain_id) {
   dds::DdsOptions o = dds::LocalDdsOptions();
   o.domain_id = domain_id;
   o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
-  o.participant_profile = "mapunc_localhost";
   return o;
 }
 

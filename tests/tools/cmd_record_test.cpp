@@ -17,19 +17,14 @@
 #include "dds/topic_registry.hpp"
 #include "recording/mcap_reader.hpp"
 #include "run/child_process.hpp"
+#include "tests/support/localhost_dds.hpp"
 
 namespace mapunc::dds {
 namespace {
 
 constexpr int kDomain = 52;
 
-DdsOptions TestDds() {
-  DdsOptions o = LocalDdsOptions();
-  o.domain_id = kDomain;
-  o.profiles_file = std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost.xml";
-  o.participant_profile = "mapunc_localhost";
-  return o;
-}
+DdsOptions TestDds() { return mapunc::testing::LocalhostDds(kDomain); }
 
 TEST(RecordCommandTest, RecordsEverySampleByteIdenticalAndStopsOnSigint) {
   const std::string bag_path =

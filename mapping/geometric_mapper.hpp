@@ -3,7 +3,6 @@
 // model, streaming memory. No learned weights.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>

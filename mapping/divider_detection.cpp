@@ -208,7 +208,7 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     const double len = PolylineLength(e.line, false);
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
-    e.quality = std::min(1.0, evidence / 8.0) * std::min(1.0, e.snr / 8.0);
+    e.quality = std::min(1.0, evidence / 8.0) * DividerSnrTerm(e.snr);
     if (o.side_quality && e.contrast > 0.0)
       e.quality *= std::clamp(e.side_contrast / e.contrast, 0.0, 1.0);
     // A solid line whose paint stops in seen ground ends there (a dashed

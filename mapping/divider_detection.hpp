@@ -3,6 +3,7 @@
 // their dash patterns and bends show.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "mapping/bev_grid.hpp"
@@ -10,6 +11,9 @@
 #include "mapping/marking_pieces.hpp"
 
 namespace mapunc::mapping {
+
+/// The SNR term of a divider's quality: min(1, snr / 8), full from SNR 8 up.
+inline double DividerSnrTerm(double snr) { return std::min(1.0, snr / 8.0); }
 
 /// Dividers among the pieces not in a crossing; `piece_cuts` receives the
 /// road-piece cuts found on them (dash irregularities, straight/bend breaks).

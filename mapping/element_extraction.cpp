@@ -68,9 +68,9 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
     for (RawElement& d : dividers) {
       // The quality's SNR term again, with the noise of the ground around the line.
       const double local = noise * std::max(1.0, MeanAlong(texture, d.line, grid));
-      const double global_term = std::min(1.0, d.snr / 8.0);
+      const double global_term = DividerSnrTerm(d.snr);
       d.snr = d.contrast / local;
-      if (global_term > 0.0) d.quality *= std::min(1.0, d.snr / 8.0) / global_term;
+      if (global_term > 0.0) d.quality *= DividerSnrTerm(d.snr) / global_term;
     }
   }
   if (choose_cuts) {

@@ -1,5 +1,6 @@
 #include "mapping/texture_noise.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 namespace mapunc::mapping {
@@ -15,21 +16,16 @@ cv::Mat TextureNoise(const cv::Mat& tophat, const cv::Mat& observed, double thre
   ground.convertTo(weights, CV_32F, 1.0 / 255.0);
   values = values.mul(weights);
   const double total_weight = cv::sum(weights)[0];
-  cv::Mat ratio(tophat.size(), CV_32F, cv::Scalar(0));
-  if (total_weight <= 0.0) return ratio;
+  const cv::Mat none(tophat.size(), CV_32F, cv::Scalar(0));
+  if (total_weight <= 0.0) return none;
   const double global_mean = cv::sum(values)[0] / total_weight;
-  if (global_mean <= 0.0) return ratio;
+  if (global_mean <= 0.0) return none;
   const int k = std::max(3, static_cast<int>(window_cells) | 1);
-  cv::Mat local_sum, local_weight;
+  cv::Mat local_sum, local_weight, ratio;
   cv::boxFilter(values, local_sum, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false);
   cv::boxFilter(weights, local_weight, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false);
-  for (int r = 0; r < ratio.rows; ++r) {
-    const float* s = local_sum.ptr<float>(r);
-    const float* w = local_weight.ptr<float>(r);
-    float* out = ratio.ptr<float>(r);
-    for (int c = 0; c < ratio.cols; ++c)
-      out[c] = w[c] > 0.5f ? static_cast<float>(s[c] / w[c] / global_mean) : 0.0f;
-  }
+  cv::divide(local_sum, local_weight, ratio, 1.0 / global_mean);
+  ratio.setTo(0.0f, local_weight <= 0.5f);  // no ground cell in the window
   return ratio;
 }
 

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,13 @@ class MapuncRunTest : public ::testing::Test {
     drive_ok_ = Shell(kMapunc + " synth --out " + drive_ +
                       " --seed 7 --scenes 1 --duration-s 6 > " + root_ + "/synth.log 2>&1") == 0;
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
+  // A failed run keeps its logs and run directory for diagnosis (the message names them).
+  static void TearDownTestSuite() {
+    if (::testing::UnitTest::GetInstance()->Failed())
+      std::fprintf(stderr, "kept for diagnosis: %s\n", root_.c_str());
+    else
+      fs::remove_all(root_);
+  }
   void SetUp() override {
     const std::string missing = MissingService();
     ASSERT_TRUE(missing.empty()) << MAPUNC_BIN_DIR << "/" << missing << " is not built";

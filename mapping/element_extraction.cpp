@@ -11,6 +11,7 @@
 #include "mapping/crossing_detection.hpp"
 #include "mapping/dash_splits.hpp"
 #include "mapping/divider_detection.hpp"
+#include "mapping/illumination_gain.hpp"
 #include "mapping/kerb_lines.hpp"
 #include "mapping/line_extension.hpp"
 #include "mapping/line_suppression.hpp"
@@ -19,6 +20,51 @@
 #include "mapping/texture_noise.hpp"
 
 namespace mapunc::mapping {
+namespace {
+
+// Noise and detection threshold of a top-hat.
+struct MarkingLevels {
+  double noise = 1.0;
+  double threshold = 0.0;
+};
+
+MarkingLevels LevelsOf(const cv::Mat& tophat, const cv::Mat& observed, double marking_contrast) {
+  // Noise level (robust: median absolute value over seen cells).
+  std::vector<double> th;
+  th.reserve(tophat.total() / 5);
+  for (size_t i = 0; i < tophat.total(); i += 5)
+    if (observed.data[i]) th.push_back(tophat.data[i]);
+  MarkingLevels l;
+  l.noise = std::max(1.0, 1.4826 * Median(th));
+  std::sort(th.begin(), th.end());
+  const double p995 = th.empty() ? 0.0 : th[static_cast<size_t>(0.995 * (th.size() - 1))];
+  l.threshold = std::max(4.0 * l.noise + 2.0, std::min(marking_contrast, 0.4 * p995));
+  return l;
+}
+
+// A piece of `scaled` is in a crossing when most of its cells are cells of a crossing's
+// piece of `found`.
+void MarkCrossingPieces(const std::vector<Piece>& found, const BevGrid& grid,
+                        std::vector<Piece>* scaled) {
+  cv::Mat in_crossing(grid.rows, grid.cols, CV_8U, cv::Scalar(0));
+  auto cell = [&](const Eigen::Vector2d& p, int* r, int* c) {
+    const Eigen::Vector2d g = grid.ToGrid(p);
+    *r = static_cast<int>(g.x()), *c = static_cast<int>(g.y());
+    return *r >= 0 && *c >= 0 && *r < grid.rows && *c < grid.cols;
+  };
+  int r = 0, c = 0;
+  for (const Piece& p : found)
+    if (p.in_crossing)
+      for (const auto& q : p.pts)
+        if (cell(q, &r, &c)) in_crossing.at<uint8_t>(r, c) = 1;
+  for (Piece& p : *scaled) {
+    size_t inside = 0;
+    for (const auto& q : p.pts) inside += cell(q, &r, &c) && in_crossing.at<uint8_t>(r, c);
+    p.in_crossing = 2 * inside > p.pts.size();
+  }
+}
+
+}  // namespace
 
 std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid,
                                         const ExtractionOptions& o,
@@ -45,29 +91,46 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   cv::morphologyEx(gray, background, cv::MORPH_OPEN, kernel);
   cv::subtract(gray, background, tophat);
 
-  // Noise level of the top-hat (robust: median absolute value over seen cells).
-  std::vector<double> th;
-  th.reserve(bev.gray.total() / 5);
-  for (size_t i = 0; i < tophat.total(); i += 5)
-    if (bev.observed.data[i]) th.push_back(tophat.data[i]);
-  const double noise = std::max(1.0, 1.4826 * Median(th));
-  std::vector<double> sorted = th;
-  std::sort(sorted.begin(), sorted.end());
-  const double p995 =
-      sorted.empty() ? 0.0 : sorted[static_cast<size_t>(0.995 * (sorted.size() - 1))];
-  const double threshold = std::max(4.0 * noise + 2.0, std::min(o.marking_contrast, 0.4 * p995));
-
+  // Asphalt brightness: the background around the ego (its own lane).
+  std::vector<double> near;
+  const Eigen::Vector2d lo = grid.ToGrid({10.0, 1.5}), hi = grid.ToGrid({-10.0, -1.5});
+  for (int r = std::max(0, static_cast<int>(lo.x()));
+       r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
+    for (int c = std::max(0, static_cast<int>(lo.y()));
+         c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
+      if (bev.observed.at<uint8_t>(r, c)) near.push_back(background.at<uint8_t>(r, c));
+  const double asphalt = near.empty() ? fill : Median(near);
+  const MarkingLevels raw = LevelsOf(tophat, bev.observed, o.marking_contrast);
+  const double noise = raw.noise, threshold = raw.threshold;
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
+
+  // Lane lines measured under the light of the ego's asphalt (shadows, sunlit patches):
+  // their own top-hat, levels and pieces; a piece of a found crossing stays one. Zebras
+  // are found on the unscaled top-hat: scaled, the dark ground beside a road (verges,
+  // facades' smears) grows zebra-like stripes.
+  cv::Mat gain, line_tophat = tophat;
+  MarkingLevels lines = raw;
+  std::vector<Piece> scaled_pieces;
+  if (o.shadow_gain_max > 1.0) {
+    gain = IlluminationGain(background, asphalt, o.shadow_gain_max);
+    line_tophat = ScaleByGain(tophat, gain);
+    lines = LevelsOf(line_tophat, bev.observed, o.marking_contrast);
+    scaled_pieces = FindPieces(line_tophat, bev.observed, lines.threshold, grid);
+    MarkCrossingPieces(pieces, grid, &scaled_pieces);
+  }
   std::vector<RoadCut> piece_cuts;
   std::vector<RawElement> dividers =
-      FindDividers(pieces, gray, bev.observed, grid, o, noise, &piece_cuts);
+      FindDividers(gain.empty() ? pieces : scaled_pieces, gray, bev.observed, grid, o,
+                   lines.noise, &piece_cuts);
+  if (!gain.empty())  // the side contrast was taken on the unscaled gray
+    for (RawElement& d : dividers) d.side_contrast *= MeanAlong(gain, d.line, grid);
   if (o.texture_window_m > 0.0) {
-    const cv::Mat texture =
-        TextureNoise(tophat, bev.observed, threshold, o.texture_window_m / grid.cell_m);
+    const cv::Mat texture = TextureNoise(line_tophat, bev.observed, lines.threshold,
+                                         o.texture_window_m / grid.cell_m);
     for (RawElement& d : dividers) {
       // The quality's SNR term again, with the noise of the ground around the line.
-      const double local = noise * std::max(1.0, MeanAlong(texture, d.line, grid));
+      const double local = lines.noise * std::max(1.0, MeanAlong(texture, d.line, grid));
       const double global_term = DividerSnrTerm(d.snr);
       d.snr = d.contrast / local;
       if (global_term > 0.0) d.quality *= DividerSnrTerm(d.snr) / global_term;
@@ -81,15 +144,6 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                      piece_cuts.end());
   }
 
-  // Asphalt brightness: the background around the ego (its own lane).
-  std::vector<double> near;
-  const Eigen::Vector2d lo = grid.ToGrid({10.0, 1.5}), hi = grid.ToGrid({-10.0, -1.5});
-  for (int r = std::max(0, static_cast<int>(lo.x()));
-       r < std::min(grid.rows, static_cast<int>(hi.x())); ++r)
-    for (int c = std::max(0, static_cast<int>(lo.y()));
-         c < std::min(grid.cols, static_cast<int>(hi.y())); ++c)
-      if (bev.observed.at<uint8_t>(r, c)) near.push_back(background.at<uint8_t>(r, c));
-  const double asphalt = near.empty() ? fill : Median(near);
   // Darker scenes (night) have proportionally smaller steps at the kerb.
   const double road_threshold =
       std::max(3.0 * noise, o.road_contrast * std::clamp(asphalt / 80.0, 0.35, 1.5));
@@ -114,7 +168,7 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // a car's or a building's smear, of a patch (the kerbs were taken above).
   dividers.erase(std::remove_if(dividers.begin(), dividers.end(),
                                 [&](const RawElement& d) {
-                                  return d.side_contrast < o.two_sided_fraction * threshold;
+                                  return d.side_contrast < o.two_sided_fraction * lines.threshold;
                                 }),
                  dividers.end());
   region = TrimAlongKerbs(region, boundaries, o.kerb_trim_m, o.min_boundary_length_m);

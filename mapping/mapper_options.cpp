@@ -67,6 +67,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.two_sided_fraction = c.Double("two_sided_fraction", 0.0, 1.0);
   o.side_quality = c.Bool("side_quality");
   o.texture_window_m = c.Double("texture_window_m", 0.0, 20.0);
+  o.shadow_gain_max = c.Double("shadow_gain_max", 1.0, 10.0);
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
   o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
   o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);

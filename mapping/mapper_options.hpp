@@ -77,6 +77,10 @@ struct ExtractionOptions {
   // Dividers' SNR against the ground's own texture within this window (m; 0: the BEV-wide
   // noise only): gravel, grass, cobbles and smeared facades are full of bright specks.
   double texture_window_m{};
+  // Lane lines' top-hat x (the ego's asphalt / the local background), clamped to
+  // [1, shadow_gain_max] (1: off): paint in a shadow keeps its contrast
+  // (mapping/illumination_gain.hpp).
+  double shadow_gain_max{};
   double min_divider_length_m{};   // shorter line evidence is dropped
   double dash_join_gap_m{};        // dashes closer than this along a line join one divider
   double join_lateral_m{};         // max lateral offset of joined dash pieces

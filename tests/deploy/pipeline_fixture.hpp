@@ -16,11 +16,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -38,7 +40,8 @@ inline const std::string kSource = MAPUNC_SOURCE_DIR;
 
 /// A 12 s `mapunc synth` drive (seed 11) in a fresh scratch directory named after the test
 /// (`name`), the drive the pipeline tests play; `ok` false when synth failed (see
-/// root/synth.log).
+/// root/synth.log). The directory (the drive and every run's recording, ~450 MB) is removed
+/// when the test passes; kept, and named, when it fails or MAPUNC_KEEP_TEST_FILES is set.
 struct GeneratedDrive {
   std::string root;
   std::string drive;
@@ -51,6 +54,16 @@ struct GeneratedDrive {
     ok = std::system((kBin + "/mapunc synth --out " + drive +
                       " --seed 11 --scenes 1 --duration-s 12 > " + root + "/synth.log 2>&1")
                          .c_str()) == 0;
+  }
+  GeneratedDrive(const GeneratedDrive&) = delete;
+  GeneratedDrive& operator=(const GeneratedDrive&) = delete;
+  ~GeneratedDrive() {
+    if (::testing::Test::HasFailure() || std::getenv("MAPUNC_KEEP_TEST_FILES")) {
+      std::cerr << "kept for a look: " << root << "\n";
+      return;
+    }
+    std::error_code ignored;  // a failed clean-up must not fail the test
+    fs::remove_all(root, ignored);
   }
 };
 

@@ -324,6 +324,43 @@ TEST(ElementExtraction, AShadowEdgeAcrossADividerIsNotADivider) {
   EXPECT_GE(on_divider, 1);
 }
 
+TEST(ElementExtraction, ALaneLineInABuildingsShadowIsFound) {
+  // The ego's lane in the sun; beyond y = -3 m a building's shadow at 0.3 of the light over
+  // the next lane and the pavement, with a lane line at y = -5 m: paint 70 grey levels over
+  // the asphalt in the sun, 21 in the shadow (below the marking threshold).
+  Patch p;
+  p.Line({-30, 1.75}, {30, 1.75}, 0.15, 130);
+  p.Line({-30, -5.0}, {30, -5.0}, 0.15, 130);
+  for (int r = 0; r < p.grid.rows; ++r)
+    for (int c = 0; c < p.grid.cols; ++c)
+      if (p.grid.CellCentre(r, c).y() < -3.0) {
+        uint8_t& v = p.bev.gray.at<uint8_t>(r, c);
+        v = static_cast<uint8_t>(std::lround(v * 0.3));
+      }
+  // The camera's own noise, the same in sun and shadow.
+  cv::Mat noise(p.bev.gray.size(), CV_16SC1), gray16;
+  cv::randn(noise, 0.0, 3.0);
+  p.bev.gray.convertTo(gray16, CV_16SC1);
+  gray16 += noise;
+  gray16.convertTo(p.bev.gray, CV_8UC1);
+  auto dividers_near = [&](double shadow_gain_max, double y) {
+    ExtractionOptions o = ShippedMapperOptions().extraction;
+    o.shadow_gain_max = shadow_gain_max;
+    int n = 0;
+    for (const RawElement& e : ExtractElements(p.bev, p.grid, o))
+      n += e.cls == MapClass::kDivider && MeanAbsY(e, y) < 0.3 &&
+           PolylineLength(e.line, false) > 50.0;
+    return n;
+  };
+  const double shipped = ShippedMapperOptions().extraction.shadow_gain_max;
+  ASSERT_GT(shipped, 1.0);
+  EXPECT_EQ(dividers_near(shipped, -5.0), 1);
+  EXPECT_EQ(dividers_near(shipped, 1.75), 1);
+  // The control: measured in the shadow's own light the line is lost.
+  EXPECT_EQ(dividers_near(1.0, -5.0), 0);
+  EXPECT_EQ(dividers_near(1.0, 1.75), 1);
+}
+
 TEST(ElementExtraction, AParkedCarOverTheKerbLeavesTheBoundaryContinuousOrUnsure) {
   Patch p;
   // A car parked half on the pavement: bright body over the kerb at y = -7,
@@ -392,6 +429,7 @@ TEST(ElementExtraction, AFaintLineThroughRoughGroundScoresBelowTheSameLineOnAsph
   auto quality_near = [&](double window_m, double y) {
     ExtractionOptions o = ShippedMapperOptions().extraction;
     o.texture_window_m = window_m;
+    o.shadow_gain_max = 1.0;  // the texture term alone (the shadow gain has its own test)
     double best = 0.0;
     for (const RawElement& e : ExtractElements(p.bev, p.grid, o))
       if (e.cls == MapClass::kDivider && MeanAbsY(e, y) < 0.3) best = std::max(best, e.quality);

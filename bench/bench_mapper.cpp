@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -118,7 +119,7 @@ double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Run(int argc, char** argv) {
   mapunc::Args args(argc, argv,
                     {"json", "config", "iterations", "images", "drive", "sample", "version"}, {});
   if (args.Help()) {
@@ -232,4 +233,13 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // a bad option or configuration: say which, no abort
+    std::fprintf(stderr, "bench_mapper: %s\n", e.what());
+    return 1;
+  }
 }

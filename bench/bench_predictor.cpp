@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -116,7 +117,7 @@ double ThreadCpuMs() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Run(int argc, char** argv) {
   Args args(argc, argv, {"json", "iterations", "config"}, {});
   if (args.Help()) {
     std::printf(
@@ -208,4 +209,13 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // a bad option or configuration: say which, no abort
+    std::fprintf(stderr, "bench_predictor: %s\n", e.what());
+    return 1;
+  }
 }

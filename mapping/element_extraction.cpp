@@ -120,14 +120,13 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
     MarkCrossingPieces(pieces, grid, &scaled_pieces);
   }
   std::vector<RoadCut> piece_cuts;
-  std::vector<RawElement> dividers =
-      FindDividers(gain.empty() ? pieces : scaled_pieces, gray, bev.observed, grid, o,
-                   lines.noise, &piece_cuts);
+  std::vector<RawElement> dividers = FindDividers(gain.empty() ? pieces : scaled_pieces, gray,
+                                                  bev.observed, grid, o, lines.noise, &piece_cuts);
   if (!gain.empty())  // the side contrast was taken on the unscaled gray
     for (RawElement& d : dividers) d.side_contrast *= MeanAlong(gain, d.line, grid);
   if (o.texture_window_m > 0.0) {
-    const cv::Mat texture = TextureNoise(line_tophat, bev.observed, lines.threshold,
-                                         o.texture_window_m / grid.cell_m);
+    const cv::Mat texture =
+        TextureNoise(line_tophat, bev.observed, lines.threshold, o.texture_window_m / grid.cell_m);
     for (RawElement& d : dividers) {
       // The quality's SNR term again, with the noise of the ground around the line.
       const double local = lines.noise * std::max(1.0, MeanAlong(texture, d.line, grid));

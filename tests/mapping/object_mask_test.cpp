@@ -79,7 +79,8 @@ TEST(ObjectMask, ABoxBesideTheRigReachingBehindACameraStillMasksWhatTheCameraSee
   ASSERT_FALSE(masks[fl].empty());
   // The bus's side as the camera sees it, 1 m and 2 m up (points the camera does see: a
   // pixel outside the image would read past the mask).
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(5.0, 3.0, 1.0), Eigen::Vector3d(4.0, 3.0, 2.0)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(5.0, 3.0, 1.0), Eigen::Vector3d(4.0, 3.0, 2.0)}) {
     const cv::Point px = PixelOf(r, fl, p);
     ASSERT_TRUE(cv::Rect(0, 0, masks[fl].cols, masks[fl].rows).contains(px)) << p.transpose();
     EXPECT_EQ(masks[fl].at<uint8_t>(px), 255) << p.transpose();

@@ -46,6 +46,17 @@ struct Patch {
   }
 };
 
+// Gaussian noise of `sigma` grey levels on every cell, from its own seed (the global cv RNG
+// would make a test's noise depend on the tests run before it).
+void AddGrain(Patch* p, double sigma, uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat noise(p->bev.gray.size(), CV_16SC1), gray16;
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+  p->bev.gray.convertTo(gray16, CV_16SC1);
+  gray16 += noise;
+  gray16.convertTo(p->bev.gray, CV_8UC1);
+}
+
 double MeanAbsY(const RawElement& e, double y) {
   double s = 0;
   for (const auto& p : e.line) s += std::abs(p.y() - y);
@@ -337,12 +348,7 @@ TEST(ElementExtraction, ALaneLineInABuildingsShadowIsFound) {
         uint8_t& v = p.bev.gray.at<uint8_t>(r, c);
         v = static_cast<uint8_t>(std::lround(v * 0.3));
       }
-  // The camera's own noise, the same in sun and shadow.
-  cv::Mat noise(p.bev.gray.size(), CV_16SC1), gray16;
-  cv::randn(noise, 0.0, 3.0);
-  p.bev.gray.convertTo(gray16, CV_16SC1);
-  gray16 += noise;
-  gray16.convertTo(p.bev.gray, CV_8UC1);
+  AddGrain(&p, 3.0, 11);  // the camera's own noise, the same in sun and shadow
   auto dividers_near = [&](double shadow_gain_max, double y) {
     ExtractionOptions o = ShippedMapperOptions().extraction;
     o.shadow_gain_max = shadow_gain_max;
@@ -411,12 +417,7 @@ TEST(ElementExtraction, AFaintLineThroughRoughGroundScoresBelowTheSameLineOnAsph
   // Two equal lines (+40 over the asphalt), one through a verge of gravel: specks below
   // and above the marking threshold (the real frames' false dividers wiggle through such).
   Patch p;
-  cv::Mat noise(p.bev.gray.size(), CV_16SC1);
-  cv::randn(noise, 0.0, 3.0);
-  cv::Mat gray16;
-  p.bev.gray.convertTo(gray16, CV_16SC1);
-  gray16 += noise;
-  gray16.convertTo(p.bev.gray, CV_8UC1);
+  AddGrain(&p, 3.0, 3);
   cv::RNG rng(5);
   for (int r = 0; r < p.grid.rows; ++r)
     for (int c = 0; c < p.grid.cols; ++c) {

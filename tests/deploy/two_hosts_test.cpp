@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <regex>
 
@@ -55,7 +56,9 @@ struct TwoHosts {
   int64_t RxBytes() const {
     const std::string out = ::testing::TempDir() + "/rx_" + b;
     Sh("ip netns exec " + b + " cat /sys/class/net/" + if_b + "/statistics/rx_bytes > " + out);
-    return std::atoll(Slurp(out).c_str());
+    const int64_t bytes = std::atoll(Slurp(out).c_str());
+    std::remove(out.c_str());
+    return bytes;
   }
 };
 

@@ -34,13 +34,14 @@ ExposureGains EstimateExposureGains(const GroundLookup& lookup, const std::vecto
   ExposureGains out;
   out.gain.assign(n, 1.0);
   if (n < 2) return out;
-  // Every third cell in each direction is plenty for a median and keeps this
-  // under a tenth of a millisecond.
-  constexpr int kStride = 3;
+  // Every cell: the overlaps near the rig are thin wedges (on the nuScenes rig 1-5 % of
+  // the cells within 12 m have a second view), and sampling every third cell in each
+  // direction left each pair 6-46 cells, below the minimum, so no gain was ever estimated.
+  constexpr int kStride = 1;
   // Nearly black or saturated pixels carry no exposure ratio.
   constexpr int kDark = 8, kBright = 250;
   // A pair needs this many shared cells to be trusted.
-  constexpr int kMinSamples = 150;
+  constexpr int kMinSamples = 100;
   // Only ground near the rig: farther out the overlaps hold mostly what
   // stands beside the road (facades, parked cars), smeared differently by
   // each camera, so their medians compare different things.

@@ -239,7 +239,6 @@ int main(int argc, char** argv) {
   try {
     return Run(argc, argv);
   } catch (const std::exception& e) {  // a bad option or configuration: say which, no abort
-    std::fprintf(stderr, "bench_mapper: %s\n", e.what());
-    return 1;
+    return mapunc::ReportFailure("bench_mapper", e);
   }
 }

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "drive/ground_truth_map.hpp"
 #include "drive/map_expansion.hpp"
@@ -159,14 +160,22 @@ nlohmann::json DrawRunFigures(const FigureInputs& in) {
   fs::create_directories(in.out_dir);
   DriveTruth truth(in.dataroot, in.version);
 
-  // The frame: a map from the middle half of the run with the most elements.
-  std::vector<size_t> order(in.maps.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // The frame: a map from the middle half of the run with the most elements, among the
+  // maps a prediction was made with (under load the predictor can skip a map: a frame
+  // chosen by its elements alone then had no prediction to draw).
+  std::unordered_set<int64_t> predicted_with;
+  for (const auto& p : in.predictions) predicted_with.insert(p.map_stamp_ns);
+  auto usable = [&](size_t i) {
+    return truth.SceneAt(in.maps[i].stamp_ns) >= 0 &&
+           (predicted_with.empty() || predicted_with.count(in.maps[i].stamp_ns) > 0);
+  };
   size_t chosen = in.maps.size() / 2;
+  bool found = usable(chosen);
   for (size_t i = in.maps.size() / 4; i < 3 * in.maps.size() / 4; ++i)
-    if (in.maps[i].elements.size() > in.maps[chosen].elements.size() &&
-        truth.SceneAt(in.maps[i].stamp_ns) >= 0)
+    if (usable(i) && (!found || in.maps[i].elements.size() > in.maps[chosen].elements.size())) {
       chosen = i;
+      found = true;
+    }
   const VectorMap& map = in.maps[chosen];
   const int scene = truth.SceneAt(map.stamp_ns);
   if (scene < 0) return out;

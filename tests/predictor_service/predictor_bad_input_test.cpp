@@ -35,10 +35,7 @@ TEST_P(PredictorBadInput, IsCountedByReasonAndEveryGoodTickIsStillPredicted) {
   const PredictorServiceConfig c = Config(kDomain);
   World w(c.dds);
   RunningNode run(c);
-  ASSERT_TRUE(w.tracks->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.map->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.ego->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.predictions->WaitForMatch(1, 5s));
+  ASSERT_TRUE(w.Handshake()) << "the node never predicted a handshake tick";
   constexpr int kTicks = 24;
   int sent_bad = 0;
   for (int k = 0; k < kTicks; ++k) {

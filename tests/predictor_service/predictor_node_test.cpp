@@ -17,10 +17,7 @@ TEST(PredictorNode, LoopbackPredictionsStampedAndDegradedWithoutMap) {
   const PredictorServiceConfig c = Config(40);
   World w(c.dds);
   RunningNode run(c);
-  ASSERT_TRUE(w.tracks->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.map->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.ego->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.predictions->WaitForMatch(1, 5s));
+  ASSERT_TRUE(w.Handshake()) << "the node never predicted a handshake tick";
 
   for (int k = 0; k < 25; ++k) w.Tick(k, true);
   ASSERT_EQ(w.got.size(), 25u);  // one output per tracks message

@@ -14,6 +14,7 @@
 
 #include "dds/adapters.hpp"
 #include "dds/topic_registry.hpp"
+#include "prediction/ego_agent.hpp"
 #include "predictor_service/predictor_node.hpp"
 #include "tests/predictor_service/service_fixtures.hpp"
 
@@ -74,6 +75,37 @@ struct World {
     if (corrupt_tracks) t.objects()[0].position_m().x(std::numeric_limits<double>::quiet_NaN());
     tracks->Write(t);
   }
+  // Waits until the node's own readers have matched this world's writers.
+  // A writer reports its match when it has discovered the node's reader; the
+  // reader may discover the writer later, and a volatile reader drops what
+  // arrived before that. So ticks before k = 0 (earlier stamps) are sent until
+  // one is predicted with the map and the ego: from then on nothing is lost.
+  // Their predictions and health are cleared.
+  bool Handshake() {
+    if (!tracks->WaitForMatch(1, 5s) || !map->WaitForMatch(1, 5s) || !ego->WaitForMatch(1, 5s) ||
+        !predictions->WaitForMatch(1, 5s))
+      return false;
+    for (int k = -kHandshakeTicks; k < 0; ++k) {
+      Write(k, true, false);
+      if (DrainUntil([&] { return PredictedWithMapAndEgo(k); }, 500ms)) {
+        got.clear();
+        got_health.clear();
+        return true;
+      }
+    }
+    return false;
+  }
+  bool PredictedWithMapAndEgo(int k) const {
+    for (const auto& m : got) {
+      if (m.header().input_stamps_ns().size() != 2 ||
+          m.header().input_stamps_ns()[1] != kT0 + k * kStep || !m.map_used())
+        continue;
+      for (const auto& a : m.agents())
+        if (a.track_id() == prediction::kEgoTrackId) return true;
+    }
+    return false;
+  }
+  static constexpr int kHandshakeTicks = 40;
   // A tick whose tracks must be predicted: waits for that prediction.
   void Tick(int k, bool with_map) {
     Write(k, with_map, false);

@@ -153,6 +153,8 @@ cv::Scalar GroundTexture::MaterialColour(Material m) {
       return Bgr(52, 92, 86);
     case Material::kPavement:
       return Bgr(88, 90, 92);
+    case Material::kKerbBlackPaint:  // the one dark material: black paint on a kerb stone
+      return Bgr(34, 34, 36);
     case Material::kLotAsphalt:
     default:
       return Bgr(74, 74, 76);

@@ -123,6 +123,9 @@ class RealismBuilder {
     }
     if (o_.repairs > 0.0)
       for (const RoadEdge& e : w_.road_edges) Repairs(e);
+    // Last, so that the draws of everything above are those of a world without them.
+    if (o_.striped_kerbs > 0.0)
+      for (const RoadEdge& e : w_.road_edges) MaybeStripedKerb(e);
   }
 
  private:
@@ -164,6 +167,20 @@ class RealismBuilder {
     Material m = Material::kPavement;
     if (!e.walkway) m = rng_.Chance(0.5) ? Material::kGravel : Material::kDryGrass;
     w_.surfaces.push_back({EdgeBand(e.line, e.side, kKerbWidthM, kKerbWidthM + kVergeM), m});
+  }
+
+  // Black blocks on the kerb band, the white ones between them being the kerb's own colour.
+  // They go first among the surfaces, so a flush kerb or a car park's asphalt drawn later
+  // covers them.
+  void MaybeStripedKerb(const RoadEdge& e) {
+    if (e.junction || !rng_.Chance(o_.striped_kerbs)) return;
+    const double len = PolylineLength(e.line);
+    const double block = rng_.Uniform(0.6, 1.0);
+    std::vector<Surface> blocks;
+    for (double s = rng_.Uniform(0.0, 2.0 * block); s + block < len; s += 2.0 * block)
+      blocks.push_back({EdgeBand(SubPolyline(e.line, s, s + block, 0.25), e.side, 0.0, kKerbWidthM),
+                        Material::kKerbBlackPaint});
+    w_.surfaces.insert(w_.surfaces.begin(), blocks.begin(), blocks.end());
   }
 
   void Trees(const RoadEdge& e) {
@@ -234,6 +251,7 @@ void RealismOptions::Validate() const {
   CheckRange("paint_wear", paint_wear, 0.0, 1.0);
   CheckRange("repairs", repairs, 0.0, 50.0);
   CheckRange("unpainted_edges", unpainted_edges, 0.0, 1.0);
+  CheckRange("striped_kerbs", striped_kerbs, 0.0, 1.0);
   CheckRange("car_parks", car_parks, 0.0, 1.0);
   CheckRange("parked_fill", parked_fill, 0.0, 1.0);
   CheckRange("parking_shoulders", parking_shoulders, 0.0, 1.0);
@@ -251,6 +269,7 @@ RealismOptions RealisticAmounts() {
   o.paint_wear = 0.45;
   o.repairs = 6.0;
   o.unpainted_edges = 0.5;
+  o.striped_kerbs = 0.3;
   o.car_parks = 0.25;
   o.parked_fill = 0.9;
   o.parking_shoulders = 0.85;

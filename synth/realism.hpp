@@ -19,14 +19,16 @@
 namespace mapunc::synth {
 
 struct RealismOptions {
-  double shadows = 0.0;            // [0, 1]: trees along the kerbs (12 per 100 m of road side at 1)
-                                   // and every building casting its sun shadow (when > 0)
-  double paint_wear = 0.0;         // [0, 1]: mean share of the paint's contrast worn away
-  double repairs = 0.0;            // asphalt patches and sealed cracks per 100 m of road side
-  double unpainted_edges = 0.0;    // [0, 1]: share of road sides with a flush kerb and a verge
-                                   // (gravel, dry grass, pavement) as dark as the asphalt
-  double car_parks = 0.0;          // [0, 1]: chance that a road side piece opens onto a car park
-  double parked_fill = 0.55;       // [0, 1]: share of kerb-side and car-park bays taken
+  double shadows = 0.0;          // [0, 1]: trees along the kerbs (12 per 100 m of road side at 1)
+                                 // and every building casting its sun shadow (when > 0)
+  double paint_wear = 0.0;       // [0, 1]: mean share of the paint's contrast worn away
+  double repairs = 0.0;          // asphalt patches and sealed cracks per 100 m of road side
+  double unpainted_edges = 0.0;  // [0, 1]: share of road sides with a flush kerb and a verge
+                                 // (gravel, dry grass, pavement) as dark as the asphalt
+  double striped_kerbs = 0.0;    // [0, 1]: share of road sides whose kerb stones are painted in
+                                 // alternating black and white blocks (as along Singapore's roads)
+  double car_parks = 0.0;        // [0, 1]: chance that a road side piece opens onto a car park
+  double parked_fill = 0.55;     // [0, 1]: share of kerb-side and car-park bays taken
   double parking_shoulders = 0.0;  // [0, 1]: least chance of a parking shoulder per road side
   double truck_share = 0.08;       // [0, 1]: share of moving vehicles that are trucks
   double bus_share = 0.04;         // [0, 1]: share of moving vehicles that are buses

@@ -113,7 +113,7 @@ struct RoadEdge {
 
 /// What the real roads show and the plain generated world does not (synth/realism.hpp adds
 /// them): ground materials over kerbs and verges, trees, shadows, repairs over the paint.
-enum class Material { kFlushKerb, kGravel, kDryGrass, kPavement, kLotAsphalt };
+enum class Material { kFlushKerb, kGravel, kDryGrass, kPavement, kLotAsphalt, kKerbBlackPaint };
 
 struct Surface {
   std::vector<Vec2> polygon;

@@ -37,6 +37,7 @@ constexpr const char* kHelp =
     "  --paint-wear F       [0, 1] mean share of the paint's contrast worn away\n"
     "  --repairs F          asphalt patches and sealed cracks per 100 m of road side\n"
     "  --unpainted-edges F  [0, 1] share of road sides with a flush kerb and a dark verge\n"
+    "  --striped-kerbs F    [0, 1] share of road sides with black-and-white painted kerb stones\n"
     "  --car-parks F        [0, 1] chance a road side piece opens onto a car park\n"
     "  --parked-fill F      [0, 1] share of parking bays taken (plain: 0.55)\n"
     "  --parking-shoulders F  [0, 1] least chance of a parking shoulder per road side (plain: 0)\n"
@@ -47,13 +48,12 @@ constexpr const char* kHelp =
     "  --boot-lid F         [0, 0.3] share of CAM_BACK's height the ego's boot lid covers\n";
 
 int RunSynth(int argc, char** argv) {
-  mapunc::Args args(argc, argv, {"out",         "seed",           "scenes",
-                                 "duration-s",  "conditions",     "preset",
-                                 "threads",     "contact-sheets", "shadows",
-                                 "paint-wear",  "repairs",        "unpainted-edges",
-                                 "car-parks",   "parked-fill",    "parking-shoulders",
-                                 "trucks",      "buses",          "parked-vans",
-                                 "exposure-ev", "white-balance",  "boot-lid"},
+  mapunc::Args args(argc, argv, {"out",           "seed",       "scenes",      "duration-s",
+                                 "conditions",    "preset",     "threads",     "contact-sheets",
+                                 "shadows",       "paint-wear", "repairs",     "unpainted-edges",
+                                 "striped-kerbs", "car-parks",  "parked-fill", "parking-shoulders",
+                                 "trucks",        "buses",      "parked-vans", "exposure-ev",
+                                 "white-balance", "boot-lid"},
                     {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
@@ -78,6 +78,7 @@ int RunSynth(int argc, char** argv) {
   r.paint_wear = args.Double("paint-wear", r.paint_wear);
   r.repairs = args.Double("repairs", r.repairs);
   r.unpainted_edges = args.Double("unpainted-edges", r.unpainted_edges);
+  r.striped_kerbs = args.Double("striped-kerbs", r.striped_kerbs);
   r.car_parks = args.Double("car-parks", r.car_parks);
   r.parked_fill = args.Double("parked-fill", r.parked_fill);
   r.parking_shoulders = args.Double("parking-shoulders", r.parking_shoulders);

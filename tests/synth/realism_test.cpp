@@ -205,6 +205,48 @@ TEST(SynthRealism, AnUnpaintedKerbIsAboutAsDarkAsTheAsphaltWhereAPlainKerbIsBrig
   EXPECT_LT(std::abs(verge_flush - road) / n, 25.0);
 }
 
+// Along a striped kerb the stone alternates between black paint (darker than the asphalt)
+// and its own bright white, in blocks of 0.6-1 m; the road beside it is untouched.
+TEST(SynthRealism, AStripedKerbAlternatesBlackAndWhiteBlocksAlongTheRoad) {
+  RealismOptions o;
+  o.striped_kerbs = 1.0;
+  const World plain = PlainWorld(6), striped = WithRealism(6, o);
+  const Area a = AreaOf(plain);
+  const GroundTexture tp = Ground(plain, a), ts = Ground(striped, a);
+  int edges = 0, dark = 0, bright = 0, runs = 0, samples = 0;
+  double road_change = 0;
+  for (const RoadEdge& e : plain.road_edges) {
+    if (e.junction) continue;
+    ++edges;
+    int dark_run = 0;  // samples in a row: a block, not a texel at a block's edge
+    const double len = PolylineLength(e.line);
+    for (double s = 2.0; s < len - 2.0; s += 0.1) {
+      const Pose2 q = PolylinePose(e.line, s);
+      const Vec2 out = e.side * Vec2(-std::sin(q.yaw), std::cos(q.yaw));
+      const Vec2 p(q.x, q.y);
+      const cv::Point k = Texel(ts, p + 0.12 * out), r = Texel(ts, p - 0.5 * out);
+      if (k.x < 0 || r.x < 0 || OnRoad(plain, p + 0.12 * out)) continue;
+      const double road = Luma(ts.Image(), r);
+      const bool is_dark = Luma(ts.Image(), k) < road - 20.0;
+      dark += is_dark;
+      bright += Luma(ts.Image(), k) > road + 60.0;
+      dark_run = is_dark ? dark_run + 1 : 0;
+      runs += dark_run == 3;
+      road_change += std::abs(road - Luma(tp.Image(), r));
+      ++samples;
+    }
+  }
+  ASSERT_GT(edges, 2);
+  ASSERT_GT(samples, 1000);
+  // About half of the kerb black, half white, in blocks: a run of black every 1.2-2 m.
+  EXPECT_NEAR(static_cast<double>(dark) / samples, 0.5, 0.1);
+  EXPECT_NEAR(static_cast<double>(bright) / samples, 0.5, 0.1);
+  const double metres = samples * 0.1;
+  EXPECT_GT(runs, metres / 2.2);
+  EXPECT_LT(runs, metres / 1.1);
+  EXPECT_LT(road_change / samples, 1.0);
+}
+
 TEST(SynthRealism, CarParksOpenOntoTheRoadWithoutBuildingsAndFillWithParkedCars) {
   RealismOptions o;
   o.car_parks = 1.0;

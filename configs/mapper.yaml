@@ -27,6 +27,7 @@ mapper:
     marking_side_m: 0.3         # asphalt sampled this far beyond a line's edges, both sides
     two_sided_fraction: 0.5     # ... its darker side >= this x the marking threshold below the line
     side_quality: true          # divider quality x min(1, side contrast / top-hat contrast)
+    paint_joins_paint: true     # a chain of line pieces joins paint to paint, kerb stones and edges to each other
     texture_window_m: 3.0       # divider SNR against the ground's texture this wide around it (docs/mapper.md)
     shadow_gain_max: 2.0        # lane lines in shadow measured under the ego's light, gain <= this (1: off)
     min_divider_length_m: 3.0

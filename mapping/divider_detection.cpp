@@ -6,6 +6,7 @@
 
 #include "mapping/curvature_breaks.hpp"
 #include "mapping/dash_splits.hpp"
+#include "mapping/texture_noise.hpp"
 
 namespace mapunc::mapping {
 namespace {
@@ -142,7 +143,7 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observ
 std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv::Mat& gray,
                                      const cv::Mat& observed, const BevGrid& grid,
                                      const ExtractionOptions& o, double noise,
-                                     std::vector<RoadCut>* piece_cuts) {
+                                     std::vector<RoadCut>* piece_cuts, const PaintTest* paint) {
   std::vector<int> cand;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) {
     const Piece& p = pieces[i];
@@ -153,9 +154,19 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
   }
   std::sort(cand.begin(), cand.end(),
             [&](int a, int b) { return pieces[a].length > pieces[b].length; });
+  // Each piece's side contrast, once: the paint test here, the lines' own below.
+  std::vector<double> side_of(pieces.size(), 0.0);
+  std::vector<char> is_paint(pieces.size(), 1);
+  for (int i : cand) {
+    side_of[i] = SideContrast(pieces[i], gray, grid, o.marking_side_m);
+    if (!paint) continue;
+    const double gain = paint->gain.empty() ? 1.0 : MeanAlong(paint->gain, pieces[i].pts, grid);
+    is_paint[i] = side_of[i] * gain >= paint->min_side;
+  }
   UnionFind uf(static_cast<int>(pieces.size()));
   for (size_t a = 0; a < cand.size(); ++a) {
     for (size_t b = a + 1; b < cand.size(); ++b) {
+      if (is_paint[cand[a]] != is_paint[cand[b]]) continue;
       const Piece& pa = pieces[cand[a]];
       const Piece& pb = pieces[cand[b]];
       if (AngleBetweenAxes(pa.u, pb.u) > o.angle_gates.dash_join_deg * kPi / 180.0) continue;
@@ -190,7 +201,7 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     RawElement e = FitLine(ch, observed, grid, o);
     double side = 0.0, cells = 0.0;
     for (const Piece* p : ch) {
-      side += SideContrast(*p, gray, grid, o.marking_side_m) * p->pts.size();
+      side += side_of[p - pieces.data()] * p->pts.size();
       cells += p->pts.size();
     }
     e.side_contrast = cells > 0 ? side / cells : 0.0;

@@ -120,8 +120,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
     MarkCrossingPieces(pieces, grid, &scaled_pieces);
   }
   std::vector<RoadCut> piece_cuts;
-  std::vector<RawElement> dividers = FindDividers(gain.empty() ? pieces : scaled_pieces, gray,
-                                                  bev.observed, grid, o, lines.noise, &piece_cuts);
+  PaintTest paint_test{gain, o.two_sided_fraction * lines.threshold};
+  std::vector<RawElement> dividers =
+      FindDividers(gain.empty() ? pieces : scaled_pieces, gray, bev.observed, grid, o, lines.noise,
+                   &piece_cuts, o.paint_joins_paint ? &paint_test : nullptr);
   if (!gain.empty())  // the side contrast was taken on the unscaled gray
     for (RawElement& d : dividers) d.side_contrast *= MeanAlong(gain, d.line, grid);
   if (o.texture_window_m > 0.0) {

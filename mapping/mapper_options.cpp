@@ -66,6 +66,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.marking_side_m = c.Double("marking_side_m", 0.0, 3.0);
   o.two_sided_fraction = c.Double("two_sided_fraction", 0.0, 1.0);
   o.side_quality = c.Bool("side_quality");
+  o.paint_joins_paint = c.Bool("paint_joins_paint");
   o.texture_window_m = c.Double("texture_window_m", 0.0, 20.0);
   o.shadow_gain_max = c.Double("shadow_gain_max", 1.0, 10.0);
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);

@@ -74,6 +74,9 @@ struct ExtractionOptions {
   // A divider's quality x min(1, side contrast / top-hat contrast): paint as
   // bright above the asphalt on both sides as its top-hat says is full evidence.
   bool side_quality{};
+  // Divider chains join paint (brighter than the ground on both sides) only to paint, and
+  // the other pieces (kerb stones, the edges of shadows and smears) only to each other.
+  bool paint_joins_paint{};
   // Dividers' SNR against the ground's own texture within this window (m; 0: the BEV-wide
   // noise only): gravel, grass, cobbles and smeared facades are full of bright specks.
   double texture_window_m{};

@@ -367,6 +367,36 @@ TEST(ElementExtraction, ALaneLineInABuildingsShadowIsFound) {
   EXPECT_EQ(dividers_near(1.0, 1.75), 1);
 }
 
+TEST(ElementExtraction, ALaneLineDoesNotGoOnAsAnEdgeBrightOnOneSide) {
+  // Ahead, a dashed lane line (1 m dashes every 3 m) at y = 1.75. Behind, 10 m on and
+  // 0.45 m further left (near enough in line to join it), a bright line with a band as
+  // bright 0.3 m beside it: brighter than the ground on one side only, as the edge of a
+  // smear or a kerb stone is.
+  Patch p;
+  for (double x = 2.0; x < 28.0; x += 3.0) p.Line({x, 1.75}, {x + 1.0, 1.75}, 0.15, 130);
+  p.Line({-28.0, 2.2}, {-8.0, 2.2}, 0.3, 130);
+  p.Line({-28.0, 2.8}, {-8.0, 2.8}, 0.3, 135);
+  AddGrain(&p, 3.0, 12);
+  auto lane_lines = [&](bool paint_joins_paint) {
+    ExtractionOptions o = ShippedMapperOptions().extraction;
+    o.paint_joins_paint = paint_joins_paint;
+    int n = 0;
+    for (const RawElement& e : ExtractElements(p.bev, p.grid, o)) {
+      if (e.cls != MapClass::kDivider) continue;
+      double ahead = 0.0;  // how much of it lies on the dashes' line ahead
+      for (size_t k = 1; k < e.line.size(); ++k)
+        if (e.line[k].x() > 2.0 && std::abs(e.line[k].y() - 1.75) < 0.3)
+          ahead += (e.line[k] - e.line[k - 1]).norm();
+      n += ahead > 15.0;
+    }
+    return n;
+  };
+  ASSERT_TRUE(ShippedMapperOptions().extraction.paint_joins_paint);
+  EXPECT_EQ(lane_lines(true), 1);
+  // The control: one chain of both, judged as a whole, is no lane line.
+  EXPECT_EQ(lane_lines(false), 0);
+}
+
 TEST(ElementExtraction, AParkedCarOverTheKerbLeavesTheBoundaryContinuousOrUnsure) {
   Patch p;
   // A car parked half on the pavement: bright body over the kerb at y = -7,

@@ -181,7 +181,11 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
       const double lat = std::abs((pb.centre - pa.centre).dot(pa.v));
       const double lat_end = std::abs((eb - ea).dot(pa.v));
       const double along = std::abs((eb - ea).dot(pa.u));
-      if (lat > o.join_lateral_m + 0.05 * along && lat_end > o.join_lateral_m) continue;
+      // In line with each other: b on a's extension, and a on b's (a short piece's
+      // direction carried across a long gap reaches far sideways).
+      const double lat_b = std::abs((pb.centre - pa.centre).dot(pb.v));
+      if (std::max(lat, lat_b) > o.join_lateral_m + 0.05 * along && lat_end > o.join_lateral_m)
+        continue;
       if (along > o.dash_join_gap_m) continue;
       // Overlapping side by side (a double line) is not a continuation.
       const double tb = (pb.centre - pa.centre).dot(pa.u);

@@ -397,6 +397,31 @@ TEST(ElementExtraction, ALaneLineDoesNotGoOnAsAnEdgeBrightOnOneSide) {
   EXPECT_EQ(lane_lines(false), 0);
 }
 
+TEST(ElementExtraction, AShortPieceAcrossAGapJoinsOnlyALineItIsInLineWith) {
+  // A dashed lane line at y = 0 from x = 8 m on; 17 m behind its first dash and 4 m to
+  // the left, a short painted piece whose own direction (10 degrees off) points at that
+  // dash. The dash's direction does not point back at it: they are not one line.
+  Patch p;
+  for (double x = 8.0; x < 28.0; x += 4.0) p.Line({x, 0.0}, {x + 1.5, 0.0}, 0.15, 130);
+  const Eigen::Vector2d c(-9.0, 4.0), d(std::cos(-0.175), std::sin(-0.175));
+  p.Line(c - 0.9 * d, c + 0.9 * d, 0.2, 130);
+  AddGrain(&p, 3.0, 13);
+  int on_line = 0, bridging = 0;
+  for (const RawElement& e : ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction)) {
+    if (e.cls != MapClass::kDivider) continue;
+    double ahead = 0.0, off = 0.0;
+    for (size_t k = 1; k < e.line.size(); ++k) {
+      const double step = (e.line[k] - e.line[k - 1]).norm();
+      if (std::abs(e.line[k].y()) < 0.3 && e.line[k].x() > 8.0) ahead += step;
+      if (std::abs(e.line[k].y()) > 0.5 && e.line[k].x() < 8.0 && e.line[k].x() > -8.0) off += step;
+    }
+    on_line += ahead > 15.0;
+    bridging += off > 2.0;  // a divider across the unseen gap, towards the piece
+  }
+  EXPECT_EQ(on_line, 1);
+  EXPECT_EQ(bridging, 0);
+}
+
 TEST(ElementExtraction, AParkedCarOverTheKerbLeavesTheBoundaryContinuousOrUnsure) {
   Patch p;
   // A car parked half on the pavement: bright body over the kerb at y = -7,

@@ -46,6 +46,16 @@ GroundTexture Ground(const World& w, const Area& a, double wear = 0.0) {
   return tex;
 }
 
+/// The ground textures of a plain world and of the same world with a failure mode, over
+/// the same area.
+struct GroundPair {
+  GroundTexture plain, with;
+};
+GroundPair Grounds(const World& plain, const World& with) {
+  const Area a = AreaOf(plain);
+  return {Ground(plain, a), Ground(with, a)};
+}
+
 /// The texel of a world point, or (-1, -1) outside.
 cv::Point Texel(const GroundTexture& tex, const Vec2& p) {
   const Eigen::Vector3d t = tex.WorldFromTexel().inverse() * Eigen::Vector3d(p.x(), p.y(), 1.0);
@@ -177,8 +187,7 @@ TEST(SynthRealism, AnUnpaintedKerbIsAboutAsDarkAsTheAsphaltWhereAPlainKerbIsBrig
   RealismOptions o;
   o.unpainted_edges = 1.0;
   const World plain = PlainWorld(6), flush = WithRealism(6, o);
-  const Area a = AreaOf(plain);
-  const GroundTexture tp = Ground(plain, a), tf = Ground(flush, a);
+  const auto [tp, tf] = Grounds(plain, flush);
   int n = 0;
   double kerb_plain = 0, kerb_flush = 0, verge_flush = 0, road = 0;
   for (const RoadEdge& e : plain.road_edges) {
@@ -211,8 +220,7 @@ TEST(SynthRealism, AStripedKerbAlternatesBlackAndWhiteBlocksAlongTheRoad) {
   RealismOptions o;
   o.striped_kerbs = 1.0;
   const World plain = PlainWorld(6), striped = WithRealism(6, o);
-  const Area a = AreaOf(plain);
-  const GroundTexture tp = Ground(plain, a), ts = Ground(striped, a);
+  const auto [tp, ts] = Grounds(plain, striped);
   int edges = 0, dark = 0, bright = 0, runs = 0, samples = 0;
   double road_change = 0;
   for (const RoadEdge& e : plain.road_edges) {

@@ -2,4 +2,5 @@
 # (the whole `mapunc run` is tests/tools/cmd_run_test.cpp). No test here opens
 # a DDS participant.
 file(GLOB SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-mapunc_add_test(run_tests SOURCES ${SRCS} LIBS mapunc_run mapunc_bridge)
+mapunc_add_test(run_tests SOURCES ${SRCS} ${PROJECT_SOURCE_DIR}/tests/drive/nuscenes_fixture.cpp
+                LIBS mapunc_run mapunc_bridge)

@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -236,9 +235,5 @@ static int Run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const std::exception& e) {  // a bad option or configuration: say which, no abort
-    return mapunc::ReportFailure("bench_mapper", e);
-  }
+  return mapunc::RunOrReportFailure("bench_mapper", [&] { return Run(argc, argv); });
 }

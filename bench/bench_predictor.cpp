@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -212,9 +211,5 @@ static int Run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const std::exception& e) {  // a bad option or configuration: say which, no abort
-    return mapunc::ReportFailure("bench_predictor", e);
-  }
+  return mapunc::RunOrReportFailure("bench_predictor", [&] { return Run(argc, argv); });
 }

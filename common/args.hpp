@@ -7,6 +7,7 @@
 // into it).
 #pragma once
 
+#include <exception>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,17 @@ const char* Version();
 /// What a program prints and returns when it stops on an exception: "PROGRAM: error: MESSAGE"
 /// on stderr; exit status 2 for a usage error (ArgError), 1 for anything else.
 int ReportFailure(const std::string& program, const std::exception& e);
+
+/// A program's main in one line: returns `body()`, or what ReportFailure returns when it
+/// throws (a bad option or configuration is said, not aborted on).
+template <typename Body>
+int RunOrReportFailure(const std::string& program, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return ReportFailure(program, e);
+  }
+}
 
 class Args {
  public:

@@ -52,6 +52,13 @@ TEST(Args, LogLevelIsTakenByEveryProgramAndCheckedForItsValue) {
   EXPECT_THROW(Parse({"x", "--log-level"}), ArgError);
 }
 
+TEST(RunOrReportFailure, ReturnsTheBodysStatusOrReportsWhatItThrew) {
+  EXPECT_EQ(RunOrReportFailure("mapunc-x", [] { return 3; }), 3);
+  EXPECT_EQ(RunOrReportFailure("mapunc-x", []() -> int { throw ArgError("--n must be > 0"); }), 2);
+  EXPECT_EQ(RunOrReportFailure("mapunc-x", []() -> int { throw std::runtime_error("no file"); }),
+            1);
+}
+
 TEST(ReportFailure, UsageErrorsExitTwoOtherErrorsOne) {
   EXPECT_EQ(ReportFailure("mapunc-x", ArgError("--rate must be >= 0")), 2);
   EXPECT_EQ(ReportFailure("mapunc-x", std::runtime_error("cannot open 'a.db3'")), 1);

@@ -367,6 +367,15 @@ TEST(ElementExtraction, ALaneLineInABuildingsShadowIsFound) {
   EXPECT_EQ(dividers_near(1.0, 1.75), 1);
 }
 
+// How much of the line lies within `tol` of the lateral offset y, at x > x_from.
+double LengthNear(const RawElement& e, double y, double x_from, double tol = 0.3) {
+  double len = 0.0;
+  for (size_t k = 1; k < e.line.size(); ++k)
+    if (e.line[k].x() > x_from && std::abs(e.line[k].y() - y) < tol)
+      len += (e.line[k] - e.line[k - 1]).norm();
+  return len;
+}
+
 TEST(ElementExtraction, ALaneLineDoesNotGoOnAsAnEdgeBrightOnOneSide) {
   // Ahead, a dashed lane line (1 m dashes every 3 m) at y = 1.75. Behind, 10 m on and
   // 0.45 m further left (near enough in line to join it), a bright line with a band as
@@ -382,12 +391,7 @@ TEST(ElementExtraction, ALaneLineDoesNotGoOnAsAnEdgeBrightOnOneSide) {
     o.paint_joins_paint = paint_joins_paint;
     int n = 0;
     for (const RawElement& e : ExtractElements(p.bev, p.grid, o)) {
-      if (e.cls != MapClass::kDivider) continue;
-      double ahead = 0.0;  // how much of it lies on the dashes' line ahead
-      for (size_t k = 1; k < e.line.size(); ++k)
-        if (e.line[k].x() > 2.0 && std::abs(e.line[k].y() - 1.75) < 0.3)
-          ahead += (e.line[k] - e.line[k - 1]).norm();
-      n += ahead > 15.0;
+      n += e.cls == MapClass::kDivider && LengthNear(e, 1.75, 2.0) > 15.0;  // on the dashes
     }
     return n;
   };
@@ -409,14 +413,12 @@ TEST(ElementExtraction, AShortPieceAcrossAGapJoinsOnlyALineItIsInLineWith) {
   int on_line = 0, bridging = 0;
   for (const RawElement& e : ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction)) {
     if (e.cls != MapClass::kDivider) continue;
-    double ahead = 0.0, off = 0.0;
-    for (size_t k = 1; k < e.line.size(); ++k) {
-      const double step = (e.line[k] - e.line[k - 1]).norm();
-      if (std::abs(e.line[k].y()) < 0.3 && e.line[k].x() > 8.0) ahead += step;
-      if (std::abs(e.line[k].y()) > 0.5 && e.line[k].x() < 8.0 && e.line[k].x() > -8.0) off += step;
-    }
-    on_line += ahead > 15.0;
-    bridging += off > 2.0;  // a divider across the unseen gap, towards the piece
+    double off = 0.0;  // across the unseen gap, off the lane line
+    for (size_t k = 1; k < e.line.size(); ++k)
+      if (std::abs(e.line[k].y()) > 0.5 && std::abs(e.line[k].x()) < 8.0)
+        off += (e.line[k] - e.line[k - 1]).norm();
+    on_line += LengthNear(e, 0.0, 8.0) > 15.0;
+    bridging += off > 2.0;  // a divider towards the piece
   }
   EXPECT_EQ(on_line, 1);
   EXPECT_EQ(bridging, 0);

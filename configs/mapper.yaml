@@ -32,6 +32,7 @@ mapper:
     shadow_gain_max: 2.0        # lane lines in shadow measured under the ego's light, gain <= this (1: off)
     min_divider_length_m: 3.0
     dash_join_gap_m: 18.0
+    piece_evidence_m: 2.0       # a divider's evidence: its paint + this per further piece at the line's pitch (0: paint only)
     join_lateral_m: 0.5
     extend_to_edge_m: 15.0
     crossing_stripe_min_m: 0.35

@@ -137,6 +137,27 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observ
   return e;
 }
 
+
+// How many of a chain's pieces follow the one before at the chain's own rhythm: the gap
+// between them along the line within half to twice the median gap. The dashes of a lane
+// line are painted at one pitch; pieces that line up by chance are not.
+int PiecesInRhythm(const std::vector<const Piece*>& chain, const Eigen::Vector2d& along) {
+  if (chain.size() < 2) return 0;
+  std::vector<std::pair<double, double>> spans;
+  for (const Piece* p : chain) {
+    const double c = p->centre.dot(along);
+    spans.emplace_back(c - 0.5 * p->length, c + 0.5 * p->length);
+  }
+  std::sort(spans.begin(), spans.end());
+  std::vector<double> gaps;
+  for (size_t k = 1; k < spans.size(); ++k)
+    gaps.push_back(std::max(0.0, spans[k].first - spans[k - 1].second));
+  const double pitch = Median(gaps);
+  return static_cast<int>(std::count_if(gaps.begin(), gaps.end(), [&](double g) {
+    return g >= 0.5 * pitch && g <= 2.0 * pitch;
+  }));
+}
+
 }  // namespace
 
 // Lane dividers: thin pieces joined along their direction (dashes).
@@ -223,7 +244,9 @@ std::vector<RawElement> FindDividers(const std::vector<Piece>& pieces, const cv:
     const double len = PolylineLength(e.line, false);
     if (len < o.min_divider_length_m || evidence < 0.5 * o.min_divider_length_m) continue;
     e.snr = e.contrast / std::max(1.0, noise);
-    e.quality = std::min(1.0, evidence / 8.0) * DividerSnrTerm(e.snr);
+    const Eigen::Vector2d along = (e.line.back() - e.line.front()).normalized();
+    const double in_line = evidence + o.piece_evidence_m * PiecesInRhythm(ch, along);
+    e.quality = std::min(1.0, in_line / 8.0) * DividerSnrTerm(e.snr);
     if (o.side_quality && e.contrast > 0.0)
       e.quality *= std::clamp(e.side_contrast / e.contrast, 0.0, 1.0);
     // A solid line whose paint stops in seen ground ends there (a dashed

@@ -71,6 +71,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.shadow_gain_max = c.Double("shadow_gain_max", 1.0, 10.0);
   o.min_divider_length_m = c.Double("min_divider_length_m", 0.0, 60.0);
   o.dash_join_gap_m = c.Double("dash_join_gap_m", 0.0, 60.0);
+  o.piece_evidence_m = c.Double("piece_evidence_m", 0.0, 10.0);
   o.join_lateral_m = c.Double("join_lateral_m", 0.0, 5.0);
   o.extend_to_edge_m = c.Double("extend_to_edge_m", 0.0, 60.0);
   o.crossing_stripe_min_m = c.Double("crossing_stripe_min_m", 0.05, 5.0);

@@ -86,6 +86,10 @@ struct ExtractionOptions {
   double shadow_gain_max{};
   double min_divider_length_m{};   // shorter line evidence is dropped
   double dash_join_gap_m{};        // dashes closer than this along a line join one divider
+  // A divider's evidence: its paint's length plus this much per further piece that follows
+  // the one before at the chain's pitch (m; 0: the paint only). Pieces in line at one pitch
+  // by chance are rare, so a row of short dashes is a line though its paint adds up to little.
+  double piece_evidence_m{};
   double join_lateral_m{};         // max lateral offset of joined dash pieces
   double extend_to_edge_m{};       // lines ending this close to the range edge are extended
   double crossing_stripe_min_m{};  // stripe width range of a zebra crossing

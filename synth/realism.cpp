@@ -126,6 +126,8 @@ class RealismBuilder {
     // Last, so that the draws of everything above are those of a world without them.
     if (o_.striped_kerbs > 0.0)
       for (const RoadEdge& e : w_.road_edges) MaybeStripedKerb(e);
+    if (o_.short_dashes > 0.0)
+      for (Marking& m : w_.markings) MaybeShortDashes(m);
   }
 
  private:
@@ -181,6 +183,14 @@ class RealismBuilder {
       blocks.push_back({EdgeBand(SubPolyline(e.line, s, s + block, 0.25), e.side, 0.0, kKerbWidthM),
                         Material::kKerbBlackPaint});
     w_.surfaces.insert(w_.surfaces.begin(), blocks.begin(), blocks.end());
+  }
+
+  // Lane lines of short dashes close together (as on the real scene-0061 keyframe's road,
+  // whose dashes are about 1 m long): per road piece, as each piece's markings are drawn.
+  void MaybeShortDashes(Marking& m) {
+    if (m.dash_on_m <= 0.0 || !rng_.Chance(o_.short_dashes)) return;
+    m.dash_on_m = rng_.Uniform(1.0, 2.0);
+    m.dash_off_m = m.dash_on_m * rng_.Uniform(1.5, 3.0);
   }
 
   void Trees(const RoadEdge& e) {
@@ -252,6 +262,7 @@ void RealismOptions::Validate() const {
   CheckRange("repairs", repairs, 0.0, 50.0);
   CheckRange("unpainted_edges", unpainted_edges, 0.0, 1.0);
   CheckRange("striped_kerbs", striped_kerbs, 0.0, 1.0);
+  CheckRange("short_dashes", short_dashes, 0.0, 1.0);
   CheckRange("car_parks", car_parks, 0.0, 1.0);
   CheckRange("parked_fill", parked_fill, 0.0, 1.0);
   CheckRange("parking_shoulders", parking_shoulders, 0.0, 1.0);
@@ -270,6 +281,7 @@ RealismOptions RealisticAmounts() {
   o.repairs = 6.0;
   o.unpainted_edges = 0.5;
   o.striped_kerbs = 0.3;
+  o.short_dashes = 0.3;
   o.car_parks = 0.25;
   o.parked_fill = 0.9;
   o.parking_shoulders = 0.85;

@@ -38,6 +38,7 @@ constexpr const char* kHelp =
     "  --repairs F          asphalt patches and sealed cracks per 100 m of road side\n"
     "  --unpainted-edges F  [0, 1] share of road sides with a flush kerb and a dark verge\n"
     "  --striped-kerbs F    [0, 1] share of road sides with black-and-white painted kerb stones\n"
+    "  --short-dashes F     [0, 1] share of dashed lane lines painted in 1-2 m dashes\n"
     "  --car-parks F        [0, 1] chance a road side piece opens onto a car park\n"
     "  --parked-fill F      [0, 1] share of parking bays taken (plain: 0.55)\n"
     "  --parking-shoulders F  [0, 1] least chance of a parking shoulder per road side (plain: 0)\n"
@@ -53,7 +54,7 @@ int RunSynth(int argc, char** argv) {
                                  "shadows",       "paint-wear", "repairs",     "unpainted-edges",
                                  "striped-kerbs", "car-parks",  "parked-fill", "parking-shoulders",
                                  "trucks",        "buses",      "parked-vans", "exposure-ev",
-                                 "white-balance", "boot-lid"},
+                                 "white-balance", "boot-lid",   "short-dashes"},
                     {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
@@ -79,6 +80,7 @@ int RunSynth(int argc, char** argv) {
   r.repairs = args.Double("repairs", r.repairs);
   r.unpainted_edges = args.Double("unpainted-edges", r.unpainted_edges);
   r.striped_kerbs = args.Double("striped-kerbs", r.striped_kerbs);
+  r.short_dashes = args.Double("short-dashes", r.short_dashes);
   r.car_parks = args.Double("car-parks", r.car_parks);
   r.parked_fill = args.Double("parked-fill", r.parked_fill);
   r.parking_shoulders = args.Double("parking-shoulders", r.parking_shoulders);

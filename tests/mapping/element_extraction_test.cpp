@@ -401,6 +401,39 @@ TEST(ElementExtraction, ALaneLineDoesNotGoOnAsAnEdgeBrightOnOneSide) {
   EXPECT_EQ(lane_lines(false), 0);
 }
 
+TEST(ElementExtraction, ARowOfShortDashesIsALineThoughItsPaintAddsUpToLittle) {
+  // A faint lane line of four 0.8 m dashes every 3 m (3.2 m of paint over 9.8 m), as
+  // real lane lines of short dashes look; four such pieces in line at no one pitch
+  // (gaps 2.2, 8.2 and 2.2 m); and a solid piece of as much paint.
+  Patch p;
+  for (double x = 8.0; x < 18.0; x += 3.0) p.Line({x, 0.0}, {x + 0.8, 0.0}, 0.15, 100);
+  for (double x : {8.0, 11.0, 20.0, 23.0}) p.Line({x, -3.5}, {x + 0.8, -3.5}, 0.15, 100);
+  p.Line({8.0, 3.5}, {11.2, 3.5}, 0.15, 100);
+  AddGrain(&p, 3.0, 14);
+  const ExtractionOptions shipped = ShippedMapperOptions().extraction;
+  auto quality_near = [&](const ExtractionOptions& o, double y) {
+    double q = -1.0;
+    for (const RawElement& e : ExtractElements(p.bev, p.grid, o))
+      if (e.cls == MapClass::kDivider && LengthNear(e, y, 7.0) > 3.5) q = std::max(q, e.quality);
+    return q;
+  };
+  ExtractionOptions paint_only = shipped;
+  paint_only.piece_evidence_m = 0.0;
+  ASSERT_GT(shipped.piece_evidence_m, 0.0);
+  // The dashes are reported; counted by their paint alone they were not.
+  EXPECT_GE(quality_near(shipped, 0.0), shipped.min_quality);
+  EXPECT_LT(quality_near(paint_only, 0.0), shipped.min_quality);
+  // Pieces at no one pitch gain less: one of their three gaps is off the rhythm (1 m
+  // per piece, so that neither reaches full evidence).
+  ExtractionOptions per_metre = shipped;
+  per_metre.piece_evidence_m = 1.0;
+  auto gain = [&](double y) { return quality_near(per_metre, y) / quality_near(paint_only, y); };
+  EXPECT_GT(gain(-3.5), 1.2);
+  EXPECT_LT(gain(-3.5), gain(0.0) - 0.2);
+  // One piece gains nothing: its evidence is its paint.
+  EXPECT_DOUBLE_EQ(quality_near(shipped, 3.5), quality_near(paint_only, 3.5));
+}
+
 TEST(ElementExtraction, AShortPieceAcrossAGapJoinsOnlyALineItIsInLineWith) {
   // A dashed lane line at y = 0 from x = 8 m on; 17 m behind its first dash and 4 m to
   // the left, a short painted piece whose own direction (10 degrees off) points at that

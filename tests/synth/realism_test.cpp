@@ -255,6 +255,39 @@ TEST(SynthRealism, AStripedKerbAlternatesBlackAndWhiteBlocksAlongTheRoad) {
   EXPECT_LT(road_change / samples, 1.0);
 }
 
+// Short dashes change the dash pattern of dashed lane lines, piece by piece, and nothing
+// else: solid lines stay solid and every line stays where it was.
+TEST(SynthRealism, ShortDashesShortenTheDashesOfDashedLaneLinesOnly) {
+  int lane_lines = 0, shortened_at_half = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    RealismOptions o;
+    o.short_dashes = 1.0;
+    const World plain = PlainWorld(seed), dashed = WithRealism(seed, o);
+    o.short_dashes = 0.5;
+    const World half = WithRealism(seed, o);
+    ASSERT_EQ(plain.markings.size(), dashed.markings.size());
+    for (size_t k = 0; k < plain.markings.size(); ++k) {
+      const Marking &a = plain.markings[k], &b = dashed.markings[k];
+      ASSERT_EQ(a.line.size(), b.line.size());
+      for (size_t i = 0; i < a.line.size(); ++i) EXPECT_EQ((a.line[i] - b.line[i]).norm(), 0.0);
+      EXPECT_EQ(a.width_m, b.width_m);
+      if (a.dash_on_m <= 0.0) {
+        EXPECT_EQ(b.dash_on_m, a.dash_on_m);
+        continue;
+      }
+      ++lane_lines;
+      EXPECT_GE(b.dash_on_m, 1.0);
+      EXPECT_LE(b.dash_on_m, 2.0);
+      EXPECT_GE(b.dash_off_m / b.dash_on_m, 1.5);
+      EXPECT_LE(b.dash_off_m / b.dash_on_m, 3.0);
+      shortened_at_half += half.markings[k].dash_on_m != a.dash_on_m;
+    }
+  }
+  ASSERT_GT(lane_lines, 20);
+  // At half the share, about half of them.
+  EXPECT_NEAR(static_cast<double>(shortened_at_half) / lane_lines, 0.5, 0.2);
+}
+
 TEST(SynthRealism, CarParksOpenOntoTheRoadWithoutBuildingsAndFillWithParkedCars) {
   RealismOptions o;
   o.car_parks = 1.0;

@@ -46,6 +46,7 @@ mapper:
     radial_reject_m: 1.5     # straight lines pointing at the camera rig are smear edges (0: keep)
     join_corners: true       # boundary legs meeting at a junction corner become one line
     side_road_kerbs: true    # a kerb stopping at a side road's zebra turns into the side road
+    cut_at_seen_stripes: true # dividers are cut by a zebra's stripes as found, not as grown to the kerbs
     centerlines: false
     # Exact ends (off: measured in docs/mapper.md, "Exact ends"): a divider
     # stopping this close before a zebra is continued to it, and boundaries at

@@ -249,9 +249,14 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
   if (o.boundary_range_inset_m > 0.0)
     for (auto& b : boundaries) EndAtRangeInset(&b, grid, o.boundary_range_inset_m);
+  // Lane paint stops where a zebra's stripes are. Where a crossing is grown to the kerbs
+  // its stripes are only supposed (hidden, or too faint), and paint seen there says
+  // otherwise: with `cut_at_seen_stripes` the dividers are cut by the stripes found.
+  const std::vector<RawElement> seen_stripes = crossings;
   GrowCrossingsToBoundaries(&crossings, boundaries, o.crossing_grow_m);
   dividers = CutAtCrossings(
-      std::move(dividers), crossings, o.crossing_cut_margin_m, o.min_divider_length_m,
+      std::move(dividers), o.cut_at_seen_stripes ? seen_stripes : crossings,
+      o.crossing_cut_margin_m, o.min_divider_length_m,
       /*along_only=*/false,
       o.continue_to_crossing_m > 0.0 ? EndKind::kAtCrossing : EndKind::kVisible);
   if (o.continue_to_crossing_m > 0.0) {

@@ -87,6 +87,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   o.radial_reject_m = c.Double("radial_reject_m", 0.0, 10.0);
   o.join_corners = c.Bool("join_corners");
   o.side_road_kerbs = c.Bool("side_road_kerbs");
+  o.cut_at_seen_stripes = c.Bool("cut_at_seen_stripes");
   o.centerlines = c.Bool("centerlines");
   o.continue_to_crossing_m = c.Double("continue_to_crossing_m", 0.0, 30.0);
   o.boundary_range_inset_m = c.Double("boundary_range_inset_m", 0.0, 5.0);

@@ -109,6 +109,9 @@ struct ExtractionOptions {
   double radial_reject_m{};
   bool join_corners{};     // join boundary legs meeting at a junction corner
   bool side_road_kerbs{};  // continue a kerb stopping at a side road's zebra into it
+  // Dividers are cut by a crossing's stripes as found, not by the crossing grown to the kerbs
+  // (where the stripes are only supposed, paint seen says they are not there).
+  bool cut_at_seen_stripes{};
   bool centerlines{};      // derive centerlines between neighbouring lines
   // A divider stopping at most this far before a zebra it runs across is
   // continued to it (lane lines end at the crossing; crossing_cuts.hpp). 0: off.

@@ -306,6 +306,34 @@ namespace {
 // Real-road cases drawn on the BEV patch: what a camera sees of shadows,
 // parked cars and kerbs without paint.
 
+TEST(ElementExtraction, PaintOnWhereAZebraWasOnlyGrownToTheKerbIsNotCut) {
+  // A zebra whose stripes were found on the right half of the road only (x 9..12,
+  // y -6.5..-1); it is grown to the left kerb (y 7), across a solid lane line at
+  // y = 3.5 whose paint goes on through it. A second line at y = -3.5 runs under
+  // the stripes and stops there, as lane paint does at a zebra.
+  Patch p;
+  p.Line({-30, 3.5}, {30, 3.5}, 0.15, 220);
+  p.Line({-30, -3.5}, {9.0, -3.5}, 0.15, 220);
+  p.Line({12.0, -3.5}, {30, -3.5}, 0.15, 220);
+  for (double y = -6.5; y <= -1.0; y += 1.0) p.Line({9.0, y}, {12.0, y}, 0.5, 225);
+  auto pieces_at = [&](bool seen_stripes, double y) {
+    ExtractionOptions o = ShippedMapperOptions().extraction;
+    o.cut_at_seen_stripes = seen_stripes;
+    int n = 0, crossings = 0;
+    for (const RawElement& e : ExtractElements(p.bev, p.grid, o)) {
+      crossings += e.cls == MapClass::kPedCrossing;
+      n += e.cls == MapClass::kDivider && MeanAbsY(e, y) < 0.2;
+    }
+    EXPECT_EQ(crossings, 1);
+    return n;
+  };
+  ASSERT_TRUE(ShippedMapperOptions().extraction.cut_at_seen_stripes);
+  EXPECT_EQ(pieces_at(true, 3.5), 1);
+  EXPECT_EQ(pieces_at(true, -3.5), 2);
+  // The control: cut by the grown crossing, the line seen through it is cut too.
+  EXPECT_EQ(pieces_at(false, 3.5), 2);
+}
+
 TEST(ElementExtraction, AShadowEdgeAcrossADividerIsNotADivider) {
   Patch p;
   p.FillRect({30, 7}, {-30, -7}, 95);          // sunlit asphalt

@@ -137,7 +137,6 @@ RawElement FitLine(const std::vector<const Piece*>& chain, const cv::Mat& observ
   return e;
 }
 
-
 // How many of a chain's pieces follow the one before at the chain's own rhythm: the gap
 // between them along the line within half to twice the median gap. The dashes of a lane
 // line are painted at one pitch; pieces that line up by chance are not.
@@ -153,9 +152,8 @@ int PiecesInRhythm(const std::vector<const Piece*>& chain, const Eigen::Vector2d
   for (size_t k = 1; k < spans.size(); ++k)
     gaps.push_back(std::max(0.0, spans[k].first - spans[k - 1].second));
   const double pitch = Median(gaps);
-  return static_cast<int>(std::count_if(gaps.begin(), gaps.end(), [&](double g) {
-    return g >= 0.5 * pitch && g <= 2.0 * pitch;
-  }));
+  return static_cast<int>(std::count_if(
+      gaps.begin(), gaps.end(), [&](double g) { return g >= 0.5 * pitch && g <= 2.0 * pitch; }));
 }
 
 }  // namespace

@@ -254,11 +254,11 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   // otherwise: with `cut_at_seen_stripes` the dividers are cut by the stripes found.
   const std::vector<RawElement> seen_stripes = crossings;
   GrowCrossingsToBoundaries(&crossings, boundaries, o.crossing_grow_m);
-  dividers = CutAtCrossings(
-      std::move(dividers), o.cut_at_seen_stripes ? seen_stripes : crossings,
-      o.crossing_cut_margin_m, o.min_divider_length_m,
-      /*along_only=*/false,
-      o.continue_to_crossing_m > 0.0 ? EndKind::kAtCrossing : EndKind::kVisible);
+  dividers =
+      CutAtCrossings(std::move(dividers), o.cut_at_seen_stripes ? seen_stripes : crossings,
+                     o.crossing_cut_margin_m, o.min_divider_length_m,
+                     /*along_only=*/false,
+                     o.continue_to_crossing_m > 0.0 ? EndKind::kAtCrossing : EndKind::kVisible);
   if (o.continue_to_crossing_m > 0.0) {
     ZebraEndOptions zebra;
     zebra.max_gap_m = o.continue_to_crossing_m;

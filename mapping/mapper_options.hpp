@@ -84,8 +84,8 @@ struct ExtractionOptions {
   // [1, shadow_gain_max] (1: off): paint in a shadow keeps its contrast
   // (mapping/illumination_gain.hpp).
   double shadow_gain_max{};
-  double min_divider_length_m{};   // shorter line evidence is dropped
-  double dash_join_gap_m{};        // dashes closer than this along a line join one divider
+  double min_divider_length_m{};  // shorter line evidence is dropped
+  double dash_join_gap_m{};       // dashes closer than this along a line join one divider
   // A divider's evidence: its paint's length plus this much per further piece that follows
   // the one before at the chain's pitch (m; 0: the paint only). Pieces in line at one pitch
   // by chance are rare, so a row of short dashes is a line though its paint adds up to little.
@@ -112,7 +112,7 @@ struct ExtractionOptions {
   // Dividers are cut by a crossing's stripes as found, not by the crossing grown to the kerbs
   // (where the stripes are only supposed, paint seen says they are not there).
   bool cut_at_seen_stripes{};
-  bool centerlines{};      // derive centerlines between neighbouring lines
+  bool centerlines{};  // derive centerlines between neighbouring lines
   // A divider stopping at most this far before a zebra it runs across is
   // continued to it (lane lines end at the crossing; crossing_cuts.hpp). 0: off.
   double continue_to_crossing_m{};

@@ -97,6 +97,8 @@ mapper:
     piece_free_length_m: 0.0      # this length (shorter lines rarely hold a piece end)
     along_floor_b_m: 0.0     # least along-line b of an open line's vertex
     along_geometry: true     # the seeing camera's localisation also along open lines
+    scale_pose_prior: true   # the pitch/yaw/height prior scaled by the factors below, which were
+                             # fitted on drives whose rig never moves (docs/mapper.md, "Body motion")
     crossing_extent_b_m: 0.6 # crossings: where they end along their long axis (grown to the kerbs)
     crossing_end_b_m: 0.0    # dividers: an end at a zebra's edge (continue_to_crossing_m > 0)
     crossing_grown_b_per_m: 1.5  # crossings: per metre grown to the kerbs (stripes hidden) beyond

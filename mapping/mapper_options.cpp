@@ -124,6 +124,7 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.piece_free_length_m = c.Double("piece_free_length_m", 0.0, 100.0);
   o.along_floor_b_m = c.Double("along_floor_b_m", 0.0, 10.0);
   o.along_geometry = c.Bool("along_geometry");
+  o.scale_pose_prior = c.Bool("scale_pose_prior");
   o.crossing_extent_b_m = c.Double("crossing_extent_b_m", 0.0, 50.0);
   o.crossing_end_b_m = c.Double("crossing_end_b_m", 0.0, 50.0);
   o.crossing_grown_b_per_m = c.Double("crossing_grown_b_per_m", 0.0, 10.0);

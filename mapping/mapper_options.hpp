@@ -154,6 +154,7 @@ struct UncertaintyOptions {
   double piece_free_length_m{};     // this length (shorter lines rarely hold one)
   double along_floor_b_m{};         // least along-line b of an open line's vertex
   bool along_geometry{};            // the seeing camera's localisation also along open lines
+  bool scale_pose_prior{};          // the rig's pose prior scaled with the measured part
   double crossing_extent_b_m{};     // crossings: b along their long axis (where they end)
   double crossing_grown_b_per_m{};  // ... plus this per metre grown to the kerbs beyond
   double crossing_grown_free_m{};   // this much (the usual stripes-to-kerb gap)

@@ -95,7 +95,15 @@ VertexCovarianceParts VertexCovarianceSplit(const GroundLookup& lookup, const Be
   } else if (cell.best.camera >= 0) {
     // 1. Geometry of the seeing camera.
     const double s_px = o.pixel_noise_px * lookup.reduction() * DimFactor(element, o);
-    Eigen::Matrix2d geo = s_px * s_px * Cov(cell.pix_cov) + Cov(cell.pose_cov);
+    // The rig's pose prior (body pitch and roll on the suspension, height)
+    // is measured, but only on real ego poses: on a drive whose rig never
+    // moves the calibration factors shrink it with the rest. Unscaled it
+    // joins the part the factors leave alone.
+    Eigen::Matrix2d geo = s_px * s_px * Cov(cell.pix_cov);
+    if (o.scale_pose_prior)
+      geo += Cov(cell.pose_cov);
+    else
+      missing += Cov(cell.pose_cov);
     // Seen only through the second view (best camera missing): coarser.
     if (bev.camera.at<int8_t>(r, c) != cell.best.camera) geo *= 2.0;
     // With along_geometry off, a point on a line is localised across it only:

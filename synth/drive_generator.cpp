@@ -538,6 +538,9 @@ class Generator {
       ro.camera_gains = CameraGains(opt_.realism, gains, static_cast<int>(rig_.size()));
     const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo,
                                  hi, ro);
+    const double body_sigma = opt_.realism.body_pitch_deg * M_PI / 180.0;
+    const BodyMotion body(body_sigma, body_sigma, opt_.realism.body_heave_m,
+                          Mix64(opt_.seed * 1000003ULL + s.index));
     std::vector<const Frame*> work;
     for (const auto& f : frames_)
       if (f.scene == s.index) work.push_back(&f);
@@ -554,7 +557,8 @@ class Generator {
           const Pose2 ego = s.traffic.ego.PoseAt(t, s.traffic.dt_s);
           BoxesAt(s.traffic, t, ego, kRenderRange, &boxes);
           renderer.Render(f.cam, ego, boxes,
-                          Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img);
+                          Mix64(static_cast<uint64_t>(f.ts) ^ (f.cam * 0x9E37ULL)), img,
+                          body.At(t));
           const std::vector<uint8_t>& buf = jpeg.Encode(img);
           std::ofstream out(root_ / f.filename, std::ios::binary);
           out.write(reinterpret_cast<const char*>(buf.data()),

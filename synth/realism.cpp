@@ -272,6 +272,8 @@ void RealismOptions::Validate() const {
   CheckRange("exposure_ev", exposure_ev, 0.0, 2.0);
   CheckRange("white_balance", white_balance, 0.0, 0.5);
   CheckRange("boot_lid", boot_lid, 0.0, 0.3);
+  CheckRange("body_pitch_deg", body_pitch_deg, 0.0, 2.0);
+  CheckRange("body_heave_m", body_heave_m, 0.0, 0.1);
 }
 
 RealismOptions RealisticAmounts() {

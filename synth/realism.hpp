@@ -39,6 +39,9 @@ struct RealismOptions {
   double white_balance = 0.0;      // per-camera blue and red gains 1 + u, u in [-wb, wb]
   double boot_lid = 0.0;           // [0, 0.3]: share of CAM_BACK's height the ego's own boot
                                    // lid covers at its centre (own_vehicle.hpp)
+  double body_pitch_deg = 0.0;     // [0, 2]: sigma of the body's pitch and roll on its
+                                   // suspension; the rig moves, its calibration does not
+  double body_heave_m = 0.0;       // [0, 0.1]: sigma of the body's rise and fall (body_motion.hpp)
 
   /// Throws std::invalid_argument naming the first value out of range.
   void Validate() const;

@@ -122,7 +122,7 @@ struct SceneRenderer::Impl {
   }
 
   void Render(int ci, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t key,
-              cv::Mat& out) const {
+              cv::Mat& out, const BodyPose& body) const {
     const CameraCalibration& cam = rig[ci];
     const CamLayer& L = assets->layers[ci];
     const int W = cam.width, H = cam.height;
@@ -130,10 +130,14 @@ struct SceneRenderer::Impl {
     CameraView f;
     f.cam = &cam;
     f.ego = ego;
+    // The rig rides on the body: world <- ego (planar) <- body <- camera.
     const Eigen::Matrix3d Rwe = RotZ(ego.yaw);
-    const Eigen::Matrix3d Rwc = Rwe * cam.sensor_to_ego.rotation.toRotationMatrix();
+    const Eigen::Matrix3d Rwb = Rwe * (Eigen::AngleAxisd(body.roll_rad, Eigen::Vector3d::UnitX()) *
+                                       Eigen::AngleAxisd(body.pitch_rad, Eigen::Vector3d::UnitY()))
+                                          .toRotationMatrix();
+    const Eigen::Matrix3d Rwc = Rwb * cam.sensor_to_ego.rotation.toRotationMatrix();
     f.Rcw = Rwc.transpose();
-    f.C = Vec3(ego.x, ego.y, 0.0) + Rwe * cam.sensor_to_ego.translation;
+    f.C = Vec3(ego.x, ego.y, body.heave_m) + Rwb * cam.sensor_to_ego.translation;
     // Ground: image <- world plane z = 0 <- texel.
     Eigen::Matrix3d K;
     K << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
@@ -188,8 +192,8 @@ SceneRenderer::SceneRenderer(const World& world, Condition condition, uint64_t s
 SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents,
-                           uint64_t noise_key, cv::Mat& out) const {
-  impl_->Render(cam, ego, agents, noise_key, out);
+                           uint64_t noise_key, cv::Mat& out, const BodyPose& body) const {
+  impl_->Render(cam, ego, agents, noise_key, out, body);
 }
 
 const cv::Mat& SceneRenderer::GroundImage() const { return impl_->tex.Image(); }

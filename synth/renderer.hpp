@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/camera_model.hpp"
+#include "synth/body_motion.hpp"
 #include "synth/road_world.hpp"
 #include "synth/traffic.hpp"
 
@@ -61,10 +62,11 @@ class SceneRenderer {
                 const Vec2& area_max, const RenderOptions& options = {});
   ~SceneRenderer();
 
-  /// Renders camera `cam` of the rig with the ego at `ego`. `noise_key`
+  /// Renders camera `cam` of the rig with the ego at `ego` and its body at
+  /// `body` (body_motion.hpp; the rig moves with the body). `noise_key`
   /// selects the noise/streak tile offsets (deterministic per image).
   void Render(int cam, const Pose2& ego, const std::vector<RenderBox>& agents, uint64_t noise_key,
-              cv::Mat& out) const;
+              cv::Mat& out, const BodyPose& body = {}) const;
 
   const cv::Mat& GroundImage() const;
 

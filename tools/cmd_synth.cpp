@@ -46,15 +46,18 @@ constexpr const char* kHelp =
     "  --parked-vans F      share of parked vehicles that are vans (plain: 0.15)\n"
     "  --exposure-ev F      per-camera exposure 2^u, u uniform in [-F, F] stops\n"
     "  --white-balance F    per-camera blue and red gains 1 + u, u uniform in [-F, F]\n"
-    "  --boot-lid F         [0, 0.3] share of CAM_BACK's height the ego's boot lid covers\n";
+    "  --boot-lid F         [0, 0.3] share of CAM_BACK's height the ego's boot lid covers\n"
+    "  --body-pitch-deg F   [0, 2] sigma of the body's pitch and roll (the rig moves with it)\n"
+    "  --body-heave-m F     [0, 0.1] sigma of the body's rise and fall\n";
 
 int RunSynth(int argc, char** argv) {
-  mapunc::Args args(argc, argv, {"out",           "seed",       "scenes",      "duration-s",
-                                 "conditions",    "preset",     "threads",     "contact-sheets",
-                                 "shadows",       "paint-wear", "repairs",     "unpainted-edges",
-                                 "striped-kerbs", "car-parks",  "parked-fill", "parking-shoulders",
-                                 "trucks",        "buses",      "parked-vans", "exposure-ev",
-                                 "white-balance", "boot-lid",   "short-dashes"},
+  mapunc::Args args(argc, argv, {"out",           "seed",       "scenes",       "duration-s",
+                                 "conditions",    "preset",     "threads",      "contact-sheets",
+                                 "shadows",       "paint-wear", "repairs",      "unpainted-edges",
+                                 "striped-kerbs", "car-parks",  "parked-fill",  "parking-shoulders",
+                                 "trucks",        "buses",      "parked-vans",  "exposure-ev",
+                                 "white-balance", "boot-lid",   "short-dashes", "body-pitch-deg",
+                                 "body-heave-m"},
                     {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
@@ -90,6 +93,8 @@ int RunSynth(int argc, char** argv) {
   r.exposure_ev = args.Double("exposure-ev", r.exposure_ev);
   r.white_balance = args.Double("white-balance", r.white_balance);
   r.boot_lid = args.Double("boot-lid", r.boot_lid);
+  r.body_pitch_deg = args.Double("body-pitch-deg", r.body_pitch_deg);
+  r.body_heave_m = args.Double("body-heave-m", r.body_heave_m);
   try {
     r.Validate();
   } catch (const std::invalid_argument& e) {

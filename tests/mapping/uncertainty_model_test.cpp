@@ -106,6 +106,36 @@ TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
       (parts.measured + parts.missing).isApprox(VertexCovariance(f.lookup, f.bev, e, v, o)));
 }
 
+// The rig's pose prior: scaled with the measured part as shipped (the factors
+// were fitted on drives whose rig never moves), or left whole beside the gap
+// terms where the drives have body motion ("Body motion" in docs/mapper.md).
+TEST(UncertaintyModel, ThePosePriorIsScaledOnlyWhenAskedTo) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kDivider;
+  for (double x = 0; x <= 20 + 1e-9; x += 0.5) e.line.emplace_back(x, 3.5), e.gap_m.push_back(0);
+  e.start = e.end = EndKind::kRangeEdge;
+  VertexContext v;
+  v.position = {18.0, 3.5};  // far enough ahead that the pitch prior is metres along the ray
+  v.t = 0.9;
+  UncertaintyOptions o = f.opt.uncertainty;
+  o.scale_pose_prior = true;
+  const VertexCovarianceParts scaled = VertexCovarianceSplit(f.lookup, f.bev, e, v, o);
+  o.scale_pose_prior = false;
+  const VertexCovarianceParts whole = VertexCovarianceSplit(f.lookup, f.bev, e, v, o);
+  // The same total before calibration; only where it sits differs.
+  EXPECT_TRUE((scaled.measured + scaled.missing).isApprox(whole.measured + whole.missing, 1e-9));
+  EXPECT_NEAR(scaled.missing.norm(), 0.0, 1e-12);
+  const Eigen::Matrix2d pose = whole.missing;
+  EXPECT_GT(pose(0, 0), 0.01);  // pitch at 18 m: tenths of a metre along the ray
+  // Calibrated, the across factor (~0.04) shrinks the prior to nothing in
+  // one case and leaves it whole in the other.
+  const Eigen::Matrix2d scale = CalibrationScale(e, v.tangent, o);
+  const double across_scaled = CalibratedCovariance(scaled, scale)(1, 1);
+  const double across_whole = CalibratedCovariance(whole, scale)(1, 1);
+  EXPECT_GT(across_whole, across_scaled + 0.9 * pose(1, 1));
+}
+
 TEST(UncertaintyModel, BGrowsWithDistanceFromTheCamera) {
   Fixture f;
   f.Paint(-28, 28, 1.75, 220);

@@ -1,11 +1,12 @@
 #include "mapping/bev_image.hpp"
 
-#include "mapping/jpeg_decoder.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+
+#include "mapping/body_registration.hpp"
+#include "mapping/jpeg_decoder.hpp"
 
 namespace mapunc::mapping {
 
@@ -67,7 +68,8 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
                    const std::vector<std::optional<Pose2>>& motion,
-                   const std::vector<double>& gains, const std::vector<cv::Mat>& masks) {
+                   const std::vector<double>& gains, const std::vector<cv::Mat>& masks,
+                   const std::vector<Eigen::Matrix3d>& warps) {
   const BevGrid& grid = lookup.grid();
   BevImage bev;
   bev.gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
@@ -113,6 +115,10 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
                 cc = static_cast<int>(std::floor(rc.y()));
       if (rr < 0 || cc < 0 || rr >= grid.rows || cc >= grid.cols) return -1;
       p = lookup.PixelOf(v.camera, rr * grid.cols + cc);
+    }
+    if (p >= 0 && v.camera < static_cast<int>(warps.size())) {
+      const cv::Mat& img = images[v.camera];
+      p = WarpedPixel(warps[v.camera], p, img.cols, img.rows, lookup.reduction());
     }
     if (p >= 0 && mask[v.camera] && mask[v.camera][p]) return -1;
     return p;

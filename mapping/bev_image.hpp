@@ -2,6 +2,7 @@
 // BEV grid through a GroundLookup.
 #pragma once
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -33,9 +34,12 @@ cv::Mat DecodeToWorkingScale(const std::vector<uint8_t>& jpeg, const cv::Mat& de
 /// given, multiplies camera i's brightness (exposure alignment). `masks[i]`,
 /// when given (working scale, 255 = covered by a tracked object: ObjectMasks),
 /// keeps camera i from being sampled there: the cell takes its other view or
-/// stays unobserved.
+/// stays unobserved. `warps[i]`, when given, is where camera i sees what it
+/// would see at rest (a homography on full-resolution pixels: the body's
+/// rotation, body_registration.hpp).
 BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& images,
                    const std::vector<std::optional<Pose2>>& motion = {},
-                   const std::vector<double>& gains = {}, const std::vector<cv::Mat>& masks = {});
+                   const std::vector<double>& gains = {}, const std::vector<cv::Mat>& masks = {},
+                   const std::vector<Eigen::Matrix3d>& warps = {});
 
 }  // namespace mapunc::mapping

@@ -62,14 +62,46 @@ void BevMemory::Follow(const BevGrid& grid, const Pose2& ego, bool keep) {
   origin_row_ = want_row;
 }
 
+bool BevMemory::Usable(const BevGrid& grid, const Pose2& ego_pose, int64_t stamp_ns) const {
+  const double dt_s = 1e-9 * static_cast<double>(stamp_ns - stamp_ns_);
+  return has_memory_ && cell_m_ == grid.cell_m && dt_s > 0.0 && dt_s <= kMaxGapS &&
+         std::hypot(ego_pose.x - pose_.x, ego_pose.y - pose_.y) <= 1.0 + kMaxSpeedMps * dt_s;
+}
+
+void BevMemory::Warped(const BevGrid& grid, const Pose2& ego_pose, cv::Mat* weight,
+                       cv::Mat* sum) const {
+  const cv::Size size(grid.cols, grid.rows);
+  const cv::Mat to_ground = EgoToGround(grid, ego_pose, cell_m_, origin_col_, origin_row_);
+  cv::warpAffine(weight_, *weight, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+  cv::warpAffine(sum_, *sum, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, 0.0);
+}
+
+bool BevMemory::Recall(const BevGrid& grid, const Pose2& ego_pose, int64_t stamp_ns, cv::Mat* gray,
+                       cv::Mat* known) const {
+  if (!Usable(grid, ego_pose, stamp_ns)) return false;
+  cv::Mat weight, sum;
+  Warped(grid, ego_pose, &weight, &sum);
+  const float enough = static_cast<float>(0.5 / (max_gsd_m_ * max_gsd_m_));  // as Fuse counts
+  *gray = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
+  *known = cv::Mat(grid.rows, grid.cols, CV_8UC1, cv::Scalar(0));
+  const float* w = weight.ptr<float>();
+  const float* s = sum.ptr<float>();
+  for (int i = 0; i < grid.size(); ++i) {
+    if (w[i] <= enough) continue;
+    gray->data[i] = cv::saturate_cast<uint8_t>(s[i] / w[i]);
+    known->data[i] = 255;
+  }
+  return true;
+}
+
 BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, const Pose2& ego_pose,
                          int64_t stamp_ns) {
   const BevGrid& grid = lookup.grid();
   const cv::Size size(grid.cols, grid.rows);
   const double dt_s = 1e-9 * static_cast<double>(stamp_ns - stamp_ns_);
-  const bool usable =
-      has_memory_ && cell_m_ == grid.cell_m && dt_s > 0.0 && dt_s <= kMaxGapS &&
-      std::hypot(ego_pose.x - pose_.x, ego_pose.y - pose_.y) <= 1.0 + kMaxSpeedMps * dt_s;
+  const bool usable = Usable(grid, ego_pose, stamp_ns);
   Follow(grid, ego_pose, usable);
   // Decay, and forget a cell whose weight fell below that of one view at the
   // coarsest usable GSD.
@@ -86,10 +118,7 @@ BevImage BevMemory::Fuse(const BevImage& current, const GroundLookup& lookup, co
   // The memory, as seen from the ego now (each past view resampled once more).
   const cv::Mat to_ground = EgoToGround(grid, ego_pose, cell_m_, origin_col_, origin_row_);
   cv::Mat mem_weight, mem_sum;
-  cv::warpAffine(weight_, mem_weight, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, 0.0);
-  cv::warpAffine(sum_, mem_sum, to_ground, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, 0.0);
+  Warped(grid, ego_pose, &mem_weight, &mem_sum);
 
   BevImage out;
   out.gray = cv::Mat(size, CV_8UC1, cv::Scalar(0));

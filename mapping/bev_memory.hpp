@@ -45,11 +45,20 @@ class BevMemory {
   BevImage Fuse(const BevImage& current, const GroundLookup& lookup, const Pose2& ego_pose,
                 int64_t stamp_ns);
   void Reset() { has_memory_ = false; }
+  /// The remembered ground as seen from `ego_pose` at `stamp_ns` (grey level,
+  /// and 255 where known), without changing the memory; false when there is
+  /// no memory to use then (as Fuse would start over).
+  bool Recall(const BevGrid& grid, const Pose2& ego_pose, int64_t stamp_ns, cv::Mat* gray,
+              cv::Mat* known) const;
 
  private:
   // Places the ground grid so that it covers the ego's range around `ego`
   // (moving the remembered cells by whole cells), or starts it empty.
   void Follow(const BevGrid& grid, const Pose2& ego, bool keep);
+  // Whether the memory still lines up with the ground at this pose and time.
+  bool Usable(const BevGrid& grid, const Pose2& ego_pose, int64_t stamp_ns) const;
+  // The memory's weights and weighted sums warped into the ego grid at `ego_pose`.
+  void Warped(const BevGrid& grid, const Pose2& ego_pose, cv::Mat* weight, cv::Mat* sum) const;
 
   double decay_;
   float seen_weight_;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "mapping/body_registration.hpp"
 #include "mapping/evidence_score.hpp"
 #include "mapping/exposure_gains.hpp"
 #include "mapping/object_mask.hpp"
@@ -159,7 +160,17 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     masks =
         ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options, &rep.objects_masked);
   }
-  last_bev_ = SampleBev(lookup, images, motion, gains, masks);
+  // The body's rotation on its suspension, against the remembered ground.
+  std::vector<Eigen::Matrix3d> warps;
+  cv::Mat remembered, known;
+  if (opt_.bev.body_registration && opt_.streaming.enabled && opt_.streaming.bev_fusion &&
+      bev_memory_.Recall(grid_, set.ego_pose, set.stamp_ns, &remembered, &known)) {
+    const BodyEstimate body = EstimateBodyRotation(lookup, images, remembered, known, {});
+    if (body.found) warps = BodyWarps(lookup.rig(), body.pitch_rad, body.roll_rad);
+    rep.body_pitch_rad = body.pitch_rad;
+    rep.body_roll_rad = body.roll_rad;
+  }
+  last_bev_ = SampleBev(lookup, images, motion, gains, masks, warps);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)
     last_bev_ = bev_memory_.Fuse(last_bev_, lookup, set.ego_pose, set.stamp_ns);
   rep.observed_fraction = last_bev_.observed_fraction;

@@ -74,6 +74,8 @@ struct MapReport {
   std::vector<std::string> rejected_reasons;  // one line per rejected camera, with its channel
   double observed_fraction = 0.0;             // share of BEV cells seen by at least one camera
   int objects_masked = 0;                     // tracked objects whose boxes were masked
+  double body_pitch_rad = 0.0;                // the body's rotation found and undone (0: none)
+  double body_roll_rad = 0.0;
   // Per-stage wall time of this call, milliseconds.
   double decode_ms = 0.0;
   double bev_ms = 0.0;

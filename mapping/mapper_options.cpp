@@ -20,6 +20,7 @@ BevOptions ParseBev(ConfigReader c) {
   o.min_depth_m = c.Double("min_depth_m", 0.1, 20.0);
   o.max_gsd_m = c.Double("max_gsd_m", 0.01, 10.0);
   o.exposure_alignment = c.Bool("exposure_alignment");
+  o.body_registration = c.Bool("body_registration");
   o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
   o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
   o.object_mask = c.Bool("object_mask");

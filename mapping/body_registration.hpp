@@ -20,10 +20,10 @@
 
 namespace mapunc::mapping {
 
-/// Per camera of `rig`: where a pixel of the working-scale image (1 /
-/// `reduction`, full-resolution pixel centres) is seen when the body is
-/// pitched (about the ego's y axis, positive nose down) and rolled (about its
-/// x axis) by the given angles, as a homography on full-resolution pixels.
+/// Per camera of `rig`: where what the camera sees at a pixel at rest is seen
+/// when the body is pitched (about the ego's y axis, positive nose down) and
+/// rolled (about its x axis) by the given angles, as a homography on
+/// full-resolution pixels.
 std::vector<Eigen::Matrix3d> BodyWarps(const std::vector<CameraCalibration>& rig, double pitch_rad,
                                        double roll_rad);
 

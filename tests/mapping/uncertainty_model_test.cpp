@@ -83,12 +83,18 @@ TEST(UncertaintyModel, BGrowsWhereEvidenceIsRemovedFromPartOfALine) {
   EXPECT_NEAR(away_cut, away_full, 0.3 * away_full);
 }
 
-TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
-  Fixture f;
+// A straight divider from x = 0 to 20 m at `y`, both ends at the range edge.
+RawElement StraightDivider(double y) {
   RawElement e;
   e.cls = MapClass::kDivider;
-  for (double x = 0; x <= 20 + 1e-9; x += 0.5) e.line.emplace_back(x, 1.75), e.gap_m.push_back(0);
+  for (double x = 0; x <= 20 + 1e-9; x += 0.5) e.line.emplace_back(x, y), e.gap_m.push_back(0);
   e.start = e.end = EndKind::kRangeEdge;
+  return e;
+}
+
+TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
+  Fixture f;
+  const RawElement e = StraightDivider(1.75);
   VertexContext v;
   v.position = {12.0, 1.75};
   v.t = 0.6;
@@ -111,10 +117,7 @@ TEST(UncertaintyModel, TheCalibrationScalesTheMeasuredPartOnlyNotTheGap) {
 // terms where the drives have body motion ("Body motion" in docs/mapper.md).
 TEST(UncertaintyModel, ThePosePriorIsScaledOnlyWhenAskedTo) {
   Fixture f;
-  RawElement e;
-  e.cls = MapClass::kDivider;
-  for (double x = 0; x <= 20 + 1e-9; x += 0.5) e.line.emplace_back(x, 3.5), e.gap_m.push_back(0);
-  e.start = e.end = EndKind::kRangeEdge;
+  const RawElement e = StraightDivider(3.5);
   VertexContext v;
   v.position = {18.0, 3.5};  // far enough ahead that the pitch prior is metres along the ray
   v.t = 0.9;

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "synth/camera_rig.hpp"
-#include "synth/renderer.hpp"
+#include "tests/synth/marker_render.hpp"
 
 namespace mapunc::synth {
 namespace {
@@ -50,28 +50,13 @@ TEST(SynthBodyMotion, TheSameSeedGivesTheSameMotionAndNoSigmaNone) {
 
 // Row of the centroid of a yellow ground marker 11 m ahead in CAM_FRONT.
 double MarkerRow(const BodyPose& body) {
-  const auto rig = NuScenesRig();
-  const Pose2 ego{100.0, 100.0, 0.0};
-  World w;
   Marking m;
   m.line = {Eigen::Vector2d(110.8, 100.0), Eigen::Vector2d(111.2, 100.0)};
   m.width_m = 0.4;
   m.paint = Paint::kYellow;
-  w.markings.push_back(m);
-  RenderOptions opt;
-  opt.sensor_noise = false;
-  opt.weather = false;
-  const SceneRenderer r(w, Condition::kDay, 1, rig, Vec2(ego.x - 25, ego.y - 25),
-                        Vec2(ego.x + 25, ego.y + 25), opt);
-  cv::Mat img;
-  r.Render(0, ego, {}, 0, img, body);
-  double sv = 0, n = 0;
-  for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) {
-      const cv::Vec3b px = img.at<cv::Vec3b>(v, u);
-      if (px[2] > 150 && px[1] > 120 && px[0] < 120) sv += v, n += 1;
-    }
-  return n > 20 ? sv / n : -1.0;
+  const testing::PixelCentroid c =
+      testing::YellowCentroid(testing::RenderMarkerAlone(m, 0, Pose2{100.0, 100.0, 0.0}, body));
+  return c.count > 20 ? c.v : -1.0;
 }
 
 TEST(SynthBodyMotion, TheRigMovesWithTheBody) {

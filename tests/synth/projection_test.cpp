@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "synth/camera_rig.hpp"
-#include "synth/renderer.hpp"
+#include "tests/synth/marker_render.hpp"
 
 namespace mapunc::synth {
 namespace {
@@ -25,30 +25,14 @@ TEST(SynthProjection, GroundMarkerLandsOnTheCalibratedPixelInEveryCamera) {
       const Eigen::Vector2d p_ego =
           cam.sensor_to_ego.translation.head<2>() + dist * dir + 0.25 * dist * side;
       const Eigen::Vector2d p_world = ego.ToParent(p_ego);
-      World w;
       Marking m;
       const Eigen::Vector2d along = Pose2{0, 0, ego.yaw}.ToParent(dir);
       m.line = {p_world - 0.15 * along, p_world + 0.15 * along};
       m.width_m = 0.3;
       m.paint = Paint::kYellow;
-      w.markings.push_back(m);
-      RenderOptions opt;
-      opt.sensor_noise = false;
-      opt.weather = false;
-      opt.texture_res_m = 0.02;
-      const SceneRenderer r(w, Condition::kDay, 1, rig, Vec2(ego.x - 25, ego.y - 25),
-                            Vec2(ego.x + 25, ego.y + 25), opt);
-      cv::Mat img;
-      r.Render(c, ego, {}, 0, img);
-      double su = 0, sv = 0, n = 0;
-      for (int v = 0; v < img.rows; ++v)
-        for (int u = 0; u < img.cols; ++u) {
-          const cv::Vec3b px = img.at<cv::Vec3b>(v, u);
-          // Yellow paint: strong red and green, little blue (sky and grass are not).
-          const double wgt = px[2] > 150 && px[1] > 120 && px[0] < 120 ? 1.0 : 0.0;
-          su += wgt * u, sv += wgt * v, n += wgt;
-        }
-      ASSERT_GT(n, 20.0) << cam.channel << " marker not visible";
+      const testing::PixelCentroid blob =
+          testing::YellowCentroid(testing::RenderMarkerAlone(m, c, ego, {}, 0.02));
+      ASSERT_GT(blob.count, 20) << cam.channel << " marker not visible";
       // What the calibration predicts: the area centroid of the marker's
       // projected outline (perspective moves it a little off the projected centre).
       const Eigen::Vector2d side_e(-dir.y(), dir.x());
@@ -68,8 +52,8 @@ TEST(SynthProjection, GroundMarkerLandsOnTheCalibratedPixelInEveryCamera) {
         area += cr, cx += (a.x() + b.x()) * cr, cy += (a.y() + b.y()) * cr;
       }
       cx /= 3 * area, cy /= 3 * area;
-      EXPECT_NEAR(su / n, cx, 1.0) << cam.channel << " at " << dist << " m";
-      EXPECT_NEAR(sv / n, cy, 1.0) << cam.channel << " at " << dist << " m";
+      EXPECT_NEAR(blob.u, cx, 1.0) << cam.channel << " at " << dist << " m";
+      EXPECT_NEAR(blob.v, cy, 1.0) << cam.channel << " at " << dist << " m";
       // And the marker's centre point itself projects inside the rendered blob.
       const auto centre = cam.Project(Eigen::Vector3d(p_ego.x(), p_ego.y(), 0.0));
       ASSERT_TRUE(centre.has_value());

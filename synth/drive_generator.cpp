@@ -237,6 +237,22 @@ class Generator {
 
   double SceneTime(const SceneData& s, int64_t ts) const { return (ts - s.t0_us) * 1e-6; }
 
+  // The body's motion on its suspension in scene `s` (body_motion.hpp).
+  BodyMotion BodyOf(const SceneData& s) const {
+    const double sigma = opt_.realism.body_pitch_deg * M_PI / 180.0;
+    return BodyMotion(sigma, sigma, opt_.realism.body_heave_m,
+                      Mix64(opt_.seed * 1000003ULL + s.index));
+  }
+
+  // The ego pose's rotation as nuScenes records it: the heading, and with body
+  // motion the body's pitch and roll too (the translation stays on the ground).
+  Json EgoRotation(const SceneData& s, double t, double yaw) const {
+    if (opt_.realism.body_pitch_deg <= 0.0) return YawQuat(yaw);
+    const BodyPose b = BodyOf(s).At(t);
+    return Quat(QuatFromYaw(yaw) * Eigen::AngleAxisd(b.roll_rad, Eigen::Vector3d::UnitX()) *
+                Eigen::AngleAxisd(b.pitch_rad, Eigen::Vector3d::UnitY()));
+  }
+
   void BuildSceneTables(SceneData& s) {
     const int k = s.index;
     const std::string ks = std::to_string(k);
@@ -303,7 +319,7 @@ class Generator {
         const Pose2 ego = s.traffic.ego.PoseAt(SceneTime(s, f.ts), s.traffic.dt_s);
         ego_poses_.push_back(Json{{"token", f.token},
                                   {"timestamp", f.ts},
-                                  {"rotation", YawQuat(ego.yaw)},
+                                  {"rotation", EgoRotation(s, SceneTime(s, f.ts), ego.yaw)},
                                   {"translation", {R6(ego.x), R6(ego.y), 0.0}}});
         sample_data_.push_back(Json{{"token", f.token},
                                     {"sample_token", s.sample_tokens[sample]},
@@ -538,9 +554,7 @@ class Generator {
       ro.camera_gains = CameraGains(opt_.realism, gains, static_cast<int>(rig_.size()));
     const SceneRenderer renderer(s.world, s.cond, Mix64(opt_.seed * 1000003ULL + s.index), rig_, lo,
                                  hi, ro);
-    const double body_sigma = opt_.realism.body_pitch_deg * M_PI / 180.0;
-    const BodyMotion body(body_sigma, body_sigma, opt_.realism.body_heave_m,
-                          Mix64(opt_.seed * 1000003ULL + s.index));
+    const BodyMotion body = BodyOf(s);
     std::vector<const Frame*> work;
     for (const auto& f : frames_)
       if (f.scene == s.index) work.push_back(&f);

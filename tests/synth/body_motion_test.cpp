@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <opencv2/core.hpp>
 
+#include "common/geometry.hpp"
 #include "synth/camera_rig.hpp"
+#include "synth/drive_generator.hpp"
 #include "tests/synth/marker_render.hpp"
+#include "tests/synth/test_drive.hpp"
 
 namespace mapunc::synth {
 namespace {
@@ -70,6 +75,45 @@ TEST(SynthBodyMotion, TheRigMovesWithTheBody) {
   ASSERT_GT(down, 0.0);
   const double f = NuScenesRig()[0].fy;
   EXPECT_NEAR(rest - down, f * 0.01, 0.3 * f * 0.01);
+}
+
+// nuScenes records the body's pitch and roll in ego_pose.rotation; so does
+// the generator, with the heading as it was and the pose still on the ground.
+TEST(SynthBodyMotion, TheEgoPoseRecordsThePitchAndRollAndKeepsTheHeading) {
+  auto poses = [](double pitch_deg, const std::string& name) {
+    SynthOptions o;
+    o.out_dir = testing::ScratchDir(name).string();
+    o.scenes = 1;
+    o.duration_s = 4.0;
+    o.write_images = false;
+    o.realism.body_pitch_deg = pitch_deg;
+    GenerateDrive(o);
+    const auto j =
+        testing::LoadJson(std::filesystem::path(o.out_dir) / "v1.0-synth" / "ego_pose.json");
+    std::filesystem::remove_all(o.out_dir);
+    return j;
+  };
+  const auto still = poses(0.0, "body_still"), moving = poses(0.25, "body_moving");
+  ASSERT_EQ(still.size(), moving.size());
+  ASSERT_GT(still.size(), 100u);
+  double s2 = 0.0;
+  for (size_t i = 0; i < still.size(); ++i) {
+    const auto q = [](const nlohmann::json& r) {
+      return Eigen::Quaterniond(r[0].get<double>(), r[1].get<double>(), r[2].get<double>(),
+                                r[3].get<double>());
+    };
+    const Eigen::Quaterniond a = q(still[i]["rotation"]), b = q(moving[i]["rotation"]);
+    EXPECT_NEAR(YawOf(b), YawOf(a), 1e-4);
+    EXPECT_EQ(moving[i]["translation"][2].get<double>(), 0.0);
+    // The body's tilt: the angle between the two poses' up axes.
+    const double tilt = std::acos(
+        std::clamp((a * Eigen::Vector3d::UnitZ()).dot(b * Eigen::Vector3d::UnitZ()), -1.0, 1.0));
+    s2 += tilt * tilt;
+  }
+  // Pitch and roll each of sigma 0.25 degrees: the tilt's rms is sqrt(2) sigma.
+  const double rms = std::sqrt(s2 / still.size()), sigma = 0.25 * M_PI / 180.0;
+  EXPECT_GT(rms, 0.5 * std::sqrt(2.0) * sigma);
+  EXPECT_LT(rms, 2.0 * std::sqrt(2.0) * sigma);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
 // The ego's body moves on its suspension: it pitches when braking and
 // accelerating, rolls in bends and over camber, and rises and sinks over the
-// road's bumps. The cameras move with it while the recorded calibration and
-// the (planar) ego pose do not, so ground seen far away lands metres from
-// where a flat-ground projection with the nominal rig puts it. Real drives
-// have this; the generator draws it so that a map's b can be measured
-// against it (docs/synth.md, "Body motion").
+// road's bumps. The cameras move with it while the recorded calibration does
+// not, so ground seen far away lands metres from where a flat-ground
+// projection with the nominal rig puts it. Real drives have this (nuScenes
+// records the pitch and roll in its ego poses, and so does the generator);
+// the generator draws it so that the mapper can be measured against it
+// (docs/synth.md, "Body motion").
 #pragma once
 
 #include <cstdint>

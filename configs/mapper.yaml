@@ -13,9 +13,9 @@ mapper:
     exposure_alignment: false # cameras brought to one exposure from their overlaps: off, its
                               # estimate helps the dev drives and hurts the scored ones (docs/mapper.md)
     exposure_tolerance: 0.05  # gains all within 5 % of 1: nothing to correct
+    max_exposure_gain: 2.0
     body_registration: false  # the body's pitch and roll per frame, found against the BEV memory
                               # and undone before sampling (docs/mapper.md, "Body motion")
-    max_exposure_gain: 2.0
     object_mask: true         # tracked boxes (tracks topic / the drive's annotations) masked in
                               # the images: parked cars and buses make no lines (docs/mapper.md)
     object_mask_margin_m: 0.3 # each box grown by this on every side (pose, size, motion)

@@ -28,10 +28,10 @@ struct BevOptions {
   // Per-camera exposure alignment from the cameras' overlaps (exposure_gains.hpp):
   // gains within exposure_tolerance of 1 are not applied; each at most max_exposure_gain.
   bool exposure_alignment{};
-  bool body_registration{};  // the body's pitch and roll per frame from the ground
-                             // (body_registration.hpp)
   double exposure_tolerance{};
   double max_exposure_gain{};
+  bool body_registration{};  // the body's pitch and roll per frame from the ground
+                             // (body_registration.hpp)
   // Tracked objects' boxes (CameraSet::tracked_objects) masked in the images
   // (object_mask.hpp): grown by object_mask_margin_m, within object_mask_reach_m.
   bool object_mask{};

@@ -8,6 +8,7 @@
 // (docs/synth.md, "Body motion").
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 
 namespace mapunc::synth {
@@ -17,6 +18,12 @@ struct BodyPose {
   double pitch_rad = 0.0;  // about the ego's y axis (positive: nose down)
   double roll_rad = 0.0;   // about the ego's x axis
   double heave_m = 0.0;    // up
+
+  /// The body's rotation in the ego frame: roll after pitch.
+  Eigen::Quaterniond Rotation() const {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()));
+  }
 };
 
 /// A smooth, deterministic body motion: each of pitch, roll and heave is a

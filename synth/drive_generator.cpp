@@ -248,9 +248,7 @@ class Generator {
   // motion the body's pitch and roll too (the translation stays on the ground).
   Json EgoRotation(const SceneData& s, double t, double yaw) const {
     if (opt_.realism.body_pitch_deg <= 0.0) return YawQuat(yaw);
-    const BodyPose b = BodyOf(s).At(t);
-    return Quat(QuatFromYaw(yaw) * Eigen::AngleAxisd(b.roll_rad, Eigen::Vector3d::UnitX()) *
-                Eigen::AngleAxisd(b.pitch_rad, Eigen::Vector3d::UnitY()));
+    return Quat(QuatFromYaw(yaw) * BodyOf(s).At(t).Rotation());
   }
 
   void BuildSceneTables(SceneData& s) {

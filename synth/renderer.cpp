@@ -132,9 +132,7 @@ struct SceneRenderer::Impl {
     f.ego = ego;
     // The rig rides on the body: world <- ego (planar) <- body <- camera.
     const Eigen::Matrix3d Rwe = RotZ(ego.yaw);
-    const Eigen::Matrix3d Rwb = Rwe * (Eigen::AngleAxisd(body.roll_rad, Eigen::Vector3d::UnitX()) *
-                                       Eigen::AngleAxisd(body.pitch_rad, Eigen::Vector3d::UnitY()))
-                                          .toRotationMatrix();
+    const Eigen::Matrix3d Rwb = Rwe * body.Rotation().toRotationMatrix();
     const Eigen::Matrix3d Rwc = Rwb * cam.sensor_to_ego.rotation.toRotationMatrix();
     f.Rcw = Rwc.transpose();
     f.C = Vec3(ego.x, ego.y, body.heave_m) + Rwb * cam.sensor_to_ego.translation;

@@ -65,17 +65,22 @@ constexpr const char* kHelp =
     "  --drive DIR      dataroot of the drive\n"
     "  --version V      table version directory (default: the single v1.0-* under DIR)\n"
     "  --out FILE       recording to write (overwritten)\n"
-    "  --config FILE    mapper configuration (default <repo>/configs/mapper.yaml, section mapper:)\n"
+    "  --config FILE    mapper configuration (default <repo>/configs/mapper.yaml, section "
+    "mapper:)\n"
     "  --scene NAME     only this scene (repeatable)\n"
     "  --rate-hz R      tick rate (default 10)\n"
     "  --no-streaming   turn the streaming memory off\n"
     "  --no-object-mask do not give the mapper the drive's annotated boxes (with\n"
     "                   bev.object_mask on it masks them as it would the tracks topic's)\n"
     "  --bev-png DIR    also write the BEV image of every 20th map as PNG, the map drawn on\n"
-    "                   it (x forward is up; divider yellow, crossing blue, boundary green)\n";
+    "                   it (x forward is up; divider yellow, crossing blue, boundary green)\n"
+    "  --body-csv FILE  also write the body rotation found for every map (scene, stamp_ns,\n"
+    "                   pitch_rad, roll_rad; 0 where none was found); needs\n"
+    "                   bev.body_registration: true in the configuration\n";
 
 int RunMap(int argc, char** argv) {
-  Args args(argc, argv, {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png"},
+  Args args(argc, argv,
+            {"drive", "version", "out", "config", "scene", "rate-hz", "bev-png", "body-csv"},
             {"no-streaming", "no-object-mask"});
   if (args.Help()) {
     std::printf("%s", kHelp);
@@ -95,6 +100,14 @@ int RunMap(int argc, char** argv) {
   mapping::MapperOptions options = mapping::ParseMapperOptions(section);
   section.Finish();
   if (args.Has("no-streaming")) options.streaming.enabled = false;
+  std::ofstream body_csv;
+  if (args.Has("body-csv")) {
+    if (!options.bev.body_registration)
+      throw ArgError("--body-csv needs bev.body_registration: true in the configuration");
+    body_csv.open(args.Get("body-csv"));
+    if (!body_csv) throw ArgError("cannot write --body-csv " + args.Get("body-csv"));
+    body_csv << "scene,stamp_ns,pitch_rad,roll_rad\n";
+  }
   auto mapper = mapping::CreateMapper(options);
 
   const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
@@ -137,6 +150,9 @@ int RunMap(int argc, char** argv) {
         std::fprintf(stderr, "warning: %s t=%lld: %s\n", scene.name.c_str(),
                      static_cast<long long>(t), r.c_str());
       map_ms += report.total_ms;
+      if (body_csv.is_open())
+        body_csv << scene.name << ',' << set.stamp_ns << ',' << report.body_pitch_rad << ','
+                 << report.body_roll_rad << '\n';
       if (args.Has("bev-png") && maps % 20 == 0) {
         if (const auto* g = dynamic_cast<const mapping::GeometricMapper*>(mapper.get())) {
           std::filesystem::create_directories(args.Get("bev-png"));

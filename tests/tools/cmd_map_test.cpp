@@ -70,5 +70,54 @@ TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) 
   if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir);
 }
 
+// The body rotation the mapper finds, per map, for comparing with the drive's
+// recorded pitch and roll (docs/mapper.md, "Body motion").
+TEST(MapCommand, WritesTheBodyRotationFoundForEveryMapWhenRegistrationIsOn) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mapunc-map-body-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  const std::string drive = (dir / "drive").string();
+  ASSERT_EQ(std::system((bin + "synth --out " + drive +
+                         " --seed 3 --scenes 1 --duration-s 2 --body-pitch-deg 0.5 > " +
+                         (dir / "synth.log").string() + " 2>&1")
+                            .c_str()),
+            0);
+  std::string config = ReadText(fs::path(MAPUNC_SOURCE_DIR) / "configs" / "mapper.yaml");
+  const std::string off = "body_registration: false";
+  ASSERT_NE(config.find(off), std::string::npos);
+  const std::string shipped = (fs::path(MAPUNC_SOURCE_DIR) / "configs" / "mapper.yaml").string();
+  config.replace(config.find(off), off.size(), "body_registration: true");
+  std::ofstream(dir / "mapper.yaml") << config;
+
+  auto map = [&](const std::string& cfg) {
+    return std::system((bin + "map --drive " + drive + " --out " + (dir / "maps.db3").string() +
+                        " --config " + cfg + " --body-csv " + (dir / "body.csv").string() + " > " +
+                        (dir / "map.log").string() + " 2>&1")
+                           .c_str());
+  };
+  // With the shipped configuration (registration off) there is nothing to write.
+  EXPECT_NE(map(shipped), 0);
+  EXPECT_NE(ReadText(dir / "map.log").find("needs bev.body_registration: true"), std::string::npos)
+      << ReadText(dir / "map.log");
+
+  ASSERT_EQ(map((dir / "mapper.yaml").string()), 0) << ReadText(dir / "map.log");
+  std::ifstream csv(dir / "body.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, "scene,stamp_ns,pitch_rad,roll_rad");
+  int rows = 0, turned = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    const double pitch = std::stod(line.substr(line.rfind(',', line.rfind(',') - 1) + 1));
+    const double roll = std::stod(line.substr(line.rfind(',') + 1));
+    turned += pitch != 0.0 || roll != 0.0;
+  }
+  EXPECT_GT(rows, 10);   // one per map
+  EXPECT_GT(turned, 0);  // the body moved by 0.5 degrees: rotations were found
+  if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mapunc

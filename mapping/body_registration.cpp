@@ -86,16 +86,17 @@ BodyEstimate EstimateBodyRotation(const GroundLookup& lookup, const std::vector<
   est.cells = static_cast<int>(samples.size());
 
   const std::vector<CameraCalibration>& rig = lookup.rig();
-  const double r = lookup.reduction();
   auto cost = [&](double pitch, double roll) {
     const std::vector<Eigen::Matrix3d> warps = BodyWarps(rig, pitch, roll);
     double sum = 0.0;
     for (const Sample& s : samples) {
       const cv::Mat& img = images[s.camera];
-      const Eigen::Vector3d p((s.pixel % img.cols + 0.5) * r, (s.pixel / img.cols + 0.5) * r, 1.0);
-      const Eigen::Vector3d q = warps[s.camera] * p;
+      double u = 0.0, v = 0.0;
+      // Bilinear between pixel centres (at k + 0.5 in WarpedPoint's coordinates).
       const double value =
-          q.z() > 0.0 ? Bilinear(img, q.x() / q.z() / r - 0.5, q.y() / q.z() / r - 0.5) : -1.0;
+          WarpedPoint(warps[s.camera], s.pixel, img.cols, lookup.reduction(), &u, &v)
+              ? Bilinear(img, u - 0.5, v - 0.5)
+              : -1.0;
       const double d =
           value < 0.0 ? kTruncateGrey : std::min(kTruncateGrey, std::abs(value - s.memory));
       sum += d * d;

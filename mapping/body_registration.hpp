@@ -48,16 +48,27 @@ BodyEstimate EstimateBodyRotation(const GroundLookup& lookup, const std::vector<
                                   const cv::Mat& memory_gray, const cv::Mat& memory_known,
                                   const BodyRegistrationOptions& options);
 
-/// The working-scale pixel index camera `cam` sees `pixel` (working-scale
-/// index, image `width` x `height`, 1 / `reduction`) at under `warp`; -1
-/// outside the image.
+/// Where a camera at rest would see working-scale pixel `pixel` (row-major
+/// index in an image `width` wide, 1 / `reduction` of the calibrated size),
+/// seen through `warp`: working-scale coordinates with pixel k covering [k,
+/// k + 1) (so its centre is k + 0.5). False behind the camera.
+inline bool WarpedPoint(const Eigen::Matrix3d& warp, int32_t pixel, int width, int reduction,
+                        double* u, double* v) {
+  const double r = reduction;
+  const Eigen::Vector3d q =
+      warp * Eigen::Vector3d((pixel % width + 0.5) * r, (pixel / width + 0.5) * r, 1.0);
+  if (q.z() <= 0.0) return false;
+  *u = q.x() / q.z() / r;
+  *v = q.y() / q.z() / r;
+  return true;
+}
+
+/// The working-scale pixel index `pixel` is seen at through `warp`
+/// (WarpedPoint); -1 outside the `width` x `height` image.
 inline int32_t WarpedPixel(const Eigen::Matrix3d& warp, int32_t pixel, int width, int height,
                            int reduction) {
-  const double r = reduction;
-  const Eigen::Vector3d p((pixel % width + 0.5) * r, (pixel / width + 0.5) * r, 1.0);
-  const Eigen::Vector3d q = warp * p;
-  if (q.z() <= 0.0) return -1;
-  const double u = q.x() / q.z() / r, v = q.y() / q.z() / r;
+  double u = 0.0, v = 0.0;
+  if (!WarpedPoint(warp, pixel, width, reduction, &u, &v)) return -1;
   if (u < 0.0 || v < 0.0 || u >= width || v >= height) return -1;
   return static_cast<int32_t>(v) * width + static_cast<int32_t>(u);
 }

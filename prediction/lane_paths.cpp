@@ -6,6 +6,7 @@
 
 #include "prediction/candidate_paths.hpp"
 #include "prediction/path_stations.hpp"
+#include "prediction/shared_lane_shift.hpp"
 
 namespace mapunc::prediction {
 namespace {
@@ -82,27 +83,38 @@ std::vector<LaneStart> FindLaneStarts(const MotionState& m, const MapContext& ma
 
 // How well the agent's recent poses (now, and back to lane_match_history_s) agree with
 // following this lane, as a log-likelihood against the kinematic hypothesis, which
-// explains the same poses by construction: per pose, a Laplace density of the lateral
-// offset with scale b = sqrt(b_driver^2 + n'Σn / 2) relative to its peak at b = b_driver,
-// log(b_driver / b) - |offset| / b, and the heading mismatch -|Δheading| / heading_scale;
-// averaged over the poses. The map's lateral spread both widens and lowers the match, so
-// a lane the mapper is unsure of never outweighs the kinematic hypothesis by being vague,
-// and an agent that has not followed the lane for the last second is not on it.
-double LaneHistoryMatch(const Lane& lane, const MotionState& m, const PredictorOptions& o) {
-  const double bd = o.driver_lateral_b_m;
-  double sum = 0.0;
+// explains the same poses by construction (its peak density, b_driver per pose). The
+// lateral offsets: the lane's error is one shift shared by the poses, of the map's scale
+// at the agent (shared_lane_shift.hpp), so a lane the mapper is unsure of pays for its
+// vagueness once and still fits an agent driving parallel to it, while one the agent has
+// not followed (offsets changing over the last second) does not. Headings: -|Δheading| /
+// heading_scale per pose. Both averaged over the poses (consecutive poses of one track are
+// not independent evidence).
+struct LaneMatch {
+  double log_match = 0.0;
+  double shift_m = 0.0;  // where the lane lies, as the agent's offsets say (left > 0)
+};
+
+LaneMatch MatchRecentMotion(const Lane& lane, const MotionState& m, const PredictorOptions& o) {
+  if (m.num_recent == 0) return {};
+  std::vector<double> offsets;
+  double heading = 0.0, b_map = 0.0;
   for (int j = 0; j < m.num_recent; ++j) {
     const Pose2& q = m.recent[j];
     const Projection p = Project(lane, Eigen::Vector2d(q.x, q.y));
     const auto& a = lane.pts[p.seg];
     const auto& b = lane.pts[p.seg + 1];
     const Eigen::Vector2d u = (b.p - a.p).normalized();
-    const double var = (a.cov.Scaled(1.0 - p.w) + b.cov.Scaled(p.w)).Along(-u.y(), u.x());
-    const double b_lat = std::sqrt(bd * bd + 0.5 * std::max(0.0, var));
-    const double dh = WrapAngle(std::atan2(u.y(), u.x()) - q.yaw);
-    sum += std::log(bd / b_lat) - std::abs(p.offset) / b_lat - std::abs(dh) / o.heading_scale_rad;
+    if (j == 0) {
+      const double var = (a.cov.Scaled(1.0 - p.w) + b.cov.Scaled(p.w)).Along(-u.y(), u.x());
+      b_map = LaplaceScaleOfSigma(std::sqrt(std::max(0.0, var)));
+    }
+    offsets.push_back(p.offset);
+    heading -= std::abs(WrapAngle(std::atan2(u.y(), u.x()) - q.yaw)) / o.heading_scale_rad;
   }
-  return m.num_recent > 0 ? sum / m.num_recent : 0.0;
+  const SharedLaneShift shift = EstimateSharedLaneShift(offsets, b_map, o.driver_lateral_b_m);
+  const double n = m.num_recent;
+  return {(shift.log_evidence + heading) / n, shift.mean_m};
 }
 
 // One lane sequence from a start: the points ahead of the agent, in order.
@@ -164,11 +176,12 @@ std::vector<LaneSequence> ExpandSequences(const MapContext& map, const LaneStart
   return leaves;
 }
 
-// The stations of one sequence in the agent frame, each fusing the lane point and the
-// kinematic extrapolation laterally by precision: a lane the mapper is unsure of pulls less.
-void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, const MotionState& m,
-                   const AgentFrame& frame, const Reach& reach, const PredictorOptions& o,
-                   CandidatePath* path) {
+// The stations of one sequence in the agent frame, each fusing the lane point (moved
+// sideways by the lane's estimated shift) and the kinematic extrapolation laterally by
+// precision: a lane the mapper is unsure of pulls less.
+void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, double shift_m,
+                   const MotionState& m, const AgentFrame& frame, const Reach& reach,
+                   const PredictorOptions& o, CandidatePath* path) {
   const double T = HorizonS(o);
   const double spacing = StationSpacing(reach, o);
   const double kappa_kin = m.yaw_rate_rps / std::max(m.speed_mps, 1.0);
@@ -205,9 +218,10 @@ void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, c
       cg = last_cov;
     }
     Station st;
-    const Eigen::Vector2d lane_pt = frame.ToAgent(pg);
-    const Eigen::Vector2d dir = frame.ToAgent(pg + last_dir) - lane_pt;
+    const Eigen::Vector2d on_lane = frame.ToAgent(pg);
+    const Eigen::Vector2d dir = frame.ToAgent(pg + last_dir) - on_lane;
     const Eigen::Vector2d nrm(-dir.y(), dir.x());
+    const Eigen::Vector2d lane_pt = on_lane + shift_m * nrm;
     st.map_var_lat = frame.CovToAgent(cg).Along(nrm.x(), nrm.y());
     Eigen::Vector2d kin;
     if (std::abs(kappa_kin) < 1e-6) {
@@ -239,13 +253,14 @@ void AddLanePaths(const MotionState& m, const AgentFrame& frame, const MapContex
     const Lane& first = map.lanes()[ls.lane];
     // Prior of following this lane: it exists (detection score x class probability) and
     // the agent's recent motion agrees with it.
-    const double prior = std::log(first.confidence + 1e-3) + LaneHistoryMatch(first, m, o);
+    const LaneMatch match = MatchRecentMotion(first, m, o);
+    const double prior = std::log(first.confidence + 1e-3) + match.log_match;
     const Eigen::Vector2d start_dir = (first.pts[ls.seg + 1].p - first.pts[ls.seg].p).normalized();
     for (const LaneSequence& leaf : ExpandSequences(map, ls, s_need, kMaxLanePaths - made)) {
       CandidatePath path;
       path.kind = PathKind::kLane;
       path.base_score = prior + leaf.log_branch;
-      FusedStations(leaf, start_dir, m, frame, reach, o, &path);
+      FusedStations(leaf, start_dir, match.shift_m, m, frame, reach, o, &path);
       out->push_back(std::move(path));
       ++made;
     }

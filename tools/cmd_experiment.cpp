@@ -540,7 +540,12 @@ int RunUncertainty(int argc, char** argv) {
                 row["goals"].push_back({dbg.kinds[g.path], g.path, g.s, g.score,
                                         dbg.base_scores[g.path], g.log_road, g.off_road});
               int lanes = 0;
-              for (int kd : dbg.kinds) lanes += kd == static_cast<int>(prediction::PathKind::kLane);
+              row["lane_priors"] = nlohmann::json::array();
+              for (size_t k = 0; k < dbg.kinds.size(); ++k)
+                if (dbg.kinds[k] == static_cast<int>(prediction::PathKind::kLane)) {
+                  ++lanes;
+                  row["lane_priors"].push_back(dbg.base_scores[k]);
+                }
               row["lane_paths"] = lanes;
             }
             j["rows"].push_back(row);

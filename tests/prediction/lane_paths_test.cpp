@@ -78,6 +78,35 @@ TEST(LanePaths, ALaneTheMapIsUnsureOfLosesToTheKinematicMode) {
   EXPECT_LT(MostProbable(unsure).steps.back().y, MostProbable(ignored).steps.back().y - 2.0);
 }
 
+// The lane path of an agent that has driven straight along y = 0 at 10 m/s past a straight
+// lane mapped at y = lane_y with scale b.
+CandidatePath OnlyLanePath(double lane_y, double b, bool use_b) {
+  PredictorOptions o = ShippedPredictorOptions();
+  o.use_map_uncertainty = use_b;
+  const MapContext ctx = MapContext::Build(
+      MakeMap({Line(1, MapClass::kCenterline, {{-30, lane_y}, {80, lane_y}}, b, b)}), o);
+  const MotionState m = EstimateMotion(Agent(), o);
+  std::vector<CandidatePath> paths;
+  AddLanePaths(m, AgentFrame(m.pose), ctx, ComputeReach(m, false, o), o, &paths);
+  EXPECT_EQ(paths.size(), 1u);
+  return paths.empty() ? CandidatePath{} : paths[0];
+}
+
+TEST(LanePaths, AnUnsureLaneTheAgentDrivesParallelToIsFollowedWhereTheAgentIs) {
+  // The lane is mapped 0.8 m to the agent's right, to b = 0.8 m, and the agent has kept
+  // 0.8 m left of it for the last second: the lane is where the agent drives, so its path
+  // runs on along y = 0. Told b = 0 the path joins the mapped line ahead.
+  const CandidatePath unsure = OnlyLanePath(-0.8, 0.8, true);
+  const CandidatePath ignored = OnlyLanePath(-0.8, 0.8, false);
+  ASSERT_FALSE(unsure.st.empty());
+  ASSERT_FALSE(ignored.st.empty());
+  EXPECT_GT(unsure.st.back().p.y(), -0.25);
+  EXPECT_LT(ignored.st.back().p.y(), -0.6);
+  // And it fits the agent better than three independent 0.8 m errors would: its prior is
+  // within a nat of the same lane mapped where the agent drives, to the same b.
+  EXPECT_GT(unsure.base_score, OnlyLanePath(0.0, 0.8, true).base_score - 1.0);
+}
+
 TEST(LanePaths, ALanesPriorIsItsExistenceTimesItsMatchToTheRecentMotion) {
   // Two lanes alike but for their detection score: the surer one has the higher prior,
   // by log of the score ratio.

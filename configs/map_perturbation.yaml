@@ -3,6 +3,7 @@
 # Every key is required. Drawn per element and per tick, in the map's ego frame.
 perturbation:
   seed: 7
+  draws: 8                  # independent perturbations per tick, pooled by the perturbed rows
   scale_min_m: 0.05         # per-element error scale s, log-uniform in [min, max]
   scale_max_m: 2.0          #   (the online maps' mean b is 0.6-1.3 m, docs/predictor.md)
   rotation_arm_m: 15.0      # rotation ~ Laplace(0, s / arm) rad about the element's centre

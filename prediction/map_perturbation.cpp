@@ -116,6 +116,7 @@ void Place(const std::vector<V2>& pts, double scale, double angle, V2 shift, dou
 MapPerturbationOptions ParseMapPerturbationOptions(ConfigReader cfg) {
   MapPerturbationOptions o;
   o.seed = static_cast<uint64_t>(cfg.Int("seed", 0, 1 << 30));
+  o.draws = cfg.Int("draws", 1, 64);
   o.scale_min_m = cfg.Double("scale_min_m", 0.001, 20.0);
   o.scale_max_m = cfg.Double("scale_max_m", o.scale_min_m, 20.0);
   o.rotation_arm_m = cfg.Double("rotation_arm_m", 0.1, 1000.0);

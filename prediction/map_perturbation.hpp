@@ -26,6 +26,9 @@ namespace mapunc::prediction {
 
 struct MapPerturbationOptions {
   uint64_t seed{};
+  // Independent perturbations of every tick, pooled by the perturbed rows: one draw's
+  // oracle-against-no-b difference swings by more than the effect it measures.
+  int draws{};
   double scale_min_m{};
   double scale_max_m{};
   double rotation_arm_m{};
@@ -44,6 +47,12 @@ MapPerturbationOptions ParseMapPerturbationOptions(ConfigReader cfg);
 struct PerturbationCounts {
   int elements = 0, dropped = 0, false_lines = 0, cut = 0;
 };
+
+/// The stream of draw `draw` (0-based) of a tick whose own stream is `tick_stream`; draw 0
+/// is the tick's stream itself.
+inline uint64_t DrawStream(uint64_t tick_stream, int draw) {
+  return tick_stream + static_cast<uint64_t>(draw) * 0x9E3779B97F4A7C15ull;
+}
 
 /// The true map `truth` perturbed; every vertex's b is the oracle scale of its error.
 /// `stream` selects an independent draw (the experiment passes the tick's stamp).

@@ -62,7 +62,8 @@ constexpr const char* kHelp =
     "agent with a full 2 s history and 3 s future through the predictor service's engine (no\n"
     "DDS), each row the shipped predictor with one input changed: gt_map (the ground-truth\n"
     "map, b = 0), no_map (no map), perturbed_no_unc / perturbed_oracle_unc (the ground-truth\n"
-    "map with seeded errors, b = 0 / b = the true scale of each error), online_no_unc (the\n"
+    "map with seeded errors, b = 0 / b = the true scale of each error; `draws` independent\n"
+    "perturbations of every tick, pooled), online_no_unc (the\n"
     "online map, b treated as zero), online_unc (the same map with its b), and\n"
     "constant_velocity. Rows the drive cannot give (no camera images: online_*; no map\n"
     "expansion: gt_map, perturbed_*) are left out and the output says why. Prints minADE /\n"
@@ -247,7 +248,22 @@ RowPlan PlanRows(const drive::NuScenesDrive& drv,
 struct MissFlips {
   int from, to;
   int64_t fixed[2] = {}, broken[2] = {};  // [ego, agents]
+  void Count(const AgentPrediction& a, const AgentPrediction& b,
+             const std::vector<Eigen::Vector2d>& truth, bool is_ego) {
+    const auto sa = metrics::ScoreTrajectory(a.modes, truth);
+    const auto sb = metrics::ScoreTrajectory(b.modes, truth);
+    if (!sa || !sb) return;
+    fixed[is_ego ? 0 : 1] += sa->miss && !sb->miss;
+    broken[is_ego ? 0 : 1] += !sa->miss && sb->miss;
+  }
 };
+
+void AddCounts(const prediction::PerturbationCounts& pc, prediction::PerturbationCounts* total) {
+  total->elements += pc.elements;
+  total->dropped += pc.dropped;
+  total->false_lines += pc.false_lines;
+  total->cut += pc.cut;
+}
 
 int RunUncertainty(int argc, char** argv) {
   Args args(argc, argv,
@@ -323,6 +339,7 @@ int RunUncertainty(int argc, char** argv) {
   std::vector<MissFlips> flips;
   if (present[kOnlineUnc]) flips.push_back({kOnlineNoUnc, kOnlineUnc});
   if (present[kPerturbedOracleUnc]) flips.push_back({kPerturbedNoUnc, kPerturbedOracleUnc});
+  MissFlips* perturbed_flips = present[kPerturbedOracleUnc] ? &flips.back() : nullptr;
   prediction::PerturbationCounts perturbed_total;
   int64_t ticks_total = 0, maps_made = 0, maps_missing = 0, unreadable = 0, gt_failed = 0;
   const auto t_all = std::chrono::steady_clock::now();
@@ -380,6 +397,14 @@ int RunUncertainty(int argc, char** argv) {
       const bool unc = r == kPerturbedOracleUnc || r == kOnlineUnc || r == kGtMap;
       engines.emplace_back(unc ? with : without, engine_options);
     }
+    // The perturbation's further draws (the rows' own engines take draw 0): an engine pair
+    // each, [2 d] without b and [2 d + 1] with the oracle's, pooled into the perturbed rows.
+    const int extra_draws = present[kPerturbedNoUnc] ? perturbation.draws - 1 : 0;
+    std::vector<prediction::PredictionEngine> draw_engines;
+    for (int d = 0; d < extra_draws; ++d) {
+      draw_engines.emplace_back(without, engine_options);
+      draw_engines.emplace_back(with, engine_options);
+    }
     // Per tick: which ids exist, for the full-history / full-future test.
     std::vector<std::unordered_map<uint32_t, Eigen::Vector2d>> where(n);
     for (int i = 0; i < n; ++i) {
@@ -425,12 +450,7 @@ int RunUncertainty(int argc, char** argv) {
           prediction::PerturbationCounts pc;
           perturbed =
               prediction::PerturbMap(gt, perturbation, static_cast<uint64_t>(ticks[i]), &pc);
-          if (scored_tick) {
-            perturbed_total.elements += pc.elements;
-            perturbed_total.dropped += pc.dropped;
-            perturbed_total.false_lines += pc.false_lines;
-            perturbed_total.cut += pc.cut;
-          }
+          if (scored_tick) AddCounts(pc, &perturbed_total);
         } else {
           eligible.clear();  // every row on the same samples
         }
@@ -449,6 +469,24 @@ int RunUncertainty(int argc, char** argv) {
         if (map_of[r]) engine.OnMap(*map_of[r], true);
         prediction::EngineOutput out = engine.OnTracks(tracks[i], &eligible);
         for (auto& a : out.set.agents) pred_of[r][a.agent_id] = std::move(a);
+      }
+      std::vector<std::unordered_map<uint32_t, AgentPrediction>> draw_pred(draw_engines.size());
+      for (int d = 0; d < extra_draws; ++d) {
+        VectorMap drawn;
+        if (gt_ok) {
+          prediction::PerturbationCounts pc;
+          drawn = prediction::PerturbMap(
+              gt, perturbation, prediction::DrawStream(static_cast<uint64_t>(ticks[i]), d + 1),
+              &pc);
+          if (scored_tick) AddCounts(pc, &perturbed_total);
+        }
+        for (int k : {2 * d, 2 * d + 1}) {
+          prediction::PredictionEngine& engine = draw_engines[k];
+          engine.OnEgo(ego[i]);
+          if (gt_ok) engine.OnMap(drawn, true);
+          prediction::EngineOutput out = engine.OnTracks(tracks[i], &eligible);
+          for (auto& a : out.set.agents) draw_pred[k][a.agent_id] = std::move(a);
+        }
       }
       if (online_ok[i] && scored_tick && !eligible.empty()) {
         ++maps_seen;
@@ -495,13 +533,14 @@ int RunUncertainty(int argc, char** argv) {
         for (int r = 0; r < kNumRows; ++r)
           if (present[r])
             (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(pred_of[r][id], truth, is_ego);
-        for (MissFlips& f : flips) {
-          const auto a = metrics::ScoreTrajectory(pred_of[f.from][id].modes, truth);
-          const auto b = metrics::ScoreTrajectory(pred_of[f.to][id].modes, truth);
-          if (a && b) {
-            f.fixed[is_ego ? 0 : 1] += a->miss && !b->miss;
-            f.broken[is_ego ? 0 : 1] += !a->miss && b->miss;
-          }
+        for (MissFlips& f : flips) f.Count(pred_of[f.from][id], pred_of[f.to][id], truth, is_ego);
+        for (int d = 0; d < extra_draws; ++d) {
+          const auto a = draw_pred[2 * d].find(id), b = draw_pred[2 * d + 1].find(id);
+          if (a == draw_pred[2 * d].end() || b == draw_pred[2 * d + 1].end()) continue;
+          auto& scorers = is_ego ? ego_scorers : agent_scorers;
+          (void)scorers[kPerturbedNoUnc].Add(a->second, truth, is_ego);
+          (void)scorers[kPerturbedOracleUnc].Add(b->second, truth, is_ego);
+          perturbed_flips->Count(a->second, b->second, truth, is_ego);
         }
         if (samples.is_open() && track.cls != AgentClass::kPedestrian) {
           const prediction::MotionState ms = prediction::EstimateMotion(track, shipped);
@@ -649,6 +688,7 @@ int RunUncertainty(int argc, char** argv) {
                    {"ground_truth_failed", gt_failed}};
     if (want_truth)
       j["perturbation"] = {{"seed", perturbation.seed},
+                           {"draws", perturbation.draws},
                            {"elements", perturbed_total.elements},
                            {"dropped", perturbed_total.dropped},
                            {"false_lines", perturbed_total.false_lines},

@@ -119,8 +119,19 @@ TEST(MapPerturbation, DropsAddsAndCutsAtTheirRatesWithFalseLinesMarkedUnsure) {
     EXPECT_GE(p.elements[i].vertices.front().b_y, o.false_offset_min_m);
 }
 
+TEST(MapPerturbation, DrawZeroIsTheTicksOwnStreamAndFurtherDrawsDiffer) {
+  const MapPerturbationOptions o = ShippedPerturbation();
+  const VectorMap truth = ManyLines(60);
+  auto first_x = [](const VectorMap& m) { return m.elements.front().vertices.front().x; };
+  EXPECT_EQ(first_x(PerturbMap(truth, o, DrawStream(17, 0))), first_x(PerturbMap(truth, o, 17)));
+  const double d1 = first_x(PerturbMap(truth, o, DrawStream(17, 1)));
+  EXPECT_NE(d1, first_x(PerturbMap(truth, o, 17)));
+  EXPECT_NE(d1, first_x(PerturbMap(truth, o, DrawStream(17, 2))));
+  EXPECT_NE(d1, first_x(PerturbMap(truth, o, DrawStream(18, 1))));
+}
+
 TEST(MapPerturbation, ConfigMissingAKeyIsRefusedNamingIt) {
-  ConfigReader root = ConfigReader::FromString("perturbation:\n  seed: 1\n", "test.yaml");
+  ConfigReader root = ConfigReader::FromString("perturbation:\n  seed: 1\n  draws: 1\n", "test.yaml");
   EXPECT_THROW(
       {
         try {

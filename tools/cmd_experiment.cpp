@@ -86,7 +86,8 @@ constexpr const char* kHelp =
     "                       iterations; the reported figures come from the default path\n"
     "  --no-online          leave the online rows out (no mapping: quick runs of the others)\n"
     "  --samples FILE       diagnostics: one JSON line per scored vehicle sample (errors of\n"
-    "                       every row, the map near its true future) and per tick the online\n"
+    "                       every row, its chosen goals and lane paths' priors, the map near\n"
+    "                       its true future; perturbation draw 0) and per tick the online\n"
     "                       map's divider/boundary vertices with b and their error to the\n"
     "                       ground truth\n";
 

@@ -659,11 +659,13 @@ int RunUncertainty(int argc, char** argv) {
                 maps_seen ? double(derived_lanes) / maps_seen : 0.0);
   }
   if (want_truth)
-    std::printf("perturbed maps: %lld elements, %lld dropped, %lld false lines, %lld cut short\n",
-                static_cast<long long>(perturbed_total.elements),
-                static_cast<long long>(perturbed_total.dropped),
-                static_cast<long long>(perturbed_total.false_lines),
-                static_cast<long long>(perturbed_total.cut));
+    std::printf(
+        "perturbed maps (%d draws per tick, pooled: the perturbed rows score %d x the samples "
+        "of the others): %lld elements, %lld dropped, %lld false lines, %lld cut short\n",
+        perturbation.draws, perturbation.draws, static_cast<long long>(perturbed_total.elements),
+        static_cast<long long>(perturbed_total.dropped),
+        static_cast<long long>(perturbed_total.false_lines),
+        static_cast<long long>(perturbed_total.cut));
   for (const MissFlips& f : flips)
     std::printf("misses of %s that %s avoids / adds: ego %lld / %lld, agents %lld / %lld\n",
                 kRows[f.from], kRows[f.to], static_cast<long long>(f.fixed[0]),

@@ -1,0 +1,113 @@
+// `mapunc experiment uncertainty` as other tools read it: the rows and their counts in --json,
+// the perturbed rows pooling their draws, and the rows a drive cannot give left out with the
+// reason (docs/predictor.md, "Experiment").
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace mapunc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+class ExperimentCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mapunc-experiment-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // 7 s: every agent of the middle second has its 2 s of history and 3 s of future.
+    ASSERT_EQ(
+        std::system((bin_ + "synth --out " + drive() + " --seed 3 --scenes 1 --duration-s 7 > " +
+                     (dir_ / "synth.log").string() + " 2>&1")
+                        .c_str()),
+        0)
+        << ReadText(dir_ / "synth.log");
+  }
+  void TearDown() override {
+    if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir_);
+  }
+  std::string drive() const { return (dir_ / "drive").string(); }
+
+  // The shipped perturbation with `draws` draws per tick.
+  std::string PerturbationWithDraws(int draws) const {
+    std::string cfg = ReadText(fs::path(MAPUNC_SOURCE_DIR) / "configs" / "map_perturbation.yaml");
+    const size_t at = cfg.find("  draws: ");
+    EXPECT_NE(at, std::string::npos);
+    cfg.replace(at, cfg.find('\n', at) - at, "  draws: " + std::to_string(draws));
+    const fs::path out = dir_ / ("perturbation-" + std::to_string(draws) + ".yaml");
+    std::ofstream(out) << cfg;
+    return out.string();
+  }
+
+  // Runs the experiment without the online rows; its --json, or null when it failed.
+  nlohmann::json Run(const std::string& extra) const {
+    const fs::path json = dir_ / "exp.json", log = dir_ / "exp.log";
+    fs::remove(json);
+    const int rc =
+        std::system((bin_ + "experiment uncertainty --drive " + drive() + " --no-online --json " +
+                     json.string() + " " + extra + " > " + log.string() + " 2>&1")
+                        .c_str());
+    EXPECT_EQ(rc, 0) << ReadText(log);
+    if (rc != 0 || !fs::exists(json)) return nullptr;
+    return nlohmann::json::parse(ReadText(json));
+  }
+
+  fs::path dir_;
+  const std::string bin_ = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+};
+
+TEST_F(ExperimentCommand, ThePerturbedRowsPoolTheirDrawsOnTheSameSamples) {
+  const nlohmann::json one = Run("--perturbation-config " + PerturbationWithDraws(1));
+  const nlohmann::json three = Run("--perturbation-config " + PerturbationWithDraws(3));
+  ASSERT_FALSE(one.is_null());
+  ASSERT_FALSE(three.is_null());
+  for (const char* part : {"rows", "agents"}) {
+    const int64_t n = three[part]["no_map"]["count"];
+    ASSERT_GT(n, 0) << part;
+    EXPECT_EQ(three[part]["gt_map"]["count"], n) << part;
+    EXPECT_EQ(three[part]["constant_velocity"]["count"], n) << part;
+    EXPECT_EQ(three[part]["perturbed_no_unc"]["count"], 3 * n) << part;
+    EXPECT_EQ(three[part]["perturbed_oracle_unc"]["count"], 3 * n) << part;
+    EXPECT_EQ(one[part]["perturbed_no_unc"]["count"], n) << part;
+    // Draw 0 is the single draw itself, so pooling never hides its misses.
+    const double pooled_misses = three[part]["perturbed_no_unc"]["MR"].get<double>() * 3 * n;
+    const double single_misses = one[part]["perturbed_no_unc"]["MR"].get<double>() * n;
+    EXPECT_GE(pooled_misses + 1e-9, single_misses) << part;
+  }
+  // Every draw perturbs every element of every scored tick, each its own way.
+  EXPECT_EQ(three["perturbation"]["draws"], 3);
+  EXPECT_EQ(three["perturbation"]["elements"], 3 * one["perturbation"]["elements"].get<int64_t>());
+  EXPECT_NE(three["perturbation"]["dropped"], 3 * one["perturbation"]["dropped"].get<int64_t>());
+  EXPECT_NE(three["omitted"]["online_unc"].get<std::string>().find("not asked for"),
+            std::string::npos);
+}
+
+TEST_F(ExperimentCommand, ADriveWithoutMapExpansionLeavesTheMapRowsOutAndSaysWhy) {
+  fs::remove_all(fs::path(drive()) / "maps" / "expansion");
+  const nlohmann::json j = Run("");
+  ASSERT_FALSE(j.is_null());
+  EXPECT_GT(j["rows"]["no_map"]["count"].get<int64_t>(), 0);
+  EXPECT_TRUE(j["rows"].contains("constant_velocity"));
+  for (const char* row : {"gt_map", "perturbed_no_unc", "perturbed_oracle_unc"}) {
+    EXPECT_FALSE(j["rows"].contains(row)) << row;
+    ASSERT_TRUE(j["omitted"].contains(row)) << row;
+    EXPECT_NE(j["omitted"][row].get<std::string>().find("no map expansion"), std::string::npos)
+        << j["omitted"][row];
+  }
+  EXPECT_FALSE(j.contains("perturbation"));
+}
+
+}  // namespace
+}  // namespace mapunc

@@ -7,21 +7,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "dds/bag_io.hpp"
 #include "recording/bag.hpp"
+#include "tests/support/read_text.hpp"
 
 namespace mapunc {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using mapunc::testing::ReadText;
 
 TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) {
   const fs::path dir = fs::temp_directory_path() / ("mapunc-map-cmd-" + std::to_string(::getpid()));

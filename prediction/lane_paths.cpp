@@ -98,6 +98,7 @@ struct LaneMatch {
 LaneMatch MatchRecentMotion(const Lane& lane, const MotionState& m, const PredictorOptions& o) {
   if (m.num_recent == 0) return {};
   std::vector<double> offsets;
+  offsets.reserve(m.num_recent);
   double heading = 0.0, b_map = 0.0;
   for (int j = 0; j < m.num_recent; ++j) {
     const Pose2& q = m.recent[j];

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace mapunc::prediction {
 namespace {
@@ -10,19 +9,18 @@ namespace {
 // Below this map scale the prior on δ is a point mass at 0 to double precision.
 constexpr double kPointMassB = 1e-6;
 
-// ∫ exp(e0 + k x) dx over [0, len] as its log, and the mean of x under it.
+// ∫ exp(e0 + k x) dx over [0, len] as its log, and the mean of x under it (a truncated
+// exponential). Written so that neither overflows for a steep k of either sign.
 void IntervalMass(double e0, double k, double len, double* log_mass, double* mean) {
   const double kl = k * len;
   if (std::abs(kl) < 1e-9) {
     *log_mass = e0 + std::log(len);
     *mean = 0.5 * len;
-  } else if (k > 0.0) {
-    *log_mass = e0 + kl + std::log(-std::expm1(-kl) / k);
-    *mean = len / -std::expm1(-kl) - 1.0 / k;
-  } else {
-    *log_mass = e0 + std::log(std::expm1(kl) / k);
-    *mean = len / -std::expm1(-kl) - 1.0 / k;
+    return;
   }
+  *log_mass =
+      k > 0.0 ? e0 + kl + std::log(-std::expm1(-kl) / k) : e0 + std::log(std::expm1(kl) / k);
+  *mean = len / -std::expm1(-kl) - 1.0 / k;
 }
 
 }  // namespace

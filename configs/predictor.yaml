@@ -57,6 +57,7 @@ predictor:
     max_probability: 0.8
     speed_scale_mps: 0.3
   modes:
+    selection: greedy        # greedy (NMS by score) or coverage (discs holding the most mass)
     nms_radius_m: 2.0
     probability_temperature: 1.0
   output_scale:

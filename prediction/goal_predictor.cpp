@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "prediction/candidate_paths.hpp"
+#include "prediction/mode_selection.hpp"
 #include "prediction/motion_state.hpp"
 
 namespace mapunc::prediction {
@@ -144,29 +145,19 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
     return pred;
   }
 
-  // Non-maximum suppression: greedily the best goal farther than nms_radius
-  // from every chosen one among goals that stay on the road (P >= 0.02); when
-  // those run out, the best remaining ones regardless of distance and road.
-  // (Inclusive, so goals exactly one radius apart on a lane count as one, as on an arc.)
-  const double r2 = std::pow(pedestrian ? 0.5 * o.nms_radius_m : o.nms_radius_m, 2) * (1.0 + 1e-3);
-  std::vector<int> chosen;
-  std::vector<char> used(goals.size(), 0), suppressed(goals.size(), 0);
-  for (size_t i = 0; i < goals.size(); ++i) suppressed[i] = goals[i].off_road;
-  for (int pass = 0; pass < 2 && static_cast<int>(chosen.size()) < o.num_modes; ++pass) {
-    while (static_cast<int>(chosen.size()) < o.num_modes) {
-      int best = -1;
-      for (size_t i = 0; i < goals.size(); ++i) {
-        if (used[i] || (pass == 0 && suppressed[i])) continue;
-        if (best < 0 || goals[i].score > goals[best].score) best = static_cast<int>(i);
-      }
-      if (best < 0) break;
-      used[best] = 1;
-      chosen.push_back(best);
-      if (pass == 0)
-        for (size_t i = 0; i < goals.size(); ++i)
-          if ((goals[i].end - goals[best].end).squaredNorm() < r2) suppressed[i] = 1;
-    }
-  }
+  // The modes (mode_selection.hpp). Pedestrians: always greedy, with discs half as wide
+  // (their walks fan out from one point, and a walk is slow); coverage needs goal scores
+  // that are a distribution fitted to real motion, which the walks' are not (on real
+  // tracks it put their modes farther from the truth, docs/predictor.md).
+  std::vector<ModeCandidate> candidates;
+  candidates.reserve(goals.size());
+  for (const Goal& g : goals) candidates.push_back({g.score, g.end, g.off_road});
+  const SelectedModes selected =
+      pedestrian
+          ? SelectModes(candidates, o.num_modes, 0.5 * o.nms_radius_m, ModeSelection::kGreedy)
+          : SelectModes(candidates, o.num_modes, o.nms_radius_m, o.mode_selection,
+                        o.goal_spacing_m);
+  std::vector<int> chosen = selected.goals;
   while (static_cast<int>(chosen.size()) < o.num_modes) chosen.push_back(chosen.back());
   if (debug) {
     debug->kinds.clear();
@@ -183,14 +174,21 @@ AgentPrediction GoalPredictor::Predict(const AgentTrack& track, const MapContext
     }
   }
 
-  // Probabilities: softmax of the chosen goals' scores.
-  double top = -1e300;
-  for (int c : chosen) top = std::max(top, goals[c].score);
+  // Probabilities: the weight each mode covers (coverage), or the softmax of the chosen
+  // goals' scores (greedy, or when the covered weight is nil).
   std::vector<double> w;
   double sum = 0.0;
-  for (int c : chosen) {
-    w.push_back(std::exp((goals[c].score - top) / o.probability_temperature));
+  for (size_t i = 0; i < selected.covered_mass.size(); ++i) {
+    w.push_back(selected.covered_mass[i]);
     sum += w.back();
+  }
+  w.resize(chosen.size(), 0.0);  // repeated last mode (fewer goals than modes): no weight
+  if (!(sum > 0.0)) {
+    double top = -1e300;
+    for (int c : chosen) top = std::max(top, goals[c].score);
+    sum = 0.0;
+    for (size_t i = 0; i < chosen.size(); ++i)
+      sum += w[i] = std::exp((goals[chosen[i]].score - top) / o.probability_temperature);
   }
 
   for (size_t i = 0; i < chosen.size(); ++i) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "common/config_reader.hpp"
+#include "prediction/mode_selection.hpp"
 
 namespace mapunc::prediction {
 
@@ -46,6 +47,7 @@ struct PredictorOptions {
   double kinematic_sigma_growth{};  // std grows by this * t^2 (m / s^2)
 
   // Mode selection.
+  ModeSelection mode_selection = ModeSelection::kGreedy;
   double nms_radius_m{};
   double probability_temperature{};
 

@@ -141,6 +141,35 @@ TEST(GoalPredictor, TJunctionGivesBothTurns) {
   EXPECT_TRUE(turned_right);
 }
 
+// modes.selection: coverage is the same predictor with another choice of modes: its first
+// mode is greedy's, its probabilities are the mass each mode's disc adds (they sum to 1,
+// highest first), and its modes stay on the road at a junction.
+TEST(GoalPredictor, CoverageSelectionStartsWhereGreedyDoesAndKeepsItsModesOnTheRoad) {
+  PredictorOptions greedy = ShippedPredictorOptions();
+  greedy.mode_selection = ModeSelection::kGreedy;
+  PredictorOptions cover = greedy;
+  cover.mode_selection = ModeSelection::kCoverage;
+  const VectorMap map = StraightRoad(0.1);
+  const AgentTrack track = StraightTrack(1, AgentClass::kVehicle, 0, 0, 0, 8);
+  const AgentPrediction g = GoalPredictor(greedy).Predict(track, MapContext::Build(map, greedy));
+  const AgentPrediction c = GoalPredictor(cover).Predict(track, MapContext::Build(map, cover));
+  ExpectWellFormed(g, greedy);
+  ExpectWellFormed(c, cover);
+  EXPECT_DOUBLE_EQ(c.modes[0].steps.back().x, g.modes[0].steps.back().x);
+  EXPECT_DOUBLE_EQ(c.modes[0].steps.back().y, g.modes[0].steps.back().y);
+  for (size_t i = 1; i < c.modes.size(); ++i) {
+    EXPECT_LE(c.modes[i].probability, c.modes[0].probability + 1e-12);
+    const auto& e = c.modes[i].steps.back();
+    EXPECT_GT(e.y, -5.25);  // inside both kerbs
+    EXPECT_LT(e.y, 1.75);
+  }
+  // Its probabilities are not the greedy ones' softmax: a disc holds its neighbours' mass.
+  double diff = 0.0;
+  for (size_t i = 0; i < c.modes.size(); ++i)
+    diff += std::abs(c.modes[i].probability - g.modes[i].probability);
+  EXPECT_GT(diff, 0.01);
+}
+
 // A wall across the road 15 m ahead of an agent doing 10 m/s.
 int ModesPastWall(double wall_b, bool use_uncertainty) {
   PredictorOptions o = ShippedPredictorOptions();

@@ -22,6 +22,7 @@ TEST(PredictorOptions, ParsesTheShippedConfig) {
   EXPECT_EQ(o.future_steps, 30);
   EXPECT_EQ(o.num_modes, 6);
   EXPECT_TRUE(o.use_map_uncertainty);
+  EXPECT_EQ(o.mode_selection, ModeSelection::kGreedy);
 }
 
 TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
@@ -42,6 +43,19 @@ TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
     t.replace(t.find("    nms_radius_m: 2.0\n"), 22, "");
     ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
     EXPECT_THROW(ParsePredictorOptions(cfg.Child("predictor")), ConfigError);
+  }
+  {
+    std::string t = text;
+    const std::string key = "    selection: greedy";
+    t.replace(t.find(key), key.size(), "    selection: densest");
+    ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
+    try {
+      ParsePredictorOptions(cfg.Child("predictor"));
+      FAIL() << "unknown mode selection accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("predictor.modes.selection"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("densest"), std::string::npos) << e.what();
+    }
   }
   {
     std::string t = text;

@@ -75,7 +75,7 @@ constexpr const char* kHelp =
     "  --version V          table directory (default: the single v1.0-* under DIR)\n"
     "  --json OUT           rows.<row>.{minADE,minFDE,MR,count} (ego, the headline),\n"
     "                       agents.<row>.* (tracked agents), omitted.<row> (why a row is\n"
-    "                       missing), plus counts\n"
+    "                       missing), predictor.{config,mode_selection}, plus counts\n"
     "  --config FILE        predictor configuration (default <repo>/configs/predictor.yaml)\n"
     "  --mapper-config FILE mapper configuration (default <repo>/configs/mapper.yaml)\n"
     "  --perturbation-config FILE  the perturbed rows' errors (default\n"
@@ -280,8 +280,9 @@ int RunUncertainty(int argc, char** argv) {
       args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
   const std::vector<std::string> only = args.All("scene");
 
-  ConfigReader pcfg =
-      ConfigReader::FromFile(args.Get("config", ResolveRepoFile("configs/predictor.yaml")));
+  const std::string predictor_config =
+      args.Get("config", ResolveRepoFile("configs/predictor.yaml"));
+  ConfigReader pcfg = ConfigReader::FromFile(predictor_config);
   ConfigReader psec = pcfg.Child("predictor");
   const prediction::PredictorOptions shipped = prediction::ParsePredictorOptions(psec);
   psec.Finish();
@@ -632,8 +633,12 @@ int RunUncertainty(int argc, char** argv) {
   const int ref_row = present[kOnlineNoUnc] ? kOnlineNoUnc : kNoMap;
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-  std::printf("\nmap uncertainty in trajectory prediction (%% change against %s)\n",
-              kRows[ref_row]);
+  const char* mode_selection =
+      shipped.mode_selection == prediction::ModeSelection::kCoverage ? "coverage" : "greedy";
+  std::printf(
+      "\nmap uncertainty in trajectory prediction (%% change against %s; predictor %s, "
+      "modes by %s)\n",
+      kRows[ref_row], predictor_config.c_str(), mode_selection);
   PrintTable("ego vehicle (headline, as in the paper)", ego_rows, present, ref_row);
   PrintTable("tracked agents with full 2 s history and 3 s future", agent_rows, present, ref_row);
   for (int c = 0; c < kNumAgentClasses; ++c) {
@@ -697,6 +702,7 @@ int RunUncertainty(int argc, char** argv) {
                            {"false_lines", perturbed_total.false_lines},
                            {"cut", perturbed_total.cut}};
     j["drive"] = root;
+    j["predictor"] = {{"config", predictor_config}, {"mode_selection", mode_selection}};
     std::ofstream f(args.Get("json"));
     f << j.dump(2) << "\n";
     if (!f) {

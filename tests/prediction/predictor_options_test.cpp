@@ -25,37 +25,32 @@ TEST(PredictorOptions, ParsesTheShippedConfig) {
   EXPECT_EQ(o.mode_selection, ModeSelection::kGreedy);
 }
 
+// The shipped config with `from` replaced by `to` must fail to parse with a message that
+// names `key` and quotes `value`.
+void ExpectRejected(const std::string& from, const std::string& to, const std::string& key,
+                    const std::string& value) {
+  std::string t = ShippedConfig();
+  t.replace(t.find(from), from.size(), to);
+  ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
+  try {
+    ParsePredictorOptions(cfg.Child("predictor"));
+    ADD_FAILURE() << "accepted: " << to;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
+  }
+}
+
 TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
   std::string text = ShippedConfig();
-  {
-    std::string t = text;
-    t.replace(t.find("num_modes: 6"), 12, "num_modes: 60");
-    ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
-    try {
-      ParsePredictorOptions(cfg.Child("predictor"));
-      FAIL() << "out of range accepted";
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("predictor.num_modes"), std::string::npos);
-    }
-  }
+  ExpectRejected("num_modes: 6", "num_modes: 60", "predictor.num_modes", "60");
+  ExpectRejected("    selection: greedy", "    selection: densest", "predictor.modes.selection",
+                 "densest");
   {
     std::string t = text;
     t.replace(t.find("    nms_radius_m: 2.0\n"), 22, "");
     ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
     EXPECT_THROW(ParsePredictorOptions(cfg.Child("predictor")), ConfigError);
-  }
-  {
-    std::string t = text;
-    const std::string key = "    selection: greedy";
-    t.replace(t.find(key), key.size(), "    selection: densest");
-    ConfigReader cfg = ConfigReader::FromString(t, "p.yaml");
-    try {
-      ParsePredictorOptions(cfg.Child("predictor"));
-      FAIL() << "unknown mode selection accepted";
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("predictor.modes.selection"), std::string::npos);
-      EXPECT_NE(std::string(e.what()).find("densest"), std::string::npos) << e.what();
-    }
   }
   {
     std::string t = text;

@@ -20,6 +20,7 @@
 #include "drive/nuscenes_drive.hpp"
 #include "drive/track_resampler.hpp"
 #include "recording/bag.hpp"
+#include "tests/common/scratch_dir.hpp"
 #include "tests/drive/nuscenes_fixture.hpp"
 #include "viz/figure_frame.hpp"
 
@@ -31,14 +32,9 @@ namespace fs = std::filesystem;
 class EvalCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapunc-eval-cmd-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshScratchDir("eval-cmd");
     root_ = (dir_ / "drive").string();
     testing::WriteNuScenesFixture(root_);
-  }
-  void TearDown() override {
-    if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir_);
   }
 
   // One map per 10 Hz tick of the scene: the ground truth itself, with scale b, every vertex

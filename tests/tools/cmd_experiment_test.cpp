@@ -2,7 +2,6 @@
 // the perturbed rows pooling their draws, and the rows a drive cannot give left out with the
 // reason (docs/predictor.md, "Experiment").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/common/scratch_dir.hpp"
 #include "tests/support/read_text.hpp"
 
 namespace mapunc {
@@ -22,9 +22,7 @@ using mapunc::testing::ReadText;
 class ExperimentCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapunc-experiment-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshScratchDir("experiment");
     // 7 s: every agent of the middle second has its 2 s of history and 3 s of future.
     ASSERT_EQ(
         std::system((bin_ + "synth --out " + drive() + " --seed 3 --scenes 1 --duration-s 7 > " +
@@ -32,9 +30,6 @@ class ExperimentCommand : public ::testing::Test {
                         .c_str()),
         0)
         << ReadText(dir_ / "synth.log");
-  }
-  void TearDown() override {
-    if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir_);
   }
   std::string drive() const { return (dir_ / "drive").string(); }
 

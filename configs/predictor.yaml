@@ -40,12 +40,14 @@ predictor:
     max_lateral_accel_mps2: 4.0
     max_speed_mps: 25.0
     pedestrian_max_speed_mps: 3.0
+    yaw_trend_s: 0.25        # yaw rate = its 1 s mean + this x its rate of change; fitted on real tracks (docs)
   scoring:
     accel_scale_mps2: 1.0          # fitted on the seed-11/12 dev drives (docs/predictor.md)
     brake_scale_mps2: 2.5          # below it (braking for junctions is common); dev drives
     yaw_rate_scale_rps: 0.1        # fitted on the seed-11/12 dev drives
     heading_scale_rad: 0.3
-    driver_lateral_b_m: 0.3
+    driver_lateral_b_m: 0.3        # a driver's wander about its own line, per pose
+    driver_offset_b_m: 0.0         # its line's steady offset from the lane centre (0: none)
     lane_match_history_s: 1.0      # the lane is matched at the poses now, 0.5 s and 1 s ago
     kinematic_prior: 0.5           # against a lane that fits exactly; fitted on real-tracks-boston (docs)
     road_weight: 0.25          # weight of log P(path inside the road); see docs/predictor.md

@@ -113,7 +113,11 @@ LaneMatch MatchRecentMotion(const Lane& lane, const MotionState& m, const Predic
     offsets.push_back(p.offset);
     heading -= std::abs(WrapAngle(std::atan2(u.y(), u.x()) - q.yaw)) / o.heading_scale_rad;
   }
-  const SharedLaneShift shift = EstimateSharedLaneShift(offsets, b_map, o.driver_lateral_b_m);
+  // The shared shift is the map's error plus the driver's steady offset from the lane
+  // centre (real drivers keep to one side of a wide lane, or drive beside a mapped one);
+  // the sum's scale by its variance.
+  const double b_shift = std::hypot(b_map, o.driver_offset_b_m);
+  const SharedLaneShift shift = EstimateSharedLaneShift(offsets, b_shift, o.driver_lateral_b_m);
   const double n = m.num_recent;
   return {(shift.log_evidence + heading) / n, shift.mean_m};
 }

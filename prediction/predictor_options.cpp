@@ -23,6 +23,7 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.max_lateral_accel_mps2 = kin.Double("max_lateral_accel_mps2", 0.1, 20.0);
   o.max_speed_mps = kin.Double("max_speed_mps", 1.0, 100.0);
   o.pedestrian_max_speed_mps = kin.Double("pedestrian_max_speed_mps", 0.1, 15.0);
+  o.yaw_trend_s = kin.Double("yaw_trend_s", 0.0, 2.0);
 
   ConfigReader score = cfg.Child("scoring");
   o.accel_scale_mps2 = score.Double("accel_scale_mps2", 0.01, 20.0);
@@ -30,6 +31,7 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.yaw_rate_scale_rps = score.Double("yaw_rate_scale_rps", 0.001, 5.0);
   o.heading_scale_rad = score.Double("heading_scale_rad", 0.001, 5.0);
   o.driver_lateral_b_m = score.Double("driver_lateral_b_m", 0.01, 5.0);
+  o.driver_offset_b_m = score.Double("driver_offset_b_m", 0.0, 5.0);
   o.lane_match_history_s = score.Double("lane_match_history_s", 0.0, 1.9);
   o.kinematic_prior = score.Double("kinematic_prior", 1e-6, 1.0);
   o.road_weight = score.Double("road_weight", 0.0, 10.0);

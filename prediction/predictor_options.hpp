@@ -29,13 +29,15 @@ struct PredictorOptions {
   double max_decel_mps2{};
   double max_lateral_accel_mps2{};
   double max_speed_mps{};
+  double yaw_trend_s{};  // the yaw rate extrapolated: 1 s mean + this x its rate of change
 
   // Scoring (log-likelihood terms).
   double accel_scale_mps2{};      // Laplace scale of the required acceleration (above a_obs/2)
   double brake_scale_mps2{};      // ... and of the required deceleration (below it)
   double yaw_rate_scale_rps{};    // Laplace scale of a yaw-rate change (kinematic goals)
   double heading_scale_rad{};     // Laplace scale of the lane/agent heading mismatch
-  double driver_lateral_b_m{};    // Laplace scale of a driver's offset from the lane centre
+  double driver_lateral_b_m{};    // Laplace scale of a driver's wander about its line, per pose
+  double driver_offset_b_m{};     // ... and of the line's own offset from the lane centre
   double lane_match_history_s{};  // a lane is matched against the agent's poses this far back
   double kinematic_prior{};       // prior weight of a kinematic (map-free) goal
   double road_weight{};           // weight of log P(path inside the road)

@@ -80,9 +80,11 @@ TEST(LanePaths, ALaneTheMapIsUnsureOfLosesToTheKinematicMode) {
 
 // The lane path of an agent that has driven straight along y = 0 at 10 m/s past a straight
 // lane mapped at y = lane_y with scale b.
-CandidatePath OnlyLanePath(double lane_y, double b, bool use_b) {
+CandidatePath OnlyLanePath(double lane_y, double b, bool use_b,
+                           double driver_offset_b_m = ShippedPredictorOptions().driver_offset_b_m) {
   PredictorOptions o = ShippedPredictorOptions();
   o.use_map_uncertainty = use_b;
+  o.driver_offset_b_m = driver_offset_b_m;
   const MapContext ctx = MapContext::Build(
       MakeMap({Line(1, MapClass::kCenterline, {{-30, lane_y}, {80, lane_y}}, b, b)}), o);
   const MotionState m = EstimateMotion(Agent(), o);
@@ -105,6 +107,21 @@ TEST(LanePaths, AnUnsureLaneTheAgentDrivesParallelToIsFollowedWhereTheAgentIs) {
   // And it fits the agent better than three independent 0.8 m errors would: its prior is
   // within a nat of the same lane mapped where the agent drives, to the same b.
   EXPECT_GT(unsure.base_score, OnlyLanePath(0.0, 0.8, true).base_score - 1.0);
+}
+
+TEST(LanePaths, ADriverWhoKeepsBesideASureLaneIsFollowedWhereTheDriverIs) {
+  // A true lane (b = 0) 1 m to the agent's right; the agent has kept 1 m left of it. A
+  // driver's steady offset from the lane centre lets the path keep the agent's line and
+  // still follow the lane's shape; without it the path joins the mapped line ahead.
+  const CandidatePath offset = OnlyLanePath(-1.0, 0.0, true, 0.5);
+  const CandidatePath centred = OnlyLanePath(-1.0, 0.0, true, 0.0);
+  ASSERT_FALSE(offset.st.empty());
+  ASSERT_FALSE(centred.st.empty());
+  EXPECT_GT(offset.st.back().p.y(), -0.25);
+  EXPECT_LT(centred.st.back().p.y(), -0.8);
+  // The offset is paid for once, by its prior (about 1 m / 0.5 m nats over the poses).
+  EXPECT_GT(offset.base_score, centred.base_score);
+  EXPECT_LT(offset.base_score, OnlyLanePath(0.0, 0.0, true, 0.5).base_score - 0.4);
 }
 
 TEST(LanePaths, ALanesPriorIsItsExistenceTimesItsMatchToTheRecentMotion) {

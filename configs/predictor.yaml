@@ -42,12 +42,12 @@ predictor:
     pedestrian_max_speed_mps: 3.0
     yaw_trend_s: 0.25        # yaw rate = its 1 s mean + this x its rate of change; fitted on real tracks (docs)
   scoring:
-    accel_scale_mps2: 1.0          # fitted on the seed-11/12 dev drives (docs/predictor.md)
-    brake_scale_mps2: 2.5          # below it (braking for junctions is common); dev drives
-    yaw_rate_scale_rps: 0.1        # fitted on the seed-11/12 dev drives
+    accel_scale_mps2: 0.58         # maximum likelihood on real moving tracks (docs/predictor.md)
+    brake_scale_mps2: 0.68         # below it; real tracks, as above
+    yaw_rate_scale_rps: 0.053      # real tracks, as above
     heading_scale_rad: 0.3
     driver_lateral_b_m: 0.3        # a driver's wander about its own line, per pose
-    driver_offset_b_m: 0.0         # its line's steady offset from the lane centre (0: none)
+    driver_offset_b_m: 0.235       # its line's steady offset from the lane centre (real ego)
     lane_match_history_s: 1.0      # the lane is matched at the poses now, 0.5 s and 1 s ago
     kinematic_prior: 0.5           # against a lane that fits exactly; fitted on real-tracks-boston (docs)
     road_weight: 0.25          # weight of log P(path inside the road); see docs/predictor.md
@@ -59,7 +59,7 @@ predictor:
     max_probability: 0.8
     speed_scale_mps: 0.3
   modes:
-    selection: greedy        # greedy (NMS by score) or coverage (discs holding the most mass)
+    selection: coverage      # coverage (discs holding the most mass) or greedy (NMS by score)
     nms_radius_m: 2.0
     probability_temperature: 1.0
   output_scale:

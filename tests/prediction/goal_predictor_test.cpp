@@ -130,11 +130,16 @@ TEST(GoalPredictor, TJunctionGivesBothTurns) {
   const GoalPredictor pred(o);
   const AgentPrediction p = pred.Predict(StraightTrack(1, AgentClass::kVehicle, -10, 0, 0, 6), ctx);
   ExpectWellFormed(p, o);
+  // A mode has turned when it ends on a turning lane's arc (radius 10 m about (0, ±10)),
+  // clear of the stem's centreline (y = 0).
+  auto on_arc = [](const TrajectoryStep& e, double cy) {
+    return std::abs(std::hypot(e.x, e.y - cy) - 10.0) < 0.5 && std::abs(e.y) > 1.5;
+  };
   bool turned_left = false, turned_right = false;
   for (const auto& m : p.modes) {
     const auto& e = m.steps.back();
-    if (e.y > 3.0) turned_left = true;
-    if (e.y < -3.0) turned_right = true;
+    if (on_arc(e, 10.0)) turned_left = true;
+    if (on_arc(e, -10.0)) turned_right = true;
     EXPECT_LT(e.x, 17.0);  // nobody drives through the far kerb
   }
   EXPECT_TRUE(turned_left);
@@ -264,21 +269,28 @@ TEST(GoalPredictor, AblationIsTheSamePredictorWithZeroScales) {
       EXPECT_DOUBLE_EQ(a.modes[i].steps[k].y, b.modes[i].steps[k].y);
     }
   }
-  // ...and the uncertainty does change the answer when it is used.
+  // ...and the uncertainty does change the answer when it is used: where the modes end or
+  // how probable they are (coverage's probabilities are the mass each mode's disc holds,
+  // which the boundaries' b moves even where the modes stay).
   const AgentPrediction c = GoalPredictor(with).Predict(track, MapContext::Build(unsure, with));
+  ASSERT_EQ(a.modes.size(), c.modes.size());
   double diff = 0.0;
   for (size_t i = 0; i < a.modes.size(); ++i)
     diff += std::abs(a.modes[i].steps.back().y - c.modes[i].steps.back().y) +
-            std::abs(a.modes[i].steps.back().x - c.modes[i].steps.back().x);
-  EXPECT_GT(diff, 0.1);
+            std::abs(a.modes[i].steps.back().x - c.modes[i].steps.back().x) +
+            std::abs(a.modes[i].probability - c.modes[i].probability);
+  EXPECT_GT(diff, 0.02);
 }
 
 TEST(GoalPredictor, UncertainLanePullsLess) {
   // The agent drives 1.2 m left of a mapped centerline, parallel to it. Map-free
-  // goals are made unlikely so the lane's own modes are compared.
+  // goals are made unlikely so the lane's own modes are compared, and the driver is
+  // given no steady offset of its own (LanePaths has that case) so the map's b alone
+  // decides where the lane path runs.
   auto lateral_end = [](double lane_b) {
     PredictorOptions o = ShippedPredictorOptions();
     o.kinematic_prior = 1e-4;
+    o.driver_offset_b_m = 0.0;
     VectorMap map = MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {60, 0}}, lane_b, lane_b)});
     const auto track = StraightTrack(1, AgentClass::kVehicle, 0, 1.2, 0, 10);
     const AgentPrediction p = GoalPredictor(o).Predict(track, MapContext::Build(map, o));

@@ -97,16 +97,17 @@ CandidatePath OnlyLanePath(double lane_y, double b, bool use_b,
 TEST(LanePaths, AnUnsureLaneTheAgentDrivesParallelToIsFollowedWhereTheAgentIs) {
   // The lane is mapped 0.8 m to the agent's right, to b = 0.8 m, and the agent has kept
   // 0.8 m left of it for the last second: the lane is where the agent drives, so its path
-  // runs on along y = 0. Told b = 0 the path joins the mapped line ahead.
-  const CandidatePath unsure = OnlyLanePath(-0.8, 0.8, true);
-  const CandidatePath ignored = OnlyLanePath(-0.8, 0.8, false);
+  // runs on along y = 0. Told b = 0 the path joins the mapped line ahead. (The driver has
+  // no steady offset of its own here: the map's b alone explains the 0.8 m.)
+  const CandidatePath unsure = OnlyLanePath(-0.8, 0.8, true, 0.0);
+  const CandidatePath ignored = OnlyLanePath(-0.8, 0.8, false, 0.0);
   ASSERT_FALSE(unsure.st.empty());
   ASSERT_FALSE(ignored.st.empty());
   EXPECT_GT(unsure.st.back().p.y(), -0.25);
   EXPECT_LT(ignored.st.back().p.y(), -0.6);
   // And it fits the agent better than three independent 0.8 m errors would: its prior is
   // within a nat of the same lane mapped where the agent drives, to the same b.
-  EXPECT_GT(unsure.base_score, OnlyLanePath(0.0, 0.8, true).base_score - 1.0);
+  EXPECT_GT(unsure.base_score, OnlyLanePath(0.0, 0.8, true, 0.0).base_score - 1.0);
 }
 
 TEST(LanePaths, ADriverWhoKeepsBesideASureLaneIsFollowedWhereTheDriverIs) {

@@ -131,7 +131,8 @@ TEST(MapPerturbation, DrawZeroIsTheTicksOwnStreamAndFurtherDrawsDiffer) {
 }
 
 TEST(MapPerturbation, ConfigMissingAKeyIsRefusedNamingIt) {
-  ConfigReader root = ConfigReader::FromString("perturbation:\n  seed: 1\n  draws: 1\n", "test.yaml");
+  ConfigReader root =
+      ConfigReader::FromString("perturbation:\n  seed: 1\n  draws: 1\n", "test.yaml");
   EXPECT_THROW(
       {
         try {

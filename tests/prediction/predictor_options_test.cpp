@@ -22,7 +22,9 @@ TEST(PredictorOptions, ParsesTheShippedConfig) {
   EXPECT_EQ(o.future_steps, 30);
   EXPECT_EQ(o.num_modes, 6);
   EXPECT_TRUE(o.use_map_uncertainty);
-  EXPECT_EQ(o.mode_selection, ModeSelection::kGreedy);
+  EXPECT_EQ(o.mode_selection, ModeSelection::kCoverage);
+  EXPECT_GT(o.yaw_trend_s, 0.0);
+  EXPECT_GT(o.driver_offset_b_m, 0.0);
 }
 
 // The shipped config with `from` replaced by `to` must fail to parse with a message that
@@ -44,7 +46,10 @@ void ExpectRejected(const std::string& from, const std::string& to, const std::s
 TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
   std::string text = ShippedConfig();
   ExpectRejected("num_modes: 6", "num_modes: 60", "predictor.num_modes", "60");
-  ExpectRejected("    selection: greedy", "    selection: densest", "predictor.modes.selection",
+  ExpectRejected("yaw_trend_s: 0.25", "yaw_trend_s: -1", "predictor.kinematics.yaw_trend_s", "-1");
+  ExpectRejected("driver_offset_b_m: 0.235", "driver_offset_b_m: 9",
+                 "predictor.scoring.driver_offset_b_m", "9");
+  ExpectRejected("    selection: coverage", "    selection: densest", "predictor.modes.selection",
                  "densest");
   {
     std::string t = text;

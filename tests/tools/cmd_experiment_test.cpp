@@ -86,7 +86,7 @@ TEST_F(ExperimentCommand, ThePerturbedRowsPoolTheirDrawsOnTheSameSamples) {
   EXPECT_NE(three["omitted"]["online_unc"].get<std::string>().find("not asked for"),
             std::string::npos);
   // Which predictor made the rows.
-  EXPECT_EQ(three["predictor"]["mode_selection"], "greedy");
+  EXPECT_EQ(three["predictor"]["mode_selection"], "coverage");
   EXPECT_NE(three["predictor"]["config"].get<std::string>().find("predictor.yaml"),
             std::string::npos);
 }

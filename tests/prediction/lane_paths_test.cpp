@@ -112,15 +112,16 @@ TEST(LanePaths, AnUnsureLaneTheAgentDrivesParallelToIsFollowedWhereTheAgentIs) {
 
 TEST(LanePaths, ADriverWhoKeepsBesideASureLaneIsFollowedWhereTheDriverIs) {
   // A true lane (b = 0) 1 m to the agent's right; the agent has kept 1 m left of it. A
-  // driver's steady offset from the lane centre lets the path keep the agent's line and
-  // still follow the lane's shape; without it the path joins the mapped line ahead.
+  // driver's steady offset from the lane centre lets the lane path run on along the
+  // agent's line; without it the path joins the mapped line ahead.
   const CandidatePath offset = OnlyLanePath(-1.0, 0.0, true, 0.5);
   const CandidatePath centred = OnlyLanePath(-1.0, 0.0, true, 0.0);
   ASSERT_FALSE(offset.st.empty());
   ASSERT_FALSE(centred.st.empty());
   EXPECT_GT(offset.st.back().p.y(), -0.25);
   EXPECT_LT(centred.st.back().p.y(), -0.8);
-  // The offset is paid for once, by its prior (about 1 m / 0.5 m nats over the poses).
+  // The offset is paid for once, by its prior: 1 m / 0.5 m = 2 nats, averaged over the
+  // three poses like the rest of the match.
   EXPECT_GT(offset.base_score, centred.base_score);
   EXPECT_LT(offset.base_score, OnlyLanePath(0.0, 0.0, true, 0.5).base_score - 0.4);
 }

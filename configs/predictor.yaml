@@ -40,7 +40,7 @@ predictor:
     max_lateral_accel_mps2: 4.0
     max_speed_mps: 25.0
     pedestrian_max_speed_mps: 3.0
-    yaw_trend_s: 0.25        # yaw rate = its 1 s mean + this x its rate of change; fitted on real tracks (docs)
+    yaw_trend_s: 0.25        # yaw rate = 1 s mean + this x its rate of change (real tracks, docs)
   scoring:
     accel_scale_mps2: 0.58         # maximum likelihood on real moving tracks (docs/predictor.md)
     brake_scale_mps2: 0.68         # below it; real tracks, as above

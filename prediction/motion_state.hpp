@@ -15,7 +15,7 @@ namespace mapunc::prediction {
 struct MotionState {
   Pose2 pose;              // global
   double speed_mps = 0.0;  // >= 0, along the heading
-  double yaw_rate_rps = 0.0;
+  double yaw_rate_rps = 0.0;  // the last second's mean, carried forward by its trend
   double accel_mps2 = 0.0;
   // The poses now, lane_match_history_s / 2 and lane_match_history_s ago (as far as the
   // history reaches), newest first: whether the agent has been following a lane.

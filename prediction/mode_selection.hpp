@@ -16,6 +16,11 @@ struct ModeCandidate {
 
 enum class ModeSelection { kGreedy, kCoverage };
 
+/// The name `modes.selection` spells it with: "greedy", "coverage".
+inline const char* ModeSelectionName(ModeSelection how) {
+  return how == ModeSelection::kCoverage ? "coverage" : "greedy";
+}
+
 struct SelectedModes {
   std::vector<int> goals;            // indices into the candidates, best first
   std::vector<double> covered_mass;  // kCoverage: softmax weight each mode adds (else empty)

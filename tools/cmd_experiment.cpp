@@ -633,8 +633,7 @@ int RunUncertainty(int argc, char** argv) {
   const int ref_row = present[kOnlineNoUnc] ? kOnlineNoUnc : kNoMap;
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-  const char* mode_selection =
-      shipped.mode_selection == prediction::ModeSelection::kCoverage ? "coverage" : "greedy";
+  const char* mode_selection = prediction::ModeSelectionName(shipped.mode_selection);
   std::printf(
       "\nmap uncertainty in trajectory prediction (%% change against %s; predictor %s, "
       "modes by %s)\n",

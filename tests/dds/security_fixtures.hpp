@@ -26,6 +26,9 @@ namespace fs = std::filesystem;
 
 inline const std::string kMapunc = std::string(MAPUNC_BIN_DIR) + "/mapunc";
 inline const std::string kForger = std::string(MAPUNC_BIN_DIR) + "/security_forger";
+// For a control run that must be delivered: the forger first waits for a
+// reader to match (the secured handshake can take seconds on a loaded machine).
+inline const std::vector<std::string> kWaitForReader = {"--wait-match-s", "30"};
 inline const std::string kSecureProfiles =
     std::string(MAPUNC_SOURCE_DIR) + "/configs/dds/localhost-secure.xml";
 

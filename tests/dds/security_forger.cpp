@@ -8,6 +8,9 @@
 // With the DDS flags it runs unsecured (localhost.xml) or secured with any
 // identity (--security DIR --security-identity NAME). Prints "forger: writing"
 // once its writer exists; exits 1 (with the reason) when the writer is refused.
+// --wait-match-s S first waits up to S seconds for a reader to match: a control
+// run that must be delivered then does not depend on how fast the secured
+// handshake is on a loaded machine.
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -23,7 +26,7 @@ int main(int argc, char** argv) {
   using namespace mapunc;
   using namespace mapunc::prediction::testing;
   try {
-    std::vector<std::string> flags = {"kind", "start-wall-ns", "duration-s"};
+    std::vector<std::string> flags = {"kind", "start-wall-ns", "duration-s", "wait-match-s"};
     flags.insert(flags.end(), dds::kDdsValueFlags.begin(), dds::kDdsValueFlags.end());
     const Args args(argc, argv, flags, {});
     dds::InstallShutdownHandlers();
@@ -41,6 +44,11 @@ int main(int argc, char** argv) {
       health_writer = participant.CreateWriter<msg::ServiceHealth>(dds::kHealthTopic);
     else
       throw ArgError("--kind must be map or health");
+    const auto wait_match =
+        std::chrono::milliseconds(static_cast<int64_t>(args.Double("wait-match-s", 0.0) * 1e3));
+    const bool matched = map_writer ? map_writer->WaitForMatch(1, wait_match)
+                                    : health_writer->WaitForMatch(1, wait_match);
+    if (wait_match.count() > 0 && !matched) std::printf("forger: no reader matched\n");
     std::printf("forger: writing\n");
     std::fflush(stdout);
     const int64_t end = MonoNowNs() + static_cast<int64_t>(duration_s * 1e9);

@@ -123,8 +123,8 @@ TEST(SecurityLoopback, ForgedHealthDoesNotReachASecuredObserver) {
   // identity granted health (the bridge) is delivered, so the reader works.
   // (A granted identity can still name any service in the sample: health
   // permission is per topic, not per service name.)
-  Subprocess insider(kForger, With(forge, SecureFlags(dir, "bridge")));
-  ASSERT_TRUE(insider.WaitForLine("forger: writing", 20s));
+  Subprocess insider(kForger, With(With(forge, kWaitForReader), SecureFlags(dir, "bridge")));
+  ASSERT_TRUE(insider.WaitForLine("forger: writing", 40s));
   EXPECT_TRUE(insider.WaitForLine("forger: wrote", 20s));
   EXPECT_EQ(insider.Wait(10s), 0);
   EXPECT_GT(health->Stats().received, 0u);
@@ -174,8 +174,8 @@ TEST(SecurityLoopback, ValidIdentityWithoutTheGrantCannotPublishTheMap) {
   }
   EXPECT_EQ(maps->Stats().received, 0u);
   {  // Control: the mapper identity is delivered.
-    Subprocess mapper(kForger, With(forge, SecureFlags(dir, "mapper")));
-    ASSERT_TRUE(mapper.WaitForLine("forger: writing", 20s));
+    Subprocess mapper(kForger, With(With(forge, kWaitForReader), SecureFlags(dir, "mapper")));
+    ASSERT_TRUE(mapper.WaitForLine("forger: writing", 40s));
     EXPECT_TRUE(mapper.WaitForLine("forger: wrote", 20s));
     EXPECT_EQ(mapper.Wait(10s), 0);
   }

@@ -121,8 +121,9 @@ TEST(PredictorNodeSecurity, ForgedMapsAreNotUsed) {
   }
   {  // Control: with the mapper's identity the same maps are used.
     Subprocess forger(dds::testing::kForger,
-                      dds::testing::With(forge, dds::testing::SecureFlags(dir, "mapper")));
-    ASSERT_TRUE(forger.WaitForLine("forger: writing", 20s));
+                      dds::testing::With(dds::testing::With(forge, dds::testing::kWaitForReader),
+                                         dds::testing::SecureFlags(dir, "mapper")));
+    ASSERT_TRUE(forger.WaitForLine("forger: writing", 40s));
     const MapUse u = Count(w.Run(start, 4.0));
     EXPECT_GT(u.map_used, 0u);
     EXPECT_GT(u.forged_stamp, 0u);

@@ -12,6 +12,8 @@ namespace {
 constexpr double kSiteCellM = 0.5;
 // Goals less likely than exp(-this) times the best are left out: no mode is placed for them.
 constexpr double kNegligibleLogMass = 7.0;
+// Coverage gains closer than this share of all the mass are tied (AddByCoverage).
+constexpr double kTiedMass = 1e-3;
 
 // Goals merged per cell of kSiteCellM: lane branches share their first stretch and lanes
 // and arcs overlap near the agent, so many goals lie on top of one another. A site holds
@@ -167,11 +169,19 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
   };
   for (int c : *chosen) covered_mass->push_back(s.site_of[c] >= 0 ? take(s.site_of[c]) : 0.0);
   while (static_cast<int>(chosen->size()) < num_modes) {
+    double top_gain = -1.0;
+    for (size_t a = 0; a < n; ++a)
+      if (s.sites[a].best_on_road >= 0) top_gain = std::max(top_gain, s.gain[a]);
+    // Gains within kTiedMass of the total of the best are one: the first such site in
+    // the sites' fixed order is taken. Two mirror-image arcs hold equal mass, and
+    // which one a far boundary's Laplace tail (1e-6 of the mass) or float rounding
+    // favours would otherwise decide the mode.
     int best = -1;
-    for (size_t a = 0; a < n; ++a) {
-      if (s.sites[a].best_on_road < 0) continue;
-      if (best < 0 || s.gain[a] > s.gain[best]) best = static_cast<int>(a);
-    }
+    for (size_t a = 0; a < n && top_gain >= 0.0; ++a)
+      if (s.sites[a].best_on_road >= 0 && s.gain[a] >= top_gain - kTiedMass * total) {
+        best = static_cast<int>(a);
+        break;
+      }
     if (best < 0 || s.gain[best] <= 1e-6 * total) break;
     chosen->push_back(s.sites[best].best_on_road);
     covered_mass->push_back(take(best));

@@ -97,6 +97,25 @@ TEST(ModeSelection, CoverageTilesAPathWithoutGaps) {
     EXPECT_TRUE(Covers(goals, m.goals, Eigen::Vector2d(x, 0.0), 2.0)) << "gap at x = " << x;
 }
 
+// Two mirror-image goals hold equal mass; a far boundary's tail takes a millionth of it
+// from one or the other. Which one becomes the mode must not turn on that: the same
+// one is taken either way. A tenth of all the mass does decide.
+TEST(ModeSelection, CoverageIsNotDecidedByANegligibleMassDifference) {
+  auto second_mode_y = [](double left_delta) {
+    std::vector<ModeCandidate> goals = {
+        {0.0, Eigen::Vector2d(20.0, 0.0), false},                // the best goal
+        {-1.0 + left_delta, Eigen::Vector2d(18.0, 5.0), false},  // left arc
+        {-1.0, Eigen::Vector2d(18.0, -5.0), false},              // right arc
+    };
+    const SelectedModes m = SelectModes(goals, 2, 2.0, ModeSelection::kCoverage, 1.0);
+    EXPECT_EQ(m.goals.size(), 2u);
+    return m.goals.size() == 2 ? goals[m.goals[1]].end.y() : 0.0;
+  };
+  EXPECT_DOUBLE_EQ(second_mode_y(-1e-6), second_mode_y(1e-6));
+  EXPECT_DOUBLE_EQ(second_mode_y(0.3), 5.0);
+  EXPECT_DOUBLE_EQ(second_mode_y(-0.3), -5.0);
+}
+
 TEST(ModeSelection, FewerGoalsThanModesGivesEveryGoalOnce) {
   std::vector<ModeCandidate> goals;
   AddLine(0.0, 0.0, 2.0, 1.0, 3.0, 0.0, &goals);

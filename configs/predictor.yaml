@@ -41,6 +41,7 @@ predictor:
     max_speed_mps: 25.0
     pedestrian_max_speed_mps: 3.0
     yaw_trend_s: 0.25        # yaw rate = 1 s mean + this x its rate of change (real tracks, docs)
+    yaw_rate_persistence: 0.6  # share of it the kinematic arcs keep over 3 s: turns end (real tracks)
   scoring:
     accel_scale_mps2: 0.58         # maximum likelihood on real moving tracks (docs/predictor.md)
     brake_scale_mps2: 0.68         # below it; real tracks, as above

@@ -26,6 +26,7 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.max_speed_mps = kin.Double("max_speed_mps", 1.0, 100.0);
   o.pedestrian_max_speed_mps = kin.Double("pedestrian_max_speed_mps", 0.1, 15.0);
   o.yaw_trend_s = kin.Double("yaw_trend_s", 0.0, 2.0);
+  o.yaw_rate_persistence = kin.Double("yaw_rate_persistence", 0.0, 1.5);
 
   ConfigReader score = cfg.Child("scoring");
   o.accel_scale_mps2 = score.Double("accel_scale_mps2", 0.01, 20.0);

@@ -29,7 +29,8 @@ struct PredictorOptions {
   double max_decel_mps2{};
   double max_lateral_accel_mps2{};
   double max_speed_mps{};
-  double yaw_trend_s{};  // the yaw rate extrapolated: 1 s mean + this x its rate of change
+  double yaw_trend_s{};           // the yaw rate extrapolated: 1 s mean + this x its rate of change
+  double yaw_rate_persistence{};  // share of that yaw rate kept over the horizon, on average
 
   // Scoring (log-likelihood terms).
   double accel_scale_mps2{};      // Laplace scale of the required acceleration (above a_obs/2)

@@ -386,6 +386,32 @@ TEST(GoalPredictor, NoMapFallsBackToKinematics) {
   EXPECT_NEAR(std::atan2(m.steps.back().y, m.steps.back().x), 0.5, 0.1);
 }
 
+// Turns end: a car that has been turning at 0.2 rad/s is predicted, without a map, to
+// keep yaw_rate_persistence of that rate on average over the 3 s. Its most probable
+// mode ends where that arc does: seen from the car, at half the heading change.
+TEST(GoalPredictor, ATurningCarIsPredictedToKeepItsShareOfTheYawRate) {
+  constexpr double kRate = 0.2, kSpeed = 10.0, kDt = 0.1;
+  AgentTrack t;
+  t.id = 1;
+  t.cls = AgentClass::kVehicle;
+  double x = 0.0, y = 0.0;
+  for (int k = 0; k >= -19; --k) {  // backwards from the current pose at the origin
+    const double yaw = kRate * k * kDt;
+    t.history.insert(t.history.begin(),
+                     {x, y, yaw, kSpeed * std::cos(yaw), kSpeed * std::sin(yaw)});
+    x -= kSpeed * kDt * std::cos(yaw);
+    y -= kSpeed * kDt * std::sin(yaw);
+  }
+  for (double keep : {0.6, 1.0}) {
+    PredictorOptions o = ShippedPredictorOptions();
+    o.yaw_rate_persistence = keep;
+    const auto set = GoalPredictor(o).PredictAll({t}, nullptr, 7);
+    ASSERT_EQ(set.agents.size(), 1u);
+    const auto& end = set.agents[0].modes[0].steps.back();
+    EXPECT_NEAR(std::atan2(end.y, end.x), 0.5 * keep * kRate * 3.0, 0.03) << "keep " << keep;
+  }
+}
+
 TEST(GoalPredictor, NeverNaNOnAnyInput) {
   PredictorOptions o = ShippedPredictorOptions();
   const GoalPredictor pred(o);

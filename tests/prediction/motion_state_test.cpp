@@ -52,12 +52,26 @@ TEST(MotionState, AYawRateThatGrowsIsCarriedForwardByItsTrend) {
   EXPECT_NEAR(EstimateMotion(t, WithTrend(0.5)).yaw_rate_rps, 0.30, 1e-6);
 }
 
+// Turns end: the kinematic arcs keep yaw_rate_persistence of the current yaw rate, on
+// average over the horizon, and a lane path's kinematic pull the same.
+TEST(MotionState, TheHorizonKeepsItsShareOfTheYawRate) {
+  const AgentTrack t = TrackWithHeading([](double s) { return 0.2 * s; });
+  PredictorOptions o = WithTrend(0.0);
+  o.yaw_rate_persistence = 0.6;
+  const MotionState m = EstimateMotion(t, o);
+  EXPECT_NEAR(m.yaw_rate_rps, 0.2, 1e-9);
+  EXPECT_NEAR(m.horizon_yaw_rate_rps, 0.12, 1e-9);
+  o.yaw_rate_persistence = 1.0;
+  EXPECT_NEAR(EstimateMotion(t, o).horizon_yaw_rate_rps, 0.2, 1e-9);
+}
+
 TEST(MotionState, AStandingAgentHasNoYawRateWhateverItsHeadingDoes) {
   AgentTrack t = TrackWithHeading([](double s) { return 0.5 * s * s; });
   for (auto& h : t.history) h.vx = h.vy = 0.0;
   const double kept_x = t.history.back().x, kept_y = t.history.back().y;
   for (auto& h : t.history) h.x = kept_x, h.y = kept_y;
   EXPECT_EQ(EstimateMotion(t, WithTrend(0.5)).yaw_rate_rps, 0.0);
+  EXPECT_EQ(EstimateMotion(t, WithTrend(0.5)).horizon_yaw_rate_rps, 0.0);
 }
 
 }  // namespace

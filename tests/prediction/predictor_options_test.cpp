@@ -25,6 +25,8 @@ TEST(PredictorOptions, ParsesTheShippedConfig) {
   EXPECT_EQ(o.mode_selection, ModeSelection::kCoverage);
   EXPECT_GT(o.yaw_trend_s, 0.0);
   EXPECT_GT(o.driver_offset_b_m, 0.0);
+  EXPECT_GT(o.yaw_rate_persistence, 0.0);
+  EXPECT_LT(o.yaw_rate_persistence, 1.0);
 }
 
 // The shipped config with `from` replaced by `to` must fail to parse with a message that
@@ -47,6 +49,8 @@ TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
   std::string text = ShippedConfig();
   ExpectRejected("num_modes: 6", "num_modes: 60", "predictor.num_modes", "60");
   ExpectRejected("yaw_trend_s: 0.25", "yaw_trend_s: -1", "predictor.kinematics.yaw_trend_s", "-1");
+  ExpectRejected("yaw_rate_persistence: 0.6", "yaw_rate_persistence: 2",
+                 "predictor.kinematics.yaw_rate_persistence", "2");
   ExpectRejected("driver_offset_b_m: 0.235", "driver_offset_b_m: 9",
                  "predictor.scoring.driver_offset_b_m", "9");
   ExpectRejected("    selection: coverage", "    selection: densest", "predictor.modes.selection",

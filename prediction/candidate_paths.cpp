@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "prediction/motion_state.hpp"
 #include "prediction/path_stations.hpp"
 
 namespace mapunc::prediction {
@@ -32,7 +33,7 @@ void AddKinematicPaths(const MotionState& m, const Reach& reach, const Predictor
     path.st.reserve(static_cast<size_t>(reach.s_hi / spacing) + 2);
     path.kind = PathKind::kKinematic;
     path.base_score = std::log(o.kinematic_prior) - std::abs(dw) / o.yaw_rate_scale_rps;
-    const double kappa = (m.horizon_yaw_rate_rps + dw) / v;
+    const double kappa = (HorizonYawRate(m, o) + dw) / v;
     // Walk the arc by rotating the heading a fixed angle per station.
     const double cd = std::cos(kappa * spacing), sd = std::sin(kappa * spacing);
     double hc = 1.0, hs = 0.0;  // cos, sin of the heading at station j

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "prediction/candidate_paths.hpp"
+#include "prediction/motion_state.hpp"
 #include "prediction/path_stations.hpp"
 #include "prediction/shared_lane_shift.hpp"
 
@@ -189,7 +190,7 @@ void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, d
                    const PredictorOptions& o, CandidatePath* path) {
   const double T = HorizonS(o);
   const double spacing = StationSpacing(reach, o);
-  const double kappa_kin = m.horizon_yaw_rate_rps / std::max(m.speed_mps, 1.0);
+  const double kappa_kin = HorizonYawRate(m, o) / std::max(m.speed_mps, 1.0);
   const double drv_var = 2.0 * o.driver_lateral_b_m * o.driver_lateral_b_m;
   path->st.reserve(static_cast<size_t>(reach.s_hi / spacing) + 2);
   size_t seg = 0;

@@ -54,7 +54,6 @@ MotionState EstimateMotion(const AgentTrack& track, const PredictorOptions& o) {
       const double mean_rate = WrapAngle(cur.yaw - old.yaw) / (k * dt);
       const double trend = o.yaw_trend_s > 0.0 ? YawAcceleration(track.history, k, dt) : 0.0;
       m.yaw_rate_rps = std::clamp(mean_rate + o.yaw_trend_s * trend, -0.8, 0.8);
-      m.horizon_yaw_rate_rps = o.yaw_rate_persistence * m.yaw_rate_rps;
     }
     m.accel_mps2 = std::clamp((m.speed_mps - std::min(SpeedAlong(old), vmax)) / (k * dt),
                               -o.max_decel_mps2, o.max_accel_mps2);

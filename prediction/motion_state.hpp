@@ -16,9 +16,6 @@ struct MotionState {
   Pose2 pose;                 // global
   double speed_mps = 0.0;     // >= 0, along the heading
   double yaw_rate_rps = 0.0;  // the last second's mean, carried forward by its trend
-  // The yaw rate the kinematic extrapolation keeps over the horizon, on average: a share
-  // (yaw_rate_persistence) of the current one, as turns end.
-  double horizon_yaw_rate_rps = 0.0;
   double accel_mps2 = 0.0;
   // The poses now, lane_match_history_s / 2 and lane_match_history_s ago (as far as the
   // history reaches), newest first: whether the agent has been following a lane.
@@ -30,5 +27,11 @@ struct MotionState {
 };
 
 MotionState EstimateMotion(const AgentTrack& track, const PredictorOptions& options);
+
+/// The yaw rate the kinematic extrapolation keeps over the horizon, on average: a share
+/// (yaw_rate_persistence) of the current one, as turns end.
+inline double HorizonYawRate(const MotionState& m, const PredictorOptions& o) {
+  return o.yaw_rate_persistence * m.yaw_rate_rps;
+}
 
 }  // namespace mapunc::prediction

@@ -48,11 +48,12 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.stationary_speed_scale_mps = stationary.Double("speed_scale_mps", 0.01, 10.0);
 
   ConfigReader modes = cfg.Child("modes");
-  const std::string coverage = ModeSelectionName(ModeSelection::kCoverage);
-  o.mode_selection =
-      modes.Enum("selection", {ModeSelectionName(ModeSelection::kGreedy), coverage}) == coverage
-          ? ModeSelection::kCoverage
-          : ModeSelection::kGreedy;
+  const std::string selection = modes.Enum(
+      "selection",
+      {ModeSelectionName(ModeSelection::kGreedy), ModeSelectionName(ModeSelection::kCoverage)});
+  o.mode_selection = selection == ModeSelectionName(ModeSelection::kCoverage)
+                         ? ModeSelection::kCoverage
+                         : ModeSelection::kGreedy;
   o.nms_radius_m = modes.Double("nms_radius_m", 0.0, 20.0);
   o.probability_temperature = modes.Double("probability_temperature", 0.01, 100.0);
 

@@ -60,9 +60,9 @@ TEST(MotionState, TheHorizonKeepsItsShareOfTheYawRate) {
   o.yaw_rate_persistence = 0.6;
   const MotionState m = EstimateMotion(t, o);
   EXPECT_NEAR(m.yaw_rate_rps, 0.2, 1e-9);
-  EXPECT_NEAR(m.horizon_yaw_rate_rps, 0.12, 1e-9);
+  EXPECT_NEAR(HorizonYawRate(m, o), 0.12, 1e-9);
   o.yaw_rate_persistence = 1.0;
-  EXPECT_NEAR(EstimateMotion(t, o).horizon_yaw_rate_rps, 0.2, 1e-9);
+  EXPECT_NEAR(HorizonYawRate(EstimateMotion(t, o), o), 0.2, 1e-9);
 }
 
 TEST(MotionState, AStandingAgentHasNoYawRateWhateverItsHeadingDoes) {
@@ -71,7 +71,7 @@ TEST(MotionState, AStandingAgentHasNoYawRateWhateverItsHeadingDoes) {
   const double kept_x = t.history.back().x, kept_y = t.history.back().y;
   for (auto& h : t.history) h.x = kept_x, h.y = kept_y;
   EXPECT_EQ(EstimateMotion(t, WithTrend(0.5)).yaw_rate_rps, 0.0);
-  EXPECT_EQ(EstimateMotion(t, WithTrend(0.5)).horizon_yaw_rate_rps, 0.0);
+  EXPECT_EQ(HorizonYawRate(EstimateMotion(t, WithTrend(0.5)), WithTrend(0.5)), 0.0);
 }
 
 }  // namespace

@@ -108,6 +108,7 @@ mapper:
     crossing_open_end_b_m: 1.15  # crossings: per long-axis end that found no kerb within reach
     snr_reference: 20.0      # SNR of clean daylight paint
     contrast_reference: 60.0 # evidence dimmer than this (grey levels) localises worse
+    edge_step_reference: 2.0 # road edges stepping less than this x the region threshold likewise
     unobserved_b_m: 2.0
     min_b_m: 0.045           # no vertex is placed better than the BEV grid allows (docs/mapper.md)
     max_b_m: 10.0
@@ -135,6 +136,8 @@ mapper:
     seen_exponent: 1.0       # score = quality x seen fraction ^ this (0: quality alone)
     full_length_m: 10.0      # ... x min(1, length / this), open elements: short paint is often no
                              # lane line (arrows, stop lines, fragments; fitted on a calibration drive)
+    edge_step_full: 2.0      # ... x clamp((step - 1) / (this - 1), 0, 1) for road edges found as the
+                             # asphalt's outline, step = brightness step across it / the region threshold
 
 service:
   rate_hz: 10.0              # at most this many maps per second: a set is mapped as soon as

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/marking_pieces.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
@@ -24,6 +26,38 @@ Eigen::Vector2d EndTangent(const std::vector<Eigen::Vector2d>& l, bool at_end) {
 
 }  // namespace
 
+void JoinEvidence(const RawElement& a, const RawElement& b, RawElement* joined) {
+  const double la = PolylineLength(a.line, false), lb = PolylineLength(b.line, false);
+  const double total = std::max(1e-6, la + lb);
+  joined->spread_m = (a.spread_m * la + b.spread_m * lb) / total;
+  joined->quality = std::max(a.quality, b.quality);
+  joined->contrast = std::max(a.contrast, b.contrast);
+  joined->snr = std::max(a.snr, b.snr);
+  joined->edge_step =
+      a.edge_step > 0.0 && b.edge_step > 0.0 ? (a.edge_step * la + b.edge_step * lb) / total : 0.0;
+}
+
+double EdgeStep(const std::vector<Eigen::Vector2d>& line, const cv::Mat& background,
+                const cv::Mat& observed, const BevGrid& grid, double side_m) {
+  std::vector<double> steps;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const size_t a = i == 0 ? 0 : i - 1, b = std::min(line.size() - 1, i + 1);
+    const Eigen::Vector2d d = line[b] - line[a];
+    if (d.norm() < 1e-9) continue;
+    const Eigen::Vector2d n(-d.y() / d.norm(), d.x() / d.norm());
+    int level[2];
+    bool ok = true;
+    for (int k = 0; k < 2 && ok; ++k) {
+      const Eigen::Vector2d g = grid.ToGrid(line[i] + (k ? -side_m : side_m) * n);
+      const int r = static_cast<int>(g.x()), c = static_cast<int>(g.y());
+      ok = r >= 0 && c >= 0 && r < grid.rows && c < grid.cols && observed.at<uint8_t>(r, c);
+      if (ok) level[k] = background.at<uint8_t>(r, c);
+    }
+    if (ok) steps.push_back(std::abs(level[0] - level[1]));
+  }
+  return Median(steps);
+}
+
 std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_gap,
                                       double max_lateral, double max_angle_rad) {
   const double cos_max = std::cos(max_angle_rad);
@@ -43,7 +77,6 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
           if (d > max_gap || ta.dot(tb) < cos_max) continue;
           if (d > 1.0 && gap.normalized().dot(ta) < cos_max) continue;
           if (std::abs(gap.dot(Eigen::Vector2d(-ta.y(), ta.x()))) > max_lateral + 0.1 * d) continue;
-          const double la = PolylineLength(a.line, false), lb = PolylineLength(b.line, false);
           RawElement m = a;
           for (double s = 0.5; s < d; s += 0.5) {
             m.line.push_back(pa + gap * (s / d));
@@ -53,9 +86,7 @@ std::vector<RawElement> JoinCollinear(std::vector<RawElement> lines, double max_
           m.gap_m.insert(m.gap_m.end(), b.gap_m.begin(), b.gap_m.end());
           m.end = b.end;
           m.extrap_end_m = b.extrap_end_m;
-          m.spread_m = (a.spread_m * la + b.spread_m * lb) / std::max(1e-6, la + lb);
-          m.quality = std::max(a.quality, b.quality);
-          m.contrast = std::max(a.contrast, b.contrast);
+          JoinEvidence(a, b, &m);
           lines[i] = std::move(m);
           lines.erase(lines.begin() + j);
           merged = true;
@@ -182,7 +213,8 @@ std::vector<RawElement> FindBoundaries(const cv::Mat& background, const cv::Mat&
         e.start = p0 == 0 && at_border[before] ? EndKind::kRangeEdge : EndKind::kEvidence;
         e.end = p1 == len && at_border[after] ? EndKind::kRangeEdge : EndKind::kEvidence;
         // Boundary contrast: the background step across the edge.
-        e.contrast = threshold;
+        e.contrast = EdgeStep(e.line, background, observed, grid, kEdgeStepSideM);
+        e.edge_step = threshold > 0.0 ? e.contrast / threshold : 0.0;
         // Kerbs run smooth and long; outlines of parked cars and shadows wiggle.
         const double chord = (smooth[p1 - 1] - smooth[p0]).norm();
         const double arc = std::max(1e-6, PolylineLength(e.line, false));

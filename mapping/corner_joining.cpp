@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mapping/boundary_detection.hpp"
 #include "mapping/line_extension.hpp"
 
 namespace mapunc::mapping {
@@ -74,7 +75,6 @@ std::vector<RawElement> JoinCorners(std::vector<RawElement> lines, const CornerO
     size_t drop = 0;
     while (b.line.size() - drop > 2 && past(b.line[drop], db)) ++drop;
     RawElement m = a;
-    const double la = PolylineLength(a.line, false), lb = PolylineLength(b.line, false);
     auto bridge = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
       const double d = (to - from).norm();
       for (double s = 0.5; s < d; s += 0.5) {
@@ -90,10 +90,7 @@ std::vector<RawElement> JoinCorners(std::vector<RawElement> lines, const CornerO
     m.gap_m.insert(m.gap_m.end(), b.gap_m.begin() + static_cast<long>(drop), b.gap_m.end());
     m.end = b.end;
     m.extrap_end_m = b.extrap_end_m;
-    m.spread_m = (a.spread_m * la + b.spread_m * lb) / std::max(1e-6, la + lb);
-    m.quality = std::max(a.quality, b.quality);
-    m.contrast = std::max(a.contrast, b.contrast);
-    m.snr = std::max(a.snr, b.snr);
+    JoinEvidence(a, b, &m);
     const size_t hi = std::max(best.i, best.j), lo = std::min(best.i, best.j);
     lines.erase(lines.begin() + static_cast<long>(hi));
     lines.erase(lines.begin() + static_cast<long>(lo));

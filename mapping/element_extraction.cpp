@@ -247,6 +247,12 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
                                   }),
                    boundaries.end());
   boundaries = SuppressDuplicateLines(std::move(boundaries), MapClass::kBoundary, 1.0, 0.5);
+  // The step across a road-region outline, measured again on the line as it is
+  // reported: joined across gaps and corners, continued, cut at the zebras.
+  for (auto& b : boundaries)
+    if (b.edge_step > 0.0)
+      b.edge_step =
+          EdgeStep(b.line, background, bev.observed, grid, kEdgeStepSideM) / road_threshold;
   if (o.boundary_range_inset_m > 0.0)
     for (auto& b : boundaries) EndAtRangeInset(&b, grid, o.boundary_range_inset_m);
   // Lane paint stops where a zebra's stripes are. Where a crossing is grown to the kerbs

@@ -43,6 +43,9 @@ struct RawElement {
   // Dividers: how much brighter the evidence is than the ground on its darker
   // side (grey levels; a painted line has asphalt on both sides).
   double side_contrast = 0.0;
+  // Road-region outlines: the brightness step across the edge over the
+  // region's threshold (EdgeStep). 0: not measured (paint, kerb stones).
+  double edge_step = 0.0;
   EndKind start = EndKind::kEvidence;
   EndKind end = EndKind::kEvidence;
   // Arc length at each end continued beyond the last evidence (extrapolated);

@@ -40,6 +40,13 @@ double EvidenceScore(const RawElement& e, const ScoreOptions& o, double grown_fr
   // line (calibration drive: 14 % of dividers under 5 m matched, 52 % at 10-15 m).
   if (o.full_length_m > 0.0 && !e.closed)
     score *= std::min(1.0, PolylineLength(e.line, false) / o.full_length_m);
+  // A road edge found as the outline of the asphalt's brightness is as sure as
+  // the step across it: a kerb to pavement or grass steps by twice the
+  // region's threshold and more, a texture edge, a shadow's fringe or a faded
+  // patch by about the threshold (generated calibration drives: outlines
+  // under 1.5 x match the ground truth 1-7 % of the time, over 2 x 70-96 %).
+  if (o.edge_step_full > 1.0 && e.edge_step > 0.0)
+    score *= std::clamp((e.edge_step - 1.0) / (o.edge_step_full - 1.0), 0.0, 1.0);
   return score;
 }
 

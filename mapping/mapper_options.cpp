@@ -133,6 +133,7 @@ UncertaintyOptions ParseUncertainty(ConfigReader c) {
   o.crossing_open_end_b_m = c.Double("crossing_open_end_b_m", 0.0, 50.0);
   o.snr_reference = c.Double("snr_reference", 0.1, 1000.0);
   o.contrast_reference = c.Double("contrast_reference", 1.0, 255.0);
+  o.edge_step_reference = c.Double("edge_step_reference", 1.0, 100.0);
   o.unobserved_b_m = c.Double("unobserved_b_m", 0.0, 100.0);
   o.min_b_m = c.Double("min_b_m", 1e-4, 10.0);
   o.max_b_m = c.Double("max_b_m", 0.01, 100.0);
@@ -169,6 +170,7 @@ ScoreOptions ParseScore(ConfigReader c) {
   o.seen_gap_m = c.Double("seen_gap_m", 0.0, 60.0);
   o.seen_exponent = c.Double("seen_exponent", 0.0, 10.0);
   o.full_length_m = c.Double("full_length_m", 0.0, 100.0);
+  o.edge_step_full = c.Double("edge_step_full", 1.0, 100.0);
   return o;
 }
 

@@ -164,6 +164,7 @@ struct UncertaintyOptions {
   double crossing_end_b_m{};        // along-line b of a divider's end at a zebra's edge
   double snr_reference{};           // evidence SNR at which pixel noise is pixel_noise_px
   double contrast_reference{};      // evidence contrast (grey levels) likewise
+  double edge_step_reference{};     // road-region outlines: brightness step / region threshold
   double unobserved_b_m{};          // b of a vertex in cells no camera saw
   double min_b_m{};
   double max_b_m{};
@@ -206,6 +207,10 @@ struct ScoreOptions {
   double seen_gap_m{};     // an interpolated point farther than this from evidence is unseen
   double seen_exponent{};  // score = quality x seen fraction ^ this (0: quality alone)
   double full_length_m{};  // ... x min(1, length / this) for open elements (0: off)
+  // ... x clamp((edge step - 1) / (this - 1), 0, 1) for road-region outlines:
+  // an edge whose brightness step is only the region's threshold is no
+  // evidence of a road edge, one this many times it is full (1: off).
+  double edge_step_full{};
 };
 
 struct MapperOptions {

@@ -19,8 +19,10 @@ Eigen::Matrix2d Cov(const float c[3]) {
 // contrast (a dim night image keeps its SNR when the noise dims too, but its
 // edges blur into the quantisation of the 8-bit grey levels), in [1, 6].
 double DimFactor(const RawElement& e, const UncertaintyOptions& o) {
-  // Paint only: a boundary's brightness step is not measured per element.
-  if (e.cls == MapClass::kBoundary) return 1.0;
+  // A road-region outline: by its brightness step (a kerb stone found as a
+  // bright line is localised by its paint-like edges: as in a clean image).
+  if (e.cls == MapClass::kBoundary)
+    return e.edge_step > 0.0 ? std::clamp(o.edge_step_reference / e.edge_step, 1.0, 6.0) : 1.0;
   const double snr = e.snr > 0 ? e.snr : o.snr_reference;
   const double contrast = e.contrast > 0 ? e.contrast : o.contrast_reference;
   return std::clamp(std::max(o.snr_reference / snr, o.contrast_reference / contrast), 1.0, 6.0);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/evidence_score.hpp"
 #include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
@@ -529,6 +530,27 @@ TEST(ElementExtraction, AnUnpaintedKerbIsFound) {
   }
   EXPECT_EQ(left, 1);
   EXPECT_EQ(right, 1);
+}
+
+TEST(ElementExtraction, ATextureEdgeIsAWeakerRoadEdgeThanAKerb) {
+  Patch p;
+  // Left: pavement 45 grey levels above the asphalt; right: ground only 24
+  // above it (worn asphalt to gravel, a shadow's fringe). The region's
+  // threshold here is 18.75 (road_contrast 25 x the asphalt's 60 / 80).
+  p.FillRect({30.0, 15.0}, {-30.0, 6.0}, 105);
+  p.FillRect({30.0, -6.0}, {-30.0, -15.0}, 84);
+  const MapperOptions o = ShippedMapperOptions();
+  double kerb = -1.0, texture = -1.0, kerb_score = 0.0, texture_score = 0.0;
+  for (const RawElement& e : ExtractElements(p.bev, p.grid, o.extraction)) {
+    if (e.cls != MapClass::kBoundary || PolylineLength(e.line, false) < 50.0) continue;
+    const double score = EvidenceScore(e, o.score, o.uncertainty.crossing_grown_free_m);
+    if (MeanAbsY(e, 6.0) < 0.3) kerb = e.edge_step, kerb_score = score;
+    if (MeanAbsY(e, -6.0) < 0.3) texture = e.edge_step, texture_score = score;
+  }
+  EXPECT_NEAR(kerb, 45.0 / 18.75, 0.1);
+  EXPECT_NEAR(texture, 24.0 / 18.75, 0.1);
+  EXPECT_GT(kerb_score, 0.0);
+  EXPECT_LT(texture_score, 0.5 * kerb_score);
 }
 
 TEST(ElementExtraction, AFaintLineThroughRoughGroundScoresBelowTheSameLineOnAsphalt) {

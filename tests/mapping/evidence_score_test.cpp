@@ -69,5 +69,21 @@ TEST(EvidenceScore, ShortLinesScoreInProportionToTheirLength) {
   EXPECT_NEAR(EvidenceScore(Line(0, 20, 0, 20), o, 1.0), 1.0, 1e-9);
 }
 
+TEST(EvidenceScore, ARoadEdgeScoresByTheStepAcrossIt) {
+  ScoreOptions o = Options(1.0);
+  o.edge_step_full = 2.0;
+  RawElement e = Line(0, 30, 0, 30);
+  e.edge_step = 0.0;  // not measured (a kerb stone found as a bright line)
+  EXPECT_NEAR(EvidenceScore(e, o, 1.0), 1.0, 1e-9);
+  e.edge_step = 2.5;  // a kerb to pavement
+  EXPECT_NEAR(EvidenceScore(e, o, 1.0), 1.0, 1e-9);
+  e.edge_step = 1.5;  // half-way between no evidence and full
+  EXPECT_NEAR(EvidenceScore(e, o, 1.0), 0.5, 1e-9);
+  e.edge_step = 0.8;  // a step below the region's own threshold: no road edge
+  EXPECT_NEAR(EvidenceScore(e, o, 1.0), 0.0, 1e-9);
+  o.edge_step_full = 1.0;  // off
+  EXPECT_NEAR(EvidenceScore(e, o, 1.0), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace mapunc::mapping

@@ -233,6 +233,24 @@ TEST(UncertaintyModel, LowContrastEvidenceAndUnseenGroundGetLargerB) {
   EXPECT_GE(b.y(), f.opt.uncertainty.unobserved_b_m);
 }
 
+TEST(UncertaintyModel, ARoadEdgeWithAFaintStepGetsALargerB) {
+  Fixture f;
+  RawElement e;
+  e.cls = MapClass::kBoundary;
+  e.spread_m = 0.05;
+  e.line = {{5.0, 4.0}, {20.0, 4.0}};
+  VertexContext v;
+  v.position = {12.0, 4.0};
+  v.tangent = {1.0, 0.0};
+  auto across = [&](double step) {
+    e.edge_step = step;
+    return VertexCovariance(f.lookup, f.bev, e, v, f.opt.uncertainty)(1, 1);
+  };
+  const double kerb = across(2.5), unmeasured = across(0.0), faint = across(1.1);
+  EXPECT_NEAR(unmeasured, kerb, 1e-12);  // at or above the reference: as in a clean image
+  EXPECT_GT(faint, 1.25 * kerb);         // the camera's localisation x 1.8, the spread x 1.35
+}
+
 TEST(UncertaintyModel, ACrossingsEndsAlongItsLongAxisAreLessSureThanItsEdges) {
   Fixture f;
   RawElement e;  // a zebra across the ego's road: 3 m along x, 12 m across it

@@ -40,6 +40,7 @@ mapper:
     crossing_stripe_min_m: 0.35
     crossing_stripe_max_m: 1.2
     crossing_min_stripes: 3
+    ladder_crossings: true   # also crossings painted as ladders (rails across the road, rungs between)
     crossing_asphalt_factor: 0.0 # 0: off (2.0 cost crossing AP on the day drive; docs/mapper.md)
     road_contrast: 25.0
     min_boundary_length_m: 4.0

@@ -13,6 +13,7 @@
 #include "mapping/divider_detection.hpp"
 #include "mapping/illumination_gain.hpp"
 #include "mapping/kerb_lines.hpp"
+#include "mapping/ladder_crossings.hpp"
 #include "mapping/line_extension.hpp"
 #include "mapping/line_suppression.hpp"
 #include "mapping/marking_pieces.hpp"
@@ -104,6 +105,10 @@ std::vector<RawElement> ExtractElements(const BevImage& bev, const BevGrid& grid
   const double noise = raw.noise, threshold = raw.threshold;
   std::vector<Piece> pieces = FindPieces(tophat, bev.observed, threshold, grid);
   std::vector<RawElement> crossings = FindCrossings(pieces, grid, o, noise);
+  if (o.ladder_crossings) {
+    std::vector<RawElement> ladders = FindLadderCrossings(pieces, grid, o, noise);
+    crossings.insert(crossings.end(), ladders.begin(), ladders.end());
+  }
 
   // Lane lines measured under the light of the ego's asphalt (shadows, sunlit patches):
   // their own top-hat, levels and pieces; a piece of a found crossing stays one. Zebras

@@ -80,6 +80,7 @@ ExtractionOptions ParseExtraction(ConfigReader c) {
   if (o.crossing_stripe_max_m < o.crossing_stripe_min_m)
     throw c.Error("crossing_stripe_max_m", "must not be below crossing_stripe_min_m");
   o.crossing_min_stripes = c.Int("crossing_min_stripes", 1, 100);
+  o.ladder_crossings = c.Bool("ladder_crossings");
   o.crossing_asphalt_factor = c.Double("crossing_asphalt_factor", 0.0, 20.0);
   o.road_contrast = c.Double("road_contrast", 1.0, 255.0);
   o.min_boundary_length_m = c.Double("min_boundary_length_m", 0.0, 60.0);

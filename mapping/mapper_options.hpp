@@ -97,6 +97,8 @@ struct ExtractionOptions {
   double crossing_stripe_min_m{};  // stripe width range of a zebra crossing
   double crossing_stripe_max_m{};
   int crossing_min_stripes{};  // fewer stripes: not a crossing
+  bool ladder_crossings{};     // also crossings painted as ladders: rails and rungs
+                               // (ladder_crossings.hpp)
   // A zebra is painted on the road: the ground between its stripes (the
   // opening's background over its polygon) must lie within this many road
   // thresholds of the asphalt (window bands of a smeared facade do not). 0: off.

@@ -122,11 +122,20 @@ void GroundTexture::DrawWorld(const World& world, Rng& rng, double paint_wear, u
     StrokeDashed(m.line, m.width_m, m.dash_on_m, m.dash_off_m,
                  m.paint == Paint::kWhite ? white : yellow);
   for (const auto& c : world.crossings) {
-    const Vec2 a = c.corners[0], b = c.corners[1], d = c.corners[3];
+    const Vec2 a = c.corners[0], b = c.corners[1];
     const Vec2 across = c.corners[2] - c.corners[1];
     const double width = across.norm();
     const Vec2 u = across / std::max(width, 1e-6);
-    (void)d;
+    if (c.ladder) {
+      // Two 0.3 m rails along the crossing's edges, across the road, joined by
+      // 0.3 m rungs at a 1.2 m pitch (the ladders of scene-0523's crossings).
+      const Vec2 along = (b - a) / std::max((b - a).norm(), 1e-6);
+      for (const Vec2& edge : {a, Vec2(b - along * 0.3)})
+        FillPolygon({edge, edge + along * 0.3, edge + along * 0.3 + across, edge + across}, white);
+      for (double t = 0.3; t + 0.3 <= width - 0.2; t += 1.2)
+        FillPolygon({a + u * t, b + u * t, b + u * (t + 0.3), a + u * (t + 0.3)}, white);
+      continue;
+    }
     for (double t = 0.3; t + 0.5 <= width - 0.2; t += 1.0)
       FillPolygon({a + u * t, b + u * t, b + u * (t + 0.5), a + u * (t + 0.5)}, white);
   }

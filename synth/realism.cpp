@@ -128,6 +128,8 @@ class RealismBuilder {
       for (const RoadEdge& e : w_.road_edges) MaybeStripedKerb(e);
     if (o_.short_dashes > 0.0)
       for (Marking& m : w_.markings) MaybeShortDashes(m);
+    if (o_.ladder_crossings > 0.0)
+      for (Crossing& c : w_.crossings) c.ladder = rng_.Chance(o_.ladder_crossings);
   }
 
  private:
@@ -263,6 +265,7 @@ void RealismOptions::Validate() const {
   CheckRange("unpainted_edges", unpainted_edges, 0.0, 1.0);
   CheckRange("striped_kerbs", striped_kerbs, 0.0, 1.0);
   CheckRange("short_dashes", short_dashes, 0.0, 1.0);
+  CheckRange("ladder_crossings", ladder_crossings, 0.0, 1.0);
   CheckRange("car_parks", car_parks, 0.0, 1.0);
   CheckRange("parked_fill", parked_fill, 0.0, 1.0);
   CheckRange("parking_shoulders", parking_shoulders, 0.0, 1.0);
@@ -284,6 +287,7 @@ RealismOptions RealisticAmounts() {
   o.unpainted_edges = 0.5;
   o.striped_kerbs = 0.3;
   o.short_dashes = 0.3;
+  o.ladder_crossings = 0.5;
   o.car_parks = 0.25;
   o.parked_fill = 0.9;
   o.parking_shoulders = 0.85;

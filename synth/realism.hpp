@@ -4,9 +4,9 @@
 // kerbs without paint and road edges that are only a change of material, car
 // parks without lane lines, dense kerb-side parking, many large vehicles,
 // exposure and white balance that differ camera to camera, the ego's own boot
-// lid in the rear camera, painted kerb stones, short lane-line dashes). All amounts 0 (and
-// the traffic shares at the plain world's values) give the plain world, byte
-// for byte. docs/synth.md describes each and the presets.
+// lid in the rear camera, painted kerb stones, short lane-line dashes, ladder crossings). All
+// amounts 0 (and the traffic shares at the plain world's values) give the plain world, byte for
+// byte. docs/synth.md describes each and the presets.
 #pragma once
 
 #include <array>
@@ -29,8 +29,10 @@ struct RealismOptions {
                                  // alternating black and white blocks (as along Singapore's roads)
   double short_dashes = 0.0;     // [0, 1]: share of dashed lane lines (per road piece) painted
                                  // in short dashes, 1-2 m with gaps 1.5-3x as long (3 m / 6 m else)
-  double car_parks = 0.0;        // [0, 1]: chance that a road side piece opens onto a car park
-  double parked_fill = 0.55;     // [0, 1]: share of kerb-side and car-park bays taken
+  double ladder_crossings = 0.0;   // [0, 1]: share of crossings painted as ladders, as Boston's
+                                   // are: two rails across the road joined by thin rungs
+  double car_parks = 0.0;          // [0, 1]: chance that a road side piece opens onto a car park
+  double parked_fill = 0.55;       // [0, 1]: share of kerb-side and car-park bays taken
   double parking_shoulders = 0.0;  // [0, 1]: least chance of a parking shoulder per road side
   double truck_share = 0.08;       // [0, 1]: share of moving vehicles that are trucks
   double bus_share = 0.04;         // [0, 1]: share of moving vehicles that are buses

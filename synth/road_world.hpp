@@ -77,6 +77,7 @@ struct Divider {
 struct Crossing {
   std::array<Vec2, 4> corners;  // quad; stripes run along corners[0]->corners[1]
   int segment = -1;
+  bool ladder = false;  // painted as a ladder (two rails across the road, rungs between)
 };
 
 struct StopLine {

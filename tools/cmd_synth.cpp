@@ -39,6 +39,7 @@ constexpr const char* kHelp =
     "  --unpainted-edges F  [0, 1] share of road sides with a flush kerb and a dark verge\n"
     "  --striped-kerbs F    [0, 1] share of road sides with black-and-white painted kerb stones\n"
     "  --short-dashes F     [0, 1] share of dashed lane lines painted in 1-2 m dashes\n"
+    "  --ladder-crossings F [0, 1] share of crossings painted as ladders (rails and rungs)\n"
     "  --car-parks F        [0, 1] chance a road side piece opens onto a car park\n"
     "  --parked-fill F      [0, 1] share of parking bays taken (plain: 0.55)\n"
     "  --parking-shoulders F  [0, 1] least chance of a parking shoulder per road side (plain: 0)\n"
@@ -51,13 +52,19 @@ constexpr const char* kHelp =
     "  --body-heave-m F     [0, 0.1] sigma of the body's rise and fall\n";
 
 int RunSynth(int argc, char** argv) {
-  mapunc::Args args(argc, argv, {"out",           "seed",       "scenes",       "duration-s",
-                                 "conditions",    "preset",     "threads",      "contact-sheets",
-                                 "shadows",       "paint-wear", "repairs",      "unpainted-edges",
-                                 "striped-kerbs", "car-parks",  "parked-fill",  "parking-shoulders",
-                                 "trucks",        "buses",      "parked-vans",  "exposure-ev",
-                                 "white-balance", "boot-lid",   "short-dashes", "body-pitch-deg",
-                                 "body-heave-m"},
+  mapunc::Args args(argc, argv, {"out",           "seed",
+                                 "scenes",        "duration-s",
+                                 "conditions",    "preset",
+                                 "threads",       "contact-sheets",
+                                 "shadows",       "paint-wear",
+                                 "repairs",       "unpainted-edges",
+                                 "striped-kerbs", "car-parks",
+                                 "parked-fill",   "parking-shoulders",
+                                 "trucks",        "buses",
+                                 "parked-vans",   "exposure-ev",
+                                 "white-balance", "boot-lid",
+                                 "short-dashes",  "body-pitch-deg",
+                                 "body-heave-m",  "ladder-crossings"},
                     {"no-images"});
   if (args.Help()) {
     std::fputs(kHelp, stdout);
@@ -84,6 +91,7 @@ int RunSynth(int argc, char** argv) {
   r.unpainted_edges = args.Double("unpainted-edges", r.unpainted_edges);
   r.striped_kerbs = args.Double("striped-kerbs", r.striped_kerbs);
   r.short_dashes = args.Double("short-dashes", r.short_dashes);
+  r.ladder_crossings = args.Double("ladder-crossings", r.ladder_crossings);
   r.car_parks = args.Double("car-parks", r.car_parks);
   r.parked_fill = args.Double("parked-fill", r.parked_fill);
   r.parking_shoulders = args.Double("parking-shoulders", r.parking_shoulders);

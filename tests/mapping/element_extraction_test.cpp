@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mapping/evidence_score.hpp"
+#include "mapping/radial_lines.hpp"
 #include "tests/support/shipped_config.hpp"
 
 namespace mapunc::mapping {
@@ -530,6 +531,27 @@ TEST(ElementExtraction, AnUnpaintedKerbIsFound) {
   }
   EXPECT_EQ(left, 1);
   EXPECT_EQ(right, 1);
+}
+
+TEST(ElementExtraction, ALadderCrossingIsOneCrossingNotTwoDividers) {
+  Patch p;
+  // Boston's style: two 0.3 m rails across the road, 3 m apart, and 0.3 m rungs
+  // between them every 1.2 m (the generator's --ladder-crossings draws the same).
+  for (double x : {10.15, 12.85}) p.Line({x, -6.5}, {x, 6.5}, 0.3, 220);
+  for (double y = -6.2; y < 6.3; y += 1.2) p.Line({10.0, y}, {13.0, y}, 0.3, 220);
+  int crossings = 0;
+  for (const RawElement& e : ExtractElements(p.bev, p.grid, ShippedMapperOptions().extraction)) {
+    if (e.cls == MapClass::kDivider && AngleToHeading(e.line) > 1.0)
+      ADD_FAILURE() << "a rail taken for a divider across the road";
+    if (e.cls != MapClass::kPedCrossing) continue;
+    ++crossings;
+    double xlo = 1e9, xhi = -1e9;
+    for (const auto& q : e.line) xlo = std::min(xlo, q.x()), xhi = std::max(xhi, q.x());
+    EXPECT_NEAR(xlo, 10.0, 0.3);
+    EXPECT_NEAR(xhi, 13.0, 0.3);
+    EXPECT_GT(e.quality, 0.5);
+  }
+  EXPECT_EQ(crossings, 1);
 }
 
 TEST(ElementExtraction, ATextureEdgeIsAWeakerRoadEdgeThanAKerb) {

@@ -255,6 +255,46 @@ TEST(SynthRealism, AStripedKerbAlternatesBlackAndWhiteBlocksAlongTheRoad) {
   EXPECT_LT(road_change / samples, 1.0);
 }
 
+TEST(SynthRealism, ALadderCrossingHasRailsAlongItsEdgesAndThinRungsBetween) {
+  RealismOptions o;
+  o.ladder_crossings = 1.0;
+  const World plain = PlainWorld(6), ladders = WithRealism(6, o);
+  ASSERT_EQ(plain.crossings.size(), ladders.crossings.size());
+  const auto [tp, tl] = Grounds(plain, ladders);
+  int checked = 0;
+  for (size_t i = 0; i < ladders.crossings.size(); ++i) {
+    const Crossing& c = ladders.crossings[i];
+    ASSERT_TRUE(c.ladder);
+    EXPECT_EQ(c.corners, plain.crossings[i].corners);  // the map's polygon is the same
+    const Vec2 a = c.corners[0], b = c.corners[1], across = c.corners[2] - c.corners[1];
+    const Vec2 along = (b - a).normalized();
+    const double depth = (b - a).norm(), width = across.norm();
+    // Along the middle of each rail (0.15 m in from the edge) paint all the way across;
+    // along the middle between the rails paint only where a rung is: 0.3 m in 1.2 m.
+    int rail = 0, rail_n = 0, middle = 0, middle_n = 0;
+    for (double t = 0.5; t < width - 0.5; t += 0.05) {
+      const Vec2 w = across / width * t;
+      for (const Vec2& p : {Vec2(a + along * 0.15 + w), Vec2(b - along * 0.15 + w)}) {
+        const cv::Point q = Texel(tl, p);
+        if (q.x < 0) continue;
+        ++rail_n;
+        rail += Luma(tl.Image(), q) > 150.0;
+      }
+      const cv::Point q = Texel(tl, a + along * (0.5 * depth) + w);
+      if (q.x < 0) continue;
+      ++middle_n;
+      middle += Luma(tl.Image(), q) > 150.0;
+    }
+    if (rail_n < 50 || middle_n < 50) continue;
+    ++checked;
+    EXPECT_GT(static_cast<double>(rail) / rail_n, 0.95);
+    // 0.25 painted, and a texel more at each rung's edge; a zebra's stripes paint half.
+    EXPECT_GT(static_cast<double>(middle) / middle_n, 0.2);
+    EXPECT_LT(static_cast<double>(middle) / middle_n, 0.4);
+  }
+  EXPECT_GT(checked, 0);
+}
+
 // Short dashes change the dash pattern of dashed lane lines, piece by piece, and nothing
 // else: solid lines stay solid and every line stays where it was.
 TEST(SynthRealism, ShortDashesShortenTheDashesOfDashedLaneLinesOnly) {

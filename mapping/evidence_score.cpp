@@ -43,8 +43,8 @@ double EvidenceScore(const RawElement& e, const ScoreOptions& o, double grown_fr
   // A road edge found as the outline of the asphalt's brightness is as sure as
   // the step across it: a kerb to pavement or grass steps by twice the
   // region's threshold and more, a texture edge, a shadow's fringe or a faded
-  // patch by about the threshold (generated calibration drives: outlines
-  // under 1.5 x match the ground truth 1-7 % of the time, over 2 x 70-96 %).
+  // patch by about the threshold (generated drives: outlines under 1.5 x
+  // match the ground truth 1-3 % of the time, 1.5-2 x 27-43 %, over 2 x 82-89 %).
   if (o.edge_step_full > 1.0 && e.edge_step > 0.0)
     score *= std::clamp((e.edge_step - 1.0) / (o.edge_step_full - 1.0), 0.0, 1.0);
   return score;

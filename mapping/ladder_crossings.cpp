@@ -10,7 +10,7 @@ constexpr double kRailBandM = 0.5;      // a 0.3 m rail and its blur
 constexpr double kRailCoverage = 0.7;   // share of the ladder's length each rail must cover
 constexpr double kMaxRungWidthM = 1.0;  // wider: a block of paint, not a rung
 constexpr double kMinRungPitchM = 0.5;
-constexpr double kMaxRungFill = 0.6;
+constexpr double kMaxRungFill = 0.6;  // rungs cover at most this share of the ladder's length
 // A ladder is at least a rail's gap deep and wide, and its paint (area over
 // length) at least this wide: two rails and the rungs, seen in part.
 constexpr double kMinLadderSideM = 1.5;
@@ -23,7 +23,7 @@ double ExtentAcross(const Piece& p) {
     lo = std::min(lo, t), hi = std::max(hi, t);
   }
   return hi - lo;
-}  // rungs cover at most this share of the ladder's length
+}
 
 // Rails: runs of rows (cell-high, along the rails) each holding cells along at
 // least half the piece's length; rungs: columns between two rails filled across

@@ -25,6 +25,25 @@ double ExtentAcross(const Piece& p) {
   return hi - lo;
 }
 
+// The runs [begin, end) of indices in [0, n) where `on` holds. A single index
+// short inside a run is bridged: a rail's row, or a rung's column, cut
+// obliquely by the cells may fall short.
+template <typename On>
+std::vector<std::pair<int, int>> Runs(int n, On on) {
+  std::vector<std::pair<int, int>> runs;
+  for (int i = 0; i < n;) {
+    if (!on(i)) {
+      ++i;
+      continue;
+    }
+    int end = i;
+    while (end < n && (on(end) || (end + 1 < n && on(end + 1)))) ++end;
+    runs.emplace_back(i, end);
+    i = end;
+  }
+  return runs;
+}
+
 // Rails: runs of rows (cell-high, along the rails) each holding cells along at
 // least half the piece's length; rungs: columns between two rails filled across
 // at least half the ground between them. Other paint joined to the ladder (a lane
@@ -61,21 +80,12 @@ LadderFit FitOriented(const Piece& piece, const Eigen::Vector2d& along, double c
     int r0, r1;  // rows [r0, r1)
   };
   std::vector<Rail> rails;
-  auto strong = [&](int r) { return 2 * row_count[r] >= columns; };
-  for (int r = 0; r < rows;) {
-    if (!strong(r)) {
-      ++r;
-      continue;
-    }
-    // A row cut obliquely through the rail's edge may fall short: one is bridged.
-    int e = r;
-    while (e < rows && (strong(e) || (e + 1 < rows && strong(e + 1)))) ++e;
+  for (const auto& [r, e] : Runs(rows, [&](int q) { return 2 * row_count[q] >= columns; })) {
     std::vector<char> seen(columns, 0);
     for (int q = r; q < e; ++q)
       for (int c = 0; c < columns; ++c) seen[c] = seen[c] || grid[q * columns + c];
     const double cover = static_cast<double>(std::count(seen.begin(), seen.end(), 1)) / columns;
     if ((e - r) * cell_m <= 2.0 * kRailBandM && cover >= kRailCoverage) rails.push_back({r, e});
-    r = e;
   }
   // The pair of rails with the most rungs between them.
   for (size_t a = 0; a < rails.size(); ++a) {
@@ -90,17 +100,9 @@ LadderFit FitOriented(const Piece& piece, const Eigen::Vector2d& along, double c
         for (int q = rails[a].r1; q < rails[b].r0; ++q) k += grid[q * columns + c];
         return 2 * k >= inner;
       };
-      for (int c = 0; c < columns;) {
-        if (!full(c)) {
-          ++c;
-          continue;
-        }
-        // A rung may fall across a column boundary: one column short inside it is bridged.
-        int e = c;
-        while (e < columns && (full(e) || (e + 1 < columns && full(e + 1)))) ++e;
+      for (const auto& [c, e] : Runs(columns, full)) {
         rung_columns += e - c;
         if ((e - c) * cell_m <= kMaxRungWidthM) centres.push_back(s0 + 0.5 * (c + e) * cell_m);
-        c = e;
       }
       if (static_cast<int>(centres.size()) < std::max(min_rungs, f.rungs + 1)) continue;
       if (rung_columns > kMaxRungFill * columns) continue;

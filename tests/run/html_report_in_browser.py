@@ -19,11 +19,22 @@ import urllib.request
 CHROMIUM = "/usr/bin/chromium"
 CHROMEDRIVER = "/usr/bin/chromedriver"
 
-# Waits for the page's load event, then reports every <img> that did not decode.
+# Waits for the page's load event, then loads every <img>'s source afresh and reports each
+# that did not decode. Loaded afresh, not read off the page: the animation swaps its image's
+# source every 100 ms, so on a loaded machine the page's own copy may be caught mid-load.
 CHECK_IMAGES = """
 const done = arguments[arguments.length - 1];
-const report = () => done(Array.from(document.images).map(i => ({
-  src: i.getAttribute('src'), ok: i.complete && i.naturalWidth > 0})));
+const probe = src => new Promise(resolve => {
+  const im = new Image();
+  im.onload = () => resolve(im.naturalWidth > 0);
+  im.onerror = () => resolve(false);
+  im.src = src;
+});
+const report = async () => {
+  const srcs = Array.from(document.images).map(i => i.getAttribute('src'));
+  const ok = await Promise.all(srcs.map(probe));
+  done(srcs.map((src, k) => ({src: src, ok: ok[k]})));
+};
 if (document.readyState === 'complete') report(); else window.addEventListener('load', report);
 """
 

@@ -113,28 +113,35 @@ std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid&
       hi.push_back((p.centre - c).dot(u) + p.tmax);
     }
     const double mlo = Median(lo), mhi = Median(hi);
-    RawElement e;
-    e.cls = MapClass::kPedCrossing;
-    e.closed = true;
+    // Spread: how unevenly the stripe ends line up with the polygon's edges.
+    double dev = 0;
+    for (size_t k = 0; k < lo.size(); ++k) dev += std::abs(lo[k] - mlo) + std::abs(hi[k] - mhi);
     // Cell centres lie half a cell inside the paint across the stripes; along
     // them the ends' blur already reaches past it (found stripes are ~0.3 m
     // longer than painted on the dev drives, so no margin is added there).
     const double h = 0.5 * grid.cell_m;
-    for (const auto& [a, b] : {std::pair{wlo - h, mlo}, std::pair{whi + h, mlo},
-                               std::pair{whi + h, mhi}, std::pair{wlo - h, mhi}}) {
-      e.line.push_back(c + a * w + b * u);
-      e.gap_m.push_back(0.0);
-    }
-    // Spread: how unevenly the stripe ends line up with the polygon's edges.
-    double dev = 0;
-    for (size_t k = 0; k < lo.size(); ++k) dev += std::abs(lo[k] - mlo) + std::abs(hi[k] - mhi);
-    e.spread_m = dev / (2.0 * lo.size());
-    e.contrast = cn ? csum / cn : 0.0;
-    e.snr = e.contrast / std::max(1.0, noise);
-    e.quality = std::min(1.0, g.size() / 6.0) * std::min(1.0, e.snr / 8.0);
-    e.start = e.end = EndKind::kEvidence;
-    out.push_back(std::move(e));
+    out.push_back(CrossingElement(c, w, wlo - h, whi + h, u, mlo, mhi, static_cast<int>(g.size()),
+                                  cn ? csum / cn : 0.0, noise, dev / (2.0 * lo.size())));
   }
   return out;
+}
+
+RawElement CrossingElement(const Eigen::Vector2d& origin, const Eigen::Vector2d& a, double a_lo,
+                           double a_hi, const Eigen::Vector2d& b, double b_lo, double b_hi,
+                           int stripes, double contrast, double noise, double spread_m) {
+  RawElement e;
+  e.cls = MapClass::kPedCrossing;
+  e.closed = true;
+  for (const auto& [s, t] : {std::pair{a_lo, b_lo}, std::pair{a_hi, b_lo}, std::pair{a_hi, b_hi},
+                             std::pair{a_lo, b_hi}}) {
+    e.line.push_back(origin + s * a + t * b);
+    e.gap_m.push_back(0.0);
+  }
+  e.spread_m = spread_m;
+  e.contrast = contrast;
+  e.snr = e.contrast / std::max(1.0, noise);
+  e.quality = std::min(1.0, stripes / 6.0) * std::min(1.0, e.snr / 8.0);
+  e.start = e.end = EndKind::kEvidence;
+  return e;
 }
 }  // namespace mapunc::mapping

@@ -15,6 +15,14 @@ namespace mapunc::mapping {
 std::vector<RawElement> FindCrossings(std::vector<Piece>& pieces, const BevGrid& grid,
                                       const ExtractionOptions& o, double noise);
 
+/// A crossing found in the frame of axes `a` and `b` about `origin`: the
+/// rectangle [a_lo, a_hi] x [b_lo, b_hi] as a closed polygon, scored by its
+/// count of stripes (or rungs) and their mean `contrast` over the top-hat's
+/// `noise`.
+RawElement CrossingElement(const Eigen::Vector2d& origin, const Eigen::Vector2d& a, double a_lo,
+                           double a_hi, const Eigen::Vector2d& b, double b_lo, double b_hi,
+                           int stripes, double contrast, double noise, double spread_m);
+
 /// Median of `background` over the cells inside a closed element's polygon
 /// (-1 when it covers no cell).
 double MedianInside(const RawElement& polygon, const cv::Mat& background, const BevGrid& grid);

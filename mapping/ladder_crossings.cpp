@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/crossing_detection.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
@@ -179,24 +181,10 @@ std::vector<RawElement> FindLadderCrossings(std::vector<Piece>& pieces, const Be
         FitLadder(p, grid.cell_m, o.crossing_min_stripes, o.crossing_max_stripe_pitch_m);
     if (!f.found) continue;
     p.in_crossing = true;
-    RawElement e;
-    e.cls = MapClass::kPedCrossing;
-    e.closed = true;
-    // Cell centres lie half a cell inside the paint.
+    // Cell centres lie half a cell inside the paint; scored as a zebra, by its rungs.
     const double h = 0.5 * grid.cell_m;
-    for (const auto& [s, t] :
-         {std::pair{f.s_lo - h, f.t_lo - h}, std::pair{f.s_hi + h, f.t_lo - h},
-          std::pair{f.s_hi + h, f.t_hi + h}, std::pair{f.s_lo - h, f.t_hi + h}}) {
-      e.line.push_back(p.centre + s * f.along + t * f.across);
-      e.gap_m.push_back(0.0);
-    }
-    e.spread_m = f.spread_m;
-    e.contrast = p.mean_contrast;
-    e.snr = e.contrast / std::max(1.0, noise);
-    // As a zebra's: by its count of rungs and their contrast.
-    e.quality = std::min(1.0, f.rungs / 6.0) * std::min(1.0, e.snr / 8.0);
-    e.start = e.end = EndKind::kEvidence;
-    out.push_back(std::move(e));
+    out.push_back(CrossingElement(p.centre, f.along, f.s_lo - h, f.s_hi + h, f.across, f.t_lo - h,
+                                  f.t_hi + h, f.rungs, p.mean_contrast, noise, f.spread_m));
   }
   return out;
 }

@@ -73,7 +73,7 @@ const std::vector<std::string>& BridgeValueFlags() {
 }
 
 const std::vector<std::string>& BridgeBoolFlags() {
-  static const std::vector<std::string> f = {"lockstep", "loop"};
+  static const std::vector<std::string> f = {"lockstep", "loop", "start-on-signal"};
   return f;
 }
 
@@ -89,6 +89,7 @@ void ApplyBridgeArgs(BridgeOptions& o, const Args& args) {
   if (args.Has("loop")) o.loop = true;
   if (args.Has("summary-json")) o.summary_json = args.Get("summary-json");
   if (args.Has("fault-control")) o.fault_control = args.Get("fault-control");
+  if (args.Has("start-on-signal")) o.start_on_signal = true;
   dds::ApplyDdsArgs(o.dds, args);
 }
 
@@ -101,6 +102,7 @@ std::string BridgeUsage() {
          "v1.0-mini]\n"
          "                     [--scene NAME ...] [--rate R] [--lockstep] [--loop]\n"
          "                     [--summary-json OUT] [--domain-id N] [--fault-control FILE]\n"
+         "                     [--start-on-signal]\n"
          "Replays a drive in the nuScenes v1.0 layout onto DDS: the camera rig (once, "
          "transient-local),\n"
          "each camera's images at their recorded times, ego state and tracks at 10 Hz and, with\n"
@@ -115,7 +117,10 @@ std::string BridgeUsage() {
          "  --loop               start again after the last scene (stamps keep increasing)\n"
          "  --summary-json OUT   write the final summary as JSON\n"
          "  --fault-control FILE play the faults this YAML file names while it says so\n"
-         "                       (re-read when replaced; written by `mapunc soak`)\n" +
+         "                       (re-read when replaced; written by `mapunc soak`)\n"
+         "  --start-on-signal    once subscribers have matched, replay only after SIGUSR1 (within\n"
+         "                       wait_for_subscribers_s; sent by `mapunc run` when its recorder\n"
+         "                       sees every bridge topic, so the recording misses no sample)\n" +
          std::string(dds::kDdsFlagsHelp);
 }
 

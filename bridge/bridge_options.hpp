@@ -1,7 +1,7 @@
 // Options of mapunc-bridge, from configs/bridge.yaml (every key required, see
 // common/config_reader.hpp) and then the command line, which wins:
 //   --dataroot DIR --version V --scene NAME (repeatable) --rate R --lockstep
-//   --loop --summary-json OUT --domain-id N --fault-control FILE
+//   --loop --summary-json OUT --domain-id N --fault-control FILE --start-on-signal
 #pragma once
 
 #include <string>
@@ -43,6 +43,7 @@ struct BridgeOptions {
   double rig_period_s{};      // the camera rig again this often (replay time); 0: on change only
   std::string summary_json;   // "" : none
   std::string fault_control;  // --fault-control FILE (mapunc soak); "" : none
+  bool start_on_signal{};     // --start-on-signal: replay only after SIGUSR1 (mapunc run)
   dds::DdsOptions dds;
 };
 

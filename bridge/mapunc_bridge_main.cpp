@@ -7,6 +7,7 @@
 #include "bridge/fault_control.hpp"
 #include "bridge/faulting_sink.hpp"
 #include "bridge/replay_runner.hpp"
+#include "bridge/start_signal.hpp"
 #include "common/log.hpp"
 #include "common/sd_notify.hpp"
 #include "dds/shutdown.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     bridge::ApplyBridgeArgs(options, args);
     options.version = bridge::ResolveVersion(options.dataroot, options.version);
     dds::InstallShutdownHandlers();
+    if (options.start_on_signal) bridge::InstallStartSignalHandler();
 
     LOG_INFO("bridge", "loading " << options.dataroot << "/" << options.version);
     const drive::NuScenesDrive drive =
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
     if (!dds_sink.WaitForSubscribers(options.wait_for_subscribers_s))
       LOG_WARN("bridge", "not every camera topic has a subscriber after "
                              << options.wait_for_subscribers_s << " s; replaying anyway");
+    if (options.start_on_signal && !bridge::WaitForStartSignal(options.wait_for_subscribers_s) &&
+        !dds::ShutdownRequested())
+      LOG_WARN("bridge", "no start signal (SIGUSR1) within " << options.wait_for_subscribers_s
+                                                             << " s; replaying anyway");
 
     sd::NotifyReady();
     const bridge::ReplaySummary summary = runner.Run();

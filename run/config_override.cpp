@@ -21,7 +21,7 @@ std::string WriteConfigOverride(const std::string& config_dir, const std::string
 
 std::string WriteRunBridgeConfig(const RunOptions& o) {
   return WriteConfigOverride(o.config_dir, o.out, "bridge", "bridge", "wait_for_subscribers_s",
-                             10.0);
+                             kRunBridgeWaitS);
 }
 
 std::string WriteLockstepPredictorConfig(const RunOptions& o) {

@@ -16,10 +16,14 @@ std::string WriteConfigOverride(const std::string& config_dir, const std::string
                                 const std::string& svc, const std::string& section,
                                 const std::string& key, double value);
 
-/// The bridge's config for a run: it waits (up to 10 s) until every camera
-/// topic has a reader before it publishes, so the first images and tracks are
-/// not sent before discovery has matched the mapper, the predictor and the
-/// recorder (a vehicle's sensor stand-in does not wait: the shipped config says 0).
+/// How long the bridge of a run waits for its subscribers, and then for the
+/// run's start signal (bridge/start_signal.hpp).
+constexpr double kRunBridgeWaitS = 10.0;
+
+/// The bridge's config for a run: it waits (up to kRunBridgeWaitS) until every
+/// camera topic has a reader before it publishes, so the first images and
+/// tracks are not sent before discovery has matched the mapper and the
+/// predictor (a vehicle's sensor stand-in does not wait: the shipped config says 0).
 std::string WriteRunBridgeConfig(const RunOptions& o);
 
 /// The predictor's config in lockstep: the bridge holds the next cycle until

@@ -60,6 +60,13 @@ uint64_t LiveRecorder::Matched(const std::string& topic) const {
   return 0;
 }
 
+bool LiveRecorder::SeesTheBridge() const {
+  if (Matched(dds::kTracksTopic) == 0 || Matched(dds::kEgoStateTopic) == 0) return false;
+  for (const auto& c : cameras_)
+    if (c->Matched() == 0) return false;
+  return true;
+}
+
 std::map<std::string, uint64_t> LiveRecorder::Dropped() const {
   std::map<std::string, uint64_t> dropped;
   for (const auto& st : recorder_->Stats())

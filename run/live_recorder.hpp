@@ -42,6 +42,8 @@ class LiveRecorder : public TopicWatch {
 
   uint64_t Written(const std::string& topic) const;           // stored in the bag so far
   uint64_t Matched(const std::string& topic) const override;  // writers matched now
+  /// Every topic the bridge publishes (cameras, ego state, tracks) has a matched writer.
+  bool SeesTheBridge() const;
   const std::map<std::string, LatestHealth>& health() const { return health_by_service_; }
   const std::vector<CameraArrival>& cameras() const { return camera_arrivals_; }
   /// Per recorded and camera topic: what the readers dropped or lost so far.

@@ -11,6 +11,7 @@
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
 #include "run/child_process.hpp"
+#include "run/config_override.hpp"
 #include "run/format_double.hpp"
 #include "run/live_recorder.hpp"
 #include "run/service_launch.hpp"
@@ -39,9 +40,27 @@ class Supervisor {
     run::WaitUntilMapperAndPredictorAreUp(o_, t0, live_, services);
   }
 
-  /// nullptr when the run was interrupted before.
+  /// nullptr when the run was interrupted before. The bridge holds its replay
+  /// until the recorder has matched every topic it publishes, so the
+  /// recording starts at the drive's first sample (see bridge/start_signal.hpp).
   ChildProcess* StartBridge() {
-    return dds::ShutdownRequested() ? nullptr : Start("bridge", BridgeReplayArgs(o_));
+    if (dds::ShutdownRequested()) return nullptr;
+    std::vector<std::string> args = BridgeReplayArgs(o_);
+    args.push_back("--start-on-signal");
+    ChildProcess* bridge = Start("bridge", args);
+    const int64_t deadline = MonoNowNs() + static_cast<int64_t>(kRunBridgeWaitS * 1e9);
+    while (!live_.SeesTheBridge() && bridge->Running() && !dds::ShutdownRequested()) {
+      live_.Poll(std::chrono::milliseconds(20));
+      if (MonoNowNs() > deadline) {
+        std::fprintf(stderr,
+                     "mapunc run: the recorder has not matched every bridge topic within %.0f s; "
+                     "starting the drive anyway (its first samples may be missing)\n",
+                     kRunBridgeWaitS);
+        break;
+      }
+    }
+    bridge->Signal(SIGUSR1);
+    return bridge;
   }
 
   /// Records until the bridge ends, a service fails (out->failed), Ctrl-C or

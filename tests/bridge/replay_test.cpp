@@ -151,8 +151,9 @@ TEST(BridgeOptions, RepoConfigParsesAndFlagsOverride) {
                         "--summary-json",
                         "/tmp/s.json",
                         "--domain-id",
-                        "27"};
-  const Args args(19, const_cast<char**>(argv), BridgeValueFlags(), BridgeBoolFlags());
+                        "27",
+                        "--start-on-signal"};
+  const Args args(20, const_cast<char**>(argv), BridgeValueFlags(), BridgeBoolFlags());
   ApplyBridgeArgs(o, args);
   EXPECT_EQ(o.dataroot, "/d");
   EXPECT_EQ(o.version, "v1.0-mini");
@@ -162,6 +163,7 @@ TEST(BridgeOptions, RepoConfigParsesAndFlagsOverride) {
   EXPECT_TRUE(o.loop);
   EXPECT_EQ(o.summary_json, "/tmp/s.json");
   EXPECT_EQ(o.dds.domain_id, 27);
+  EXPECT_TRUE(o.start_on_signal);
   const char* bad[] = {"mapunc-bridge", "--rate", "-1"};
   const Args bad_args(3, const_cast<char**>(bad), BridgeValueFlags(), BridgeBoolFlags());
   EXPECT_THROW(ApplyBridgeArgs(o, bad_args), ArgError);

@@ -6,9 +6,18 @@
 //     shared machine spends on other processes is not counted;
 //   agents.<n>.wall_p50_ms, agents.<n>.wall_p99_ms: the same cycles in wall time;
 //   agents.<n>.predict_p50_ms / predict_p99_ms (CPU, without map preparation);
-//   map_build.p50_ms / p99_ms.
+//   map_build.p50_ms / p99_ms;
+//   agents.<n>.reference_p50_ms: a fixed arithmetic kernel (exp, log, a sort: the
+//     predictor's mix) timed after every cycle. The shared machine's cores do not
+//     always run at one speed (back-to-back runs of one binary measured p50 4.2
+//     and 6.3 ms at 64 agents); when the reference moves with the cycle, the
+//     machine did, not the predictor;
+//   agents.<n>.p50_in_reference / p99_in_reference: each cycle over the
+//     reference timed right after it, so a stretch of slow cycles does not
+//     count as the predictor's tail.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -114,6 +123,23 @@ double ThreadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+// The reference kernel: fixed work, independent of the predictor's code (its
+// result goes to a volatile so that it is computed).
+volatile double g_reference_sink = 0.0;
+double ReferenceKernel() {
+  static std::vector<uint32_t> keys = [] {
+    std::vector<uint32_t> v(4000);
+    std::mt19937 r(5);
+    for (auto& k : v) k = r();
+    return v;
+  }();
+  double sum = 0.0;
+  for (int k = 0; k < 20000; ++k) sum += std::exp(-1e-4 * k) * std::log1p(k);
+  std::vector<uint32_t> v = keys;
+  std::sort(v.begin(), v.end());
+  return sum + v[v.size() / 2];
+}
+
 }  // namespace
 
 static int Run(int argc, char** argv) {
@@ -140,7 +166,7 @@ static int Run(int argc, char** argv) {
               iterations);
   for (int n : {16, 64, 256}) {
     const auto agents = BenchAgents(n, map, rng);
-    std::vector<double> cycle, predict, wall;
+    std::vector<double> cycle, predict, wall, reference, relative;
     double checksum = 0.0;
     for (int it = 0; it < iterations + 10; ++it) {
       const auto w0 = std::chrono::steady_clock::now();
@@ -151,7 +177,12 @@ static int Run(int argc, char** argv) {
       const double c2 = ThreadCpuMs();
       const auto w2 = std::chrono::steady_clock::now();
       checksum += set.agents.back().modes[0].steps.back().x;
+      const double r0 = ThreadCpuMs();
+      g_reference_sink = g_reference_sink + ReferenceKernel();
+      const double r1 = ThreadCpuMs();
       if (it < 10) continue;  // warm-up
+      reference.push_back(r1 - r0);
+      relative.push_back((c2 - c0) / std::max(1e-6, r1 - r0));
       builds.push_back(c1 - c0);
       predict.push_back(c2 - c1);
       cycle.push_back(c2 - c0);
@@ -161,9 +192,10 @@ static int Run(int argc, char** argv) {
     std::printf(
         "agents %3d: cycle CPU p50 %.3f ms  p99 %.3f ms | wall p50 %.3f  p99 %.3f | predict-only "
         "CPU "
-        "p50 %.3f  p99 %.3f  [%g]\n",
+        "p50 %.3f  p99 %.3f | reference p50 %.3f, cycle in references p50 %.1f  p99 %.1f  [%g]\n",
         n, p50, p99, Percentile(wall, 0.5), Percentile(wall, 0.99), Percentile(predict, 0.5),
-        Percentile(predict, 0.99), checksum / (iterations + 10));
+        Percentile(predict, 0.99), Percentile(reference, 0.5), Percentile(relative, 0.5),
+        Percentile(relative, 0.99), checksum / (iterations + 10));
     const std::string k = std::to_string(n);
     out["agents"][k]["p50_ms"] = p50;
     out["agents"][k]["p99_ms"] = p99;
@@ -171,6 +203,9 @@ static int Run(int argc, char** argv) {
     out["agents"][k]["wall_p99_ms"] = Percentile(wall, 0.99);
     out["agents"][k]["predict_p50_ms"] = Percentile(predict, 0.5);
     out["agents"][k]["predict_p99_ms"] = Percentile(predict, 0.99);
+    out["agents"][k]["reference_p50_ms"] = Percentile(reference, 0.5);
+    out["agents"][k]["p50_in_reference"] = Percentile(relative, 0.5);
+    out["agents"][k]["p99_in_reference"] = Percentile(relative, 0.99);
   }
   // A map without centerlines: the lanes are derived from dividers and boundaries.
   VectorMap no_lanes = map;

@@ -15,6 +15,7 @@ mapper:
     exposure_tolerance: 0.05  # gains all within 5 % of 1: nothing to correct
     max_exposure_gain: 2.0
     body_registration: false  # the body's pitch and roll per frame, found against the BEV memory
+    pose_tilt_window_s: 2.0   # the body's pitch and roll from the ego pose, less their mean over this (s); 0: off
                               # and undone before sampling (docs/mapper.md, "Body motion")
     object_mask: true         # tracked boxes (tracks topic / the drive's annotations) masked in
                               # the images: parked cars and buses make no lines (docs/mapper.md)

@@ -31,7 +31,9 @@ AssemblerOptions AssemblerOptionsOf(const ServiceOptions& s) {
 }  // namespace
 
 MapperNode::MapperNode(const MapperServiceConfig& config)
-    : config_(config), assembler_(AssemblerOptionsOf(config.service)) {
+    : config_(config),
+      assembler_(AssemblerOptionsOf(config.service)),
+      body_tilt_(config.mapper.bev.pose_tilt_window_s) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, kComponent);
   for (int c = 0; c < kNumCameras; ++c)
     // Two queued frames per camera: a slow cycle drops the stale ones.
@@ -78,8 +80,9 @@ void MapperNode::Drain() {
         health_->CountRejected(dds::kCameraRigTopic, why);
         break;
       case RigGate::Verdict::kAdopt:
-        if (!why.empty()) LOG_WARN(kComponent, why << "; adopted: it came "
-                                                   << RigGate::kConfirmations << " times in a row");
+        if (!why.empty())
+          LOG_WARN(kComponent,
+                   why << "; adopted: it came " << RigGate::kConfirmations << " times in a row");
         assembler_.SetRig(rig);
         LOG_INFO(kComponent, "camera rig with " << rig.size() << " cameras");
         break;
@@ -92,7 +95,9 @@ void MapperNode::Drain() {
       health_->CountRejected(dds::kEgoStateTopic, st.error());
       continue;
     }
-    if (!assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar())) {
+    if (assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar())) {
+      body_tilt_.Add(ego.stamp_ns, ego.pose.rotation);
+    } else {
       ++rejected_;
       health_->CountRejected(dds::kEgoStateTopic,
                              "ego state late or repeated (stamp at or before the last one)");
@@ -181,6 +186,13 @@ void MapperNode::MapReadySet() {
   if (!a) return;  // no set closed since the last map (or its rate slot was taken)
   a->set.tracked_objects =
       TracksAt(last_tracks_, a->set.stamp_ns, config_.service.tracks_max_age_ms);
+  if (a->ego_ok) {
+    if (const auto tilt = body_tilt_.At(a->set.stamp_ns)) {
+      a->set.has_body_tilt = true;
+      a->set.body_pitch_rad = tilt->pitch_rad;
+      a->set.body_roll_rad = tilt->roll_rad;
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   VectorMap map;
   mapping::MapReport report;

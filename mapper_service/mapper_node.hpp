@@ -20,6 +20,7 @@
 #include "mapper_service/camera_set_assembler.hpp"
 #include "mapper_service/rig_change.hpp"
 #include "mapper_service/service_options.hpp"
+#include "mapping/body_tilt.hpp"
 #include "mapping/mapper_interface.hpp"
 
 namespace mapunc::mapper_service {
@@ -60,6 +61,7 @@ class MapperNode {
   std::unique_ptr<dds::HealthReporter> health_;
   std::unique_ptr<mapping::MapperInterface> mapper_;
   CameraSetAssembler assembler_;
+  mapping::BodyTilt body_tilt_;  // the body's tilt against the road, from the ego states
   RigGate rig_gate_;
   AssemblerCounters logged_;
   int64_t next_sync_log_ns_ = 0;

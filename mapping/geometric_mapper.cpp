@@ -12,6 +12,10 @@
 namespace mapunc::mapping {
 namespace {
 
+// A tilt under this moves ground 30 m away by under 2 cm: the BEV is sampled
+// at rest (the warped sampling costs ~1.5 ms a map).
+constexpr double kNegligibleTiltRad = 5e-5;
+
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -160,7 +164,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     masks =
         ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options, &rep.objects_masked);
   }
-  // The body's rotation on its suspension, against the remembered ground.
+  // The body's rotation on its suspension: found against the remembered ground,
+  // or from the ego pose (CameraSet::body_pitch_rad / body_roll_rad).
   std::vector<Eigen::Matrix3d> warps;
   cv::Mat remembered, known;
   if (opt_.bev.body_registration && opt_.streaming.enabled && opt_.streaming.bev_fusion &&
@@ -169,6 +174,12 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     if (body.found) warps = BodyWarps(lookup.rig(), body.pitch_rad, body.roll_rad);
     rep.body_pitch_rad = body.pitch_rad;
     rep.body_roll_rad = body.roll_rad;
+  } else if (opt_.bev.pose_tilt_window_s > 0.0 && set.has_body_tilt &&
+             std::max(std::abs(set.body_pitch_rad), std::abs(set.body_roll_rad)) >
+                 kNegligibleTiltRad) {
+    warps = BodyWarps(lookup.rig(), set.body_pitch_rad, set.body_roll_rad);
+    rep.body_pitch_rad = set.body_pitch_rad;
+    rep.body_roll_rad = set.body_roll_rad;
   }
   last_bev_ = SampleBev(lookup, images, motion, gains, masks, warps);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)

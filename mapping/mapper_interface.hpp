@@ -64,6 +64,11 @@ struct CameraSet {
   // bev.object_mask on, the image regions their boxes cover are not taken for
   // ground (a parked car's or a bus's edges make no lines). Empty: no mask.
   std::vector<AgentState> tracked_objects;
+  // The body's tilt against the road at stamp_ns, from the ego pose
+  // (body_tilt.hpp); with bev.pose_tilt_window_s > 0 the BEV is sampled as
+  // the cameras saw the road through it. False: the rig is taken at rest.
+  bool has_body_tilt = false;
+  double body_pitch_rad = 0.0, body_roll_rad = 0.0;
 };
 
 /// What one Map() call did, for health reporting and the benchmark.

@@ -21,6 +21,7 @@ BevOptions ParseBev(ConfigReader c) {
   o.max_gsd_m = c.Double("max_gsd_m", 0.01, 10.0);
   o.exposure_alignment = c.Bool("exposure_alignment");
   o.body_registration = c.Bool("body_registration");
+  o.pose_tilt_window_s = c.Double("pose_tilt_window_s", 0.0, 30.0);
   o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
   o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
   o.object_mask = c.Bool("object_mask");

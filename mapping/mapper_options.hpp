@@ -32,6 +32,9 @@ struct BevOptions {
   double max_exposure_gain{};
   bool body_registration{};  // the body's pitch and roll per frame from the ground
                              // (body_registration.hpp)
+  // The body's pitch and roll per frame from the ego pose, less their mean over
+  // this many seconds before it (body_tilt.hpp); 0: the rig is taken at rest.
+  double pose_tilt_window_s{};
   // Tracked objects' boxes (CameraSet::tracked_objects) masked in the images
   // (object_mask.hpp): grown by object_mask_margin_m, within object_mask_reach_m.
   bool object_mask{};

@@ -297,6 +297,10 @@ RealismOptions RealisticAmounts() {
   o.exposure_ev = 0.35;
   o.white_balance = 0.06;
   o.boot_lid = 0.08;
+  // Every real rig moves on its suspension (scene-0523's poses: 0.2 degrees
+  // about their slow mean); the mapper undoes it from the ego pose.
+  o.body_pitch_deg = 0.25;
+  o.body_heave_m = 0.02;
   return o;
 }
 

@@ -109,9 +109,10 @@ constexpr int kNumEngineRows = kConstantVelocity;
 
 // The online map at one tick, or none when no camera could be used.
 bool MapTick(const drive::SceneInfo& scene, const drive::TrackResampler& tracks, int64_t t,
-             mapping::MapperInterface* mapper, VectorMap* map, int64_t* unreadable) {
-  mapping::CameraSet set =
-      tools::CameraSetAt(scene, t, [unreadable](const std::string&) { ++*unreadable; });
+             double tilt_window_s, mapping::MapperInterface* mapper, VectorMap* map,
+             int64_t* unreadable) {
+  mapping::CameraSet set = tools::CameraSetAt(scene, t, tilt_window_s,
+                                              [unreadable](const std::string&) { ++*unreadable; });
   set.tracked_objects = tools::TrackedObjectsAt(tracks, t);  // the vehicle's tracks topic
   if (set.cameras.empty()) return false;
   mapping::MapReport report;
@@ -314,6 +315,7 @@ int RunUncertainty(int argc, char** argv) {
   const bool want_online = present[kOnlineUnc], want_truth = present[kGtMap];
 
   std::unique_ptr<mapping::MapperInterface> mapper;
+  double tilt_window_s = 0.0;
   if (want_online && !args.Has("maps")) {
     ConfigReader mcfg =
         ConfigReader::FromFile(args.Get("mapper-config", ResolveRepoFile("configs/mapper.yaml")));
@@ -321,6 +323,7 @@ int RunUncertainty(int argc, char** argv) {
     const mapping::MapperOptions mopts = mapping::ParseMapperOptions(msec);
     msec.Finish();
     mapper = mapping::CreateMapper(mopts);
+    tilt_window_s = mopts.bev.pose_tilt_window_s;
   }
   std::map<int64_t, eval_inputs::RecordedMap> recorded;
   if (args.Has("maps")) {
@@ -380,7 +383,8 @@ int RunUncertainty(int argc, char** argv) {
               it != recorded.begin() && (--it)->second.valid && ticks[i] - it->first <= 100'000'000;
           if (online_ok[i]) online[i] = it->second.map;
         } else {
-          online_ok[i] = MapTick(scene, rs, ticks[i], mapper.get(), &online[i], &unreadable);
+          online_ok[i] =
+              MapTick(scene, rs, ticks[i], tilt_window_s, mapper.get(), &online[i], &unreadable);
         }
         online_ok[i] ? ++maps_made : ++maps_missing;
       }

@@ -130,11 +130,12 @@ int RunMap(int argc, char** argv) {
     int64_t scene_maps = 0;
     const auto t_scene = std::chrono::steady_clock::now();
     for (int64_t t = scene.start_ns(); t <= scene.end_ns(); t += step_ns) {
-      mapping::CameraSet set = tools::CameraSetAt(scene, t, [&](const std::string& path) {
-        ++unreadable;
-        std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
-                     path.c_str());
-      });
+      mapping::CameraSet set = tools::CameraSetAt(
+          scene, t, options.bev.pose_tilt_window_s, [&](const std::string& path) {
+            ++unreadable;
+            std::fprintf(stderr, "warning: %s: cannot read %s, skipped\n", scene.name.c_str(),
+                         path.c_str());
+          });
       // The drive's annotations stand in for the vehicle's tracks topic.
       if (!args.Has("no-object-mask")) set.tracked_objects = tools::TrackedObjectsAt(tracks, t);
       if (set.cameras.empty()) {

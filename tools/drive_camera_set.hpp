@@ -14,8 +14,11 @@
 namespace mapunc::tools {
 
 /// Builds the camera set at time t; an image that cannot be read is left out
-/// and reported through `on_unreadable` (its path).
-mapping::CameraSet CameraSetAt(const drive::SceneInfo& scene, int64_t t,
+/// and reported through `on_unreadable` (its path). With `tilt_window_s` > 0
+/// the set carries the body's tilt at t (mapping/body_tilt.hpp) from the
+/// drive's ego poses at 10 Hz over that window before t, as the service
+/// gets them from the ego-state topic.
+mapping::CameraSet CameraSetAt(const drive::SceneInfo& scene, int64_t t, double tilt_window_s,
                                const std::function<void(const std::string&)>& on_unreadable);
 
 /// The drive's annotated objects at time t, for the mapper's object mask (the

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mapping/bev_image.hpp"
+#include "mapping/body_tilt.hpp"
 #include "mapping/ground_renderer.hpp"
 #include "tests/support/shipped_config.hpp"
 
@@ -86,6 +87,33 @@ TEST(BodyRegistration, FindsThePitchAndRollTheRigWasMovedByAndUndoesThem) {
   const BevImage undone =
       SampleBev(f.lookup, moved, {}, {}, {}, BodyWarps(NuScenesRig(), est.pitch_rad, est.roll_rad));
   EXPECT_LT(f.MeanDifference(undone, rest), 0.6 * f.MeanDifference(as_is, rest));
+}
+
+// The ego pose's tilt (body_tilt.hpp) and BodyWarps speak one convention: a
+// rig moved with the body as a recorded pose says is sampled back to rest
+// through the angles BodyTilt reads from that pose.
+TEST(BodyRegistration, TheTiltReadFromTheEgoPoseUndoesTheRigsMotion) {
+  Fixture f;
+  const BevImage rest = SampleBev(f.lookup, f.Images(NuScenesRig()));
+  const double pitch = 0.006, roll = -0.004, yaw = 0.8;
+  BodyTilt tilt(2.0);
+  for (int k = 0; k < 20; ++k)
+    tilt.Add(k * 100'000'000LL,
+             Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+  tilt.Add(20 * 100'000'000LL,
+           Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY())));
+  const auto a = tilt.At(20 * 100'000'000LL);
+  ASSERT_TRUE(a.has_value());
+  const std::vector<cv::Mat> moved = f.Images(MovedRig(pitch, roll));
+  const BevImage as_is = SampleBev(f.lookup, moved);
+  const BevImage undone =
+      SampleBev(f.lookup, moved, {}, {}, {}, BodyWarps(NuScenesRig(), a->pitch_rad, a->roll_rad));
+  const BevImage wrong_way =
+      SampleBev(f.lookup, moved, {}, {}, {}, BodyWarps(NuScenesRig(), -a->pitch_rad, -a->roll_rad));
+  EXPECT_LT(f.MeanDifference(undone, rest), 0.6 * f.MeanDifference(as_is, rest));
+  EXPECT_GT(f.MeanDifference(wrong_way, rest), f.MeanDifference(as_is, rest));
 }
 
 TEST(BodyRegistration, ARigAtRestIsLeftAtRest) {

@@ -108,6 +108,58 @@ double MeanBehindB(const VectorMap& map) {
   return n ? s / n : 0.0;
 }
 
+// The body tilted on its suspension tilts the cameras, while the set's
+// calibration stays as recorded; told the tilt (from the ego pose), the
+// mapper samples the BEV as the cameras saw the road.
+TEST(GeometricMapper, TheBodysTiltFromTheEgoPoseIsUndoneInTheBev) {
+  GroundScene scene;
+  for (int k = -6; k <= 6; ++k) {
+    scene.polygons.push_back(Stripe({14.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
+    scene.polygons.push_back(Stripe({-13.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
+  }
+  for (double y : {-5.25, -1.75, 1.75, 5.25})
+    for (double x = -28.0; x < 28.0; x += 9.0)
+      scene.polygons.push_back(Stripe({x, y}, {1, 0}, 3.0, 0.15, 230));
+  const double pitch = 0.008, roll = 0.005;
+  const Eigen::Quaterniond body(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+  const CameraSet rest = RenderSet(scene, {0, 0, 0}, false, 0.0);
+  CameraSet tilted = rest;
+  for (auto& f : tilted.cameras) {
+    CameraCalibration moved = f.calibration;  // where the camera really looked
+    moved.sensor_to_ego.rotation = body * moved.sensor_to_ego.rotation;
+    moved.sensor_to_ego.translation = body * moved.sensor_to_ego.translation;
+    f.image = RenderCamera(moved, scene, tilted.ego_pose, 0.0, 11);
+  }
+  MapperOptions opt = ShippedMapperOptions();
+  opt.streaming.enabled = false;
+  ASSERT_GT(opt.bev.pose_tilt_window_s, 0.0) << "shipped on";
+  auto bev_of = [&](const CameraSet& set) {
+    GeometricMapper mapper(opt);
+    VectorMap map;
+    MapReport rep;
+    EXPECT_TRUE(mapper.Map(set, &map, &rep));
+    return std::make_pair(mapper.last_bev(), rep);
+  };
+  const auto [at_rest, rest_rep] = bev_of(rest);
+  const auto [as_recorded, plain_rep] = bev_of(tilted);
+  tilted.has_body_tilt = true;
+  tilted.body_pitch_rad = pitch;
+  tilted.body_roll_rad = roll;
+  const auto [undone, undone_rep] = bev_of(tilted);
+  EXPECT_EQ(plain_rep.body_pitch_rad, 0.0);
+  EXPECT_EQ(undone_rep.body_pitch_rad, pitch);
+  auto difference = [](const BevImage& a, const BevImage& b) {
+    double s = 0;
+    int n = 0;
+    for (int i = 0; i < a.gray.rows * a.gray.cols; ++i)
+      if (a.observed.data[i] && b.observed.data[i])
+        s += std::abs(a.gray.data[i] - b.gray.data[i]), ++n;
+    return n ? s / n : 1e9;
+  };
+  EXPECT_LT(difference(undone, at_rest), 0.6 * difference(as_recorded, at_rest));
+}
+
 TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, false, 0.0);
   CameraSet all = RenderSet(scene, {0, 0, 0}, true);

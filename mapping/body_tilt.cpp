@@ -1,0 +1,75 @@
+#include "mapping/body_tilt.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapunc::mapping {
+namespace {
+
+constexpr int64_t kSlackNs = 500'000'000;
+
+Eigen::Vector2d TiltVector(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+  const double yaw = std::atan2(x.y(), x.x());
+  const Eigen::AngleAxisd tilt(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()) * q);
+  const Eigen::Vector3d v = tilt.angle() * tilt.axis();
+  return {v.x(), v.y()};
+}
+
+Eigen::Matrix3d FromTiltVector(const Eigen::Vector2d& v) {
+  const double angle = v.norm();
+  if (angle < 1e-12) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, Eigen::Vector3d(v.x(), v.y(), 0.0) / angle).toRotationMatrix();
+}
+
+}  // namespace
+
+void BodyTilt::Add(int64_t stamp_ns, const Eigen::Quaterniond& orientation) {
+  if (!samples_.empty()) {
+    const int64_t last = samples_.back().first;
+    if (stamp_ns < last - window_ns_) {
+      samples_.clear();  // time jumped back: a replay started over
+    } else if (stamp_ns <= last) {
+      return;
+    }
+  }
+  samples_.emplace_back(stamp_ns, TiltVector(orientation.normalized()));
+  // Kept: the window before the newest and half a second more (the sets are
+  // a little older than the newest pose).
+  while (samples_.size() > 2 && samples_.back().first - samples_[1].first > window_ns_ + kSlackNs)
+    samples_.pop_front();
+}
+
+std::optional<BodyTiltAngles> BodyTilt::At(int64_t stamp_ns) const {
+  if (samples_.empty() || window_ns_ <= 0) return std::nullopt;
+  // The tilt now: interpolated between the samples around it, the last one past them.
+  Eigen::Vector2d now = samples_.back().second;
+  if (stamp_ns < samples_.back().first) {
+    const auto it = std::lower_bound(samples_.begin(), samples_.end(), stamp_ns,
+                                     [](const auto& s, int64_t t) { return s.first < t; });
+    if (it == samples_.begin()) {
+      now = it->second;
+    } else {
+      const auto& a = *(it - 1);
+      const double w =
+          static_cast<double>(stamp_ns - a.first) / static_cast<double>(it->first - a.first);
+      now = (1.0 - w) * a.second + w * it->second;
+    }
+  }
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const auto& [t, v] : samples_) {
+    if (t > stamp_ns || t < stamp_ns - window_ns_) continue;
+    sum += v;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  // The body against the road: the slow orientation's inverse times the present one.
+  const Eigen::Matrix3d body = FromTiltVector(sum / n).transpose() * FromTiltVector(now);
+  BodyTiltAngles a;
+  a.pitch_rad = std::asin(std::clamp(body(0, 2), -1.0, 1.0));
+  a.roll_rad = std::atan2(-body(1, 2), body(2, 2));
+  return a;
+}
+
+}  // namespace mapunc::mapping

@@ -8,7 +8,8 @@ endif()
 
 # Mapper: one six-camera 1600x900 JPEG set, decode vs full mapper (bench_mapper --json OUT).
 if(TARGET mapunc_mapping)
-  add_executable(bench_mapper bench_mapper.cpp)
+  # The drive's camera sets as `mapunc map` builds them (tools/drive_camera_set.*).
+  add_executable(bench_mapper bench_mapper.cpp ${PROJECT_SOURCE_DIR}/tools/drive_camera_set.cpp)
   target_link_libraries(bench_mapper PRIVATE mapunc_mapping mapunc_drive nlohmann_json::nlohmann_json)
 endif()
 

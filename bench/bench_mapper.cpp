@@ -27,6 +27,7 @@
 #include "drive/nuscenes_drive.hpp"
 #include "mapping/ground_renderer.hpp"
 #include "mapping/mapper_interface.hpp"
+#include "tools/drive_camera_set.hpp"
 
 namespace {
 
@@ -59,33 +60,27 @@ CameraSet SyntheticSet() {
 }
 
 // The keyframe `sample` (empty: the first with all six cameras) of a
-// recorded drive: each camera's nearest frame with its own calibration and the
-// ego pose at its exposure. Empty set and `error` when there is none.
+// recorded drive, as `mapunc map` gives it to the mapper (tools/drive_camera_set.hpp:
+// each camera's nearest frame with its own calibration and the ego pose at its
+// exposure, the body's tilt over `tilt_window_s`). Empty set and `error` when
+// there is none.
 CameraSet DriveSet(const std::string& dataroot, const std::string& version,
-                   const std::string& sample, std::string* input, std::string* error) {
+                   const std::string& sample, double tilt_window_s, std::string* input,
+                   std::string* error) {
   const auto drv = mapunc::drive::NuScenesDrive::Load(
       dataroot, version.empty() ? mapunc::drive::FindTableVersion(dataroot) : version);
   for (const auto& scene : drv.scenes()) {
     for (const auto& s : scene.samples) {
       if (!sample.empty() && s.token != sample) continue;
-      const auto near = scene.NearestCameraSet(s.stamp_ns());
-      if (sample.empty() && near.Count() < mapunc::kNumCameras) continue;
-      CameraSet set;
-      set.stamp_ns = s.stamp_ns();
-      set.ego_pose = scene.EgoPoseAt(set.stamp_ns).Planar();
-      for (int c = 0; c < mapunc::kNumCameras; ++c) {
-        if (near.frame_index[c] < 0) continue;
-        const auto& f = scene.camera_frames[near.frame_index[c]];
-        CameraFrame cf;
-        cf.calibration = f.calibration;
-        cf.stamp_ns = f.stamp_ns();
-        cf.has_ego_pose = true;
-        cf.ego_pose = scene.EgoPoseAt(f.stamp_ns()).Planar();
-        if (!mapunc::ReadFileBytes(f.image_path, &cf.jpeg)) {
-          *error = "cannot read " + f.image_path;
-          return {};
-        }
-        set.cameras.push_back(std::move(cf));
+      if (sample.empty() && scene.NearestCameraSet(s.stamp_ns()).Count() < mapunc::kNumCameras)
+        continue;
+      std::string unreadable;
+      CameraSet set =
+          mapunc::tools::CameraSetAt(scene, s.stamp_ns(), tilt_window_s,
+                                     [&unreadable](const std::string& path) { unreadable = path; });
+      if (!unreadable.empty()) {
+        *error = "cannot read " + unreadable;
+        return {};
       }
       // The keyframe's annotated boxes stand in for the tracks topic (object mask).
       for (const auto& a : s.annotations) {
@@ -103,7 +98,8 @@ CameraSet DriveSet(const std::string& dataroot, const std::string& version,
       }
       *input = "drive " + dataroot + ", " + scene.name + ", sample " + s.token + " (" +
                std::to_string(set.cameras.size()) + " cameras, the drive's calibration, " +
-               std::to_string(set.tracked_objects.size()) + " annotated boxes)";
+               std::to_string(set.tracked_objects.size()) + " annotated boxes" +
+               (set.has_body_tilt ? ", the body's tilt from the ego poses" : "") + ")";
       return set;
     }
   }
@@ -144,8 +140,8 @@ static int Run(int argc, char** argv) {
   if (args.Has("drive")) {
     std::string error;
     try {
-      set = DriveSet(args.Get("drive"), args.Get("version", ""), args.Get("sample", ""), &input,
-                     &error);
+      set = DriveSet(args.Get("drive"), args.Get("version", ""), args.Get("sample", ""),
+                     options.bev.pose_tilt_window_s, &input, &error);
     } catch (const std::exception& e) {
       error = e.what();
     }

@@ -89,6 +89,17 @@ bool DdsSink::WaitForSubscribers(double seconds) {
   return true;
 }
 
+bool DdsSink::WaitForAcknowledgments(double seconds) {
+  const auto timeout = std::chrono::nanoseconds(static_cast<int64_t>(seconds * 1e9));
+  bool all = true;
+  for (auto& w : image_writers_) all = w->WaitForAcknowledgments(timeout) && all;
+  all = rig_writer_->WaitForAcknowledgments(timeout) && all;
+  all = ego_writer_->WaitForAcknowledgments(timeout) && all;
+  all = tracks_writer_->WaitForAcknowledgments(timeout) && all;
+  if (map_writer_) all = map_writer_->WaitForAcknowledgments(timeout) && all;
+  return all;
+}
+
 bool DdsSink::PublishRig(const std::vector<CameraCalibration>& rig, int64_t stamp_ns) {
   msg::CameraRig m;
   const dds::Status s = dds::ToMsg(rig, stamp_ns, &m);

@@ -13,6 +13,11 @@
 #include "dds/shutdown.hpp"
 #include "drive/nuscenes_drive.hpp"
 
+namespace {
+// How long the end of a replay waits for its last samples to be acknowledged.
+constexpr double kFlushTimeoutS = 2.0;
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace mapunc;
   try {
@@ -54,6 +59,10 @@ int main(int argc, char** argv) {
 
     sd::NotifyReady();
     const bridge::ReplaySummary summary = runner.Run();
+    // The last samples reach every reliable reader before the writers go.
+    if (!dds::ShutdownRequested() && !dds_sink.WaitForAcknowledgments(kFlushTimeoutS))
+      LOG_WARN("bridge",
+               "not every reader acknowledged the last samples within " << kFlushTimeoutS << " s");
     sd::NotifyStopping();
     std::printf("%s", summary.ToText().c_str());
     std::fflush(stdout);

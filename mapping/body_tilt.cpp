@@ -7,6 +7,10 @@ namespace mapunc::mapping {
 namespace {
 
 constexpr int64_t kSlackNs = 500'000'000;
+// More tilt than a body rocks on its suspension (real poses: 0.004 rad rms):
+// a pose glitch, or a change of the road's slope the trailing mean has not
+// caught up with yet. Undoing it would project the ground worse than not.
+constexpr double kMaxTiltRad = 0.03;
 
 Eigen::Vector2d TiltVector(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
@@ -69,6 +73,8 @@ std::optional<BodyTiltAngles> BodyTilt::At(int64_t stamp_ns) const {
   BodyTiltAngles a;
   a.pitch_rad = std::asin(std::clamp(body(0, 2), -1.0, 1.0));
   a.roll_rad = std::atan2(-body(1, 2), body(2, 2));
+  if (!(std::abs(a.pitch_rad) <= kMaxTiltRad && std::abs(a.roll_rad) <= kMaxTiltRad))
+    return std::nullopt;
   return a;
 }
 

@@ -44,6 +44,18 @@ TEST(BodyTilt, TheBodysPitchAndRollShowAgainstTheWindowsMean) {
   EXPECT_NEAR(half->pitch_rad, 0.5 * pitch, 2e-4);
 }
 
+// A pose 5 degrees off its window's mean is no body on its suspension (a
+// glitch, or the road's slope changing faster than the window follows): no
+// tilt, rather than a ground projected 5 degrees wrong.
+TEST(BodyTilt, MoreTiltThanASuspensionAllowsIsNone) {
+  BodyTilt tilt(2.0);
+  for (int k = 0; k < 20; ++k) tilt.Add(k * kTick, Orientation(0.0, 0.0, 0.0));
+  tilt.Add(20 * kTick, Orientation(0.0, 0.09, 0.0));
+  EXPECT_FALSE(tilt.At(20 * kTick).has_value());
+  tilt.Add(21 * kTick, Orientation(0.0, 0.0, 0.0));
+  EXPECT_TRUE(tilt.At(21 * kTick).has_value());
+}
+
 TEST(BodyTilt, NoTiltWithoutAPoseInTheWindowAndAReplayStartsOver) {
   BodyTilt tilt(2.0);
   EXPECT_FALSE(tilt.At(0).has_value());

@@ -14,7 +14,9 @@
 //     machine did, not the predictor;
 //   agents.<n>.p50_in_reference / p99_in_reference: each cycle over the
 //     reference timed right after it, so a stretch of slow cycles does not
-//     count as the predictor's tail.
+//     count as the predictor's tail. (The kernel runs between cycles and
+//     may take some of the predictor's data out of the cache: compare cycles
+//     with cycles measured the same way.)
 #include <algorithm>
 #include <chrono>
 #include <cmath>

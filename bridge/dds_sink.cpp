@@ -90,13 +90,19 @@ bool DdsSink::WaitForSubscribers(double seconds) {
 }
 
 bool DdsSink::WaitForAcknowledgments(double seconds) {
-  const auto timeout = std::chrono::nanoseconds(static_cast<int64_t>(seconds * 1e9));
+  // One deadline for all writers: each waits only for what is left of it.
+  const int64_t deadline = MonoNowNs() + static_cast<int64_t>(seconds * 1e9);
   bool all = true;
-  for (auto& w : image_writers_) all = w->WaitForAcknowledgments(timeout) && all;
-  all = rig_writer_->WaitForAcknowledgments(timeout) && all;
-  all = ego_writer_->WaitForAcknowledgments(timeout) && all;
-  all = tracks_writer_->WaitForAcknowledgments(timeout) && all;
-  if (map_writer_) all = map_writer_->WaitForAcknowledgments(timeout) && all;
+  auto wait = [&](auto& writer) {
+    if (!writer) return;
+    const int64_t left = std::max<int64_t>(0, deadline - MonoNowNs());
+    all = writer->WaitForAcknowledgments(std::chrono::nanoseconds(left)) && all;
+  };
+  for (auto& w : image_writers_) wait(w);
+  wait(rig_writer_);
+  wait(ego_writer_);
+  wait(tracks_writer_);
+  wait(map_writer_);
   return all;
 }
 

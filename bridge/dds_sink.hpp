@@ -27,7 +27,7 @@ class DdsSink : public ReplaySink {
   /// and tracks have a matched reader (and, in lockstep, the answer topic a
   /// writer). Returns whether they all matched.
   bool WaitForSubscribers(double seconds);
-  /// After the last publication: waits up to `seconds` until every reliable
+  /// After the last publication: waits up to `seconds` in all until every reliable
   /// reader has acknowledged what was written. A process that ends at once
   /// tears its writers down with the last samples still unrepaired (the last
   /// image across a lossy link, a recorder's last tracks). False when some

@@ -15,8 +15,9 @@ mapper:
     exposure_tolerance: 0.05  # gains all within 5 % of 1: nothing to correct
     max_exposure_gain: 2.0
     body_registration: false  # the body's pitch and roll per frame, found against the BEV memory
-    pose_tilt_window_s: 2.0   # the body's pitch and roll from the ego pose, less their mean over this (s); 0: off
                               # and undone before sampling (docs/mapper.md, "Body motion")
+    pose_tilt_window_s: 2.0   # the body's pitch and roll from the ego pose, less their mean over
+                              # this many seconds before it, undone likewise; 0: off
     object_mask: true         # tracked boxes (tracks topic / the drive's annotations) masked in
                               # the images: parked cars and buses make no lines (docs/mapper.md)
     object_mask_margin_m: 0.3 # each box grown by this on every side (pose, size, motion)

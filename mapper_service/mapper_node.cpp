@@ -96,6 +96,9 @@ void MapperNode::Drain() {
       continue;
     }
     if (assembler_.AddEgoPose(ego.stamp_ns, ego.pose.Planar())) {
+      // Accepted though older: the replay started over, and so does the tilt's history.
+      if (ego.stamp_ns < last_ego_stamp_ns_) body_tilt_.Reset();
+      last_ego_stamp_ns_ = ego.stamp_ns;
       body_tilt_.Add(ego.stamp_ns, ego.pose.rotation);
     } else {
       ++rejected_;

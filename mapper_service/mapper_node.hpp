@@ -62,6 +62,7 @@ class MapperNode {
   std::unique_ptr<mapping::MapperInterface> mapper_;
   CameraSetAssembler assembler_;
   mapping::BodyTilt body_tilt_;  // the body's tilt against the road, from the ego states
+  int64_t last_ego_stamp_ns_ = 0;
   RigGate rig_gate_;
   AssemblerCounters logged_;
   int64_t next_sync_log_ns_ = 0;

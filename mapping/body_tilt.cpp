@@ -7,10 +7,15 @@ namespace mapunc::mapping {
 namespace {
 
 constexpr int64_t kSlackNs = 500'000'000;
-// More tilt than a body rocks on its suspension (real poses: 0.004 rad rms):
-// a pose glitch, or a change of the road's slope the trailing mean has not
-// caught up with yet. Undoing it would project the ground worse than not.
-constexpr double kMaxTiltRad = 0.03;
+// More tilt than a body rocks on its suspension (real poses: 0.004 rad rms,
+// so about 4 sigma): a pose glitch, or a change of the road's slope the
+// trailing mean has not caught up with yet. Undoing it would project the
+// ground worse than not.
+constexpr double kMaxTiltRad = 0.015;
+// A set is usually a little newer than the newest pose (the ego states come
+// at 10 Hz, the cameras in between): the tilt is extrapolated from the last
+// two poses that far, and not beyond.
+constexpr int64_t kMaxExtrapolationNs = 150'000'000;
 
 Eigen::Vector2d TiltVector(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
@@ -46,9 +51,18 @@ void BodyTilt::Add(int64_t stamp_ns, const Eigen::Quaterniond& orientation) {
 
 std::optional<BodyTiltAngles> BodyTilt::At(int64_t stamp_ns) const {
   if (samples_.empty() || window_ns_ <= 0) return std::nullopt;
-  // The tilt now: interpolated between the samples around it, the last one past them.
+  // The tilt now: interpolated between the samples around it, extrapolated a
+  // little past the last one.
   Eigen::Vector2d now = samples_.back().second;
-  if (stamp_ns < samples_.back().first) {
+  if (stamp_ns > samples_.back().first) {
+    const int64_t ahead = stamp_ns - samples_.back().first;
+    if (ahead > kMaxExtrapolationNs) return std::nullopt;
+    if (samples_.size() >= 2) {
+      const auto& a = samples_[samples_.size() - 2];
+      const auto& b = samples_.back();
+      now += (b.second - a.second) * (static_cast<double>(ahead) / (b.first - a.first));
+    }
+  } else if (stamp_ns < samples_.back().first) {
     const auto it = std::lower_bound(samples_.begin(), samples_.end(), stamp_ns,
                                      [](const auto& s, int64_t t) { return s.first < t; });
     if (it == samples_.begin()) {

@@ -35,11 +35,12 @@ class BodyTilt {
   /// order (an older one than the last is ignored; a jump back of more than
   /// the window starts over).
   void Add(int64_t stamp_ns, const Eigen::Quaterniond& orientation);
-  /// The tilt at `stamp_ns` (the orientation interpolated there, or the last
-  /// one when it is newer) against the mean of the window ending there; none
-  /// without a sample within the window before it, or when pitch or roll
-  /// exceeds 0.03 rad (no suspension rocks that far: a pose glitch, or a
-  /// change of slope the window lags behind).
+  /// The tilt at `stamp_ns` (the orientation interpolated there, or
+  /// extrapolated from the last two samples when it is at most 150 ms newer)
+  /// against the mean of the window ending there; none without a sample
+  /// within the window before it, further past the last one, or when pitch or
+  /// roll exceeds 0.015 rad (no suspension rocks that far: a pose glitch, or
+  /// a change of slope the window lags behind).
   std::optional<BodyTiltAngles> At(int64_t stamp_ns) const;
   void Reset() { samples_.clear(); }
 

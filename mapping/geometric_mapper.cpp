@@ -12,8 +12,8 @@
 namespace mapunc::mapping {
 namespace {
 
-// A tilt under this moves ground 30 m away by under 2 cm: the BEV is sampled
-// at rest (the warped sampling costs ~1.5 ms a map).
+// A tilt under this moves ground 30 m away by about 3 cm (d^2 / h x tilt, h
+// 1.5 m): the BEV is sampled at rest (the warped sampling costs ~1.5 ms a map).
 constexpr double kNegligibleTiltRad = 5e-5;
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
@@ -174,9 +174,11 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
     if (body.found) warps = BodyWarps(lookup.rig(), body.pitch_rad, body.roll_rad);
     rep.body_pitch_rad = body.pitch_rad;
     rep.body_roll_rad = body.roll_rad;
-  } else if (opt_.bev.pose_tilt_window_s > 0.0 && set.has_body_tilt &&
-             std::max(std::abs(set.body_pitch_rad), std::abs(set.body_roll_rad)) >
-                 kNegligibleTiltRad) {
+  }
+  // The tilt from the ego pose, unless the registration is in charge (then a
+  // frame it cannot register stays at rest, and its reports say only what it found).
+  if (!opt_.bev.body_registration && opt_.bev.pose_tilt_window_s > 0.0 && set.has_body_tilt &&
+      std::max(std::abs(set.body_pitch_rad), std::abs(set.body_roll_rad)) > kNegligibleTiltRad) {
     warps = BodyWarps(lookup.rig(), set.body_pitch_rad, set.body_roll_rad);
     rep.body_pitch_rad = set.body_pitch_rad;
     rep.body_roll_rad = set.body_roll_rad;

@@ -60,11 +60,10 @@ uint64_t LiveRecorder::Matched(const std::string& topic) const {
   return 0;
 }
 
-bool LiveRecorder::SeesTheBridge() const {
-  if (Matched(dds::kTracksTopic) == 0 || Matched(dds::kEgoStateTopic) == 0) return false;
-  for (const auto& c : cameras_)
-    if (c->Matched() == 0) return false;
-  return true;
+std::vector<uint64_t> LiveRecorder::BridgeTopicsMatched() const {
+  std::vector<uint64_t> n = {Matched(dds::kTracksTopic), Matched(dds::kEgoStateTopic)};
+  for (const auto& c : cameras_) n.push_back(c->Matched());
+  return n;
 }
 
 std::map<std::string, uint64_t> LiveRecorder::Dropped() const {

@@ -42,8 +42,10 @@ class LiveRecorder : public TopicWatch {
 
   uint64_t Written(const std::string& topic) const;           // stored in the bag so far
   uint64_t Matched(const std::string& topic) const override;  // writers matched now
-  /// Every topic the bridge publishes (cameras, ego state, tracks) has a matched writer.
-  bool SeesTheBridge() const;
+  /// Writers matched now on each topic the bridge publishes (cameras, ego
+  /// state, tracks), in a fixed order: compared before and after a bridge
+  /// starts, they tell when the recorder sees that bridge.
+  std::vector<uint64_t> BridgeTopicsMatched() const;
   const std::map<std::string, LatestHealth>& health() const { return health_by_service_; }
   const std::vector<CameraArrival>& cameras() const { return camera_arrivals_; }
   /// Per recorded and camera topic: what the readers dropped or lost so far.

@@ -11,7 +11,6 @@
 #include "dds/shutdown.hpp"
 #include "dds/topic_registry.hpp"
 #include "run/child_process.hpp"
-#include "run/config_override.hpp"
 #include "run/format_double.hpp"
 #include "run/live_recorder.hpp"
 #include "run/service_launch.hpp"
@@ -19,6 +18,9 @@
 namespace mapunc::run {
 
 namespace {
+
+// After the recorder sees the bridge's writers, before the bridge is told to start.
+constexpr int64_t kBridgeSettleNs = 500'000'000;
 
 // The service processes of one run and the recorder that watches them; one
 // method per phase of the run.
@@ -47,18 +49,32 @@ class Supervisor {
     if (dds::ShutdownRequested()) return nullptr;
     std::vector<std::string> args = BridgeReplayArgs(o_);
     args.push_back("--start-on-signal");
+    // Writers already matched (another participant on the domain) are not this bridge's.
+    const std::vector<uint64_t> before = live_.BridgeTopicsMatched();
     ChildProcess* bridge = Start("bridge", args);
-    const int64_t deadline = MonoNowNs() + static_cast<int64_t>(kRunBridgeWaitS * 1e9);
-    while (!live_.SeesTheBridge() && bridge->Running() && !dds::ShutdownRequested()) {
+    auto sees_it = [&] {
+      const std::vector<uint64_t> now = live_.BridgeTopicsMatched();
+      for (size_t k = 0; k < now.size(); ++k)
+        if (now[k] <= before[k]) return false;
+      return true;
+    };
+    // Loading a large drive comes first: as long as the run's start-up may take.
+    const int64_t deadline = MonoNowNs() + static_cast<int64_t>(o_.startup_timeout_s * 1e9);
+    while (!sees_it() && bridge->Running() && !dds::ShutdownRequested()) {
       live_.Poll(std::chrono::milliseconds(20));
       if (MonoNowNs() > deadline) {
         std::fprintf(stderr,
                      "mapunc run: the recorder has not matched every bridge topic within %.0f s; "
                      "starting the drive anyway (its first samples may be missing)\n",
-                     kRunBridgeWaitS);
+                     o_.startup_timeout_s);
         break;
       }
     }
+    // The recorder has seen the bridge's writers; give the writers the moment
+    // it takes them to see the recorder's readers too.
+    const int64_t settle_end = MonoNowNs() + kBridgeSettleNs;
+    while (MonoNowNs() < settle_end && !dds::ShutdownRequested())
+      live_.Poll(std::chrono::milliseconds(20));
     bridge->Signal(SIGUSR1);
     return bridge;
   }

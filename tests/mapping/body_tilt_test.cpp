@@ -44,6 +44,21 @@ TEST(BodyTilt, TheBodysPitchAndRollShowAgainstTheWindowsMean) {
   EXPECT_NEAR(half->pitch_rad, 0.5 * pitch, 2e-4);
 }
 
+// The cameras of a set are usually a little newer than the last ego state:
+// the tilt goes on as the last two poses moved, for at most 150 ms.
+TEST(BodyTilt, ASetNewerThanTheLastPoseIsExtrapolatedALittle) {
+  BodyTilt tilt(2.0);
+  for (int k = 0; k < 20; ++k) tilt.Add(k * kTick, Orientation(0.0, 0.0, 0.0));
+  tilt.Add(20 * kTick, Orientation(0.0, 0.002, 0.0));
+  tilt.Add(21 * kTick, Orientation(0.0, 0.004, 0.0));
+  const auto at = tilt.At(21 * kTick);
+  const auto ahead = tilt.At(21 * kTick + kTick / 2);
+  ASSERT_TRUE(at.has_value());
+  ASSERT_TRUE(ahead.has_value());
+  EXPECT_NEAR(ahead->pitch_rad - at->pitch_rad, 0.001, 5e-5);
+  EXPECT_FALSE(tilt.At(21 * kTick + 2 * kTick).has_value()) << "200 ms past the last pose";
+}
+
 // A pose 5 degrees off its window's mean is no body on its suspension (a
 // glitch, or the road's slope changing faster than the window follows): no
 // tilt, rather than a ground projected 5 degrees wrong.

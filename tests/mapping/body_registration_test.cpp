@@ -9,29 +9,13 @@
 #include "mapping/body_tilt.hpp"
 #include "mapping/ground_renderer.hpp"
 #include "tests/support/shipped_config.hpp"
+#include "tests/support/textured_ground.hpp"
 
 namespace mapunc::mapping {
 namespace {
 
 using mapunc::testing::ShippedMapperOptions;
-
-// Ground with texture in every camera: zebra stripes ahead and behind, lane
-// lines, and patches scattered around the ego.
-GroundScene TexturedGround() {
-  GroundScene s;
-  for (int k = -6; k <= 6; ++k) {
-    s.polygons.push_back(Stripe({14.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
-    s.polygons.push_back(Stripe({-13.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
-  }
-  for (double y : {-5.25, -1.75, 1.75, 5.25})
-    for (double x = -28.0; x < 28.0; x += 9.0)
-      s.polygons.push_back(Stripe({x, y}, {1, 0}, 3.0, 0.15, 230));
-  for (int k = 0; k < 40; ++k) {
-    const double x = -25.0 + 1.27 * k, y = (k % 2 ? 1.0 : -1.0) * (7.0 + (k * 37 % 50) * 0.1);
-    s.polygons.push_back(Stripe({x, y}, {0.6, 0.8}, 0.8, 0.5, static_cast<uint8_t>(100 + k * 3)));
-  }
-  return s;
-}
+using mapunc::testing::TexturedGround;
 
 // The rig rotated with the body (about the ego's origin, as the generator does).
 std::vector<CameraCalibration> MovedRig(double pitch, double roll) {

@@ -8,6 +8,7 @@
 
 #include "mapping/ground_renderer.hpp"
 #include "tests/support/shipped_config.hpp"
+#include "tests/support/textured_ground.hpp"
 
 namespace mapunc::mapping {
 namespace {
@@ -112,14 +113,7 @@ double MeanBehindB(const VectorMap& map) {
 // calibration stays as recorded; told the tilt (from the ego pose), the
 // mapper samples the BEV as the cameras saw the road.
 TEST(GeometricMapper, TheBodysTiltFromTheEgoPoseIsUndoneInTheBev) {
-  GroundScene scene;
-  for (int k = -6; k <= 6; ++k) {
-    scene.polygons.push_back(Stripe({14.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
-    scene.polygons.push_back(Stripe({-13.0, 1.2 * k}, {1, 0}, 3.0, 0.5, 220));
-  }
-  for (double y : {-5.25, -1.75, 1.75, 5.25})
-    for (double x = -28.0; x < 28.0; x += 9.0)
-      scene.polygons.push_back(Stripe({x, y}, {1, 0}, 3.0, 0.15, 230));
+  const GroundScene scene = mapunc::testing::TexturedGround();
   const double pitch = 0.008, roll = 0.005;
   const Eigen::Quaterniond body(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
                                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));

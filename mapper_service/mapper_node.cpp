@@ -60,7 +60,7 @@ MapperNode::MapperNode(const MapperServiceConfig& config)
 MapperNode::~MapperNode() = default;
 
 NodeCounters MapperNode::counters() const {
-  return {published_.load(), rejected_.load(), degraded_.load()};
+  return {published_.load(), rejected_.load(), degraded_.load(), tilt_undone_.load()};
 }
 
 void MapperNode::Drain() {
@@ -200,6 +200,7 @@ void MapperNode::MapReadySet() {
   VectorMap map;
   mapping::MapReport report;
   const bool ok = mapper_->Map(a->set, &map, &report);
+  if (report.body_pitch_rad != 0.0 || report.body_roll_rad != 0.0) ++tilt_undone_;
   for (size_t k = 0; k < report.rejected_reasons.size(); ++k) {
     ++rejected_;
     const std::string& r = report.rejected_reasons[k];

@@ -27,8 +27,9 @@ namespace mapunc::mapper_service {
 
 struct NodeCounters {
   uint64_t maps_published = 0;
-  uint64_t images_rejected = 0;  // malformed messages or undecodable images
-  uint64_t sets_degraded = 0;    // published with fewer cameras or without ego pose
+  uint64_t images_rejected = 0;   // malformed messages or undecodable images
+  uint64_t sets_degraded = 0;     // published with fewer cameras or without ego pose
+  uint64_t maps_tilt_undone = 0;  // mapped with the body's tilt (from the ego states) undone
 };
 
 class MapperNode {
@@ -67,7 +68,7 @@ class MapperNode {
   AssemblerCounters logged_;
   int64_t next_sync_log_ns_ = 0;
   std::atomic<bool> stop_{false};
-  std::atomic<uint64_t> published_{0}, rejected_{0}, degraded_{0};
+  std::atomic<uint64_t> published_{0}, rejected_{0}, degraded_{0}, tilt_undone_{0};
 };
 
 }  // namespace mapunc::mapper_service

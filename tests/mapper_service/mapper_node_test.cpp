@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/mapper_service/mapper_world.hpp"
 
 namespace mapunc::mapper_service {
@@ -42,6 +44,30 @@ TEST(MapperNode, CameraFramesInWellFormedMapOut) {
   EXPECT_GE(dividers, 2);
   ASSERT_FALSE(health.empty());
   EXPECT_EQ(health.back().state(), msg::HEALTH_OK) << health.back().last_error().c_str();
+}
+
+// The ego states carry the body's pitch: the node reads its tilt against the
+// last 2 s and the mapper undoes it; level states leave every map at rest.
+TEST(MapperNode, TheBodysTiltInTheEgoStatesIsUndone) {
+  for (const bool rocking : {false, true}) {
+    const MapperServiceConfig c = Config(34);
+    World w(c.dds);
+    if (rocking)  // 6 mrad at 1 Hz, as a body on its suspension
+      w.body_pitch = [](int64_t t) { return 0.006 * std::sin(2.0 * M_PI * 1e-9 * t); };
+    RunningNode run(c);
+    ASSERT_TRUE(w.cams[0]->WaitForMatch(1, 5s));
+    ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
+    std::vector<msg::ProbVectorMap> maps;
+    std::vector<msg::ServiceHealth> health;
+    std::vector<std::vector<int64_t>> sent;
+    Drive(w, {0, 1, 2, 3, 4, 5}, -1, 2.0, &maps, &health, &sent);
+    ASSERT_GE(maps.size(), 5u);
+    const NodeCounters n = run.node.counters();
+    if (rocking)
+      EXPECT_GE(n.maps_tilt_undone, n.maps_published / 2);
+    else
+      EXPECT_EQ(n.maps_tilt_undone, 0u);
+  }
 }
 
 TEST(MapperNode, MissingCameraGivesDegradedAndAMapFromTheRest) {

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -69,10 +71,13 @@ struct World {
   }
   // What a `corrupt` camera sends instead of its image.
   std::vector<uint8_t> corrupt_bytes = std::vector<uint8_t>(20000, 0x5A);
+  // The body's pitch at t (radians, nose down), recorded in the ego state's orientation.
+  std::function<double(int64_t)> body_pitch = [](int64_t) { return 0.0; };
   // One tick at t: ego state then the cameras (each `corrupt` one gets garbage).
   std::vector<int64_t> Publish(int64_t t, const std::vector<int>& cameras, int corrupt = -1) {
     EgoState e;
     e.stamp_ns = t;
+    e.pose.rotation = Eigen::AngleAxisd(body_pitch(t), Eigen::Vector3d::UnitY());
     msg::EgoState em;
     EXPECT_TRUE(dds::ToMsg(e, &em).ok());
     ego->Write(em);
@@ -108,8 +113,8 @@ struct RunningNode {
 
 // Publishes ticks at 10 Hz for `seconds`, collecting maps and health.
 inline void Drive(World& w, const std::vector<int>& cams, int corrupt, double seconds,
-           std::vector<msg::ProbVectorMap>* maps, std::vector<msg::ServiceHealth>* health,
-           std::vector<std::vector<int64_t>>* sent) {
+                  std::vector<msg::ProbVectorMap>* maps, std::vector<msg::ServiceHealth>* health,
+                  std::vector<std::vector<int64_t>>* sent) {
   int64_t t = 1'700'000'000'000'000'000LL;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {

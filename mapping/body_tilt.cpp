@@ -76,12 +76,16 @@ std::optional<BodyTiltAngles> BodyTilt::At(int64_t stamp_ns) const {
   }
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int n = 0;
+  int64_t oldest = stamp_ns;
   for (const auto& [t, v] : samples_) {
     if (t > stamp_ns || t < stamp_ns - window_ns_) continue;
     sum += v;
     ++n;
+    oldest = std::min(oldest, t);
   }
-  if (n == 0) return std::nullopt;
+  // A mean over less than half the window is no slow mean yet (the first
+  // second of a drive, a single frame): the tilt is not known.
+  if (n == 0 || stamp_ns - oldest < window_ns_ / 2) return std::nullopt;
   // The body against the road: the slow orientation's inverse times the present one.
   const Eigen::Matrix3d body = FromTiltVector(sum / n).transpose() * FromTiltVector(now);
   BodyTiltAngles a;

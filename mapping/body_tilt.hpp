@@ -37,8 +37,8 @@ class BodyTilt {
   void Add(int64_t stamp_ns, const Eigen::Quaterniond& orientation);
   /// The tilt at `stamp_ns` (the orientation interpolated there, or
   /// extrapolated from the last two samples when it is at most 150 ms newer)
-  /// against the mean of the window ending there; none without a sample
-  /// within the window before it, further past the last one, or when pitch or
+  /// against the mean of the window ending there; none without samples over
+  /// at least half the window before it, further past the last one, or when pitch or
   /// roll exceeds 0.015 rad (no suspension rocks that far: a pose glitch, or
   /// a change of slope the window lags behind).
   std::optional<BodyTiltAngles> At(int64_t stamp_ns) const;

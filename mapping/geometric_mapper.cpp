@@ -202,9 +202,16 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   t0 = Clock::now();
   std::vector<VectorElement> elements;
   elements.reserve(raw.size());
+  // Where the body's tilt could not be read from the ego pose (no history yet,
+  // a single frame), the body may be tilted by anything its suspension allows:
+  // the rig's pose prior then counts whole, beside what the calibration
+  // factors scale (fitted on rigs whose tilt is known: at rest, or undone).
+  UncertaintyOptions uncertainty = opt_.uncertainty;
+  if (opt_.bev.pose_tilt_window_s > 0.0 && !set.has_body_tilt && !opt_.bev.body_registration)
+    uncertainty.scale_pose_prior = false;
   for (const RawElement& r : raw) {
     if (r.quality < opt_.extraction.min_quality) continue;
-    elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, opt_.uncertainty));
+    elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, uncertainty));
     // The score also says how much of the element was seen (quality: how well).
     elements.back().element.score =
         EvidenceScore(r, opt_.score, opt_.uncertainty.crossing_grown_free_m);

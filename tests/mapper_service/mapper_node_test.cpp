@@ -46,8 +46,9 @@ TEST(MapperNode, CameraFramesInWellFormedMapOut) {
   EXPECT_EQ(health.back().state(), msg::HEALTH_OK) << health.back().last_error().c_str();
 }
 
-// The ego states carry the body's pitch: the node reads its tilt against the
-// last 2 s and the mapper undoes it; level states leave every map at rest.
+// The ego states carry the body's pitch: once a second of them has come, the
+// node reads the tilt against them and the mapper undoes it; level states
+// leave every map at rest.
 TEST(MapperNode, TheBodysTiltInTheEgoStatesIsUndone) {
   for (const bool rocking : {false, true}) {
     const MapperServiceConfig c = Config(34);
@@ -60,11 +61,11 @@ TEST(MapperNode, TheBodysTiltInTheEgoStatesIsUndone) {
     std::vector<msg::ProbVectorMap> maps;
     std::vector<msg::ServiceHealth> health;
     std::vector<std::vector<int64_t>> sent;
-    Drive(w, {0, 1, 2, 3, 4, 5}, -1, 2.0, &maps, &health, &sent);
+    Drive(w, {0, 1, 2, 3, 4, 5}, -1, 3.0, &maps, &health, &sent);
     ASSERT_GE(maps.size(), 5u);
     const NodeCounters n = run.node.counters();
     if (rocking)
-      EXPECT_GE(n.maps_tilt_undone, n.maps_published / 2);
+      EXPECT_GE(n.maps_tilt_undone, n.maps_published / 3);  // the first second: no slow mean yet
     else
       EXPECT_EQ(n.maps_tilt_undone, 0u);
   }

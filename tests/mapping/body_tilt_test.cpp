@@ -71,20 +71,24 @@ TEST(BodyTilt, MoreTiltThanASuspensionAllowsIsNone) {
   EXPECT_TRUE(tilt.At(21 * kTick).has_value());
 }
 
-TEST(BodyTilt, NoTiltWithoutAPoseInTheWindowAndAReplayStartsOver) {
+TEST(BodyTilt, NoTiltWithoutHalfAWindowOfPosesAndAReplayStartsOver) {
   BodyTilt tilt(2.0);
   EXPECT_FALSE(tilt.At(0).has_value());
   tilt.Add(0, Orientation(0.0, 0.0, 0.0));
   EXPECT_FALSE(tilt.At(5'000'000'000).has_value()) << "the only pose is older than the window";
   EXPECT_FALSE(BodyTilt(0.0).At(0).has_value()) << "a window of 0 is off";
+  // One pose is no slow mean: its tilt is not known.
+  tilt.Add(kTick, Orientation(0.0, 0.01, 0.0));
+  EXPECT_FALSE(tilt.At(kTick).has_value()) << "less than half the window of poses";
   // Time jumps back by more than the window (a replay started over): the new
-  // pose starts a history of its own, so it is its own mean. Were it ignored
-  // as late, there would be no pose in its window.
+  // poses start a history of their own. Were they ignored as late, there
+  // would be no pose in their window.
   for (int k = 100; k <= 120; ++k) tilt.Add(k * kTick, Orientation(0.0, 0.0, 0.0));
-  tilt.Add(10 * kTick, Orientation(0.0, 0.01, 0.0));
-  const auto a = tilt.At(10 * kTick);
+  for (int k = 10; k < 25; ++k) tilt.Add(k * kTick, Orientation(0.0, 0.0, 0.0));
+  tilt.Add(25 * kTick, Orientation(0.0, 0.01, 0.0));
+  const auto a = tilt.At(25 * kTick);
   ASSERT_TRUE(a.has_value());
-  EXPECT_NEAR(a->pitch_rad, 0.0, 1e-9);
+  EXPECT_NEAR(a->pitch_rad, 0.01 * 15.0 / 16.0, 1e-5);
 }
 
 }  // namespace

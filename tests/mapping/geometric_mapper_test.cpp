@@ -154,6 +154,32 @@ TEST(GeometricMapper, TheBodysTiltFromTheEgoPoseIsUndoneInTheBev) {
   EXPECT_LT(difference(undone, at_rest), 0.6 * difference(as_recorded, at_rest));
 }
 
+// A frame whose body tilt is not known (no pose history: the first second,
+// a single recorded frame) may have the body tilted by anything its
+// suspension allows: its b carries the rig's whole pose prior, a frame whose
+// tilt is known (here: level) the calibrated share of it.
+TEST(GeometricMapper, AFrameWhoseTiltIsUnknownIsLessSureThanOneWhoseTiltIsKnown) {
+  const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, true, 12.0);
+  MapperOptions opt = ShippedMapperOptions();
+  opt.streaming.enabled = false;
+  ASSERT_TRUE(opt.uncertainty.scale_pose_prior);
+  auto mean_b = [&](bool tilt_known) {
+    CameraSet set = RenderSet(scene, {0, 0, 0}, false);
+    set.has_body_tilt = tilt_known;
+    GeometricMapper mapper(opt);
+    VectorMap map;
+    MapReport rep;
+    EXPECT_TRUE(mapper.Map(set, &map, &rep));
+    double sum = 0;
+    int n = 0;
+    for (const auto& e : map.elements)
+      for (const auto& v : e.vertices) sum += v.b_x + v.b_y, n += 2;
+    EXPECT_GT(n, 0);
+    return n ? sum / n : 0.0;
+  };
+  EXPECT_GT(mean_b(false), 1.05 * mean_b(true));
+}
+
 TEST(GeometricMapper, GoesOnWithoutACameraAndLeavesItsAreaUnsure) {
   const GroundScene scene = StraightRoad(7.0, {-3.5, 0.0, 3.5}, false, 0.0);
   CameraSet all = RenderSet(scene, {0, 0, 0}, true);

@@ -18,12 +18,8 @@ TEST(MapperNode, CameraFramesInWellFormedMapOut) {
   const MapperServiceConfig c = Config(30);
   World w(c.dds);
   RunningNode run(c);
-  ASSERT_TRUE(w.cams[0]->WaitForMatch(1, 5s));
-  ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
-  std::vector<msg::ProbVectorMap> maps;
-  std::vector<msg::ServiceHealth> health;
-  std::vector<std::vector<int64_t>> sent;
-  Drive(w, {0, 1, 2, 3, 4, 5}, -1, 2.5, &maps, &health, &sent);
+  ASSERT_TRUE(NodeMatched(w));
+  const auto [maps, health, sent] = DriveAllCameras(w, 2.5);
   ASSERT_GE(maps.size(), 5u);
   const msg::ProbVectorMap& m = maps.back();
   EXPECT_TRUE(m.valid());
@@ -56,13 +52,8 @@ TEST(MapperNode, TheBodysTiltInTheEgoStatesIsUndone) {
     if (rocking)  // 6 mrad at 1 Hz, as a body on its suspension
       w.body_pitch = [](int64_t t) { return 0.006 * std::sin(2.0 * M_PI * 1e-9 * t); };
     RunningNode run(c);
-    ASSERT_TRUE(w.cams[0]->WaitForMatch(1, 5s));
-    ASSERT_TRUE(w.maps->WaitForMatch(1, 5s));
-    std::vector<msg::ProbVectorMap> maps;
-    std::vector<msg::ServiceHealth> health;
-    std::vector<std::vector<int64_t>> sent;
-    Drive(w, {0, 1, 2, 3, 4, 5}, -1, 3.0, &maps, &health, &sent);
-    ASSERT_GE(maps.size(), 5u);
+    ASSERT_TRUE(NodeMatched(w));
+    ASSERT_GE(DriveAllCameras(w, 3.0).maps.size(), 5u);
     const NodeCounters n = run.node.counters();
     if (rocking)
       EXPECT_GE(n.maps_tilt_undone, n.maps_published / 3);  // the first second: no slow mean yet

@@ -130,4 +130,21 @@ inline void Drive(World& w, const std::vector<int>& cams, int corrupt, double se
   }
 }
 
+// The node has matched the world's camera writers and map reader.
+inline bool NodeMatched(World& w) {
+  return w.cams[0]->WaitForMatch(1, 5s) && w.maps->WaitForMatch(1, 5s);
+}
+
+// What one Drive of all six cameras collected.
+struct Drove {
+  std::vector<msg::ProbVectorMap> maps;
+  std::vector<msg::ServiceHealth> health;
+  std::vector<std::vector<int64_t>> sent;
+};
+inline Drove DriveAllCameras(World& w, double seconds) {
+  Drove d;
+  Drive(w, {0, 1, 2, 3, 4, 5}, -1, seconds, &d.maps, &d.health, &d.sent);
+  return d;
+}
+
 }  // namespace mapunc::mapper_service::testing

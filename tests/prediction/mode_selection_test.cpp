@@ -122,7 +122,9 @@ TEST(ModeSelection, FewerGoalsThanModesGivesEveryGoalOnce) {
   for (ModeSelection how : {ModeSelection::kGreedy, ModeSelection::kCoverage}) {
     const SelectedModes m = SelectModes(goals, 6, 2.0, how, 1.0);
     EXPECT_EQ(m.goals.size(), 3u);
-    if (how == ModeSelection::kCoverage) EXPECT_EQ(m.covered_mass.size(), 3u);
+    if (how == ModeSelection::kCoverage) {
+      EXPECT_EQ(m.covered_mass.size(), 3u);
+    }
   }
   EXPECT_TRUE(SelectModes({}, 6, 2.0, ModeSelection::kCoverage, 1.0).goals.empty());
 }

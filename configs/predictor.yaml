@@ -56,6 +56,7 @@ predictor:
     road_probability_floor: 0.001
     kinematic_sigma0_m: 0.1
     kinematic_sigma_growth: 0.35
+    lane_end_spread_per_m: 0.3     # past a lane's mapped end (real tracks, calibration drives; docs)
   stationary:                # vehicles: a mode that stays put, P = max_probability * exp(-v / scale)
     max_probability: 0.8
     speed_scale_mps: 0.3

@@ -219,9 +219,13 @@ void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, d
       if (len > 0.0) last_dir = d / len;
       last_cov = cg;
     } else {
-      // Past the end of the mapped lane: continue straight along its last direction.
+      // Past the end of the mapped lane: straight on along its last direction, where
+      // nothing says the road does, so the lane's lateral spread grows with the distance
+      // past its end and the fusion below hands the station to the kinematic
+      // extrapolation within a few metres.
       pg = leaf.pts.back().p + (s - seg_s0) * last_dir;
-      cg = last_cov;
+      const double spread = o.lane_end_spread_per_m * (s - seg_s0);
+      cg = last_cov + Cov2{spread * spread, 0.0, spread * spread};
     }
     Station st;
     const Eigen::Vector2d on_lane = frame.ToAgent(pg);

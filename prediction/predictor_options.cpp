@@ -42,6 +42,7 @@ PredictorOptions ParsePredictorOptions(ConfigReader cfg) {
   o.road_probability_floor = score.Double("road_probability_floor", 1e-9, 0.5);
   o.kinematic_sigma0_m = score.Double("kinematic_sigma0_m", 0.001, 10.0);
   o.kinematic_sigma_growth = score.Double("kinematic_sigma_growth", 0.0, 10.0);
+  o.lane_end_spread_per_m = score.Double("lane_end_spread_per_m", 0.0, 10.0);
 
   ConfigReader stationary = cfg.Child("stationary");
   o.stationary_max_probability = stationary.Double("max_probability", 0.0, 0.99);

@@ -48,6 +48,7 @@ struct PredictorOptions {
   // Lateral fusion of lane path and kinematic extrapolation.
   double kinematic_sigma0_m{};      // kinematic lateral std at t = 0
   double kinematic_sigma_growth{};  // std grows by this * t^2 (m / s^2)
+  double lane_end_spread_per_m{};   // past a lane's mapped end its lateral std grows by this
 
   // Mode selection.
   ModeSelection mode_selection = ModeSelection::kGreedy;

@@ -126,6 +126,33 @@ TEST(LanePaths, ADriverWhoKeepsBesideASureLaneIsFollowedWhereTheDriverIs) {
   EXPECT_LT(offset.base_score, OnlyLanePath(0.0, 0.0, true, 0.5).base_score - 0.4);
 }
 
+TEST(LanePaths, PastTheLanesMappedEndThePathHandsOverToTheKinematics) {
+  // A sure lane along the agent's line whose mapped part ends 10 m ahead, its last 5 m
+  // turning 0.15 rad to the left (where an online map's line might stop at its range). Past
+  // that end nothing says where the road goes: with the lateral spread growing there, the
+  // path returns to the agent's own straight line within the horizon; without it, it runs on
+  // along the lane's last direction.
+  auto lane_path = [](double spread_per_m) {
+    PredictorOptions o = ShippedPredictorOptions();
+    o.lane_end_spread_per_m = spread_per_m;
+    const MapContext ctx = MapContext::Build(
+        MakeMap({Line(1, MapClass::kCenterline, {{-30, 0}, {5, 0}, {10, 0.75}}, 0.05, 0.05)}), o);
+    const MotionState m = EstimateMotion(Agent(), o);
+    std::vector<CandidatePath> paths;
+    AddLanePaths(m, AgentFrame(m.pose), ctx, ComputeReach(m, false, o), o, &paths);
+    EXPECT_EQ(paths.size(), 1u);
+    return paths.empty() ? CandidatePath{} : paths[0];
+  };
+  const CandidatePath fading = lane_path(0.3), kept = lane_path(0.0);
+  ASSERT_GT(fading.st.size(), 30u);
+  ASSERT_EQ(fading.st.size(), kept.st.size());
+  EXPECT_GT(kept.st.back().p.y(), 3.0);
+  EXPECT_LT(std::abs(fading.st.back().p.y()), 1.0);
+  // Up to the end the two are the same path.
+  for (size_t k = 0; k < fading.st.size() && fading.st[k].s <= 10.0; ++k)
+    EXPECT_NEAR(fading.st[k].p.y(), kept.st[k].p.y(), 1e-9) << "station " << k;
+}
+
 TEST(LanePaths, ALanesPriorIsItsExistenceTimesItsMatchToTheRecentMotion) {
   // Two lanes alike but for their detection score: the surer one has the higher prior,
   // by log of the score ratio.

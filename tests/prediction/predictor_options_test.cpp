@@ -53,6 +53,8 @@ TEST(PredictorOptions, MissingUnknownAndOutOfRangeKeysStop) {
                  "predictor.kinematics.yaw_rate_persistence", "2");
   ExpectRejected("driver_offset_b_m: 0.235", "driver_offset_b_m: 9",
                  "predictor.scoring.driver_offset_b_m", "9");
+  ExpectRejected("lane_end_spread_per_m: 0.3", "lane_end_spread_per_m: -0.3",
+                 "predictor.scoring.lane_end_spread_per_m", "-0.3");
   ExpectRejected("    selection: coverage", "    selection: densest", "predictor.modes.selection",
                  "densest");
   {

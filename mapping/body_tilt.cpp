@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/geometry.hpp"
+
 namespace mapunc::mapping {
 namespace {
 
@@ -18,9 +20,7 @@ constexpr double kMaxTiltRad = 0.015;
 constexpr int64_t kMaxExtrapolationNs = 150'000'000;
 
 Eigen::Vector2d TiltVector(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  const double yaw = std::atan2(x.y(), x.x());
-  const Eigen::AngleAxisd tilt(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()) * q);
+  const Eigen::AngleAxisd tilt(QuatFromYaw(-YawOf(q)) * q);
   const Eigen::Vector3d v = tilt.angle() * tilt.axis();
   return {v.x(), v.y()};
 }

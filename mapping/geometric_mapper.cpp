@@ -177,7 +177,8 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   }
   // The tilt from the ego pose, unless the registration is in charge (then a
   // frame it cannot register stays at rest, and its reports say only what it found).
-  if (!opt_.bev.body_registration && opt_.bev.pose_tilt_window_s > 0.0 && set.has_body_tilt &&
+  const bool tilt_from_pose = !opt_.bev.body_registration && opt_.bev.pose_tilt_window_s > 0.0;
+  if (tilt_from_pose && set.has_body_tilt &&
       std::max(std::abs(set.body_pitch_rad), std::abs(set.body_roll_rad)) > kNegligibleTiltRad) {
     warps = BodyWarps(lookup.rig(), set.body_pitch_rad, set.body_roll_rad);
     rep.body_pitch_rad = set.body_pitch_rad;
@@ -207,8 +208,7 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   // the rig's pose prior then counts whole, beside what the calibration
   // factors scale (fitted on rigs whose tilt is known: at rest, or undone).
   UncertaintyOptions uncertainty = opt_.uncertainty;
-  if (opt_.bev.pose_tilt_window_s > 0.0 && !set.has_body_tilt && !opt_.bev.body_registration)
-    uncertainty.scale_pose_prior = false;
+  if (tilt_from_pose && !set.has_body_tilt) uncertainty.scale_pose_prior = false;
   for (const RawElement& r : raw) {
     if (r.quality < opt_.extraction.min_quality) continue;
     elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, uncertainty));

@@ -22,6 +22,10 @@ BevOptions ParseBev(ConfigReader c) {
   o.exposure_alignment = c.Bool("exposure_alignment");
   o.body_registration = c.Bool("body_registration");
   o.pose_tilt_window_s = c.Double("pose_tilt_window_s", 0.0, 30.0);
+  // The tilt counts as known once half the window holds poses (10 Hz): a window
+  // shorter than that would never know it.
+  if (o.pose_tilt_window_s > 0.0 && o.pose_tilt_window_s < 0.5)
+    throw c.Error("pose_tilt_window_s", "must be 0 (off) or at least 0.5 s");
   o.exposure_tolerance = c.Double("exposure_tolerance", 0.0, 1.0);
   o.max_exposure_gain = c.Double("max_exposure_gain", 1.0, 10.0);
   o.object_mask = c.Bool("object_mask");

@@ -43,6 +43,22 @@ TEST(MapperOptions, MissingOrOutOfRangeKeysNameTheirPath) {
               "decode_reduction: 3");
   ConfigReader cfg = ConfigReader::FromString(bad, "mapper.yaml");
   EXPECT_THROW(ParseMapperOptions(cfg.Child("mapper")), ConfigError);
+  // A tilt window too short ever to hold half its length of 10 Hz poses is refused by name
+  // (0 turns the tilt off and stays allowed).
+  for (const char* window : {"pose_tilt_window_s: 0.2", "pose_tilt_window_s: 0.0"}) {
+    std::string t = text;
+    t.replace(t.find("pose_tilt_window_s: 2.0"), std::string("pose_tilt_window_s: 2.0").size(),
+              window);
+    ConfigReader c = ConfigReader::FromString(t, "mapper.yaml");
+    try {
+      ParseMapperOptions(c.Child("mapper"));
+      EXPECT_EQ(std::string(window), "pose_tilt_window_s: 0.0") << "accepted " << window;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(window), "pose_tilt_window_s: 0.2") << e.what();
+      EXPECT_NE(std::string(e.what()).find("mapper.bev.pose_tilt_window_s"), std::string::npos)
+          << e.what();
+    }
+  }
   std::string unknown = text;
   unknown.replace(unknown.find("  streaming:"), 12, "  stremaing_typo: 1\n  streaming:");
   ConfigReader cfg2 = ConfigReader::FromString(unknown, "mapper.yaml");

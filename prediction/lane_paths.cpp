@@ -131,6 +131,7 @@ struct LaneSequence {
   int depth = 0;
   int lane = 0;
   double log_branch = 0.0;
+  bool map_ends = false;  // its last lane has no successor: the map says nothing beyond
   // Adds a point ahead of the path's end; one behind it (a successor's start when the
   // agent is already past the junction) is left out: the path never turns back.
   void Append(const UncertainPoint& q) {
@@ -165,6 +166,7 @@ std::vector<LaneSequence> ExpandSequences(const MapContext& map, const LaneStart
     stack.pop_back();
     const auto& succ = lanes[n.lane].successors;
     if (n.length >= s_need || succ.empty() || n.depth >= kMaxLaneDepth) {
+      n.map_ends = succ.empty();
       leaves.push_back(std::move(n));
       continue;
     }
@@ -224,7 +226,8 @@ void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, d
       // past its end and the fusion below hands the station to the kinematic
       // extrapolation within a few metres.
       pg = leaf.pts.back().p + (s - seg_s0) * last_dir;
-      const double spread = o.lane_end_spread_per_m * (s - seg_s0);
+      // (A sequence cut at the search depth runs on straight as before: the map goes on.)
+      const double spread = leaf.map_ends ? o.lane_end_spread_per_m * (s - seg_s0) : 0.0;
       cg = last_cov + Cov2{spread * spread, 0.0, spread * spread};
     }
     Station st;

@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "common/polyline.hpp"
+#include <utility>
 
 namespace mapunc::prediction {
 namespace {
@@ -146,10 +145,16 @@ void MapContext::BuildRaster() {
   origin_ = lo;
   nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m_));
   ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m_));
-  cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
-  std::vector<double> nearest_d(cells_.size(), 1e18);
+  const size_t n_cells = static_cast<size_t>(nx_) * ny_;
+  cells_.assign(n_cells, Cell{});
+  std::vector<double> nearest_d2(n_cells, 1e36);
+  // (cell, segment) for every segment close to a cell, gathered in segment order and then
+  // grouped by cell with a stable counting sort: one flat list instead of a vector per cell
+  // (map preparation was mostly their allocations), each cell's list still in index order.
+  std::vector<std::pair<int, int>> close_pairs;
   const double half_diag = cell_m_ * 0.7072;
   const double near_reach = kNearReachM + half_diag, close_reach = kCloseReachM + half_diag;
+  const double near_reach2 = near_reach * near_reach, close_reach2 = close_reach * close_reach;
   for (size_t i = 0; i < segments_.size(); ++i) {
     const auto& sg = segments_[i];
     const Eigen::Vector2d slo = sg.a.cwiseMin(sg.b).array() - near_reach;
@@ -158,17 +163,30 @@ void MapContext::BuildRaster() {
     const int x1 = std::min(nx_ - 1, int((shi.x() - origin_.x()) / cell_m_));
     const int y0 = std::max(0, int((slo.y() - origin_.y()) / cell_m_));
     const int y1 = std::min(ny_ - 1, int((shi.y() - origin_.y()) / cell_m_));
+    // Squared distances, with the segment's precomputed direction: this loop is most of
+    // the map preparation.
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix) {
-        const Eigen::Vector2d centre = origin_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
-        const double d = PointToSegmentDistance(centre, sg.a, sg.b);
-        const size_t c = size_t(iy) * nx_ + ix;
-        if (d <= close_reach) cells_[c].close.push_back(static_cast<int>(i));
-        if (d <= near_reach && d < nearest_d[c]) {
-          nearest_d[c] = d;
+        const Eigen::Vector2d ac = origin_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5) - sg.a;
+        const double along = std::clamp(ac.dot(sg.unit), 0.0, sg.length);
+        const double d2 = (ac - along * sg.unit).squaredNorm();
+        const int c = iy * nx_ + ix;
+        if (d2 <= close_reach2) close_pairs.emplace_back(c, static_cast<int>(i));
+        if (d2 <= near_reach2 && d2 < nearest_d2[c]) {
+          nearest_d2[c] = d2;
           cells_[c].nearest = static_cast<int>(i);
         }
       }
+  }
+  std::vector<int> first(n_cells + 1, 0);
+  for (const auto& [c, i] : close_pairs) ++first[c + 1];
+  for (size_t c = 0; c < n_cells; ++c) first[c + 1] += first[c];
+  close_.resize(close_pairs.size());
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (const auto& [c, i] : close_pairs) close_[fill[c]++] = i;
+  for (size_t c = 0; c < n_cells; ++c) {
+    cells_[c].close_first = first[c];
+    cells_[c].close_last = first[c + 1];
   }
 }
 

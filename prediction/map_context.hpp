@@ -71,9 +71,20 @@ class MapContext {
   const MapContextCounters& counters() const { return counters_; }
   /// The raster cell holding global point p (null outside the raster).
   struct Cell {
-    int nearest = -1;        // the segment nearest to the cell centre, if within kNearReachM
-    std::vector<int> close;  // every segment within kCloseReachM of the cell
+    int nearest = -1;  // the segment nearest to the cell centre, if within kNearReachM
+    int close_first = 0, close_last = 0;  // its close segments: CloseTo(cell)
   };
+  /// Segment indices, a view into the raster's flat list.
+  struct SegmentRange {
+    const int* first = nullptr;
+    const int* last = nullptr;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+  /// Every segment within kCloseReachM of the cell, in index order.
+  SegmentRange CloseTo(const Cell& cell) const {
+    return {close_.data() + cell.close_first, close_.data() + cell.close_last};
+  }
   static constexpr double kNearReachM = 3.0;
   static constexpr double kCloseReachM = 1.0;
   const Cell* CellAt(const Eigen::Vector2d& p) const;
@@ -92,6 +103,7 @@ class MapContext {
   double cell_m_ = 1.0;
   int nx_ = 0, ny_ = 0;
   std::vector<Cell> cells_;
+  std::vector<int> close_;  // every cell's close list, one after the other
 };
 
 /// Builds the lane polyline (arc length, bounding box) from points.

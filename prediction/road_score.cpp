@@ -54,12 +54,13 @@ struct Near {
 
 class RoadScorer {
  public:
-  RoadScorer(const MapContext& map, const PredictorOptions& o) : segs_(map.segments()), o_(o) {}
+  RoadScorer(const MapContext& map, const PredictorOptions& o)
+      : map_(map), segs_(map.segments()), o_(o) {}
 
   /// Every element near the agent's start: the evidence that it is on the road.
   void Start(const Eigen::Vector2d& g, const MapContext::Cell* cell) {
     if (cell) {
-      for (int i : cell->close) StartOn(i, g);
+      for (int i : map_.CloseTo(*cell)) StartOn(i, g);
       if (cell->nearest >= 0) StartOn(cell->nearest, g);
     }
     for (int t = 0; t < n_; ++t) {
@@ -74,12 +75,11 @@ class RoadScorer {
               const Eigen::Vector2d& g, const MapContext::Cell* cell) {
     // Crossings: a segment crossed by this step passes within half a step of one of its
     // ends, so it is in the close list of one of the two cells.
-    if (cell)
-      for (int i : cell->close) TestCrossing(i, prev, g);
+    const MapContext::SegmentRange close = cell ? map_.CloseTo(*cell) : MapContext::SegmentRange{};
+    for (int i : close) TestCrossing(i, prev, g);
     if (prev_cell && prev_cell != cell)
-      for (int i : prev_cell->close)
-        if (!cell || std::find(cell->close.begin(), cell->close.end(), i) == cell->close.end())
-          TestCrossing(i, prev, g);
+      for (int i : map_.CloseTo(*prev_cell))
+        if (std::find(close.begin(), close.end(), i) == close.end()) TestCrossing(i, prev, g);
     // The nearest boundary is followed exactly; elements crossed before, by their distance
     // to the segment crossed (a farther, uncrossed one matters less than the nearest and is
     // picked up when it becomes the nearest).
@@ -131,7 +131,7 @@ class RoadScorer {
     Near best;
     if (!cell) return best;
     double w = 0.0;
-    for (int i : cell->close) {
+    for (int i : map_.CloseTo(*cell)) {
       const double d2 = Distance2(i, g, &w);
       if (d2 < best.d2) best = {i, d2, w};
     }
@@ -167,6 +167,7 @@ class RoadScorer {
     }
   }
 
+  const MapContext& map_;
   const std::vector<BoundarySegment>& segs_;
   const PredictorOptions& o_;
   Tracked tracked_[kMaxTracked];

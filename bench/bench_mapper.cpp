@@ -99,7 +99,7 @@ CameraSet DriveSet(const std::string& dataroot, const std::string& version,
       *input = "drive " + dataroot + ", " + scene.name + ", sample " + s.token + " (" +
                std::to_string(set.cameras.size()) + " cameras, the drive's calibration, " +
                std::to_string(set.tracked_objects.size()) + " annotated boxes" +
-               (set.has_body_tilt ? ", the body's tilt from the ego poses" : "") + ")";
+               (set.body_tilt ? ", the body's tilt from the ego poses" : "") + ")";
       return set;
     }
   }

@@ -189,13 +189,7 @@ void MapperNode::MapReadySet() {
   if (!a) return;  // no set closed since the last map (or its rate slot was taken)
   a->set.tracked_objects =
       TracksAt(last_tracks_, a->set.stamp_ns, config_.service.tracks_max_age_ms);
-  if (a->ego_ok) {
-    if (const auto tilt = body_tilt_.At(a->set.stamp_ns)) {
-      a->set.has_body_tilt = true;
-      a->set.body_pitch_rad = tilt->pitch_rad;
-      a->set.body_roll_rad = tilt->roll_rad;
-    }
-  }
+  if (a->ego_ok) a->set.body_tilt = body_tilt_.At(a->set.stamp_ns);
   const auto t0 = std::chrono::steady_clock::now();
   VectorMap map;
   mapping::MapReport report;

@@ -165,7 +165,7 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
         ObjectMasks(lookup, set.tracked_objects, set.ego_pose, mask_options, &rep.objects_masked);
   }
   // The body's rotation on its suspension: found against the remembered ground,
-  // or from the ego pose (CameraSet::body_pitch_rad / body_roll_rad).
+  // or from the ego pose (CameraSet::body_tilt).
   std::vector<Eigen::Matrix3d> warps;
   cv::Mat remembered, known;
   if (opt_.bev.body_registration && opt_.streaming.enabled && opt_.streaming.bev_fusion &&
@@ -178,11 +178,12 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   // The tilt from the ego pose, unless the registration is in charge (then a
   // frame it cannot register stays at rest, and its reports say only what it found).
   const bool tilt_from_pose = !opt_.bev.body_registration && opt_.bev.pose_tilt_window_s > 0.0;
-  if (tilt_from_pose && set.has_body_tilt &&
-      std::max(std::abs(set.body_pitch_rad), std::abs(set.body_roll_rad)) > kNegligibleTiltRad) {
-    warps = BodyWarps(lookup.rig(), set.body_pitch_rad, set.body_roll_rad);
-    rep.body_pitch_rad = set.body_pitch_rad;
-    rep.body_roll_rad = set.body_roll_rad;
+  const BodyTiltAngles tilt = set.body_tilt.value_or(BodyTiltAngles{});
+  if (tilt_from_pose &&
+      std::max(std::abs(tilt.pitch_rad), std::abs(tilt.roll_rad)) > kNegligibleTiltRad) {
+    warps = BodyWarps(lookup.rig(), tilt.pitch_rad, tilt.roll_rad);
+    rep.body_pitch_rad = tilt.pitch_rad;
+    rep.body_roll_rad = tilt.roll_rad;
   }
   last_bev_ = SampleBev(lookup, images, motion, gains, masks, warps);
   if (opt_.streaming.enabled && opt_.streaming.bev_fusion)
@@ -208,7 +209,7 @@ bool GeometricMapper::Map(const CameraSet& set, VectorMap* map, MapReport* repor
   // the rig's pose prior then counts whole, beside what the calibration
   // factors scale (fitted on rigs whose tilt is known: at rest, or undone).
   UncertaintyOptions uncertainty = opt_.uncertainty;
-  if (tilt_from_pose && !set.has_body_tilt) uncertainty.scale_pose_prior = false;
+  if (tilt_from_pose && !set.body_tilt) uncertainty.scale_pose_prior = false;
   for (const RawElement& r : raw) {
     if (r.quality < opt_.extraction.min_quality) continue;
     elements.push_back(Vectorize(r, opt_.num_vertices, lookup, last_bev_, uncertainty));

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "common/camera_model.hpp"
 #include "common/geometry.hpp"
 #include "common/map_types.hpp"
+#include "mapping/body_tilt.hpp"
 #include "mapping/mapper_options.hpp"
 
 namespace mapunc::mapping {
@@ -66,9 +68,9 @@ struct CameraSet {
   std::vector<AgentState> tracked_objects;
   // The body's tilt against the road at stamp_ns, from the ego pose
   // (body_tilt.hpp); with bev.pose_tilt_window_s > 0 the BEV is sampled as
-  // the cameras saw the road through it. False: the rig is taken at rest.
-  bool has_body_tilt = false;
-  double body_pitch_rad = 0.0, body_roll_rad = 0.0;
+  // the cameras saw the road through it. None: not known, the rig is taken at
+  // rest and its whole pose prior counts in b.
+  std::optional<BodyTiltAngles> body_tilt;
 };
 
 /// What one Map() call did, for health reporting and the benchmark.

@@ -21,11 +21,7 @@ mapping::CameraSet CameraSetAt(const drive::SceneInfo& scene, int64_t t, double 
     for (int64_t k = static_cast<int64_t>(tilt_window_s * 1e9) / kTickNs; k >= 0; --k)
       if (t - k * kTickNs >= first)
         tilt.Add(t - k * kTickNs, scene.EgoPoseAt(t - k * kTickNs).rotation);
-    if (const auto a = tilt.At(t)) {
-      set.has_body_tilt = true;
-      set.body_pitch_rad = a->pitch_rad;
-      set.body_roll_rad = a->roll_rad;
-    }
+    set.body_tilt = tilt.At(t);
   }
   for (int c = 0; c < kNumCameras; ++c) {
     if (near.frame_index[c] < 0) continue;

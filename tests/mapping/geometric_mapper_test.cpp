@@ -137,9 +137,7 @@ TEST(GeometricMapper, TheBodysTiltFromTheEgoPoseIsUndoneInTheBev) {
   };
   const auto [at_rest, rest_rep] = bev_of(rest);
   const auto [as_recorded, plain_rep] = bev_of(tilted);
-  tilted.has_body_tilt = true;
-  tilted.body_pitch_rad = pitch;
-  tilted.body_roll_rad = roll;
+  tilted.body_tilt = BodyTiltAngles{pitch, roll};
   const auto [undone, undone_rep] = bev_of(tilted);
   EXPECT_EQ(plain_rep.body_pitch_rad, 0.0);
   EXPECT_EQ(undone_rep.body_pitch_rad, pitch);
@@ -165,7 +163,7 @@ TEST(GeometricMapper, AFrameWhoseTiltIsUnknownIsLessSureThanOneWhoseTiltIsKnown)
   ASSERT_TRUE(opt.uncertainty.scale_pose_prior);
   auto mean_b = [&](bool tilt_known) {
     CameraSet set = RenderSet(scene, {0, 0, 0}, false);
-    set.has_body_tilt = tilt_known;
+    if (tilt_known) set.body_tilt = BodyTiltAngles{};  // level
     GeometricMapper mapper(opt);
     VectorMap map;
     MapReport rep;

@@ -1,5 +1,6 @@
 // mapunc-bridge: replays a recorded drive (nuScenes v1.0 layout) onto DDS.
 // Data flow: tables -> replay plan (images + 10 Hz ticks) -> pacing -> DDS.
+#include <chrono>
 #include <cstdio>
 
 #include "bridge/bridge_options.hpp"
@@ -16,6 +17,12 @@
 namespace {
 // How long the end of a replay waits for its last samples to be acknowledged.
 constexpr double kFlushTimeoutS = 2.0;
+// Best-effort readers (every camera reader, a recorder's too) acknowledge nothing, and a
+// reader drops a sample still in reassembly once it learns that its writer is gone: the
+// last image written, in fragments across a link, was lost so (twice in the two-host
+// test, both times the replay's very last sample). The writers stay this long after the
+// last publication, the acknowledgement wait included.
+constexpr std::chrono::milliseconds kLastSampleLinger{500};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,10 +66,13 @@ int main(int argc, char** argv) {
 
     sd::NotifyReady();
     const bridge::ReplaySummary summary = runner.Run();
-    // The last samples reach every reliable reader before the writers go.
+    // The last samples reach every reader before the writers go.
+    const auto last_publication = std::chrono::steady_clock::now();
     if (!dds::ShutdownRequested() && !dds_sink.WaitForAcknowledgments(kFlushTimeoutS))
       LOG_WARN("bridge",
                "not every reader acknowledged the last samples within " << kFlushTimeoutS << " s");
+    dds::SleepUnlessShutdown(kLastSampleLinger -
+                             (std::chrono::steady_clock::now() - last_publication));
     sd::NotifyStopping();
     std::printf("%s", summary.ToText().c_str());
     std::fflush(stdout);

@@ -29,9 +29,10 @@ class DdsSink : public ReplaySink {
   bool WaitForSubscribers(double seconds);
   /// After the last publication: waits up to `seconds` in all until every reliable
   /// reader has acknowledged what was written. A process that ends at once
-  /// tears its writers down with the last samples still unrepaired (the last
-  /// image across a lossy link, a recorder's last tracks). False when some
-  /// were still unacknowledged then.
+  /// tears its writers down with the last samples still unrepaired (a
+  /// recorder's last tracks). Best-effort readers are not waited for (the
+  /// bridge's main lingers for them). False when some were still
+  /// unacknowledged then.
   bool WaitForAcknowledgments(double seconds);
 
   bool PublishRig(const std::vector<CameraCalibration>& rig, int64_t stamp_ns) override;

@@ -149,8 +149,8 @@ void MapContext::BuildRaster() {
   cells_.assign(n_cells, Cell{});
   std::vector<double> nearest_d2(n_cells, 1e36);
   // (cell, segment) for every segment close to a cell, gathered in segment order and then
-  // grouped by cell with a stable counting sort: one flat list instead of a vector per cell
-  // (map preparation was mostly their allocations), each cell's list still in index order.
+  // grouped by cell with a stable counting sort into one flat list: each cell's list is in
+  // index order, and a copy of the context needs no pointer fixed.
   std::vector<std::pair<int, int>> close_pairs;
   const double half_diag = cell_m_ * 0.7072;
   const double near_reach = kNearReachM + half_diag, close_reach = kCloseReachM + half_diag;

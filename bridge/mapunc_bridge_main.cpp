@@ -17,11 +17,12 @@
 namespace {
 // How long the end of a replay waits for its last samples to be acknowledged.
 constexpr double kFlushTimeoutS = 2.0;
-// Best-effort readers (every camera reader, a recorder's too) acknowledge nothing, and a
-// reader drops a sample still in reassembly once it learns that its writer is gone: the
-// last image written, in fragments across a link, was lost so (twice in the two-host
-// test, both times the replay's very last sample). The writers stay this long after the
-// last publication, the acknowledgement wait included.
+// Best-effort readers (every camera reader, a recorder's too) acknowledge nothing, and one
+// takes data only from writers it still has matched: when the writers' end, announced on
+// discovery's socket, is handled before the last image's fragments in the data socket,
+// that image is dropped (twice in the two-host test, both times the replay's very last
+// sample). The writers stay this long after the last publication, the acknowledgement wait
+// included.
 constexpr std::chrono::milliseconds kLastSampleLinger{500};
 }  // namespace
 

@@ -54,6 +54,9 @@ struct Near {
 
 class RoadScorer {
  public:
+  // tracked_ is left uninitialised: only its first n_ entries are ever read, each written
+  // by Find first, and one scorer is made per path.
+  // cppcheck-suppress uninitMemberVar
   RoadScorer(const MapContext& map, const PredictorOptions& o)
       : map_(map), segs_(map.segments()), o_(o) {}
 

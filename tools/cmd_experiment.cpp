@@ -74,8 +74,9 @@ constexpr const char* kHelp =
     "  --drive DIR          dataroot (nuScenes layout)\n"
     "  --version V          table directory (default: the single v1.0-* under DIR)\n"
     "  --json OUT           rows.<row>.{minADE,minFDE,MR,count} (ego, the headline),\n"
-    "                       agents.<row>.* (tracked agents), omitted.<row> (why a row is\n"
-    "                       missing), predictor.{config,mode_selection}, plus counts\n"
+    "                       agents.<row>.* (tracked agents), by_scene.<scene>.{rows,agents}\n"
+    "                       (each scene alone), omitted.<row> (why a row is missing),\n"
+    "                       predictor.{config,mode_selection}, plus counts\n"
     "  --config FILE        predictor configuration (default <repo>/configs/predictor.yaml)\n"
     "  --mapper-config FILE mapper configuration (default <repo>/configs/mapper.yaml)\n"
     "  --perturbation-config FILE  the perturbed rows' errors (default\n"
@@ -208,6 +209,43 @@ nlohmann::json RowsJson(const RowSummaries& rows, const bool (&present)[kNumRows
   return j;
 }
 
+// The scorers of every row, ego and tracked agents apart.
+struct RowScorers {
+  metrics::PredictionScorer ego[kNumRows], agents[kNumRows];
+  void Add(int row, const AgentPrediction& p, const std::vector<Eigen::Vector2d>& truth,
+           bool is_ego) {
+    (void)(is_ego ? ego[row] : agents[row]).Add(p, truth, is_ego);
+  }
+  void Summaries(RowSummaries* ego_rows, RowSummaries* agent_rows) const {
+    for (int r = 0; r < kNumRows; ++r) {
+      (*ego_rows)[r] = ego[r].Report().ego;
+      (*agent_rows)[r] = agents[r].Report().overall;
+    }
+  }
+};
+
+// One line per scene and group: minFDE / MR of every row.
+void PrintPerScene(const std::vector<std::pair<std::string, RowScorers>>& per_scene,
+                   const bool (&present)[kNumRows]) {
+  std::printf("\nper scene, minFDE / MR:\n  %-28s", "scene");
+  for (int r = 0; r < kNumRows; ++r)
+    if (present[r]) std::printf(" %20s", kRows[r]);
+  std::printf("\n");
+  for (const auto& [name, sc] : per_scene) {
+    RowSummaries ego, agents;
+    sc.Summaries(&ego, &agents);
+    for (const auto* group : {&ego, &agents}) {
+      const std::string label =
+          name + (group == &ego ? " ego" : " agents") + " (" +
+          std::to_string((*group)[kNoMap].count) + ")";
+      std::printf("  %-28s", label.c_str());
+      for (int r = 0; r < kNumRows; ++r)
+        if (present[r]) std::printf("      %6.3f / %6.3f", (*group)[r].min_fde, (*group)[r].miss_rate);
+      std::printf("\n");
+    }
+  }
+}
+
 // Which rows this drive can give, and why the others are left out.
 struct RowPlan {
   bool present[kNumRows] = {};
@@ -337,7 +375,10 @@ int RunUncertainty(int argc, char** argv) {
   }
   std::map<std::string, std::unique_ptr<drive::MapExpansion>> expansions;
 
-  metrics::PredictionScorer ego_scorers[kNumRows], agent_scorers[kNumRows];
+  // Pooled over the drive and per scene: one scene can be far from the pool (a parked ego
+  // scores 0 m).
+  RowScorers pooled;
+  std::vector<std::pair<std::string, RowScorers>> per_scene;
   // What the online maps hold, and which misses the uncertainty turns into hits.
   int64_t map_elements[kNumMapClasses] = {}, derived_lanes = 0, maps_seen = 0;
   double map_b_sum[kNumMapClasses] = {};
@@ -357,6 +398,9 @@ int RunUncertainty(int argc, char** argv) {
   for (const drive::SceneInfo* scene_ptr : scenes) {
     const drive::SceneInfo& scene = *scene_ptr;
     ++scene_index;
+    per_scene.emplace_back();
+    per_scene.back().first = scene.name;
+    RowScorers& this_scene = per_scene.back().second;
     drive::MapExpansion* exp = nullptr;
     if (want_truth) {
       auto& e = expansions[scene.location];
@@ -537,15 +581,18 @@ int RunUncertainty(int argc, char** argv) {
         const std::vector<Eigen::Vector2d>& truth = truth_of[id];
         const bool is_ego = id == prediction::kEgoTrackId;
         for (int r = 0; r < kNumRows; ++r)
-          if (present[r])
-            (void)(is_ego ? ego_scorers[r] : agent_scorers[r]).Add(pred_of[r][id], truth, is_ego);
+          if (present[r]) {
+            pooled.Add(r, pred_of[r][id], truth, is_ego);
+            this_scene.Add(r, pred_of[r][id], truth, is_ego);
+          }
         for (MissFlips& f : flips) f.Count(pred_of[f.from][id], pred_of[f.to][id], truth, is_ego);
         for (int d = 0; d < extra_draws; ++d) {
           const auto a = draw_pred[2 * d].find(id), b = draw_pred[2 * d + 1].find(id);
           if (a == draw_pred[2 * d].end() || b == draw_pred[2 * d + 1].end()) continue;
-          auto& scorers = is_ego ? ego_scorers : agent_scorers;
-          (void)scorers[kPerturbedNoUnc].Add(a->second, truth, is_ego);
-          (void)scorers[kPerturbedOracleUnc].Add(b->second, truth, is_ego);
+          for (RowScorers* sc : {&pooled, &this_scene}) {
+            sc->Add(kPerturbedNoUnc, a->second, truth, is_ego);
+            sc->Add(kPerturbedOracleUnc, b->second, truth, is_ego);
+          }
           perturbed_flips->Count(a->second, b->second, truth, is_ego);
         }
         if (samples.is_open() && track.cls != AgentClass::kPedestrian) {
@@ -628,10 +675,9 @@ int RunUncertainty(int argc, char** argv) {
 
   RowSummaries ego_rows, agent_rows;
   metrics::DisplacementSummary class_rows[kNumAgentClasses][kNumRows];
+  pooled.Summaries(&ego_rows, &agent_rows);
   for (int r = 0; r < kNumRows; ++r) {
-    ego_rows[r] = ego_scorers[r].Report().ego;
-    const metrics::PredictionReport rep = agent_scorers[r].Report();
-    agent_rows[r] = rep.overall;
+    const metrics::PredictionReport rep = pooled.agents[r].Report();
     for (int c = 0; c < kNumAgentClasses; ++c) class_rows[c][r] = rep.by_class[c];
   }
   const int ref_row = present[kOnlineNoUnc] ? kOnlineNoUnc : kNoMap;
@@ -651,6 +697,7 @@ int RunUncertainty(int argc, char** argv) {
   }
   for (const auto& [row, why] : plan.omitted)
     std::printf("  %-20s left out: %s\n", row.c_str(), why.c_str());
+  if (per_scene.size() > 1) PrintPerScene(per_scene, present);
   std::printf(
       "\n%lld ticks, %lld online maps (%lld ticks without a map), %lld unreadable images, "
       "%lld ground-truth extractions failed; mapping %.1f s, prediction %.1f s, total %.1f s\n",
@@ -688,6 +735,12 @@ int RunUncertainty(int argc, char** argv) {
     for (int c = 0; c < kNumAgentClasses; ++c)
       if (class_rows[c][kNoMap].count > 0)
         j["agents_by_class"][kAgentClassNames[c]] = RowsJson(class_rows[c], present);
+    j["by_scene"] = nlohmann::json::object();
+    for (const auto& [name, sc] : per_scene) {
+      RowSummaries ego, agents;
+      sc.Summaries(&ego, &agents);
+      j["by_scene"][name] = {{"rows", RowsJson(ego, present)}, {"agents", RowsJson(agents, present)}};
+    }
     j["omitted"] = nlohmann::json::object();
     for (const auto& [row, why] : plan.omitted) j["omitted"][row] = why;
     j["counts"] = {{"ticks", ticks_total},

@@ -23,15 +23,19 @@ class ExperimentCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshScratchDir("experiment");
-    // 7 s: every agent of the middle second has its 2 s of history and 3 s of future.
-    ASSERT_EQ(
-        std::system((bin_ + "synth --out " + drive() + " --seed 3 --scenes 1 --duration-s 7 > " +
-                     (dir_ / "synth.log").string() + " 2>&1")
-                        .c_str()),
-        0)
+    Synth(1);
+  }
+  // 7 s per scene: every agent of the middle second has its 2 s of history and 3 s of future.
+  void Synth(int scenes) {
+    drive_ = (dir_ / ("drive-" + std::to_string(scenes))).string();
+    ASSERT_EQ(std::system((bin_ + "synth --out " + drive_ + " --seed 3 --scenes " +
+                           std::to_string(scenes) + " --duration-s 7 > " +
+                           (dir_ / "synth.log").string() + " 2>&1")
+                              .c_str()),
+              0)
         << ReadText(dir_ / "synth.log");
   }
-  std::string drive() const { return (dir_ / "drive").string(); }
+  const std::string& drive() const { return drive_; }
 
   // The shipped perturbation with `draws` draws per tick.
   std::string PerturbationWithDraws(int draws) const {
@@ -58,6 +62,7 @@ class ExperimentCommand : public ::testing::Test {
   }
 
   fs::path dir_;
+  std::string drive_;
   const std::string bin_ = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
 };
 
@@ -104,6 +109,30 @@ TEST_F(ExperimentCommand, ADriveWithoutMapExpansionLeavesTheMapRowsOutAndSaysWhy
         << j["omitted"][row];
   }
   EXPECT_FALSE(j.contains("perturbation"));
+}
+
+TEST_F(ExperimentCommand, EachSceneIsScoredOnItsOwnAndThePoolIsTheirSum) {
+  Synth(2);
+  const nlohmann::json j = Run("");
+  ASSERT_FALSE(j.is_null());
+  ASSERT_EQ(j["by_scene"].size(), 2u) << j["by_scene"];
+  for (const char* part : {"rows", "agents"})
+    for (const char* row : {"gt_map", "no_map", "perturbed_oracle_unc", "constant_velocity"}) {
+      int64_t count = 0;
+      double misses = 0.0, fde = 0.0;
+      for (const auto& [scene, figures] : j["by_scene"].items()) {
+        const nlohmann::json& s = figures[part][row];
+        const int64_t n = s["count"];
+        EXPECT_GT(n, 0) << scene << " " << part << " " << row;
+        count += n;
+        misses += s["MR"].get<double>() * n;
+        fde += s["minFDE"].get<double>() * n;
+      }
+      const nlohmann::json& pool = j[part][row];
+      EXPECT_EQ(pool["count"], count) << part << " " << row;
+      EXPECT_NEAR(pool["MR"].get<double>() * count, misses, 1e-6) << part << " " << row;
+      EXPECT_NEAR(pool["minFDE"].get<double>() * count, fde, 1e-6 * count) << part << " " << row;
+    }
 }
 
 }  // namespace

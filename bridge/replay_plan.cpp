@@ -1,7 +1,5 @@
 #include "bridge/replay_plan.hpp"
 
-#include <algorithm>
-#include <stdexcept>
 
 namespace mapunc::bridge {
 
@@ -28,26 +26,6 @@ ScenePlan PlanScene(const drive::SceneInfo& scene, const std::vector<int64_t>& t
     p.end_ns = p.events.back().t_ns;
   }
   return p;
-}
-
-std::vector<const drive::SceneInfo*> SelectScenes(const drive::NuScenesDrive& drive,
-                                                  const std::vector<std::string>& names) {
-  std::vector<const drive::SceneInfo*> out;
-  if (names.empty()) {
-    for (const auto& s : drive.scenes()) out.push_back(&s);
-    return out;
-  }
-  for (const std::string& n : names) {
-    const drive::SceneInfo* s = drive.FindScene(n);
-    if (!s) {
-      std::string known;
-      for (const auto& sc : drive.scenes()) known += (known.empty() ? "" : ", ") + sc.name;
-      throw std::runtime_error("scene '" + n + "' is not in " + drive.dataroot() + "/" +
-                               drive.version() + " (scenes: " + known + ")");
-    }
-    out.push_back(s);
-  }
-  return out;
 }
 
 }  // namespace mapunc::bridge

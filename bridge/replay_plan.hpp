@@ -32,9 +32,4 @@ struct ScenePlan {
 /// Merges a scene's camera frames and tick times.
 ScenePlan PlanScene(const drive::SceneInfo& scene, const std::vector<int64_t>& ticks);
 
-/// The scenes to replay: all in table order when `names` is empty, else the
-/// named ones in the given order. Throws std::runtime_error naming an unknown scene.
-std::vector<const drive::SceneInfo*> SelectScenes(const drive::NuScenesDrive& drive,
-                                                  const std::vector<std::string>& names);
-
 }  // namespace mapunc::bridge

@@ -22,7 +22,7 @@ ReplayRunner::ReplayRunner(const BridgeOptions& options, const drive::NuScenesDr
       pacer_(options.rate, std::move(sleep)),
       stop_(std::move(stop)),
       progress_(options.progress, options.log_interval_s) {
-  scenes_ = SelectScenes(drive, options.scenes);
+  scenes_ = drive.SelectScenes(options.scenes);
   if (options.map_source == MapSource::kGroundTruth) {
     for (const drive::SceneInfo* s : scenes_) {
       if (maps_.count(s->location)) continue;

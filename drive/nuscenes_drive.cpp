@@ -133,6 +133,26 @@ const SceneInfo* NuScenesDrive::FindScene(const std::string& name) const {
   return nullptr;
 }
 
+std::vector<const SceneInfo*> NuScenesDrive::SelectScenes(
+    const std::vector<std::string>& names) const {
+  std::vector<const SceneInfo*> out;
+  if (names.empty()) {
+    for (const SceneInfo& s : scenes_) out.push_back(&s);
+    return out;
+  }
+  for (const std::string& n : names) {
+    const SceneInfo* s = FindScene(n);
+    if (!s) {
+      std::string known;
+      for (const SceneInfo& sc : scenes_) known += (known.empty() ? "" : ", ") + sc.name;
+      throw DriveError("scene '" + n + "' is not in " + dataroot_ + "/" + version_ +
+                       " (scenes: " + known + ")");
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 std::string NuScenesDrive::MapExpansionPath(const std::string& location) const {
   return (fs::path(dataroot_) / "maps" / "expansion" / (location + ".json")).string();
 }

@@ -24,6 +24,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "common/args.hpp"
@@ -235,12 +236,12 @@ void PrintPerScene(const std::vector<std::pair<std::string, RowScorers>>& per_sc
     RowSummaries ego, agents;
     sc.Summaries(&ego, &agents);
     for (const auto* group : {&ego, &agents}) {
-      const std::string label =
-          name + (group == &ego ? " ego" : " agents") + " (" +
-          std::to_string((*group)[kNoMap].count) + ")";
+      const std::string label = name + (group == &ego ? " ego" : " agents") + " (" +
+                                std::to_string((*group)[kNoMap].count) + ")";
       std::printf("  %-28s", label.c_str());
       for (int r = 0; r < kNumRows; ++r)
-        if (present[r]) std::printf("      %6.3f / %6.3f", (*group)[r].min_fde, (*group)[r].miss_rate);
+        if (present[r])
+          std::printf("      %6.3f / %6.3f", (*group)[r].min_fde, (*group)[r].miss_rate);
       std::printf("\n");
     }
   }
@@ -317,7 +318,14 @@ int RunUncertainty(int argc, char** argv) {
   const std::string root = args.Required("drive");
   const std::string version =
       args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
-  const std::vector<std::string> only = args.All("scene");
+  // The outputs are opened first: a path that cannot be written stops the run before its
+  // minutes of work, not after.
+  std::ofstream json_out, samples;
+  for (auto [option, out] : {std::pair{"json", &json_out}, std::pair{"samples", &samples}}) {
+    if (!args.Has(option)) continue;
+    out->open(args.Get(option));
+    if (!*out) throw ArgError(std::string("cannot write --") + option + " " + args.Get(option));
+  }
 
   const std::string predictor_config =
       args.Get("config", ResolveRepoFile("configs/predictor.yaml"));
@@ -342,10 +350,7 @@ int RunUncertainty(int argc, char** argv) {
   xsec.Finish();
 
   const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
-  std::vector<const drive::SceneInfo*> scenes;
-  for (const drive::SceneInfo& scene : drv.scenes())
-    if (only.empty() || std::find(only.begin(), only.end(), scene.name) != only.end())
-      scenes.push_back(&scene);
+  const std::vector<const drive::SceneInfo*> scenes = drv.SelectScenes(args.All("scene"));
   const RowPlan plan = PlanRows(drv, scenes, args.Has("maps"), args.Has("no-online"));
   const bool(&present)[kNumRows] = plan.present;
   for (const auto& [row, why] : plan.omitted)
@@ -391,8 +396,6 @@ int RunUncertainty(int argc, char** argv) {
   const auto t_all = std::chrono::steady_clock::now();
   double map_s = 0.0, predict_s = 0.0;
   const int H = shipped.history_steps, F = shipped.future_steps;
-  std::ofstream samples;
-  if (args.Has("samples")) samples.open(args.Get("samples"));
   int scene_index = -1;
 
   for (const drive::SceneInfo* scene_ptr : scenes) {
@@ -727,6 +730,8 @@ int RunUncertainty(int argc, char** argv) {
                 static_cast<long long>(f.broken[0]), static_cast<long long>(f.fixed[1]),
                 static_cast<long long>(f.broken[1]));
 
+  if (samples.is_open() && !samples.flush())
+    throw std::runtime_error("failed writing --samples " + args.Get("samples"));
   if (args.Has("json")) {
     nlohmann::json j;
     j["headline"] = "ego";
@@ -739,7 +744,8 @@ int RunUncertainty(int argc, char** argv) {
     for (const auto& [name, sc] : per_scene) {
       RowSummaries ego, agents;
       sc.Summaries(&ego, &agents);
-      j["by_scene"][name] = {{"rows", RowsJson(ego, present)}, {"agents", RowsJson(agents, present)}};
+      j["by_scene"][name] = {{"rows", RowsJson(ego, present)},
+                             {"agents", RowsJson(agents, present)}};
     }
     j["omitted"] = nlohmann::json::object();
     for (const auto& [row, why] : plan.omitted) j["omitted"][row] = why;
@@ -759,12 +765,8 @@ int RunUncertainty(int argc, char** argv) {
                            {"cut", perturbed_total.cut}};
     j["drive"] = root;
     j["predictor"] = {{"config", predictor_config}, {"mode_selection", mode_selection}};
-    std::ofstream f(args.Get("json"));
-    f << j.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "cannot write %s\n", args.Get("json").c_str());
-      return 1;
-    }
+    json_out << j.dump(2) << "\n";
+    if (!json_out.flush()) throw std::runtime_error("failed writing --json " + args.Get("json"));
   }
   return ego_rows[kNoMap].count > 0 ? 0 : 1;
 }

@@ -92,7 +92,6 @@ int RunMap(int argc, char** argv) {
       args.Has("version") ? args.Get("version") : drive::FindTableVersion(root);
   const double rate_hz = args.Double("rate-hz", 10.0);
   if (!(rate_hz > 0.0 && rate_hz <= 100.0)) throw ArgError("--rate-hz must be in (0, 100]");
-  const std::vector<std::string> only = args.All("scene");
 
   ConfigReader cfg =
       ConfigReader::FromFile(args.Get("config", ResolveRepoFile("configs/mapper.yaml")));
@@ -111,6 +110,7 @@ int RunMap(int argc, char** argv) {
   auto mapper = mapping::CreateMapper(options);
 
   const drive::NuScenesDrive drv = drive::NuScenesDrive::Load(root, version);
+  const std::vector<const drive::SceneInfo*> scenes = drv.SelectScenes(args.All("scene"));
   BagWriter bag(out_path);
   dds::AddRegisteredTopic(bag, dds::kMapTopic);
 
@@ -122,9 +122,9 @@ int RunMap(int argc, char** argv) {
   uint32_t seq = 0;
   const auto t_all = std::chrono::steady_clock::now();
   size_t scene_no = 0;
-  for (const drive::SceneInfo& scene : drv.scenes()) {
+  for (const drive::SceneInfo* scene_ptr : scenes) {
+    const drive::SceneInfo& scene = *scene_ptr;
     ++scene_no;
-    if (!only.empty() && std::find(only.begin(), only.end(), scene.name) == only.end()) continue;
     mapper->Reset();
     const drive::TrackResampler tracks(scene);
     int64_t scene_maps = 0;
@@ -179,7 +179,7 @@ int RunMap(int argc, char** argv) {
     }
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_scene).count();
-    std::printf("scene %zu/%zu %s (%s): %lld maps in %.1f s\n", scene_no, drv.scenes().size(),
+    std::printf("scene %zu/%zu %s (%s): %lld maps in %.1f s\n", scene_no, scenes.size(),
                 scene.name.c_str(), scene.condition.c_str(), static_cast<long long>(scene_maps), s);
     std::fflush(stdout);
   }

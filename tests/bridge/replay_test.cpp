@@ -97,8 +97,6 @@ TEST(ReplayPlan, MergesFramesAndTicksInTimeOrder) {
     }
   }
   EXPECT_EQ(p.start_ns, std::min(s.camera_frames.front().stamp_ns(), r.TickStamps().front()));
-  EXPECT_THROW(SelectScenes(drive, {"scene-nope"}), std::runtime_error);
-  EXPECT_EQ(SelectScenes(drive, {}).size(), 1u);
 }
 
 TEST(Pacer, RealTimeAndFasterDeadlines) {

@@ -108,6 +108,26 @@ TEST(NuScenesDrive, CountsAndOrderMatchTheTables) {
   EXPECT_NEAR(s.rig[3].sensor_to_ego.translation.x(), 0.0283, 1e-12);
 }
 
+TEST(NuScenesDrive, SelectScenesTakesTheNamedOnesOrAllAndRefusesAnUnknownOneByName) {
+  const std::string root = FreshDir("select");
+  testing::WriteNuScenesFixture(root);
+  const NuScenesDrive drive = NuScenesDrive::Load(root, "v1.0-fixture");
+  ASSERT_FALSE(drive.scenes().empty());
+  const std::string name = drive.scenes()[0].name;
+  EXPECT_EQ(drive.SelectScenes({}).size(), drive.scenes().size());
+  const auto named = drive.SelectScenes({name});
+  ASSERT_EQ(named.size(), 1u);
+  EXPECT_EQ(named[0], &drive.scenes()[0]);
+  try {
+    (void)drive.SelectScenes({name, "scene-nope"});
+    ADD_FAILURE() << "an unknown scene was accepted";
+  } catch (const DriveError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scene 'scene-nope' is not in"), std::string::npos) << what;
+    EXPECT_NE(what.find("(scenes: " + name), std::string::npos) << what;
+  }
+}
+
 TEST(NuScenesDrive, AnnotationsKeepNuScenesConventions) {
   const std::string root = FreshDir("annotations");
   testing::WriteNuScenesFixture(root);

@@ -111,6 +111,38 @@ TEST_F(ExperimentCommand, ADriveWithoutMapExpansionLeavesTheMapRowsOutAndSaysWhy
   EXPECT_FALSE(j.contains("perturbation"));
 }
 
+// Runs the experiment with `extra` arguments; its exit code, stdout and stderr in `out`.
+int RunRaw(const std::string& bin, const std::string& args, const fs::path& log, std::string* out) {
+  const int rc = std::system(
+      (bin + "experiment uncertainty " + args + " > " + log.string() + " 2>&1").c_str());
+  *out = ReadText(log);
+  return rc;
+}
+
+TEST_F(ExperimentCommand, AnUnknownSceneIsAnErrorThatNamesTheScenesThereAre) {
+  std::string out;
+  EXPECT_NE(RunRaw(bin_, "--drive " + drive() + " --no-online --scene scene-9999",
+                   dir_ / "unknown.log", &out),
+            0);
+  EXPECT_NE(out.find("scene 'scene-9999' is not in"), std::string::npos) << out;
+  EXPECT_NE(out.find("(scenes: scene-0001)"), std::string::npos) << out;
+  EXPECT_EQ(out.find("ticks"), std::string::npos) << out;  // nothing was run
+}
+
+TEST_F(ExperimentCommand, AnOutputThatCannotBeWrittenStopsTheRunBeforeItStarts) {
+  for (const char* option : {"--json", "--samples"}) {
+    std::string out;
+    const std::string bad = (dir_ / "no-such-dir" / "out").string();
+    EXPECT_NE(RunRaw(bin_, "--drive " + drive() + " --no-online " + option + " " + bad,
+                     dir_ / "unwritable.log", &out),
+              0)
+        << option;
+    EXPECT_NE(out.find(std::string("cannot write ") + option + " " + bad), std::string::npos)
+        << out;
+    EXPECT_EQ(out.find("ticks"), std::string::npos) << option << ": " << out;
+  }
+}
+
 TEST_F(ExperimentCommand, EachSceneIsScoredOnItsOwnAndThePoolIsTheirSum) {
   Synth(2);
   const nlohmann::json j = Run("");

@@ -1,6 +1,5 @@
 #include "bridge/replay_plan.hpp"
 
-
 namespace mapunc::bridge {
 
 ScenePlan PlanScene(const drive::SceneInfo& scene, const std::vector<int64_t>& ticks) {

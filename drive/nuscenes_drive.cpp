@@ -148,7 +148,7 @@ std::vector<const SceneInfo*> NuScenesDrive::SelectScenes(
       throw DriveError("scene '" + n + "' is not in " + dataroot_ + "/" + version_ +
                        " (scenes: " + known + ")");
     }
-    out.push_back(s);
+    if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
   }
   return out;
 }

@@ -155,8 +155,8 @@ class NuScenesDrive {
   /// The scene with this name, or nullptr.
   const SceneInfo* FindScene(const std::string& name) const;
   /// The scenes a command was asked for: all in table order when `names` is empty, else the
-  /// named ones in the given order. Throws DriveError naming an unknown scene and the
-  /// scenes there are.
+  /// named ones in the given order (a name given twice counts once). Throws DriveError
+  /// naming an unknown scene and the scenes there are.
   std::vector<const SceneInfo*> SelectScenes(const std::vector<std::string>& names) const;
   /// Path of the map expansion file of a location: <dataroot>/maps/expansion/<location>.json.
   std::string MapExpansionPath(const std::string& location) const;

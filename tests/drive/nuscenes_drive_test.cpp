@@ -115,7 +115,7 @@ TEST(NuScenesDrive, SelectScenesTakesTheNamedOnesOrAllAndRefusesAnUnknownOneByNa
   ASSERT_FALSE(drive.scenes().empty());
   const std::string name = drive.scenes()[0].name;
   EXPECT_EQ(drive.SelectScenes({}).size(), drive.scenes().size());
-  const auto named = drive.SelectScenes({name});
+  const auto named = drive.SelectScenes({name, name});
   ASSERT_EQ(named.size(), 1u);
   EXPECT_EQ(named[0], &drive.scenes()[0]);
   try {

@@ -29,11 +29,23 @@ std::string FindDriveVersion(const std::string& dataroot) {
   return found.size() == 1 ? found[0] : (found.empty() ? "" : "?");
 }
 
+namespace {
+
+// A --scene the drive does not have stops the run before any service starts (the bridge
+// would refuse it, and the run go on without a drive).
+void CheckScenes(const RunOptions& o) {
+  if (!o.scenes.empty())
+    (void)drive::NuScenesDrive::Load(o.drive, o.version).SelectScenes(o.scenes);
+}
+
+}  // namespace
+
 void EnsureDrive(RunOptions* o) {
   std::string v = o->version.empty() ? FindDriveVersion(o->drive) : o->version;
   if (v == "?") throw ArgError("drive " + o->drive + " holds several versions: pass --version");
   if (!v.empty() && fs::exists(fs::path(o->drive) / v / "scene.json")) {
     o->version = v;
+    CheckScenes(*o);
     return;
   }
   std::fprintf(stderr, "mapunc run: no drive in %s: generating the default one\n",
@@ -49,6 +61,7 @@ void EnsureDrive(RunOptions* o) {
   o->version = FindDriveVersion(o->drive);
   if (o->version.empty() || o->version == "?")
     throw std::runtime_error("the generated drive in " + o->drive + " has no single version");
+  CheckScenes(*o);
 }
 
 std::map<std::string, double> RecordedCameraRates(const RunOptions& o) {
@@ -57,15 +70,12 @@ std::map<std::string, double> RecordedCameraRates(const RunOptions& o) {
     const auto drive = drive::NuScenesDrive::Load(o.drive, o.version);
     for (int c = 0; c < kNumCameras; ++c) {
       double frames = 0, span_s = 0;
-      for (const auto& s : drive.scenes()) {
-        if (!o.scenes.empty() &&
-            std::find(o.scenes.begin(), o.scenes.end(), s.name) == o.scenes.end())
-          continue;
-        const auto& idx = s.FramesOfCamera(c);
+      for (const drive::SceneInfo* s : drive.SelectScenes(o.scenes)) {
+        const auto& idx = s->FramesOfCamera(c);
         if (idx.size() < 2) continue;
         frames += static_cast<double>(idx.size() - 1);
-        span_s += 1e-9 * (s.camera_frames[idx.back()].stamp_ns() -
-                          s.camera_frames[idx.front()].stamp_ns());
+        span_s += 1e-9 * (s->camera_frames[idx.back()].stamp_ns() -
+                          s->camera_frames[idx.front()].stamp_ns());
       }
       if (span_s > 0) rates[dds::CameraImageTopic(kCameraChannels[c])] = frames / span_s;
     }

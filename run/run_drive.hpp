@@ -16,7 +16,8 @@ std::string FindDriveVersion(const std::string& dataroot);
 
 /// Resolves o->version; when o->drive holds no drive, generates the default one
 /// there first (`mapunc synth --preset default`, run as o->self). Throws
-/// ArgError for an ambiguous drive, std::runtime_error when generation fails.
+/// ArgError for an ambiguous drive, std::runtime_error when generation fails or a
+/// scene of o->scenes is not in the drive (naming it and the scenes there are).
 void EnsureDrive(RunOptions* o);
 
 /// Per camera topic: frames over time of the scenes the run plays (o.scenes,

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "common/args.hpp"
+#include "tests/drive/nuscenes_fixture.hpp"
 
 namespace mapunc::run {
 namespace {
@@ -52,6 +53,23 @@ TEST_F(RunDrive, EnsureDriveRefusesADriveWithSeveralVersions) {
   RunOptions o;
   o.drive = root_;
   EXPECT_THROW(EnsureDrive(&o), ArgError);
+}
+
+TEST_F(RunDrive, EnsureDriveRefusesASceneTheDriveDoesNotHaveByName) {
+  testing::WriteNuScenesFixture(root_);
+  RunOptions o;
+  o.drive = root_;
+  o.self = "/nonexistent/mapunc";
+  o.scenes = {"scene-fixture"};
+  EnsureDrive(&o);  // the fixture's own scene
+  o.scenes = {"scene-fixture", "scene-nope"};
+  try {
+    EnsureDrive(&o);
+    ADD_FAILURE() << "an unknown scene was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("scene 'scene-nope' is not in"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ TEST_F(ExperimentCommand, ADriveWithoutMapExpansionLeavesTheMapRowsOutAndSaysWhy
   EXPECT_FALSE(j.contains("perturbation"));
 }
 
-// Runs the experiment with `extra` arguments; its exit code, stdout and stderr in `out`.
+// Runs the experiment with `args`: its exit code, and its stdout and stderr in `out`.
 int RunRaw(const std::string& bin, const std::string& args, const fs::path& log, std::string* out) {
   const int rc = std::system(
       (bin + "experiment uncertainty " + args + " > " + log.string() + " 2>&1").c_str());

@@ -68,9 +68,10 @@ std::map<std::string, double> RecordedCameraRates(const RunOptions& o) {
   std::map<std::string, double> rates;
   try {
     const auto drive = drive::NuScenesDrive::Load(o.drive, o.version);
+    const std::vector<const drive::SceneInfo*> scenes = drive.SelectScenes(o.scenes);
     for (int c = 0; c < kNumCameras; ++c) {
       double frames = 0, span_s = 0;
-      for (const drive::SceneInfo* s : drive.SelectScenes(o.scenes)) {
+      for (const drive::SceneInfo* s : scenes) {
         const auto& idx = s->FramesOfCamera(c);
         if (idx.size() < 2) continue;
         frames += static_cast<double>(idx.size() - 1);

@@ -3,10 +3,25 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 
 #include "run/json_file.hpp"
 
 namespace mapunc::run {
+namespace {
+
+// The last line of the log that says "error: ...", from the error on; empty when none does.
+std::string LastErrorLine(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    const size_t at = line.find("error: ");
+    if (at != std::string::npos) last = line.substr(at + 7);
+  }
+  return last;
+}
+
+}  // namespace
 
 BackgroundSubcommand::BackgroundSubcommand(const RunOptions& o, const std::string& what,
                                            std::vector<std::string> args, const std::string& log)
@@ -20,11 +35,17 @@ BackgroundSubcommand::BackgroundSubcommand(const RunOptions& o, const std::strin
 }
 
 bool BackgroundSubcommand::Finish() {
-  if (!process_) return false;
+  if (!process_) {
+    failure_ = "`mapunc " + what_ + "` could not be started";
+    return false;
+  }
   const auto s = process_->WaitFor(std::chrono::hours(1));
   if (s && s->Success()) return true;
-  std::fprintf(stderr, "mapunc run: `mapunc %s` failed (%s); see %s\n", what_.c_str(),
-               s ? s->Describe().c_str() : "timeout", log_.c_str());
+  const std::string said = LastErrorLine(log_);
+  failure_ = said.empty() ? "`mapunc " + what_ + "` failed; see " + log_ : said;
+  std::fprintf(stderr, "mapunc run: `mapunc %s` failed (%s)%s; see %s\n", what_.c_str(),
+               s ? s->Describe().c_str() : "timeout", said.empty() ? "" : (": " + said).c_str(),
+               log_.c_str());
   return false;
 }
 

@@ -21,9 +21,12 @@ class BackgroundSubcommand {
                        const std::string& log);
   /// Waits (up to an hour); true when it exited 0, else reported on stderr.
   bool Finish();
+  /// After a failed Finish(): why, as the subcommand said it (its log's last error line), or
+  /// where to look.
+  const std::string& failure() const { return failure_; }
 
  private:
-  std::string what_, log_;
+  std::string what_, log_, failure_;
   std::unique_ptr<ChildProcess> process_;
 };
 

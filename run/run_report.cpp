@@ -46,7 +46,8 @@ void PrintMapScores(const json& s, std::FILE* out) {
                    m["calibration"].value("coverage_90", 0.0), m["calibration"].value("nll", 0.0));
     std::fprintf(out, "\n");
   } else {
-    std::fprintf(out, "\nmap: not scored\n");
+    const std::string why = s.contains("map_error") ? s["map_error"].get<std::string>() : "";
+    std::fprintf(out, "\nmap: not scored%s\n", why.empty() ? "" : (": " + why).c_str());
   }
 }
 
@@ -68,6 +69,9 @@ void PrintPredictionScores(const json& s, std::FILE* out) {
     std::fprintf(out, "%-34s %7.1f%% %7.1f%% %7.1f%%\n", "with vs without (offline)",
                  p["change_pct"].value("minADE", 0.0), p["change_pct"].value("minFDE", 0.0),
                  p["change_pct"].value("MR", 0.0));
+  if (p.contains("note")) std::fprintf(out, "(%s)\n", p["note"].get<std::string>().c_str());
+  if (s.contains("prediction_error"))
+    std::fprintf(out, "not scored: %s\n", s["prediction_error"].get<std::string>().c_str());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "run/run_scoring.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -68,6 +69,15 @@ json DrawFigures(const RunOptions& o, const std::string& bag_path) {
 
 }  // namespace
 
+std::string WhyNoMaps(const RecordedTraffic& rec) {
+  if (!rec.latency.map_inputs.empty()) return "";
+  bool images = false;
+  for (const auto& [topic, arrivals] : rec.arrivals)
+    images = images || (topic.rfind("mapunc/camera/", 0) == 0 && !arrivals.empty());
+  return images ? "no map was recorded: the mapper published none (see logs/mapper.log)"
+                : "no map was recorded: the drive has no camera images";
+}
+
 bool WorthScoring(const SupervisionOutcome& live, const RecordedTraffic& rec) {
   return !live.interrupted &&
          !(live.failed && rec.predictions.empty() && rec.latency.map_inputs.empty());
@@ -78,16 +88,24 @@ void ScoreRun(const RunOptions& o, const std::string& bag_path, const RecordedTr
   json& s = *summary;
   std::fprintf(stderr, "mapunc run: scoring the maps and predictions\n");
   const int64_t score_start = MonoNowNs();
-  auto eval_map = StartEvalMap(o, bag_path);
+  const std::string no_maps = WhyNoMaps(rec);
+  auto eval_map = no_maps.empty() ? StartEvalMap(o, bag_path) : nullptr;
+  if (!eval_map) std::fprintf(stderr, "mapunc run: maps not scored: %s\n", no_maps.c_str());
   auto eval_live = StartEvalPrediction(o, bag_path, "live");
   json p = json::object();
   p["method"] = kPredictionMethod;
   if (o.ablation) AddAblation(o, bag_path, rec, &p);
   p["with_map_uncertainty"] = FinishEvalPrediction(o, *eval_live, "live");
-  if (eval_map->Finish())
+  if (!eval_map)
+    s["map_error"] = no_maps;
+  else if (eval_map->Finish())
     s["map"] = LoadJsonOrNull(EvalMapJsonPath(o));
   else
-    s["map_error"] = "mapunc eval map failed; see " + o.out + "/logs/eval_map.log";
+    s["map_error"] = eval_map->failure();
+  if (!rec.predictions.empty() &&
+      std::all_of(rec.predictions.begin(), rec.predictions.end(),
+                  [](const PredictionInputs& q) { return q.map_stamp_ns == 0; }))
+    p["note"] = "no prediction was made with a map: every row is the predictor without one";
   std::fprintf(stderr, "mapunc run: scored in %.1f s\n", (MonoNowNs() - score_start) / 1e9);
   for (const char* k : {"minADE", "minFDE", "MR", "count"})
     if (p["with_map_uncertainty"].is_object() && p["with_map_uncertainty"].contains(k))
@@ -95,7 +113,7 @@ void ScoreRun(const RunOptions& o, const std::string& bag_path, const RecordedTr
   if (p["with_map_uncertainty"].is_object())
     s["prediction"] = p;
   else
-    s["prediction_error"] = "mapunc eval prediction failed; see " + o.out + "/logs";
+    s["prediction_error"] = eval_live->failure();
   if (o.figures) {
     std::fprintf(stderr, "mapunc run: drawing figures\n");
     try {

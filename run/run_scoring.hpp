@@ -15,9 +15,15 @@ namespace mapunc::run {
 /// failure: nothing was recorded).
 bool WorthScoring(const SupervisionOutcome& live, const RecordedTraffic& rec);
 
+/// Why the recording holds no map to score (no camera images on the drive, or the mapper
+/// published none), or empty when it holds maps.
+std::string WhyNoMaps(const RecordedTraffic& rec);
+
 /// Adds to *summary: map (or map_error), prediction (or prediction_error;
 /// with the ablation rows and change_pct unless o.ablation is false, or
-/// prediction.ablation_error), figures (or figures_error) when o.figures.
+/// prediction.ablation_error; prediction.note when no prediction was made with a map),
+/// figures (or figures_error) when o.figures. A recording without maps is not given to
+/// `mapunc eval map`: map_error says why there are none.
 void ScoreRun(const RunOptions& o, const std::string& bag_path, const RecordedTraffic& rec,
               nlohmann::json* summary);
 

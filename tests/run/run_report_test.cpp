@@ -52,6 +52,22 @@ TEST(RunReport, PrintsLatencyWithTheStartUpP99AndADashForAMissingFigure) {
   EXPECT_TRUE(Has(r, "predictor                                 -        -\n")) << r;
 }
 
+TEST(RunReport, SaysWhyTheMapsAndPredictionsWereNotScored) {
+  json s = Measured();
+  s["map_error"] = "no map was recorded: the drive has no camera images";
+  s["prediction_error"] = "no prediction of /x.db3 could be scored";
+  const std::string r = Report(s);
+  EXPECT_TRUE(Has(r, "map: not scored: no map was recorded: the drive has no camera images\n"))
+      << r;
+  EXPECT_TRUE(Has(r, "not scored: no prediction of /x.db3 could be scored\n")) << r;
+}
+
+TEST(RunReport, PrintsThePredictionsNote) {
+  json s = Measured();
+  s["prediction"]["note"] = "no prediction was made with a map";
+  EXPECT_TRUE(Has(Report(s), "(no prediction was made with a map)\n"));
+}
+
 TEST(RunReport, SaysTheMapWasNotScoredWhenTheSummaryHasNoMapScores) {
   EXPECT_TRUE(Has(Report(Measured()), "map: not scored\n"));
   json s = Measured();

@@ -36,5 +36,20 @@ TEST(RunScoring, ScoresAFailedRunThatRecordedMapsOrPredictions) {
   EXPECT_TRUE(WorthScoring(live, predictions_only));
 }
 
+TEST(RunScoring, SaysWhyARecordingHoldsNoMap) {
+  RecordedTraffic none;
+  EXPECT_EQ(WhyNoMaps(none), "no map was recorded: the drive has no camera images");
+  none.arrivals["mapunc/camera/CAM_FRONT/image"] = {};
+  none.arrivals["mapunc/tracks"].push_back({});
+  EXPECT_EQ(WhyNoMaps(none), "no map was recorded: the drive has no camera images")
+      << "a camera topic that carried nothing is no image";
+  RecordedTraffic images = none;
+  images.arrivals["mapunc/camera/CAM_FRONT/image"].push_back({});
+  EXPECT_EQ(WhyNoMaps(images),
+            "no map was recorded: the mapper published none (see logs/mapper.log)");
+  images.latency.map_inputs[5] = {1};
+  EXPECT_EQ(WhyNoMaps(images), "");
+}
+
 }  // namespace
 }  // namespace mapunc::run

@@ -251,7 +251,11 @@ void FusedStations(const LaneSequence& leaf, const Eigen::Vector2d& start_dir, d
     // Headings follow from the fused points (FinishGeometry).
     path->st.push_back(st);
   }
-  // Station arc lengths follow the lane; the fused points differ slightly. Fine for goals.
+  // The agent travels the fused points, not the lane's polyline: a lane whose vertices
+  // wiggle about where it runs (an online map's) is longer than the road, and arc length
+  // along it would put every goal and trajectory short of where that speed takes the agent.
+  for (size_t k = 1; k < path->st.size(); ++k)
+    path->st[k].s = path->st[k - 1].s + (path->st[k].p - path->st[k - 1].p).norm();
   FinishGeometry(path, spacing);
 }
 

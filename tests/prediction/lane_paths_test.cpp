@@ -153,6 +153,28 @@ TEST(LanePaths, PastTheLanesMappedEndThePathHandsOverToTheKinematics) {
     EXPECT_NEAR(fading.st[k].p.y(), kept.st[k].p.y(), 1e-9) << "station " << k;
 }
 
+TEST(LanePaths, ALaneWhoseVerticesWiggleIsTravelledAsFarAsTheRoadRuns) {
+  // A straight road mapped with vertices 2 m apart that alternate 0.4 m either side of
+  // y = 0 (an online map's noise), to b = 1 m: the fused path runs nearly straight along
+  // the agent's line. The wiggling polyline is 7.7 % longer than the road; the path's arc
+  // length is the distance along its own points, so 25 m along it lie 25 m ahead.
+  std::vector<V> zigzag;
+  for (int i = -15; i <= 40; ++i) zigzag.push_back({2.0 * i, i % 2 == 0 ? 0.4 : -0.4});
+  const PredictorOptions o = ShippedPredictorOptions();
+  const MapContext ctx =
+      MapContext::Build(MakeMap({Line(1, MapClass::kCenterline, zigzag, 1.0, 1.0)}), o);
+  const MotionState m = EstimateMotion(Agent(), o);
+  std::vector<CandidatePath> paths;
+  AddLanePaths(m, AgentFrame(m.pose), ctx, ComputeReach(m, false, o), o, &paths);
+  ASSERT_EQ(paths.size(), 1u);
+  const CandidatePath& path = paths[0];
+  ASSERT_GT(path.st.size(), 20u);
+  for (size_t k = 1; k < path.st.size(); ++k)
+    EXPECT_NEAR(path.st[k].s - path.st[k - 1].s, (path.st[k].p - path.st[k - 1].p).norm(), 1e-9)
+        << "station " << k;
+  EXPECT_NEAR(SampleAt(path, 25.0).p.x(), 25.0, 0.1);
+}
+
 TEST(LanePaths, ALanesPriorIsItsExistenceTimesItsMatchToTheRecentMotion) {
   // Two lanes alike but for their detection score: the surer one has the higher prior,
   // by log of the score ratio.

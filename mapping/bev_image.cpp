@@ -77,15 +77,21 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
   bev.camera = cv::Mat(grid.rows, grid.cols, CV_8SC1, cv::Scalar(-1));
   const int n = static_cast<int>(images.size());
   // Per camera: does it need compensation (moved by more than a tenth of a cell)?
+  // Its inverse motion as a rotation and a shift (Pose2::ToParent without a cos and a sin
+  // per cell: they are the same for every cell a camera sees).
+  struct Compensation {
+    double x = 0.0, y = 0.0, cos_yaw = 1.0, sin_yaw = 0.0;
+  };
   std::vector<char> moved(n, 0);
-  std::vector<Pose2> inv(n);
+  std::vector<Compensation> inv(n);
   for (int i = 0; i < n && i < static_cast<int>(motion.size()); ++i) {
     if (!motion[i]) continue;
     const Pose2& m = *motion[i];
     const double reach = std::hypot(grid.range_x_m, grid.range_y_m) / 2.0;
     if (std::hypot(m.x, m.y) + std::abs(m.yaw) * reach > 0.1 * grid.cell_m) {
       moved[i] = 1;
-      inv[i] = m.Inverse();
+      const Pose2 back = m.Inverse();
+      inv[i] = {back.x, back.y, std::cos(back.yaw), std::sin(back.yaw)};
     }
   }
   // Brightness per camera through a table: the identity unless a gain is given.
@@ -109,7 +115,10 @@ BevImage SampleBev(const GroundLookup& lookup, const std::vector<cv::Mat>& image
     if (v.camera < 0 || v.camera >= n || images[v.camera].empty()) return -1;
     int32_t p = v.pixel;
     if (moved[v.camera]) {
-      const Eigen::Vector2d g = inv[v.camera].ToParent(grid.CellCentre(r, c));
+      const Compensation& k = inv[v.camera];
+      const Eigen::Vector2d q = grid.CellCentre(r, c);
+      const Eigen::Vector2d g(k.x + k.cos_yaw * q.x() - k.sin_yaw * q.y(),
+                              k.y + k.sin_yaw * q.x() + k.cos_yaw * q.y());
       const Eigen::Vector2d rc = grid.ToGrid(g);
       const int rr = static_cast<int>(std::floor(rc.x())),
                 cc = static_cast<int>(std::floor(rc.y()));

@@ -146,17 +146,21 @@ LadderFit FitLadder(const Piece& piece, double cell_m, int min_rungs, double max
   Eigen::Vector2d best_dir(1, 0);
   int best_count = -1;
   std::vector<int> bins;
+  std::vector<Eigen::Vector2d> offsets;  // the cells about the centre, once
+  offsets.reserve(piece.pts.size());
+  for (const auto& p : piece.pts) offsets.push_back(p - piece.centre);
+  std::vector<double> across(offsets.size());
   for (int deg = 0; deg < 180; ++deg) {
     const double a = deg * kPi / 180.0;
     const Eigen::Vector2d dir(std::cos(a), std::sin(a)), normal(-dir.y(), dir.x());
     double lo = 1e18, hi = -1e18;
-    for (const auto& p : piece.pts) {
-      const double t = (p - piece.centre).dot(normal);
+    for (size_t i = 0; i < offsets.size(); ++i) {
+      const double t = offsets[i].dot(normal);
+      across[i] = t;
       lo = std::min(lo, t), hi = std::max(hi, t);
     }
     bins.assign(static_cast<size_t>((hi - lo) / cell_m) + 1, 0);
-    for (const auto& p : piece.pts)
-      ++bins[static_cast<size_t>(((p - piece.centre).dot(normal) - lo) / cell_m)];
+    for (const double t : across) ++bins[static_cast<size_t>((t - lo) / cell_m)];
     const int count = *std::max_element(bins.begin(), bins.end());
     if (count > best_count) best_count = count, best_dir = dir;
   }

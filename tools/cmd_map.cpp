@@ -199,6 +199,15 @@ int RunMap(int argc, char** argv) {
     std::printf(" %s %.2f", kMapClassNames[c],
                 maps ? static_cast<double>(by_class[c]) / maps : 0.0);
   std::printf("\n");
+  if (maps == 0 && unreadable == 0 && rejected == 0)
+    std::fprintf(stderr,
+                 "mapunc map: error: no map made: no tick of the %zu scene(s) had a camera image "
+                 "(the drive has no camera frames): nothing to map\n",
+                 scenes.size());
+  else if (maps == 0)
+    std::fprintf(stderr,
+                 "mapunc map: error: no map made: every camera set was unreadable or rejected "
+                 "(the warnings above say why)\n");
   return write_fail == 0 && maps > 0 ? 0 : 1;
 }
 

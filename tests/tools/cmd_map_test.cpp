@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "dds/bag_io.hpp"
@@ -113,6 +114,41 @@ TEST(MapCommand, WritesTheBodyRotationFoundForEveryMapWhenRegistrationIsOn) {
   }
   EXPECT_GT(rows, 10);   // one per map
   EXPECT_GT(turned, 0);  // the body moved by 0.5 degrees: rotations were found
+  if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir);
+}
+
+TEST(MapCommand, ADriveWithoutCameraFramesSaysThereIsNothingToMapAndFails) {
+  // A drive of tracks and poses only (as real-tracks-boston is): its camera rows removed.
+  const fs::path dir =
+      fs::temp_directory_path() / ("mapunc-map-nocam-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  const fs::path drive = dir / "drive";
+  ASSERT_EQ(std::system((bin + "synth --out " + drive.string() +
+                         " --seed 3 --scenes 1 --duration-s 2 > " + (dir / "synth.log").string() +
+                         " 2>&1")
+                            .c_str()),
+            0);
+  fs::path table;
+  for (const auto& e : fs::directory_iterator(drive))
+    if (e.path().filename().string().rfind("v1.0-", 0) == 0) table = e.path() / "sample_data.json";
+  ASSERT_FALSE(table.empty());
+  nlohmann::json rows = nlohmann::json::parse(ReadText(table)), kept = nlohmann::json::array();
+  for (const auto& r : rows)
+    if (r["filename"].get<std::string>().find("CAM_") == std::string::npos) kept.push_back(r);
+  ASSERT_LT(kept.size(), rows.size());
+  std::ofstream(table) << kept.dump();
+
+  const std::string log = (dir / "map.log").string();
+  EXPECT_NE(std::system((bin + "map --drive " + drive.string() + " --out " +
+                         (dir / "maps.db3").string() + " > " + log + " 2>&1")
+                            .c_str()),
+            0);
+  EXPECT_NE(ReadText(log).find("error: no map made: no tick of the 1 scene(s) had a camera image "
+                               "(the drive has no camera frames): nothing to map"),
+            std::string::npos)
+      << ReadText(log);
   if (!std::getenv("MAPUNC_KEEP_TEST_FILES")) fs::remove_all(dir);
 }
 

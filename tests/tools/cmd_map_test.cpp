@@ -21,16 +21,29 @@ namespace fs = std::filesystem;
 
 using mapunc::testing::ReadText;
 
-TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) {
-  const fs::path dir = fs::temp_directory_path() / ("mapunc-map-cmd-" + std::to_string(::getpid()));
+const std::string kMapunc = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+
+// A fresh directory for one test, named for it and this process.
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  return dir;
+}
+
+// `mapunc synth` of a one-scene, 2 s drive into dir/drive, with `flags` added; its exit status.
+int SynthDrive(const fs::path& dir, const std::string& flags = "") {
+  return std::system((kMapunc + "synth --out " + (dir / "drive").string() +
+                      " --seed 3 --scenes 1 --duration-s 2 " + flags + " > " +
+                      (dir / "synth.log").string() + " 2>&1")
+                         .c_str());
+}
+
+TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) {
+  const fs::path dir = FreshDir("mapunc-map-cmd");
+  const std::string& bin = kMapunc;
   const std::string drive = (dir / "drive").string();
-  ASSERT_EQ(std::system((bin + "synth --out " + drive + " --seed 3 --scenes 1 --duration-s 2 > " +
-                         (dir / "synth.log").string() + " 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(SynthDrive(dir), 0);
   fs::remove_all(fs::path(drive) / "maps" / "expansion");
 
   const std::string maps = (dir / "maps.db3").string();
@@ -71,17 +84,10 @@ TEST(MapCommand, MapsADriveWithoutMapExpansionAndVizAndEvalSayWhatTheyCannotDo) 
 // The body rotation the mapper finds, per map, for comparing with the drive's
 // recorded pitch and roll (docs/mapper.md, "Body motion").
 TEST(MapCommand, WritesTheBodyRotationFoundForEveryMapWhenRegistrationIsOn) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("mapunc-map-body-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  const fs::path dir = FreshDir("mapunc-map-body");
+  const std::string& bin = kMapunc;
   const std::string drive = (dir / "drive").string();
-  ASSERT_EQ(std::system((bin + "synth --out " + drive +
-                         " --seed 3 --scenes 1 --duration-s 2 --body-pitch-deg 0.5 > " +
-                         (dir / "synth.log").string() + " 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(SynthDrive(dir, "--body-pitch-deg 0.5"), 0);
   std::string config = ReadText(fs::path(MAPUNC_SOURCE_DIR) / "configs" / "mapper.yaml");
   const std::string off = "body_registration: false";
   ASSERT_NE(config.find(off), std::string::npos);
@@ -119,17 +125,10 @@ TEST(MapCommand, WritesTheBodyRotationFoundForEveryMapWhenRegistrationIsOn) {
 
 TEST(MapCommand, ADriveWithoutCameraFramesSaysThereIsNothingToMapAndFails) {
   // A drive of tracks and poses only (as real-tracks-boston is): its camera rows removed.
-  const fs::path dir =
-      fs::temp_directory_path() / ("mapunc-map-nocam-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string bin = std::string(MAPUNC_BIN_DIR) + "/mapunc ";
+  const fs::path dir = FreshDir("mapunc-map-nocam");
+  const std::string& bin = kMapunc;
   const fs::path drive = dir / "drive";
-  ASSERT_EQ(std::system((bin + "synth --out " + drive.string() +
-                         " --seed 3 --scenes 1 --duration-s 2 > " + (dir / "synth.log").string() +
-                         " 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(SynthDrive(dir), 0);
   fs::path table;
   for (const auto& e : fs::directory_iterator(drive))
     if (e.path().filename().string().rfind("v1.0-", 0) == 0) table = e.path() / "sample_data.json";

@@ -154,20 +154,44 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
     for (int k = s.first[a]; k < s.first[a + 1]; ++k) s.gain[a] += s.sites[s.near[k]].mass;
   }
   // Site a becomes a mode: the sites in its disc are covered, and every disc that held one
-  // of them now holds that much less uncovered mass (the lists are symmetric).
-  auto take = [&](int a) {
+  // of them now holds that much less uncovered mass (the lists are symmetric). *centre
+  // gets the centre of the mass it covers.
+  auto take = [&](int a, Eigen::Vector2d* centre) {
     double added = 0.0;
+    Eigen::Vector2d moment = Eigen::Vector2d::Zero();
     for (int k = s.first[a]; k < s.first[a + 1]; ++k) {
       const int nb = s.near[k];
       if (s.covered[nb]) continue;
       s.covered[nb] = 1;
       const double m = s.sites[nb].mass;
       added += m;
+      moment += m * s.sites[nb].at;
       for (int j = s.first[nb]; j < s.first[nb + 1]; ++j) s.gain[s.near[j]] -= m;
     }
+    *centre = added > 0.0 ? Eigen::Vector2d(moment / added) : s.sites[a].at;
     return added;
   };
-  for (int c : *chosen) covered_mass->push_back(s.site_of[c] >= 0 ? take(s.site_of[c]) : 0.0);
+  // Coverage says which stretch a mode holds; within it the mode sits on the site nearest
+  // the centre of that stretch's mass, at most half a spacing from the disc's centre, so
+  // that everything the disc holds (within r less half a spacing) stays within r of the
+  // mode. Two places that cover alike (a kinematic goal and a lane goal centimetres apart,
+  // tied) then give the mode where the mass is, not the first in the sites' order.
+  auto centred = [&](int a, const Eigen::Vector2d& centre) {
+    const double reach2 = half_spacing * half_spacing * (1.0 + 1e-6);
+    int at = a;
+    double best2 = (s.sites[a].at - centre).squaredNorm();
+    for (int k = s.first[a]; k < s.first[a + 1]; ++k) {
+      const int nb = s.near[k];
+      if (s.sites[nb].best_on_road < 0 || (s.sites[nb].at - s.sites[a].at).squaredNorm() > reach2)
+        continue;
+      const double d2 = (s.sites[nb].at - centre).squaredNorm();
+      if (d2 < best2) best2 = d2, at = nb;
+    }
+    return at;
+  };
+  Eigen::Vector2d centre;
+  for (int c : *chosen)
+    covered_mass->push_back(s.site_of[c] >= 0 ? take(s.site_of[c], &centre) : 0.0);
   while (static_cast<int>(chosen->size()) < num_modes) {
     double top_gain = -1.0;
     for (size_t a = 0; a < n; ++a)
@@ -183,8 +207,8 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
         break;
       }
     if (best < 0 || s.gain[best] <= 1e-6 * total) break;
-    chosen->push_back(s.sites[best].best_on_road);
-    covered_mass->push_back(take(best));
+    covered_mass->push_back(take(best, &centre));
+    chosen->push_back(s.sites[centred(best, centre)].best_on_road);
   }
 }
 

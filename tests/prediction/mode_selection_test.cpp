@@ -116,6 +116,44 @@ TEST(ModeSelection, CoverageIsNotDecidedByANegligibleMassDifference) {
   EXPECT_DOUBLE_EQ(second_mode_y(-0.3), -5.0);
 }
 
+// Two places 0.3 m apart cover the same (each disc holds both goals): an unlikely lane
+// goal first in the sites' order and a likely kinematic goal. Coverage decides the stretch
+// the mode holds; the mode sits where that stretch's mass is, on the likely goal.
+TEST(ModeSelection, CoverageCentresAModeOnTheMassItHolds) {
+  const std::vector<ModeCandidate> goals = {
+      {0.0, Eigen::Vector2d(0.0, 0.0), false},    // the best goal, far off
+      {-6.0, Eigen::Vector2d(19.8, 0.0), false},  // unlikely
+      {-1.0, Eigen::Vector2d(20.1, 0.0), false},  // likely
+  };
+  const SelectedModes m = SelectModes(goals, 2, 2.0, ModeSelection::kCoverage, 1.0);
+  ASSERT_EQ(m.goals.size(), 2u);
+  EXPECT_EQ(m.goals[1], 2);
+  ASSERT_EQ(m.covered_mass.size(), 2u);
+  EXPECT_NEAR(m.covered_mass[1], std::exp(-1.0) + std::exp(-6.0), 1e-12);
+}
+
+// The mode moves at most half a spacing from the disc coverage chose, so that all the disc
+// holds stays within the radius: a likely goal 1.2 m from the disc's centre, inside the
+// disc, does not pull the mode onto itself.
+TEST(ModeSelection, ACentredModeStaysWithinHalfASpacingOfItsDisc) {
+  // The disc at x = 20 holds all four goals and the most mass; their centre of mass lies at
+  // x = 20.9, nearest the goals ahead, which would leave the one 1.2 m behind 2.4 m out.
+  const std::vector<ModeCandidate> goals = {
+      {2.0, Eigen::Vector2d(0.0, 0.0), false},     // the best goal, far off
+      {-1.0, Eigen::Vector2d(20.0, 0.0), false},   // the disc's centre
+      {-1.0, Eigen::Vector2d(18.8, 0.0), false},   // 1.2 m behind
+      {-1.0, Eigen::Vector2d(21.2, 0.0), false},   // 1.2 m ahead
+      {1.0, Eigen::Vector2d(21.25, 0.05), false},  // the likeliest, next to the one ahead
+  };
+  const SelectedModes m = SelectModes(goals, 2, 2.0, ModeSelection::kCoverage, 1.0);
+  ASSERT_EQ(m.goals.size(), 2u);
+  for (const ModeCandidate& g : goals)
+    if (g.end.x() > 10.0) {
+      EXPECT_LE((g.end - goals[m.goals[1]].end).norm(), 2.0 + 1e-9)
+          << "the goal at x = " << g.end.x() << " left outside the mode's radius";
+    }
+}
+
 TEST(ModeSelection, FewerGoalsThanModesGivesEveryGoalOnce) {
   std::vector<ModeCandidate> goals;
   AddLine(0.0, 0.0, 2.0, 1.0, 3.0, 0.0, &goals);

@@ -37,7 +37,8 @@ struct Scratch {
   // The sites within the radius of site a: near[first[a] .. first[a + 1]).
   std::vector<int> first, fill, near;
   std::vector<char> covered;
-  std::vector<double> gain;  // per site: the mass not yet covered within its radius
+  std::vector<char> is_mode;  // per site: a mode sits on it
+  std::vector<double> gain;   // per site: the mass not yet covered within its radius
 };
 
 // Orders cells by column (x) first.
@@ -176,13 +177,16 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
   // that everything the disc holds (within r less half a spacing) stays within r of the
   // mode. Two places that cover alike (a kinematic goal and a lane goal centimetres apart,
   // tied) then give the mode where the mass is, not the first in the sites' order.
+  // (A site that already holds a mode is not taken again.)
+  s.is_mode.assign(n, 0);
   auto centred = [&](int a, const Eigen::Vector2d& centre) {
     const double reach2 = half_spacing * half_spacing * (1.0 + 1e-6);
     int at = a;
     double best2 = (s.sites[a].at - centre).squaredNorm();
     for (int k = s.first[a]; k < s.first[a + 1]; ++k) {
       const int nb = s.near[k];
-      if (s.sites[nb].best_on_road < 0 || (s.sites[nb].at - s.sites[a].at).squaredNorm() > reach2)
+      if (s.sites[nb].best_on_road < 0 || s.is_mode[nb] ||
+          (s.sites[nb].at - s.sites[a].at).squaredNorm() > reach2)
         continue;
       const double d2 = (s.sites[nb].at - centre).squaredNorm();
       if (d2 < best2) best2 = d2, at = nb;
@@ -190,8 +194,10 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
     return at;
   };
   Eigen::Vector2d centre;
-  for (int c : *chosen)
+  for (int c : *chosen) {
     covered_mass->push_back(s.site_of[c] >= 0 ? take(s.site_of[c], &centre) : 0.0);
+    if (s.site_of[c] >= 0) s.is_mode[s.site_of[c]] = 1;
+  }
   while (static_cast<int>(chosen->size()) < num_modes) {
     double top_gain = -1.0;
     for (size_t a = 0; a < n; ++a)
@@ -207,8 +213,14 @@ void AddByCoverage(const std::vector<ModeCandidate>& goals, int num_modes, doubl
         break;
       }
     if (best < 0 || s.gain[best] <= 1e-6 * total) break;
-    covered_mass->push_back(take(best, &centre));
-    chosen->push_back(s.sites[centred(best, centre)].best_on_road);
+    double added = take(best, &centre);
+    const int at = centred(best, centre);
+    // The mode holds its own site's disc as well: taken, that disc is never chosen again
+    // (its mode would land on a site that already holds one).
+    if (at != best) added += take(at, &centre);
+    s.is_mode[at] = 1;
+    covered_mass->push_back(added);
+    chosen->push_back(s.sites[at].best_on_road);
   }
 }
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace mapunc::prediction {
 namespace {
@@ -152,6 +154,27 @@ TEST(ModeSelection, ACentredModeStaysWithinHalfASpacingOfItsDisc) {
       EXPECT_LE((g.end - goals[m.goals[1]].end).norm(), 2.0 + 1e-9)
           << "the goal at x = " << g.end.x() << " left outside the mode's radius";
     }
+}
+
+// Whatever the goals, no goal becomes two modes: a mode centred on its mass never lands on
+// a site that already holds one (random clusters of goals 0.25-1 m apart, fixed seed).
+TEST(ModeSelection, CoverageNeverGivesOneGoalTwoModes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<ModeCandidate> goals;
+    const int clusters = 1 + trial % 4;
+    for (int c = 0; c < clusters; ++c) {
+      const Eigen::Vector2d at(20.0 * u(rng), 6.0 * u(rng) - 3.0);
+      for (int k = 0; k < 12; ++k)
+        goals.push_back({-4.0 * u(rng), at + Eigen::Vector2d(4.0 * u(rng), 1.5 * u(rng)), false});
+    }
+    const SelectedModes m = SelectModes(goals, 6, 2.0, ModeSelection::kCoverage, 1.0);
+    std::vector<int> sorted = m.goals;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
+        << "trial " << trial << " " << ::testing::PrintToString(m.goals);
+  }
 }
 
 TEST(ModeSelection, FewerGoalsThanModesGivesEveryGoalOnce) {
